@@ -1,0 +1,87 @@
+// aif bench: agent steps per second on the default episode loop (single thread, no logging),
+// against the floor set by the 17 Bullet ray tests alone, replayed at the same poses.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "aif/episode.hpp"
+#include "commands.hpp"
+#include "common.hpp"
+
+namespace aif::cli {
+
+namespace {
+
+struct BenchOptions {
+  CommonOptions common;
+  int episodes = 5;
+  bool json = false;
+};
+
+using Clock = std::chrono::steady_clock;
+
+int bench(const BenchOptions& o) {
+  const Config config = resolve_config(o.common);
+  const Scene scene = resolve_scene(o.common, config);
+  long long steps = 0;
+  double step_seconds = 0.0;
+  std::vector<Pose2> poses;
+  for (int e = 0; e < o.episodes; ++e) {
+    Episode episode(config, scene, o.common.seed + static_cast<uint64_t>(e));
+    if (config.calibration.enabled) episode.calibrate();
+    const auto t0 = Clock::now();
+    while (!episode.done()) {
+      poses.push_back(episode.plant_state().pose());
+      episode.step();
+    }
+    step_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    steps += episode.steps_taken();
+  }
+
+  // The floor: the same ray fans, at the same poses, with nothing else.
+  World world(scene, config, {scene.object[0], scene.object[1]});
+  const std::vector<double> angles = ray_angles(config.sensing);
+  std::vector<double> ranges(angles.size());
+  double sink = 0.0;
+  const auto r0 = Clock::now();
+  for (const Pose2& p : poses) {
+    world.cast_rays(p, angles, config.sensing.range, ranges);
+    sink += ranges[0];
+  }
+  const double ray_seconds = std::chrono::duration<double>(Clock::now() - r0).count();
+
+  const double step_us = 1e6 * step_seconds / static_cast<double>(steps);
+  const double ray_us = 1e6 * ray_seconds / static_cast<double>(poses.size());
+  const double sps = static_cast<double>(steps) / step_seconds;
+  if (o.json) {
+    nlohmann::ordered_json j{{"steps_per_second", sps}, {"ray_floor_us", ray_us},
+                             {"step_us", step_us}, {"ratio", step_us / ray_us},
+                             {"steps", steps}, {"episodes", o.episodes}};
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("episodes          %d (%lld steps)\n", o.episodes, steps);
+    std::printf("agent steps/s     %.0f\n", sps);
+    std::printf("step              %.2f us\n", step_us);
+    std::printf("ray floor (%zu rays) %.2f us\n", angles.size(), ray_us);
+    std::printf("ratio             %.2f\n", step_us / ray_us);
+  }
+  return sink < 0 ? 1 : 0;  // keeps the ray loop from being optimised away
+}
+
+}  // namespace
+
+Action register_bench(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "measure agent steps per second and the ray floor");
+  add_config_options(*cmd, o->common);
+  add_scene_options(*cmd, o->common);
+  cmd->add_option("--episodes", o->episodes, "episodes to run (seeds seed .. seed+N-1)")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", o->json, "print one JSON object");
+  return [o] { return bench(*o); };
+}
+
+}  // namespace aif::cli

@@ -1,0 +1,119 @@
+// aif run: one episode, headless, with its logs and maps in --out.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "aif/episode.hpp"
+#include "aif/error.hpp"
+#include "aif/model.hpp"
+#include "aif/outputs.hpp"
+#include "commands.hpp"
+#include "common.hpp"
+
+namespace aif::cli {
+
+namespace {
+
+struct RunOptions {
+  CommonOptions common;
+  int max_steps = -1;
+  std::string out = "out";
+  bool no_calibrate = false;
+  bool quiet = false;
+  bool log_candidates = false;
+};
+
+void ensure_writable_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw InputError("--out " + dir + ": cannot create the output folder" +
+                     (ec ? ": " + ec.message() : std::string()));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError("--out " + dir + ": the output folder is not writable");
+}
+
+int run(const RunOptions& o) {
+  Config config = resolve_config(o.common);
+  if (o.max_steps >= 0) config.task.max_steps = o.max_steps;
+  if (o.no_calibrate) config.calibration.enabled = false;
+  const Scene scene = resolve_scene(o.common, config);
+  ensure_writable_dir(o.out);
+
+  const bool live = !o.quiet && ::isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  Episode episode(config, scene, o.common.seed);
+  if (config.calibration.enabled) episode.calibrate();
+
+  std::string steps = steps_csv_header(episode.planner());
+  std::string candidates;
+  if (o.log_candidates) candidates = candidates_csv_header(episode.planner());
+  auto last_print = t0;
+  while (!episode.done()) {
+    const StepRecord& r = episode.step();
+    append_steps_csv_row(steps, r, episode.planner());
+    if (o.log_candidates) append_candidates_csv_rows(candidates, r, episode.planner());
+    if (live) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_print > std::chrono::milliseconds(100) || episode.done()) {
+        last_print = now;
+        std::fprintf(stderr, "\r  %-11s step %5d  goal %5.2f m  %-22s", r.phase, r.step + 1,
+                     r.goal_distance, r.policy.c_str());
+      }
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (live) std::fprintf(stderr, "\n");
+
+  const EpisodeSummary s = episode.summary();
+  namespace fs = std::filesystem;
+  auto put = [&](const char* name, const std::string& text) {
+    AtomicFile f((fs::path(o.out) / name).string());
+    f.write(text);
+    f.commit();
+  };
+  put("steps.csv", steps);
+  if (o.log_candidates) put("candidates.csv", candidates);
+  write_maps(o.out, episode.belief());
+  put("summary.json", summary_to_json(s, wall).dump(2) + "\n");
+
+  if (!o.quiet) {
+    std::printf("%s after %d steps (%.1f s simulated, %.2f s wall, %.0f steps/s)\n",
+                s.success ? "success" : s.reason.c_str(), s.steps, s.sim_time_s, wall,
+                wall > 0 ? s.steps / wall : 0.0);
+    std::printf("  pickup step %d, home step %d, path %.2f m, blocked %d, escapes %d, grasps %d\n",
+                s.pickup_step, s.home_step, s.path_length_m, s.blocked_steps, s.escapes,
+                s.grasp_attempts);
+    std::printf("  model error vs plant: initial %.4f, calibrated %.4f, final %.4f\n",
+                params_distance(s.model_initial, s.plant),
+                params_distance(s.model_calibrated, s.plant),
+                params_distance(s.model_final, s.plant));
+    std::printf("  map precision %.3f, recall %.3f; outputs in %s/\n", s.map.precision,
+                s.map.recall, o.out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+Action register_run(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "run one episode headless and write its logs");
+  add_config_options(*cmd, o->common);
+  add_scene_options(*cmd, o->common);
+  cmd->add_option("--max-steps", o->max_steps, "step cap (overrides task.max_steps)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", o->out, "output folder (created if missing)")->capture_default_str();
+  cmd->add_flag("--no-calibrate", o->no_calibrate, "skip the calibration phase (sec 7.2)");
+  cmd->add_flag("--quiet", o->quiet, "no progress and no summary on the terminal");
+  cmd->add_flag("--log-candidates", o->log_candidates,
+                "also write candidates.csv (every candidate's voice scores per step)");
+  return [o] { return run(*o); };
+}
+
+}  // namespace aif::cli

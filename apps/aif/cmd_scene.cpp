@@ -1,0 +1,42 @@
+// aif scene default | aif scene check FILE: print the built-in room, or validate a scene file.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "aif/scene_io.hpp"
+#include "commands.hpp"
+#include "common.hpp"
+
+namespace aif::cli {
+
+namespace {
+struct SceneOptions {
+  CommonOptions common;
+  std::string check_path;
+};
+}  // namespace
+
+Action register_scene(CLI::App& app) {
+  auto o = std::make_shared<SceneOptions>();
+  CLI::App* cmd = app.add_subcommand("scene", "print or check scenes");
+  cmd->require_subcommand(1);
+  CLI::App* def = cmd->add_subcommand("default", "print the default scene as YAML");
+  CLI::App* check = cmd->add_subcommand("check", "validate a scene file against the config");
+  check->add_option("file", o->check_path, "scene YAML file")->required();
+  add_config_options(*check, o->common);
+  return [o, def, check] {
+    if (def->parsed()) {
+      std::fputs(scene_to_yaml(default_scene()).c_str(), stdout);
+      return 0;
+    }
+    if (check->parsed()) {
+      const Config c = resolve_config(o->common);
+      const Scene s = load_scene_file(o->check_path);
+      validate_scene(s, c, o->check_path);
+      std::printf("%s: ok (%zu obstacles)\n", o->check_path.c_str(), s.obstacles.size());
+    }
+    return 0;
+  };
+}
+
+}  // namespace aif::cli

@@ -1,0 +1,38 @@
+#include "common.hpp"
+
+#include "aif/config_io.hpp"
+#include "aif/scene_io.hpp"
+
+namespace aif::cli {
+
+void add_config_options(CLI::App& cmd, CommonOptions& o) {
+  cmd.add_option("--config", o.config_path, "YAML file overriding part of the default config");
+  cmd.add_option("--set", o.overrides, "override one entry, e.g. --set voices.goal.weight=1.5")
+      ->type_name("KEY=VALUE");
+}
+
+void add_scene_options(CLI::App& cmd, CommonOptions& o) {
+  cmd.add_option("--scene", o.scene_path, "scene YAML file (default: the built-in room)");
+  cmd.add_option("--seed", o.seed, "episode seed (jitter of home/object, start heading)");
+}
+
+Config resolve_config(const CommonOptions& o) {
+  Config c;
+  if (!o.config_path.empty()) load_config_file(o.config_path, c);
+  for (const std::string& a : o.overrides) apply_config_override(a, c);
+  validate_config(c, o.config_path.empty() ? "config" : o.config_path);
+  return c;
+}
+
+Scene resolve_scene(const CommonOptions& o, const Config& config) {
+  if (o.scene_path.empty()) {
+    Scene s = default_scene();
+    validate_scene(s, config, "default scene");
+    return s;
+  }
+  Scene s = load_scene_file(o.scene_path);
+  validate_scene(s, config, o.scene_path);
+  return s;
+}
+
+}  // namespace aif::cli

@@ -1,0 +1,30 @@
+// Options every subcommand shares (--config, --scene, --set, --seed) and how they become the
+// validated Config and Scene.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "aif/config.hpp"
+#include "aif/scene.hpp"
+
+namespace aif::cli {
+
+struct CommonOptions {
+  std::string config_path;
+  std::string scene_path;
+  std::vector<std::string> overrides;
+  uint64_t seed = 0;
+};
+
+void add_config_options(CLI::App& cmd, CommonOptions& o);  // --config, --set
+void add_scene_options(CLI::App& cmd, CommonOptions& o);   // --scene, --seed
+
+// Defaults <- --config file <- each --set, then cross-checks. Throws InputError.
+Config resolve_config(const CommonOptions& o);
+// default_scene() or --scene file, validated against the config. Throws InputError.
+Scene resolve_scene(const CommonOptions& o, const Config& config);
+
+}  // namespace aif::cli

@@ -1,0 +1,43 @@
+// aif: the hybrid active-inference collect-and-return robot on Bullet.
+// Bad input of any kind ends with one line on stderr and exit status 2.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "aif/error.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"aif: a hybrid active-inference agent in a 3D (Bullet) physical world"};
+  app.require_subcommand(1);
+  std::map<CLI::App*, aif::cli::Action> actions;
+  auto add = [&](aif::cli::Action (*reg)(CLI::App&)) {
+    const size_t before = app.get_subcommands({}).size();
+    aif::cli::Action a = reg(app);
+    actions[app.get_subcommands({})[before]] = std::move(a);
+  };
+  add(aif::cli::register_run);
+  add(aif::cli::register_config);
+  add(aif::cli::register_scene);
+  add(aif::cli::register_bench);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "aif: command line: %s\n", e.what());
+    return 2;
+  }
+  try {
+    for (auto& [cmd, action] : actions)
+      if (cmd->parsed()) return action();
+  } catch (const aif::InputError& e) {
+    std::fprintf(stderr, "aif: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

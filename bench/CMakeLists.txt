@@ -1,0 +1,6 @@
+file(GLOB AIF_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(AIF_BENCH_SOURCES)
+  add_executable(aif_bench ${AIF_BENCH_SOURCES})
+  target_link_libraries(aif_bench PRIVATE aiflib benchmark::benchmark benchmark::benchmark_main)
+  target_include_directories(aif_bench PRIVATE ${CMAKE_SOURCE_DIR}/src)
+endif()

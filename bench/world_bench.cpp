@@ -1,0 +1,128 @@
+// The Bullet world's per-step costs: the ray fan (sec 5), the motion check (sec 4.2) and the
+// physics step, in the default 6 m x 6 m room with five boxes.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "aif/config.hpp"
+#include "aif/scene.hpp"
+#include "aif/world.hpp"
+
+namespace aif {
+namespace {
+
+// Free robot positions on a 0.25 m grid (clear of walls and boxes by the robot radius).
+std::vector<Pose2> free_poses(const Scene& scene, double radius) {
+  std::vector<Pose2> poses;
+  int k = 0;
+  for (double x = radius + 0.05; x < scene.width - radius; x += 0.25) {
+    for (double y = radius + 0.05; y < scene.height - radius; y += 0.25) {
+      bool free = true;
+      for (const Obstacle& o : scene.obstacles) free = free && !obstacle_contains(o, {x, y}, radius);
+      if (free) poses.push_back({x, y, 0.7 * k++});
+    }
+  }
+  return poses;
+}
+
+std::vector<double> fan_angles(const Config& c) {
+  std::vector<double> a(static_cast<size_t>(c.sensing.rays));
+  const double fov = deg_to_rad(c.sensing.fov_deg);
+  for (int i = 0; i < c.sensing.rays; ++i)
+    a[static_cast<size_t>(i)] = -0.5 * fov + fov * i / (c.sensing.rays - 1);
+  return a;
+}
+
+// One observation: 17 rays over 90 deg, 4 m.
+void BM_Rays17(benchmark::State& state) {
+  const Config c;
+  const Scene scene = default_scene();
+  const World world(scene, c, {scene.object[0], scene.object[1]});
+  const std::vector<Pose2> poses = free_poses(scene, c.robot.radius);
+  const std::vector<double> angles = fan_angles(c);
+  std::vector<double> ranges(angles.size());
+  size_t k = 0;
+  for (auto _ : state) {
+    world.cast_rays(poses[k++ % poses.size()], angles, c.sensing.range, ranges);
+    benchmark::DoNotOptimize(ranges.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["poses"] = static_cast<double>(poses.size());
+}
+BENCHMARK(BM_Rays17);
+
+// One motion check of a plant step (up to 0.26 m, the top speed's step) in many directions;
+// Arg 0: "sweep" (default), 1: "ray".
+void BM_MotionSweep(benchmark::State& state) {
+  Config c;
+  if (state.range(0) == 1) c.plant.collision = "ray";
+  const Scene scene = default_scene();
+  const World world(scene, c, {scene.object[0], scene.object[1]});
+  const std::vector<Pose2> poses = free_poses(scene, c.robot.radius);
+  size_t k = 0;
+  int blocked = 0;
+  for (auto _ : state) {
+    const Pose2& a = poses[k % poses.size()];
+    const double len = 0.02 + 0.24 * static_cast<double>(k % 13) / 12.0;
+    const Pose2 b{a.x + len * std::cos(a.theta + 0.3 * k), a.y + len * std::sin(a.theta + 0.3 * k),
+                  a.theta};
+    ++k;
+    blocked += world.motion_blocked(a, b) ? 1 : 0;
+  }
+  benchmark::DoNotOptimize(blocked);
+  state.counters["blocked"] =
+      benchmark::Counter(static_cast<double>(blocked), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_MotionSweep)->Arg(0)->Arg(1);
+
+// One control step of physics while the robot drives circles away from the object, which
+// sleeps on the floor: the common case.
+void BM_StepPhysics(benchmark::State& state) {
+  const Config c;
+  const Scene scene = default_scene();
+  World world(scene, c, {scene.object[0], scene.object[1]});
+  for (int i = 0; i < 120; ++i) world.step_physics();  // let the object fall asleep
+  Pose2 p{1.0, 1.0, 0.0};
+  for (auto _ : state) {
+    p.theta += 0.05;
+    p.x = 1.2 + 0.4 * std::cos(p.theta);
+    p.y = 1.2 + 0.4 * std::sin(p.theta);
+    world.set_robot(p, 0.0, c.grasp.finger_open_gap);
+    world.step_physics();
+  }
+  benchmark::DoNotOptimize(world.object_pose());
+}
+BENCHMARK(BM_StepPhysics);
+
+// One control step while the robot's base pushes the object across the floor (the object
+// awake and in contact).
+void BM_StepPhysicsPushing(benchmark::State& state) {
+  const Config c;
+  Scene scene;  // an empty 6 m x 6 m room: long straight pushes
+  Pose2 p{0.5, 3.0, kPi};  // reversing, so that the base (not the gripper) pushes
+  auto start = [&](World*& w) {
+    delete w;
+    w = new World(scene, c, {0.85, 3.0});
+    p = {0.5, 3.0, kPi};
+    w->set_robot(p, 0.0, c.grasp.finger_open_gap);
+  };
+  World* world = nullptr;
+  start(world);
+  for (auto _ : state) {
+    p.x += 0.02;
+    if (p.x > 5.0) {
+      state.PauseTiming();
+      start(world);
+      state.ResumeTiming();
+    }
+    world->set_robot(p, 0.0, c.grasp.finger_open_gap);
+    world->step_physics();
+  }
+  benchmark::DoNotOptimize(world->object_pose());
+  delete world;
+}
+BENCHMARK(BM_StepPhysicsPushing);
+
+}  // namespace
+}  // namespace aif

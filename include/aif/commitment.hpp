@@ -1,0 +1,30 @@
+// Policy commitment, sec 10: a chosen primitive is kept for `steps` steps unless a new best is
+// better than it by more than `margin`, or it has become unsafe.
+#pragma once
+
+#include "aif/config.hpp"
+#include "aif/planner.hpp"
+
+namespace aif {
+
+struct CommitmentState {
+  int current = -1;    // committed primitive, -1 before the first choice
+  int remaining = 0;   // steps left in the commitment after this one
+};
+
+// Why the returned primitive was chosen (for logs and the viewer).
+enum class CommitmentReason { kNew, kKept, kBetter, kUnsafe };
+
+struct CommitmentDecision {
+  int primitive = 0;
+  CommitmentReason reason = CommitmentReason::kNew;
+};
+
+// `safety_index` is the position of the safety voice in the evaluation (-1 if absent); the
+// current primitive is unsafe when its raw safety exceeds cfg.unsafe_safety.
+CommitmentDecision commit(CommitmentState& state, const Evaluation& evaluation,
+                          const CommitmentConfig& cfg, int safety_index);
+
+const char* to_string(CommitmentReason r);
+
+}  // namespace aif

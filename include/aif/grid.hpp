@@ -1,0 +1,50 @@
+// Geometry of the belief maps (sec 6): an nx x ny grid of cells over the room [0,W] x [0,H],
+// row-major with cell (i, j) at column i (x) and row j (y). Includes the exact ray traversal
+// (Amanatides & Woo 1987) used to update the occupancy map.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace aif {
+
+struct GridGeometry {
+  int nx = 72;
+  int ny = 72;
+  double width = 6.0;
+  double height = 6.0;
+
+  double cell_w() const { return width / nx; }
+  double cell_h() const { return height / ny; }
+  int size() const { return nx * ny; }
+  int index(int i, int j) const { return j * nx + i; }
+  bool inside(int i, int j) const { return i >= 0 && j >= 0 && i < nx && j < ny; }
+  // Cell holding (x, y), clamped into the grid (points on or past the border map to the
+  // border cells, where walls are).
+  int col(double x) const {
+    const int i = static_cast<int>(std::floor(x / cell_w()));
+    return i < 0 ? 0 : (i >= nx ? nx - 1 : i);
+  }
+  int row(double y) const {
+    const int j = static_cast<int>(std::floor(y / cell_h()));
+    return j < 0 ? 0 : (j >= ny ? ny - 1 : j);
+  }
+  int cell_index(double x, double y) const { return index(col(x), row(y)); }
+  double center_x(int i) const { return (i + 0.5) * cell_w(); }
+  double center_y(int j) const { return (j + 0.5) * cell_h(); }
+};
+
+// Visits, in order, every cell the segment (x0,y0)->(x1,y1) passes through, both ends
+// included, after clipping the segment to the grid. `visit(index)` is called once per cell.
+// Exact: no sampling, so no cell is skipped and none is counted twice.
+template <typename Visit>
+void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, double y1,
+                      Visit&& visit);
+
+// Mean of `map` over the (2w+1)^2 window around cell (i, j), counting in-grid cells only.
+double window_mean(const std::vector<double>& map, const GridGeometry& g, int i, int j, int w);
+
+}  // namespace aif
+
+#include "aif/grid_traversal.inl"

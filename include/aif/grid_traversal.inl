@@ -1,0 +1,82 @@
+// Amanatides & Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing" (1987), in 2-D.
+#pragma once
+
+#include <algorithm>
+#include <limits>
+
+namespace aif {
+
+namespace detail {
+// Liang-Barsky clip of the segment p0 + t (p1 - p0), t in [0,1], to [0,W] x [0,H].
+inline bool clip_segment_to_box(double w, double h, double& x0, double& y0, double& x1,
+                                double& y1) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = x1 - x0, dy = y1 - y0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {x0, w - x0, y0, h - y0};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return false;
+    } else {
+      const double t = q[k] / p[k];
+      if (p[k] < 0.0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+    }
+  }
+  if (t0 > t1) return false;
+  const double ax = x0 + t0 * dx, ay = y0 + t0 * dy;
+  x1 = x0 + t1 * dx;
+  y1 = y0 + t1 * dy;
+  x0 = ax;
+  y0 = ay;
+  return true;
+}
+}  // namespace detail
+
+template <typename Visit>
+void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, double y1,
+                      Visit&& visit) {
+  if (!detail::clip_segment_to_box(g.width, g.height, x0, y0, x1, y1)) return;
+  const double cw = g.cell_w(), ch = g.cell_h();
+  int i = g.col(x0), j = g.row(y0);
+  const int i_end = g.col(x1), j_end = g.row(y1);
+  const double dx = x1 - x0, dy = y1 - y0;
+  const int step_i = dx > 0 ? 1 : (dx < 0 ? -1 : 0);
+  const int step_j = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  // Parametric distance (t in [0,1] along the segment) to the first vertical/horizontal
+  // cell border, and between borders.
+  const double t_delta_x = step_i != 0 ? cw / std::abs(dx) : inf;
+  const double t_delta_y = step_j != 0 ? ch / std::abs(dy) : inf;
+  double t_max_x = inf, t_max_y = inf;
+  if (step_i > 0) t_max_x = ((i + 1) * cw - x0) / dx;
+  if (step_i < 0) t_max_x = (i * cw - x0) / dx;
+  if (step_j > 0) t_max_y = ((j + 1) * ch - y0) / dy;
+  if (step_j < 0) t_max_y = (j * ch - y0) / dy;
+
+  // The number of cells is bounded by the Manhattan distance between the end cells, which
+  // also guards against floating-point drift at the far end.
+  int remaining = std::abs(i_end - i) + std::abs(j_end - j);
+  visit(g.index(i, j));
+  while (remaining-- > 0) {
+    if (t_max_x < t_max_y) {
+      i += step_i;
+      t_max_x += t_delta_x;
+    } else {
+      j += step_j;
+      t_max_y += t_delta_y;
+    }
+    // Drift can step one axis past its end cell; fold it back onto the straight path.
+    if ((step_i > 0 && i > i_end) || (step_i < 0 && i < i_end)) {
+      i = i_end;
+      j += step_j;
+    }
+    if ((step_j > 0 && j > j_end) || (step_j < 0 && j < j_end)) {
+      j = j_end;
+      i += step_i;
+    }
+    visit(g.index(i, j));
+  }
+}
+
+}  // namespace aif

@@ -1,0 +1,31 @@
+// The observation tuple of sec 5: o_t = (ranges, touch, goal bearing, goal distance, [v, w]).
+#pragma once
+
+#include <vector>
+
+#include "aif/config.hpp"
+#include "aif/math.hpp"
+#include "aif/plant.hpp"
+
+namespace aif {
+
+struct Observation {
+  std::vector<double> ranges;  // d_{t,i} in [0, range], one per ray
+  double min_range = 0.0;      // min_i d_{t,i}
+  bool touch = false;          // min range < touch_range
+  double goal_distance = 0.0;  // ||x_goal - x_robot||
+  double goal_bearing = 0.0;   // wrap(atan2(yg - y, xg - x) - theta)
+  double v = 0.0;              // measured velocities
+  double omega = 0.0;
+};
+
+// alpha_i uniformly over [-fov/2, fov/2] (rad), relative to the heading; one ray looks ahead.
+std::vector<double> ray_angles(const SensingConfig& sensing);
+
+// Fills every field but the ranges (already measured) from the state and the goal.
+void complete_observation(Observation& o, const SensingConfig& sensing, const PlanarState& s,
+                          Vec2 goal);
+
+double bearing_to(const Pose2& pose, Vec2 target);
+
+}  // namespace aif

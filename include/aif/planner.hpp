@@ -1,0 +1,55 @@
+// Policy selection, sec 9: every primitive is rolled forward H steps under the learned model
+// from the belief mean, every voice scores every rollout, and J = sum_m w_m J_m. The planner
+// knows nothing about any particular voice. All per-candidate, per-voice scores are kept.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aif/config.hpp"
+#include "aif/primitives.hpp"
+#include "aif/rollout.hpp"
+#include "aif/voice.hpp"
+
+namespace aif {
+
+// Scores of one planning step. raw[k][m] = J_m(pi_k); weighted[k][m] = w_m J_m(pi_k) (0 for a
+// disabled voice); total[k] = sum_m weighted[k][m].
+struct Evaluation {
+  std::vector<std::vector<double>> raw;
+  std::vector<std::vector<double>> weighted;
+  std::vector<double> total;
+  int best = 0;  // argmin total (first on ties: the library order decides)
+};
+
+class Planner {
+ public:
+  Planner(const Config& config, std::vector<Primitive> primitives);
+
+  // The paper's five voices from config, in the order goal, safety, epistemic, efficiency,
+  // memory.
+  static std::vector<std::unique_ptr<Voice>> default_voices(const VoicesConfig& cfg);
+
+  void add_voice(std::unique_ptr<Voice> voice);
+  Voice* find_voice(const std::string& name);
+  const std::vector<std::unique_ptr<Voice>>& voices() const { return voices_; }
+  const std::vector<Primitive>& primitives() const { return primitives_; }
+
+  // Rolls out and scores every primitive. The rollouts and the evaluation stay readable until
+  // the next call.
+  const Evaluation& evaluate(const PlanningContext& context, const MotionParams& model);
+  const Evaluation& last_evaluation() const { return evaluation_; }
+  const std::vector<Rollout>& rollouts() const { return rollouts_; }
+
+ private:
+  std::vector<Primitive> primitives_;
+  std::vector<std::unique_ptr<Voice>> voices_;
+  std::vector<Rollout> rollouts_;
+  Evaluation evaluation_;
+  int horizon_;
+  double dt_;
+  double drag_floor_;
+};
+
+}  // namespace aif

@@ -1,0 +1,43 @@
+// The motion model of sec 4.1 as pure functions. The plant (the world's truth) and the agent's
+// learned model (sec 7) share this functional form; only the parameters differ.
+#pragma once
+
+#include "aif/config.hpp"
+#include "aif/math.hpp"
+
+namespace aif {
+
+// s_t = [x, y, theta, v, omega], sec 3.
+struct PlanarState {
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;
+  double v = 0.0;
+  double omega = 0.0;
+
+  Pose2 pose() const { return {x, y, theta}; }
+};
+
+// u_t = [v_cmd, omega_cmd], sec 3.
+struct Command {
+  double v = 0.0;
+  double omega = 0.0;
+};
+
+// Clips a command to [-v_max, v_max] x [-omega_max, omega_max], sec 3.
+Command clip_command(Command u, double v_max, double omega_max);
+
+// drag(omega_cmd) = max(floor, 1 - d_turn |omega_cmd|), eq (1).
+double turn_drag(double omega_cmd, double d_turn, double drag_floor);
+
+// One step of eqs (1)-(6) (equivalently (13)-(17) with the model's parameters). The command is
+// used as given (clip it first).
+PlanarState motion_step(const MotionParams& p, const PlanarState& s, Command u, double dt,
+                        double drag_floor);
+
+// A blocked step, eqs (7)-(10): position stays at `current`, the heading keeps its proposed
+// value, v <- v_factor * v_{t+1}, omega <- omega_factor * omega_{t+1}.
+PlanarState blocked_step(const PlanarState& current, const PlanarState& proposed, double v_factor,
+                         double omega_factor);
+
+}  // namespace aif

@@ -1,0 +1,20 @@
+// Efficiency voice, sec 9.4: J = v_gain |v_cmd| + omega_gain |omega_cmd|, plus a penalty for
+// reversing and one for hard pivots (turning in place with a strong turn command).
+#pragma once
+
+#include "aif/config.hpp"
+#include "aif/voice.hpp"
+
+namespace aif {
+
+class EfficiencyVoice final : public Voice {
+ public:
+  explicit EfficiencyVoice(const EfficiencyVoiceConfig& cfg)
+      : Voice("efficiency", cfg.weight, cfg.enabled), cfg_(cfg) {}
+  double score(const Rollout& rollout, const PlanningContext& context) const override;
+
+ private:
+  EfficiencyVoiceConfig cfg_;
+};
+
+}  // namespace aif

@@ -1,0 +1,21 @@
+// Epistemic voice, sec 9.3: EV = (1/H) sum_h nu_h U_h with U_h the mean uncertainty around
+// predicted cell h and nu_h = novelty_new for a cell new to this rollout, novelty_repeat
+// otherwise; J = -gain * EV (uncertain, informative futures are preferred).
+#pragma once
+
+#include "aif/config.hpp"
+#include "aif/voice.hpp"
+
+namespace aif {
+
+class EpistemicVoice final : public Voice {
+ public:
+  explicit EpistemicVoice(const EpistemicVoiceConfig& cfg)
+      : Voice("epistemic", cfg.weight, cfg.enabled), cfg_(cfg) {}
+  double score(const Rollout& rollout, const PlanningContext& context) const override;
+
+ private:
+  EpistemicVoiceConfig cfg_;
+};
+
+}  // namespace aif

@@ -1,0 +1,20 @@
+// Memory voice, sec 9.5: J = gamma (1/H) sum_h f_h V(x_h), V the visit map at predicted cell h,
+// f_h = 1 the first time a cell appears in the rollout and repeat_factor for repeats.
+#pragma once
+
+#include "aif/config.hpp"
+#include "aif/voice.hpp"
+
+namespace aif {
+
+class MemoryVoice final : public Voice {
+ public:
+  explicit MemoryVoice(const MemoryVoiceConfig& cfg)
+      : Voice("memory", cfg.weight, cfg.enabled), cfg_(cfg) {}
+  double score(const Rollout& rollout, const PlanningContext& context) const override;
+
+ private:
+  MemoryVoiceConfig cfg_;
+};
+
+}  // namespace aif

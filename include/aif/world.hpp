@@ -1,0 +1,73 @@
+// The physical world on Bullet (sec 2): a btDiscreteDynamicsWorld holding the static room
+// (floor, walls, furniture boxes), the free object (a dynamic box under gravity) and the robot's
+// kinematic bodies (base, arm, two fingers) that are repositioned every step from the planar
+// state. Bullet types stay behind this interface (pimpl), so the agent code never sees them.
+//
+// Collision roles:
+//   - range rays and the motion check see only walls and furniture (not the floor, the robot's
+//     own bodies, or the object);
+//   - the robot's bodies push the free object through Bullet's contact solver;
+//   - a held object is kinematic and follows the gripper tip.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <span>
+
+#include "aif/config.hpp"
+#include "aif/math.hpp"
+#include "aif/robot_geometry.hpp"
+#include "aif/scene.hpp"
+
+namespace aif {
+
+struct ObjectPose {
+  double x = 0.0, y = 0.0, z = 0.0;
+  double yaw = 0.0;  // rotation about z (rad)
+};
+
+class World {
+ public:
+  // `object_start` is the (jittered) start position of the object's centre on the floor.
+  World(const Scene& scene, const Config& config, Vec2 object_start);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Casts one horizontal ray per entry of `relative_angles` (rad, relative to pose.theta) from
+  // the robot centre at the sensor height; writes the hit distance, or `range` when nothing is
+  // hit, into `ranges_out` (same size). Sees walls and furniture only.
+  void cast_rays(const Pose2& pose, std::span<const double> relative_angles, double range,
+                 std::span<double> ranges_out) const;
+
+  // Is the straight motion of the robot from `from` to `to` (positions; headings ignored)
+  // blocked by walls or furniture? plant.collision "sweep": a Bullet convex sweep of the
+  // robot's footprint (a cylinder of robot.radius); contacts that the motion leaves are not a
+  // block, so a robot touching a wall can move away or along it. "ray": the paper's thin ray
+  // between the two centres (sec 4.2).
+  bool motion_blocked(const Pose2& from, const Pose2& to) const;
+
+  // Repositions the robot's kinematic bodies: base at `pose`, arm extension (m, 0 = retracted),
+  // inner gap between the fingers (m). A held object is moved with the tip.
+  void set_robot(const Pose2& pose, double arm_extension, double finger_gap);
+
+  // Advances the dynamics by one control step (world.dt, in world.substeps substeps).
+  void step_physics();
+
+  ObjectPose object_pose() const;
+  bool object_held() const;
+  // Makes the object kinematic and slaves it to the gripper tip (sec 12).
+  void hold_object();
+  // Makes the object dynamic again where it is, at rest.
+  void release_object();
+  // Moves the free object (at rest) to a new floor position (used by fault injection).
+  void teleport_object(Vec2 position);
+
+  const ArmGeometry& arm() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace aif

@@ -1,0 +1,218 @@
+#include "aif/outputs.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "aif/error.hpp"
+#include "aif/model.hpp"
+
+namespace aif {
+
+std::string format_double(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+namespace {
+constexpr size_t kBuiltinVoices = 5;  // goal, safety, epistemic, efficiency, memory
+
+void append_double(std::string& out, double x) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, res.ptr);
+}
+void append_int(std::string& out, long long x) {
+  char buf[24];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, res.ptr);
+}
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
+  file_ = std::fopen(tmp_.c_str(), "wb");
+  if (!file_) throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+}
+
+AtomicFile::~AtomicFile() {
+  if (file_) {
+    std::fclose(file_);
+    std::remove(tmp_.c_str());
+  }
+}
+
+void AtomicFile::write(const char* data, size_t size) {
+  if (size && std::fwrite(data, 1, size, file_) != size)
+    throw InputError(path_ + ": write failed: " + std::strerror(errno));
+}
+
+void AtomicFile::write(const std::string& text) { write(text.data(), text.size()); }
+
+void AtomicFile::commit() {
+  const bool ok = std::fflush(file_) == 0;
+  std::fclose(file_);
+  file_ = nullptr;
+  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    std::remove(tmp_.c_str());
+    throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+  }
+}
+
+std::string steps_csv_header(const Planner& planner) {
+  std::string h =
+      "step,t,phase,x,y,theta,v,omega,v_cmd,omega_cmd,blocked,policy,has_object,goal_x,goal_y,"
+      "goal_dist,goal_bearing,min_ray,touch";
+  // The paper's five voices keep their fixed place; voices added later go at the end.
+  const auto& voices = planner.voices();
+  for (size_t m = 0; m < std::min(kBuiltinVoices, voices.size()); ++m) h += ",J_" + voices[m]->name();
+  h += ",J_total,a_v,b_v,a_w,b_w,d_turn,commitment";
+  for (size_t m = kBuiltinVoices; m < voices.size(); ++m) h += ",J_" + voices[m]->name();
+  h += '\n';
+  return h;
+}
+
+void append_steps_csv_row(std::string& o, const StepRecord& r, const Planner& planner) {
+  append_int(o, r.step); o += ',';
+  append_double(o, r.t); o += ',';
+  o += r.phase; o += ',';
+  for (double x : {r.state.x, r.state.y, r.state.theta, r.state.v, r.state.omega,
+                   r.command.v, r.command.omega}) {
+    append_double(o, x);
+    o += ',';
+  }
+  o += r.blocked ? "1," : "0,";
+  o += r.policy; o += ',';
+  o += r.has_object ? "1," : "0,";
+  for (double x : {r.goal.x, r.goal.y, r.goal_distance, r.goal_bearing, r.min_ray}) {
+    append_double(o, x);
+    o += ',';
+  }
+  o += r.touch ? '1' : '0';
+  // Weighted voice terms of the chosen primitive; empty when a scripted routine acted.
+  const size_t nv = planner.voices().size();
+  auto term = [&](size_t m) {
+    o += ',';
+    if (r.planned && m < r.voice_terms.size()) append_double(o, r.voice_terms[m]);
+  };
+  for (size_t m = 0; m < std::min(kBuiltinVoices, nv); ++m) term(m);
+  o += ',';
+  if (r.planned) append_double(o, r.total);
+  for (double x : {r.model.a_v, r.model.b_v, r.model.a_w, r.model.b_w, r.model.d_turn}) {
+    o += ',';
+    append_double(o, x);
+  }
+  o += ',';
+  o += r.commitment;
+  for (size_t m = kBuiltinVoices; m < nv; ++m) term(m);
+  o += '\n';
+}
+
+std::string candidates_csv_header(const Planner& planner) {
+  std::string h = "step,candidate,primitive,v_cmd,omega_cmd";
+  for (const auto& v : planner.voices()) h += ",raw_" + v->name();
+  for (const auto& v : planner.voices()) h += ",J_" + v->name();
+  h += ",J_total,chosen\n";
+  return h;
+}
+
+void append_candidates_csv_rows(std::string& o, const StepRecord& r, const Planner& planner) {
+  if (!r.planned) return;
+  const Evaluation& e = planner.last_evaluation();
+  for (size_t k = 0; k < e.total.size(); ++k) {
+    append_int(o, r.step); o += ',';
+    append_int(o, static_cast<long long>(k)); o += ',';
+    o += planner.primitives()[k].name; o += ',';
+    append_double(o, planner.primitives()[k].command.v); o += ',';
+    append_double(o, planner.primitives()[k].command.omega);
+    for (double x : e.raw[k]) { o += ','; append_double(o, x); }
+    for (double x : e.weighted[k]) { o += ','; append_double(o, x); }
+    o += ',';
+    append_double(o, e.total[k]);
+    o += static_cast<int>(k) == r.primitive ? ",1\n" : ",0\n";
+  }
+}
+
+nlohmann::ordered_json params_to_json(const MotionParams& p) {
+  return {{"a_v", p.a_v}, {"b_v", p.b_v}, {"a_w", p.a_w}, {"b_w", p.b_w}, {"d_turn", p.d_turn}};
+}
+
+nlohmann::ordered_json summary_to_json(const EpisodeSummary& s, double wall_time_s) {
+  nlohmann::ordered_json j;
+  j["success"] = s.success;
+  j["reason"] = s.reason;
+  j["steps"] = s.steps;
+  j["sim_time_s"] = s.sim_time_s;
+  j["pickup_step"] = s.pickup_step >= 0 ? nlohmann::ordered_json(s.pickup_step) : nullptr;
+  j["home_step"] = s.home_step >= 0 ? nlohmann::ordered_json(s.home_step) : nullptr;
+  j["path_length_m"] = s.path_length_m;
+  j["blocked_steps"] = s.blocked_steps;
+  j["escapes"] = s.escapes;
+  j["grasp_attempts"] = s.grasp_attempts;
+  j["seed"] = s.seed;
+  j["wall_time_s"] = wall_time_s;
+  j["steps_per_second"] = wall_time_s > 0 ? s.steps / wall_time_s : 0.0;
+  j["home"] = {s.home.x, s.home.y};
+  j["object_start"] = {s.object_start.x, s.object_start.y};
+  j["start_heading"] = s.start_heading;
+  j["plant"] = params_to_json(s.plant);
+  j["model_initial"] = params_to_json(s.model_initial);
+  j["model_calibrated"] = params_to_json(s.model_calibrated);
+  j["model_final"] = params_to_json(s.model_final);
+  j["model_error"] = {{"initial", params_distance(s.model_initial, s.plant)},
+                      {"calibrated", params_distance(s.model_calibrated, s.plant)},
+                      {"final", params_distance(s.model_final, s.plant)}};
+  j["calibration"] = {{"enabled", s.calibrated},
+                      {"transitions", s.calibration.transitions},
+                      {"blocked", s.calibration.blocked}};
+  j["map"] = {{"precision", s.map.precision},
+              {"recall", s.map.recall},
+              {"observed_cells", s.map.observed_cells},
+              {"true_positive", s.map.true_positive},
+              {"false_positive", s.map.false_positive},
+              {"false_negative", s.map.false_negative}};
+  if (s.placed_object) {
+    const ObjectPose& o = *s.placed_object;
+    j["placed_object"] = {{"x", o.x}, {"y", o.y}, {"z", o.z},
+                          {"distance_to_home", distance({o.x, o.y}, s.home)}};
+  }
+  return j;
+}
+
+std::string pgm_image(const GridGeometry& g, const std::vector<double>& values, double lo,
+                      double hi, bool invert) {
+  std::string img = "P5\n" + std::to_string(g.nx) + " " + std::to_string(g.ny) + "\n255\n";
+  for (int j = g.ny - 1; j >= 0; --j)
+    for (int i = 0; i < g.nx; ++i) {
+      double f = (values[static_cast<size_t>(g.index(i, j))] - lo) / (hi - lo);
+      f = std::clamp(f, 0.0, 1.0);
+      if (invert) f = 1.0 - f;
+      img += static_cast<char>(static_cast<unsigned char>(std::lround(f * 255.0)));
+    }
+  return img;
+}
+
+void write_maps(const std::string& dir, const Belief& b) {
+  const GridGeometry& g = b.grid;
+  namespace fs = std::filesystem;
+  auto put = [&](const std::string& name, const std::string& data) {
+    AtomicFile f((fs::path(dir) / name).string());
+    f.write(data);
+    f.commit();
+  };
+  // map_server "trinary": dark = occupied (p > 0.65), light = free (p < 0.196).
+  put("map.pgm", pgm_image(g, b.occupancy, 0.0, 1.0, true));
+  put("map.yaml", "image: map.pgm\nmode: trinary\nresolution: " + format_double(g.cell_w()) +
+                      "\norigin: [0.0, 0.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\n"
+                      "free_thresh: 0.196\n");
+  put("uncertainty.pgm", pgm_image(g, b.uncertainty, 0.0, 1.0, true));
+  double vmax = 0.0;
+  for (double v : b.visits) vmax = std::max(vmax, v);
+  put("visits.pgm", pgm_image(g, b.visits, 0.0, vmax > 0 ? vmax : 1.0, true));
+}
+
+}  // namespace aif

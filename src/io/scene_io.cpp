@@ -1,0 +1,236 @@
+// Scene YAML: reading (strict: unknown keys and bad values are errors naming the key), geometry
+// checks against the robot, and printing in the same format.
+//
+//   room: {width: 6.0, height: 6.0, wall_thickness: 0.1, wall_height: 0.5}  # last two optional
+//   home: [0.8, 0.8]
+//   object: [4.8, 4.8]
+//   obstacles:                                   # optional; an empty room is allowed
+//     - {center: [2.0, 2.5], size: [1.2, 0.4], height: 0.6, yaw_deg: 0.0}  # height, yaw optional
+#include "aif/scene_io.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "aif/error.hpp"
+#include "io/yaml_read.hpp"
+
+namespace aif {
+
+namespace {
+
+// One YAML map being read: checks its keys once, then hands out values by name. `path` is the
+// map's own key in messages ("" for the top level, "room", "obstacles[2]").
+class MapReader {
+ public:
+  MapReader(const YAML::Node& map, std::string source, std::string path,
+            const std::vector<std::string>& allowed)
+      : map_(map), source_(std::move(source)), path_(std::move(path)) {
+    std::set<std::string> seen;
+    for (const auto& item : map_) {
+      const std::string name = item.first.IsScalar() ? item.first.Scalar() : "?";
+      if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+        std::string list;
+        for (const auto& a : allowed) (list += list.empty() ? "" : ", ") += a;
+        fail(name, "unknown key (expected " + list + ")");
+      }
+      // yaml-cpp keeps both copies of a duplicate key; refuse rather than pick one.
+      if (!seen.insert(name).second) fail(name, "given twice");
+    }
+  }
+
+  bool has(const std::string& name) const { return map_[name].IsDefined(); }
+  const YAML::Node operator[](const std::string& name) const { return map_[name]; }
+
+  // The key's full name in messages: "room.width", "obstacles[2].size", "home".
+  std::string key(const std::string& name) const {
+    return path_.empty() ? name : path_ + "." + name;
+  }
+
+  [[noreturn]] void fail(const std::string& name, const std::string& what) const {
+    throw InputError(source_ + ": " + key(name) + ": " + what);
+  }
+  [[noreturn]] void expected(const std::string& name, const std::string& what) const {
+    fail(name, "expected " + what + ", got " + io::describe(map_[name]));
+  }
+
+  void require(const std::string& name) const {
+    if (!has(name)) fail(name, "missing");
+  }
+
+  double number(const std::string& name) const {
+    const auto x = io::read_number(map_[name]);
+    if (!x || !std::isfinite(*x)) expected(name, "a number");
+    return *x;
+  }
+  double positive(const std::string& name) const {
+    const auto x = io::read_number(map_[name]);
+    if (!x || !std::isfinite(*x) || *x <= 0.0) expected(name, "a positive number");
+    return *x;
+  }
+  std::array<double, 2> point(const std::string& name) const {
+    const auto p = io::read_pair(map_[name]);
+    if (!p) expected(name, "two numbers [x, y]");
+    return *p;
+  }
+  std::array<double, 2> extent(const std::string& name) const {
+    const auto p = io::read_pair(map_[name]);
+    if (!p || (*p)[0] <= 0.0 || (*p)[1] <= 0.0) expected(name, "two positive numbers");
+    return *p;
+  }
+
+ private:
+  YAML::Node map_;
+  std::string source_;
+  std::string path_;
+};
+
+Obstacle read_obstacle(const YAML::Node& node, const std::string& source, const std::string& path) {
+  if (!node.IsMap()) {
+    throw InputError(source + ": " + path +
+                     ": expected a map {center, size, height, yaw_deg}, got " + io::describe(node));
+  }
+  const MapReader box(node, source, path, {"center", "size", "height", "yaw_deg"});
+  box.require("center");
+  box.require("size");
+  Obstacle o;  // height and yaw_deg keep their defaults when absent
+  o.center = box.point("center");
+  o.size = box.extent("size");
+  if (box.has("height")) o.height = box.positive("height");
+  if (box.has("yaw_deg")) o.yaw_deg = box.number("yaw_deg");
+  return o;
+}
+
+// "(x, y)" for messages (appending, as GCC 12 warns falsely on "literal" + std::string&&).
+std::string point_text(std::array<double, 2> p) {
+  std::string out = "(";
+  out += io::format_short(p[0]);
+  out += ", ";
+  out += io::format_short(p[1]);
+  return out += ")";
+}
+
+}  // namespace
+
+Scene load_scene_file(const std::string& path) {
+  return parse_scene_yaml(io::read_text_file(path), path);
+}
+
+Scene parse_scene_yaml(const std::string& text, const std::string& source) {
+  const YAML::Node root = io::parse_yaml(text, source);
+  if (!root.IsMap()) {
+    throw InputError(source + ": expected a scene map with room, home, object, obstacles, got " +
+                     io::describe(root));
+  }
+  const MapReader top(root, source, "", {"room", "home", "object", "obstacles"});
+  for (const char* name : {"room", "home", "object"}) top.require(name);
+
+  Scene scene;
+  if (!top["room"].IsMap())
+    top.expected("room", "a map {width, height, wall_thickness, wall_height}");
+  const MapReader room(top["room"], source, "room",
+                       {"width", "height", "wall_thickness", "wall_height"});
+  room.require("width");
+  room.require("height");
+  scene.width = room.positive("width");
+  scene.height = room.positive("height");
+  if (room.has("wall_thickness")) scene.wall_thickness = room.positive("wall_thickness");
+  if (room.has("wall_height")) scene.wall_height = room.positive("wall_height");
+
+  scene.home = top.point("home");
+  scene.object = top.point("object");
+
+  const YAML::Node obstacles = top["obstacles"];
+  if (obstacles.IsDefined() && !obstacles.IsNull()) {
+    if (!obstacles.IsSequence()) top.expected("obstacles", "a list of boxes");
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      scene.obstacles.push_back(
+          read_obstacle(obstacles[i], source, "obstacles[" + std::to_string(i) + "]"));
+    }
+  }
+  return scene;
+}
+
+void validate_scene(const Scene& scene, const Config& config, const std::string& source) {
+  const auto fail = [&](const std::string& key, const std::string& what) {
+    throw InputError(source + ": " + key + ": " + what);
+  };
+  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+  const auto finite = [](std::array<double, 2> p) {
+    return std::isfinite(p[0]) && std::isfinite(p[1]);
+  };
+  using io::format_short;
+
+  // The same value checks as the parser, for scenes built in code.
+  if (!positive(scene.width))
+    fail("room.width", "expected a positive number, got " + format_short(scene.width));
+  if (!positive(scene.height))
+    fail("room.height", "expected a positive number, got " + format_short(scene.height));
+  if (!positive(scene.wall_thickness)) {
+    fail("room.wall_thickness",
+         "expected a positive number, got " + format_short(scene.wall_thickness));
+  }
+  if (!positive(scene.wall_height)) {
+    fail("room.wall_height", "expected a positive number, got " + format_short(scene.wall_height));
+  }
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    const Obstacle& o = scene.obstacles[i];
+    const std::string key = "obstacles[" + std::to_string(i) + "]";
+    if (!finite(o.center))
+      fail(key + ".center", "expected two numbers [x, y], got " + point_text(o.center));
+    if (!positive(o.size[0]) || !positive(o.size[1])) {
+      fail(key + ".size", "expected two positive numbers, got " + point_text(o.size));
+    }
+    if (!positive(o.height))
+      fail(key + ".height", "expected a positive number, got " + format_short(o.height));
+    if (!std::isfinite(o.yaw_deg))
+      fail(key + ".yaw_deg", "expected a number, got " + format_short(o.yaw_deg));
+  }
+
+  // Home and object: inside the room with the robot's clearance from the walls, and outside
+  // every box grown by what has to fit there (the robot body at home, the cube at the object).
+  const double radius = config.robot.radius;
+  const auto check_place = [&](const std::string& key, std::array<double, 2> p, double margin,
+                               const std::string& margin_name) {
+    if (!finite(p)) fail(key, "expected two numbers [x, y], got " + point_text(p));
+    if (p[0] < radius || p[0] > scene.width - radius || p[1] < radius ||
+        p[1] > scene.height - radius) {
+      fail(key, point_text(p) + " is not inside the " + format_short(scene.width) + " x " +
+                    format_short(scene.height) + " room with robot.radius (" +
+                    format_short(radius) + ") clearance from the walls");
+    }
+    for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+      if (obstacle_contains(scene.obstacles[i], p, margin)) {
+        fail(key, point_text(p) + " lies inside obstacles[" + std::to_string(i) + "] grown by " +
+                      margin_name + " (" + format_short(margin) + ")");
+      }
+    }
+  };
+  check_place("home", scene.home, radius, "robot.radius");
+  check_place("object", scene.object, 0.5 * config.object.size, "half of object.size");
+}
+
+std::string scene_to_yaml(const Scene& scene) {
+  using io::format_yaml_number;
+  std::string out =
+      "# aif scene: room extent (m), home and object positions (m), furniture boxes\n"
+      "# (footprint centre and size in m, height in m, yaw about z in degrees).\n";
+  out += "room: {width: " + format_yaml_number(scene.width) +
+         ", height: " + format_yaml_number(scene.height) +
+         ", wall_thickness: " + format_yaml_number(scene.wall_thickness) +
+         ", wall_height: " + format_yaml_number(scene.wall_height) + "}\n";
+  out += "home: " + io::format_yaml_pair(scene.home) + "\n";
+  out += "object: " + io::format_yaml_pair(scene.object) + "\n";
+  if (scene.obstacles.empty()) return out + "obstacles: []\n";
+  out += "obstacles:\n";
+  for (const Obstacle& o : scene.obstacles) {
+    out += "  - {center: " + io::format_yaml_pair(o.center) +
+           ", size: " + io::format_yaml_pair(o.size) + ", height: " + format_yaml_number(o.height) +
+           ", yaw_deg: " + format_yaml_number(o.yaw_deg) + "}\n";
+  }
+  return out;
+}
+
+}  // namespace aif

@@ -1,0 +1,155 @@
+#include "io/yaml_read.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <string_view>
+
+#include "aif/error.hpp"
+
+namespace aif::io {
+
+namespace {
+
+// yaml-cpp tags a plain (unquoted) scalar "?" and a quoted one "!": only plain scalars may be
+// numbers or booleans.
+bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
+
+std::string quoted(const std::string& s) {
+  // Escaped so the text stays on one line and reads back as the same string.
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c == '\n' ? std::string("\\n") : std::string(1, c);
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string read_text_file(const std::string& path) {
+  // A directory opens fine as an ifstream on Linux and only fails on read; say so up front.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": cannot open file (a directory)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read file");
+  return text.str();
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    // e.what() repeats the position in yaml-cpp's own words; e.msg is only the reason.
+    throw InputError(source + ": malformed YAML at line " + std::to_string(e.mark.line + 1) +
+                     ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+
+std::optional<double> read_number(const YAML::Node& node) {
+  if (!is_plain_scalar(node)) return std::nullopt;
+  std::string_view s = node.Scalar();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (s == ".nan" || s == ".NaN" || s == ".NAN") return std::numeric_limits<double>::quiet_NaN();
+  for (std::string_view inf : {".inf", ".Inf", ".INF"}) {
+    if (s == inf || (s.size() == inf.size() + 1 && s.substr(1) == inf && s[0] == '+')) return kInf;
+    if (s.size() == inf.size() + 1 && s.substr(1) == inf && s[0] == '-') return -kInf;
+  }
+  // from_chars would also take "nan", "inf" and "infinity", which YAML reads as strings.
+  if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string_view::npos)
+    return std::nullopt;
+  if (s.front() == '+') s.remove_prefix(1);
+  double x = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return x;
+}
+
+std::optional<long long> read_integer(const YAML::Node& node) {
+  if (!is_plain_scalar(node)) return std::nullopt;
+  std::string_view s = node.Scalar();
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  long long x = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return x;
+}
+
+std::optional<bool> read_bool(const YAML::Node& node) {
+  if (!is_plain_scalar(node)) return std::nullopt;
+  const std::string& s = node.Scalar();
+  if (s == "true" || s == "True" || s == "TRUE") return true;
+  if (s == "false" || s == "False" || s == "FALSE") return false;
+  return std::nullopt;
+}
+
+std::optional<std::array<double, 2>> read_pair(const YAML::Node& node) {
+  if (!node.IsSequence() || node.size() != 2) return std::nullopt;
+  std::array<double, 2> pair{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto x = read_number(node[i]);
+    if (!x || !std::isfinite(*x)) return std::nullopt;
+    pair[i] = *x;
+  }
+  return pair;
+}
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsMap()) return "a map";
+  if (node.IsSequence()) {
+    bool flat = node.size() <= 6;
+    for (const auto& item : node) flat = flat && !item.IsMap() && !item.IsSequence();
+    if (!flat) return "a list of " + std::to_string(node.size()) + " items";
+    std::string out = "[";
+    for (std::size_t i = 0; i < node.size(); ++i) (out += i ? ", " : "") += describe(node[i]);
+    return out + "]";
+  }
+  if (read_number(node) || read_bool(node)) return node.Scalar();
+  return quoted(node.Scalar());
+}
+
+std::string format_yaml_string(const std::string& s) {
+  // Plain only for a word that YAML cannot read as anything but a string.
+  const bool word =
+      !s.empty() && std::isalpha(static_cast<unsigned char>(s[0])) &&
+      std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+  static const std::set<std::string> reserved = {"true",  "True", "TRUE", "false", "False",
+                                                 "FALSE", "null", "Null", "NULL"};
+  return word && !reserved.count(s) ? s : quoted(s);
+}
+
+std::string format_short(double x) {
+  if (std::isnan(x)) return ".nan";
+  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
+  char buf[64];
+  // Without a precision argument to_chars gives the shortest text that reads back exactly.
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, ec == std::errc() ? end : buf);
+}
+
+std::string format_yaml_number(double x) {
+  std::string s = format_short(x);
+  if (std::isfinite(x) && s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string format_yaml_pair(const std::array<double, 2>& p) {
+  std::string out = "[";
+  out += format_yaml_number(p[0]);
+  out += ", ";
+  out += format_yaml_number(p[1]);
+  return out += "]";
+}
+
+}  // namespace aif::io

@@ -1,0 +1,34 @@
+#include "aif/commitment.hpp"
+
+namespace aif {
+
+CommitmentDecision commit(CommitmentState& st, const Evaluation& e, const CommitmentConfig& cfg,
+                          int safety_index) {
+  const int best = e.best;
+  auto choose = [&](CommitmentReason why) {
+    st.current = best;
+    st.remaining = cfg.steps - 1;
+    return CommitmentDecision{best, why};
+  };
+  if (st.current < 0 || st.remaining <= 0) return choose(CommitmentReason::kNew);
+  const auto cur = static_cast<size_t>(st.current);
+  const bool unsafe =
+      safety_index >= 0 && e.raw[cur][static_cast<size_t>(safety_index)] > cfg.unsafe_safety;
+  if (unsafe && best != st.current) return choose(CommitmentReason::kUnsafe);
+  if (e.total[static_cast<size_t>(best)] < e.total[cur] - cfg.margin)
+    return choose(CommitmentReason::kBetter);
+  --st.remaining;
+  return {st.current, CommitmentReason::kKept};
+}
+
+const char* to_string(CommitmentReason r) {
+  switch (r) {
+    case CommitmentReason::kNew: return "new";
+    case CommitmentReason::kKept: return "kept";
+    case CommitmentReason::kBetter: return "better";
+    case CommitmentReason::kUnsafe: return "unsafe";
+  }
+  return "?";
+}
+
+}  // namespace aif

@@ -1,0 +1,69 @@
+#include "aif/planner.hpp"
+
+#include "aif/voices/efficiency.hpp"
+#include "aif/voices/epistemic.hpp"
+#include "aif/voices/goal.hpp"
+#include "aif/voices/memory.hpp"
+#include "aif/voices/safety.hpp"
+
+namespace aif {
+
+Planner::Planner(const Config& config, std::vector<Primitive> primitives)
+    : primitives_(std::move(primitives)),
+      voices_(default_voices(config.voices)),
+      horizon_(config.planner.horizon),
+      dt_(config.world.dt),
+      drag_floor_(config.plant.drag_floor) {
+  // Rollouts imagine exactly the command the plant will receive.
+  for (Primitive& p : primitives_)
+    p.command = clip_command(p.command, config.plant.v_cmd_max, config.plant.omega_cmd_max);
+  rollouts_.resize(primitives_.size());
+  for (size_t k = 0; k < primitives_.size(); ++k) rollouts_[k].primitive = static_cast<int>(k);
+}
+
+std::vector<std::unique_ptr<Voice>> Planner::default_voices(const VoicesConfig& cfg) {
+  std::vector<std::unique_ptr<Voice>> v;
+  v.push_back(std::make_unique<GoalVoice>(cfg.goal));
+  v.push_back(std::make_unique<SafetyVoice>(cfg.safety));
+  v.push_back(std::make_unique<EpistemicVoice>(cfg.epistemic));
+  v.push_back(std::make_unique<EfficiencyVoice>(cfg.efficiency));
+  v.push_back(std::make_unique<MemoryVoice>(cfg.memory));
+  return v;
+}
+
+void Planner::add_voice(std::unique_ptr<Voice> voice) { voices_.push_back(std::move(voice)); }
+
+Voice* Planner::find_voice(const std::string& name) {
+  for (auto& v : voices_)
+    if (v->name() == name) return v.get();
+  return nullptr;
+}
+
+const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionParams& model) {
+  const size_t nk = primitives_.size(), nm = voices_.size();
+  Evaluation& e = evaluation_;
+  e.raw.resize(nk);
+  e.weighted.resize(nk);
+  e.total.assign(nk, 0.0);
+  for (auto& v : voices_)
+    if (v->enabled()) v->prepare(ctx);
+  for (size_t k = 0; k < nk; ++k) {
+    Rollout& r = rollouts_[k];
+    roll_out(r, model, ctx.belief.mu, primitives_[k].command, horizon_, dt_, drag_floor_);
+    e.raw[k].assign(nm, 0.0);
+    e.weighted[k].assign(nm, 0.0);
+    for (size_t m = 0; m < nm; ++m) {
+      const Voice& v = *voices_[m];
+      if (!v.enabled()) continue;
+      e.raw[k][m] = v.score(r, ctx);
+      e.weighted[k][m] = v.weight() * e.raw[k][m];
+      e.total[k] += e.weighted[k][m];
+    }
+  }
+  e.best = 0;
+  for (size_t k = 1; k < nk; ++k)
+    if (e.total[k] < e.total[static_cast<size_t>(e.best)]) e.best = static_cast<int>(k);
+  return e;
+}
+
+}  // namespace aif

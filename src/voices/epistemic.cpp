@@ -1,0 +1,20 @@
+#include "aif/voices/epistemic.hpp"
+
+#include "rollout_cells.hpp"
+
+namespace aif {
+
+double EpistemicVoice::score(const Rollout& r, const PlanningContext& ctx) const {
+  const GridGeometry& g = ctx.belief.grid;
+  RolloutCells seen;
+  double ev = 0.0;
+  for (const PlanarState& s : r.states) {
+    const int i = g.col(s.x), j = g.row(s.y);
+    const double u = window_mean(ctx.belief.uncertainty, g, i, j, cfg_.window);
+    ev += (seen.first_visit(g.index(i, j)) ? cfg_.novelty_new : cfg_.novelty_repeat) * u;
+  }
+  ev /= static_cast<double>(r.states.size());
+  return -cfg_.gain * ev;
+}
+
+}  // namespace aif

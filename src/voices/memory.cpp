@@ -1,0 +1,19 @@
+#include "aif/voices/memory.hpp"
+
+#include "rollout_cells.hpp"
+
+namespace aif {
+
+double MemoryVoice::score(const Rollout& r, const PlanningContext& ctx) const {
+  const GridGeometry& g = ctx.belief.grid;
+  RolloutCells seen;
+  double sum = 0.0;
+  for (const PlanarState& s : r.states) {
+    const int k = g.cell_index(s.x, s.y);
+    const double factor = seen.first_visit(k) ? 1.0 : cfg_.repeat_factor;
+    sum += factor * ctx.belief.visits[static_cast<size_t>(k)];
+  }
+  return cfg_.gamma * sum / static_cast<double>(r.states.size());
+}
+
+}  // namespace aif

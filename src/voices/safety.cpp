@@ -1,0 +1,21 @@
+#include "aif/voices/safety.hpp"
+
+namespace aif {
+
+double SafetyVoice::score(const Rollout& r, const PlanningContext& ctx) const {
+  const GridGeometry& g = ctx.belief.grid;
+  double sum = 0.0;
+  for (const PlanarState& s : r.states) {
+    const double p = window_mean(ctx.belief.occupancy, g, g.col(s.x), g.row(s.y), cfg_.window);
+    sum += cfg_.quadratic * p * p + cfg_.linear * p;
+  }
+  double j = sum / static_cast<double>(r.states.size());
+  const bool drives_forward = r.command.v > 0.0;
+  if (drives_forward && ctx.observation.touch) j += cfg_.touch_penalty;
+  if (drives_forward && ctx.observation.min_range < cfg_.near_range) j += cfg_.near_penalty;
+  if (ctx.blocked_direction != 0 && sign(r.command.v) == ctx.blocked_direction)
+    j += cfg_.blocked_penalty;
+  return j;
+}
+
+}  // namespace aif

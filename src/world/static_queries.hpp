@@ -1,0 +1,165 @@
+// Bullet queries (rays and convex sweeps) against the room's static geometry: walls and
+// furniture, the only things the range sensor and the motion check see (sec 4.2, sec 5).
+//
+// A btCollisionWorld would find the candidate objects by walking its broadphase tree and then
+// run Bullet's per-shape test (btCollisionWorld::rayTestSingle / objectQuerySingle) on each.
+// The room holds about ten static boxes, so a flat list of their AABBs is cheaper than the tree;
+// candidates are tested nearest-first and the scan stops once the next AABB starts beyond the
+// closest hit so far. The per-shape tests are Bullet's own, so the results equal those of a
+// btCollisionWorld holding the same objects (tests/world_test.cpp checks this bit for bit).
+//
+// Rays meet each box as its 12 triangles (BoxRayProxy) rather than as a btBoxShape. Bullet 3.24
+// casts rays against convex shapes with btSubsimplexConvexCast, which on rotated boxes reports
+// hits up to several centimetres short, misses some and invents others; its GJK alternative
+// (kF_UseGjkConvexCastRaytest) stops up to 1 mm short and costs about 1 us per box. Bullet's
+// ray-triangle test is exact to float precision and several times faster. The motion sweep
+// keeps the btBoxShape bodies (btContinuousConvexCollision, the same as convexSweepTest).
+#pragma once
+
+#include <btBulletCollisionCommon.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace aif::world_detail {
+
+// The 12 triangles of a box with half extents `half`, in the box's own frame.
+inline std::unique_ptr<btTriangleMesh> box_triangle_mesh(const btVector3& half) {
+  auto mesh = std::make_unique<btTriangleMesh>();
+  btVector3 c[8];
+  for (int i = 0; i < 8; ++i)
+    c[i] = btVector3((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(),
+                     (i & 4) ? half.z() : -half.z());
+  static constexpr int kFaces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                       {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : kFaces) {
+    mesh->addTriangle(c[f[0]], c[f[1]], c[f[2]]);
+    mesh->addTriangle(c[f[0]], c[f[2]], c[f[3]]);
+  }
+  return mesh;
+}
+
+// A ray-only twin of a static box body: the same box (full extents, margin included) as a
+// triangle mesh at the same transform. Not part of any world.
+struct BoxRayProxy {
+  std::unique_ptr<btTriangleMesh> mesh;
+  std::unique_ptr<btBvhTriangleMeshShape> shape;
+  btCollisionObject object;
+
+  explicit BoxRayProxy(const btCollisionObject& box_body) {
+    const auto* box = static_cast<const btBoxShape*>(box_body.getCollisionShape());
+    mesh = box_triangle_mesh(box->getHalfExtentsWithMargin());
+    shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
+    object.setCollisionShape(shape.get());
+    object.setWorldTransform(box_body.getWorldTransform());
+  }
+};
+
+class StaticQueries {
+ public:
+  // Registers a static object (its transform and shape must not change afterwards).
+  void add(btCollisionObject* object) {
+    Entry e;
+    e.object = object;
+    object->getCollisionShape()->getAabb(object->getWorldTransform(), e.bounds[0], e.bounds[1]);
+    // Grow a little so that float rounding in the slab test never drops a grazing candidate;
+    // a superset of candidates cannot change the closest hit.
+    const btVector3 pad(kAabbPad, kAabbPad, kAabbPad);
+    e.bounds[0] -= pad;
+    e.bounds[1] += pad;
+    entries_.push_back(e);
+  }
+
+  std::size_t size() const { return entries_.size(); }
+
+  // Closest hit fraction in [0, 1] of the segment from -> to (1 when nothing is hit), from
+  // Bullet's ray-vs-shape test.
+  btScalar ray_fraction(const btVector3& from, const btVector3& to) const {
+    btCollisionWorld::ClosestRayResultCallback hit(from, to);
+    cast_ray(from, to, hit);
+    return hit.hasHit() ? hit.m_closestHitFraction : btScalar(1);
+  }
+
+  // Runs Bullet's ray test on every static object whose AABB the segment crosses, nearest AABB
+  // first, until the next AABB starts beyond the callback's closest hit.
+  void cast_ray(const btVector3& from, const btVector3& to,
+                btCollisionWorld::RayResultCallback& callback) const {
+    const btVector3 d = to - from;
+    if (d.fuzzyZero()) return;
+    btVector3 inv;
+    unsigned int sign[3];
+    for (int k = 0; k < 3; ++k) {
+      inv[k] = d[k] == btScalar(0) ? btScalar(BT_LARGE_FLOAT) : btScalar(1) / d[k];
+      sign[k] = inv[k] < btScalar(0) ? 1u : 0u;
+    }
+    // Candidates (entry fraction, index), kept sorted by insertion; the list is short.
+    Candidate stack_buf[kStackCandidates];
+    std::vector<Candidate> heap_buf;
+    Candidate* cand = stack_buf;
+    if (entries_.size() > kStackCandidates) {
+      heap_buf.resize(entries_.size());
+      cand = heap_buf.data();
+    }
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
+      btScalar t_enter;
+      if (!btRayAabb2(from, inv, sign, entries_[i].bounds, t_enter, btScalar(0), btScalar(1)))
+        continue;
+      t_enter = std::max(t_enter, btScalar(0));
+      std::size_t j = n++;
+      while (j > 0 && cand[j - 1].first > t_enter) {
+        cand[j] = cand[j - 1];
+        --j;
+      }
+      cand[j] = {t_enter, i};
+    }
+    if (n == 0) return;
+    btTransform from_t, to_t;
+    from_t.setIdentity();
+    from_t.setOrigin(from);
+    to_t.setIdentity();
+    to_t.setOrigin(to);
+    for (std::size_t k = 0; k < n; ++k) {
+      // rayTestSingle only reports fractions below the closest so far, and a hit inside this
+      // AABB lies at or beyond its entry: nothing further can win.
+      if (cand[k].first >= callback.m_closestHitFraction) break;
+      btCollisionObject* o = entries_[cand[k].second].object;
+      btCollisionWorld::rayTestSingle(from_t, to_t, o, o->getCollisionShape(),
+                                      o->getWorldTransform(), callback);
+    }
+  }
+
+  // Bullet's convex sweep (btContinuousConvexCollision, as in btCollisionWorld::convexSweepTest)
+  // of `shape` from `from` to `to` (pure translation) against every static object whose AABB the
+  // swept AABB overlaps.
+  void sweep(const btConvexShape& shape, const btTransform& from, const btTransform& to,
+             btCollisionWorld::ConvexResultCallback& callback) const {
+    btVector3 lo0, hi0, lo1, hi1;
+    shape.getAabb(from, lo0, hi0);
+    shape.getAabb(to, lo1, hi1);
+    lo0.setMin(lo1);
+    hi0.setMax(hi1);
+    for (const Entry& e : entries_) {
+      if (!TestAabbAgainstAabb2(lo0, hi0, e.bounds[0], e.bounds[1])) continue;
+      btCollisionWorld::objectQuerySingle(&shape, from, to, e.object,
+                                          e.object->getCollisionShape(),
+                                          e.object->getWorldTransform(), callback, btScalar(0));
+    }
+  }
+
+ private:
+  static constexpr btScalar kAabbPad = btScalar(1e-3);  // (m)
+  static constexpr std::size_t kStackCandidates = 32;
+  using Candidate = std::pair<btScalar, std::size_t>;
+
+  struct Entry {
+    btCollisionObject* object = nullptr;
+    btVector3 bounds[2];  // AABB min, max (as btRayAabb2 wants them)
+  };
+  std::vector<Entry> entries_;
+};
+
+}  // namespace aif::world_detail

@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary: every tests/*_test.cpp, beside the concept it tests.
+file(GLOB AIF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(aif_tests ${AIF_TEST_SOURCES})
+target_link_libraries(aif_tests PRIVATE aiflib GTest::gtest GTest::gtest_main)
+target_include_directories(aif_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(aif_tests SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+# Tests that run the CLI find it and the repository's data through these.
+target_compile_definitions(aif_tests PRIVATE
+  AIF_CLI_PATH="$<TARGET_FILE:aif>"
+  AIF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(aif_tests aif)
+gtest_discover_tests(aif_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

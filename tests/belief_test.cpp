@@ -1,0 +1,123 @@
+// Belief updates of sec 6: velocity filter, log-odds (11)-(12) with clipping, uncertainty,
+// visit decay, and the exact grid traversal.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "aif/belief.hpp"
+
+namespace aif {
+namespace {
+
+// 10 x 10 cells of 1 m: indices are easy to compute by hand.
+const GridGeometry kGrid{10, 10, 10.0, 10.0};
+
+std::vector<int> cells_on(double x0, double y0, double x1, double y1) {
+  std::vector<int> v;
+  traverse_segment(kGrid, x0, y0, x1, y1, [&](int k) { v.push_back(k); });
+  return v;
+}
+
+TEST(Traversal, StraightAndDiagonal) {
+  EXPECT_EQ(cells_on(0.5, 0.5, 3.5, 0.5), (std::vector<int>{0, 1, 2, 3}));
+  // Crosses x=1 at y=0.75, y=1 at x=1.5, x=2 at y=1.25: (0,0) (1,0) (1,1) (2,1).
+  EXPECT_EQ(cells_on(0.5, 0.5, 2.5, 1.5), (std::vector<int>{0, 1, 11, 12}));
+  // Backwards along -y.
+  EXPECT_EQ(cells_on(0.5, 2.5, 0.5, 0.2), (std::vector<int>{20, 10, 0}));
+  EXPECT_EQ(cells_on(4.2, 4.7, 4.3, 4.9), (std::vector<int>{44}));
+}
+
+TEST(Traversal, ClippedToGrid) {
+  // From inside to far outside: stops at the border cell.
+  EXPECT_EQ(cells_on(7.5, 0.5, 14.0, 0.5), (std::vector<int>{7, 8, 9}));
+  EXPECT_TRUE(cells_on(-3.0, -3.0, -1.0, -2.0).empty());
+}
+
+TEST(Traversal, EveryCellOnceAndConnected) {
+  const std::vector<int> v = cells_on(0.3, 0.7, 9.1, 6.4);
+  for (size_t k = 1; k < v.size(); ++k) {
+    const int di = std::abs(v[k] % 10 - v[k - 1] % 10), dj = std::abs(v[k] / 10 - v[k - 1] / 10);
+    EXPECT_EQ(di + dj, 1) << "step " << k;  // 4-connected: no skipped cell
+  }
+  EXPECT_EQ(v.front(), 0);
+  EXPECT_EQ(v.back(), 6 * 10 + 9);
+  EXPECT_EQ(v.size(), 9u + 6u + 1u);  // Manhattan distance + 1
+}
+
+TEST(Belief, VelocityLowPass) {
+  Belief b = make_belief(kGrid);
+  update_state_belief(b, {1, 2, 0.3, 1.0, 0.5}, 0.7);  // first measurement initialises
+  EXPECT_DOUBLE_EQ(b.mu.v, 1.0);
+  update_state_belief(b, {1.5, 2.5, 0.4, 2.0, -0.5}, 0.7);
+  EXPECT_NEAR(b.mu.v, 0.7 * 1.0 + 0.3 * 2.0, 1e-12);     // 1.3
+  EXPECT_NEAR(b.mu.omega, 0.7 * 0.5 - 0.3 * 0.5, 1e-12);  // 0.2
+  EXPECT_DOUBLE_EQ(b.mu.x, 1.5);                           // pose copied
+  EXPECT_DOUBLE_EQ(b.mu.theta, 0.4);
+}
+
+TEST(Belief, RayLogOddsEqs11And12) {
+  Belief b = make_belief(kGrid);
+  MapConfig cfg;
+  // From (0.5,0.5) along +x, hit at 3.7 m (range 5): cells 0..3 free, cell 4 hit.
+  integrate_ray(b, cfg, {0.5, 0.5}, 0.0, 3.7, 5.0);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_DOUBLE_EQ(b.logodds[k], -0.05) << k;
+    EXPECT_DOUBLE_EQ(b.uncertainty[k], 0.97) << k;
+  }
+  EXPECT_DOUBLE_EQ(b.logodds[4], 0.55);
+  EXPECT_DOUBLE_EQ(b.uncertainty[4], 0.97);
+  EXPECT_NEAR(b.occupancy[4], 1.0 / (1.0 + std::exp(-0.55)), 1e-15);
+  EXPECT_DOUBLE_EQ(b.logodds[5], 0.0);
+  EXPECT_DOUBLE_EQ(b.uncertainty[5], 1.0);
+}
+
+TEST(Belief, MaxRangeRayMarksNoHit) {
+  Belief b = make_belief(kGrid);
+  MapConfig cfg;
+  integrate_ray(b, cfg, {0.5, 0.5}, 0.0, 3.7, 3.7);  // d == range: nothing was hit
+  for (int k = 0; k <= 4; ++k) EXPECT_DOUBLE_EQ(b.logodds[k], -0.05) << k;
+}
+
+TEST(Belief, LogOddsAndUncertaintyClip) {
+  Belief b = make_belief(kGrid);
+  MapConfig cfg;
+  for (int n = 0; n < 10; ++n) integrate_ray(b, cfg, {0.5, 0.5}, 0.0, 3.7, 5.0);
+  EXPECT_DOUBLE_EQ(b.logodds[4], 4.0);  // 10 x 0.55 = 5.5 clipped to 4
+  EXPECT_NEAR(b.uncertainty[4], 0.7, 1e-12);
+  for (int n = 0; n < 80; ++n) integrate_ray(b, cfg, {0.5, 0.5}, 0.0, 3.7, 5.0);
+  EXPECT_DOUBLE_EQ(b.logodds[0], -4.0);  // 90 x -0.05 = -4.5 clipped to -4
+  EXPECT_DOUBLE_EQ(b.uncertainty[0], 0.0);  // 90 x 0.03 > 1: floored at 0
+  EXPECT_NEAR(b.occupancy[0], 1.0 / (1.0 + std::exp(4.0)), 1e-15);
+}
+
+TEST(Belief, WallHitLandsOnBorderCell) {
+  Belief b = make_belief(kGrid);
+  MapConfig cfg;
+  // A wall just outside x = 10: the hit at 9.5 m from x = 0.5 is on the border.
+  integrate_ray(b, cfg, {0.5, 0.5}, 0.0, 9.5, 12.0);
+  EXPECT_DOUBLE_EQ(b.logodds[9], 0.55);
+  EXPECT_DOUBLE_EQ(b.logodds[8], -0.05);
+}
+
+TEST(Belief, VisitDecay) {
+  Belief b = make_belief(kGrid);
+  MapConfig cfg;
+  update_visits(b, cfg, {0.5, 0.5});
+  update_visits(b, cfg, {0.5, 0.5});
+  EXPECT_NEAR(b.visits[0], 0.995 + 1.0, 1e-12);
+  update_visits(b, cfg, {5.5, 5.5});
+  EXPECT_NEAR(b.visits[0], 0.995 * 1.995, 1e-12);
+  EXPECT_DOUBLE_EQ(b.visits[55], 1.0);
+}
+
+TEST(Belief, WindowMean) {
+  std::vector<double> m(100, 0.0);
+  m[0] = 1.0;
+  m[11] = 0.5;
+  EXPECT_DOUBLE_EQ(window_mean(m, kGrid, 0, 0, 1), (1.0 + 0.5) / 4.0);  // corner: 2x2 cells
+  EXPECT_DOUBLE_EQ(window_mean(m, kGrid, 1, 1, 1), 1.5 / 9.0);
+  EXPECT_DOUBLE_EQ(window_mean(m, kGrid, 0, 0, 0), 1.0);
+}
+
+}  // namespace
+}  // namespace aif

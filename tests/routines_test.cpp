@@ -1,0 +1,178 @@
+// Commitment (sec 10), progress monitor and escape (sec 11), grasp trigger and capture
+// geometry (sec 12), post-pickup (sec 12).
+#include <gtest/gtest.h>
+
+#include "aif/commitment.hpp"
+#include "aif/routines/escape.hpp"
+#include "aif/routines/grasp.hpp"
+#include "aif/routines/motion_helpers.hpp"
+#include "aif/routines/post_pickup.hpp"
+#include "aif/routines/progress_monitor.hpp"
+
+namespace aif {
+namespace {
+
+Evaluation eval_with(std::vector<double> totals, std::vector<double> safety) {
+  Evaluation e;
+  e.total = totals;
+  for (size_t k = 0; k < totals.size(); ++k) {
+    e.raw.push_back({0.0, safety[k]});
+    if (totals[k] < totals[static_cast<size_t>(e.best)]) e.best = static_cast<int>(k);
+  }
+  return e;
+}
+
+TEST(Commitment, KeepsForFourStepsWithinMargin) {
+  CommitmentConfig cfg;  // 4 steps, margin 0.15
+  CommitmentState st;
+  EXPECT_EQ(commit(st, eval_with({1.0, 2.0}, {0, 0}), cfg, 1).reason, CommitmentReason::kNew);
+  EXPECT_EQ(st.current, 0);
+  // Candidate 1 now best but only by 0.1 < margin: keep 0 for the rest of the 4 steps.
+  for (int k = 0; k < 3; ++k) {
+    const CommitmentDecision d = commit(st, eval_with({1.0, 0.9}, {0, 0}), cfg, 1);
+    EXPECT_EQ(d.primitive, 0);
+    EXPECT_EQ(d.reason, CommitmentReason::kKept);
+  }
+  // Commitment over: the new best is taken.
+  const CommitmentDecision d = commit(st, eval_with({1.0, 0.9}, {0, 0}), cfg, 1);
+  EXPECT_EQ(d.primitive, 1);
+  EXPECT_EQ(d.reason, CommitmentReason::kNew);
+}
+
+TEST(Commitment, SwitchesWhenClearlyBetterOrUnsafe) {
+  CommitmentConfig cfg;
+  CommitmentState st;
+  commit(st, eval_with({1.0, 2.0}, {0, 0}), cfg, 1);
+  const CommitmentDecision better = commit(st, eval_with({1.0, 0.8}, {0, 0}), cfg, 1);
+  EXPECT_EQ(better.primitive, 1);  // 0.2 > margin
+  EXPECT_EQ(better.reason, CommitmentReason::kBetter);
+  // Current (1) becomes unsafe (raw safety 3 > 2.5) though within margin of the best.
+  const CommitmentDecision unsafe = commit(st, eval_with({0.75, 0.8}, {0, 3.0}), cfg, 1);
+  EXPECT_EQ(unsafe.primitive, 0);
+  EXPECT_EQ(unsafe.reason, CommitmentReason::kUnsafe);
+}
+
+TEST(ProgressMonitor, CountsNoProgressAndTouch) {
+  EscapeConfig cfg;
+  ProgressMonitor m;
+  update_progress(m, cfg, 3.0, false);  // first sample: nothing to compare
+  EXPECT_EQ(m.no_progress, 0);
+  update_progress(m, cfg, 2.98, false);  // dr = 0.02 < 0.03
+  EXPECT_EQ(m.no_progress, 1);
+  update_progress(m, cfg, 2.98, true);  // no progress + touch (2)
+  EXPECT_EQ(m.no_progress, 4);
+  update_progress(m, cfg, 2.90, false);  // progress 0.08: pays back 1
+  EXPECT_EQ(m.no_progress, 3);
+  update_progress(m, cfg, 2.80, false, true);  // progress, but blocked: -1 + 2
+  EXPECT_EQ(m.no_progress, 4);
+}
+
+TEST(ProgressMonitor, EscapeTrigger) {
+  EscapeConfig cfg;  // 60 and 0.5 m
+  ProgressMonitor m;
+  m.no_progress = 59;
+  EXPECT_FALSE(escape_triggered(m, cfg, 0.3, false));
+  m.no_progress = 60;
+  EXPECT_TRUE(escape_triggered(m, cfg, 0.3, false));
+  EXPECT_FALSE(escape_triggered(m, cfg, 0.6, false));  // stuck, but nothing near: not trapped
+  EXPECT_TRUE(escape_triggered(m, cfg, 0.6, true));    // ... unless the plant blocked us
+  cfg.blocked_is_contact = false;
+  EXPECT_FALSE(escape_triggered(m, cfg, 0.6, true));
+}
+
+TEST(Escape, ReversePivotToOpenSideAdvance) {
+  EscapeConfig cfg;
+  cfg.reverse_steps = 2;
+  cfg.pivot_steps = 3;
+  cfg.advance_steps = 1;
+  const std::vector<double> angles{-0.5, 0.0, 0.5};
+  const std::vector<double> ranges{0.4, 1.0, 3.0};  // open on the left
+  EscapeRoutine e;
+  start_escape(e);
+  std::vector<Command> cmds;
+  while (e.active()) cmds.push_back(escape_step(e, cfg, angles, ranges));
+  ASSERT_EQ(cmds.size(), 6u);
+  EXPECT_DOUBLE_EQ(cmds[0].v, -0.6);
+  EXPECT_DOUBLE_EQ(cmds[1].v, -0.6);
+  for (int k = 2; k < 5; ++k) {
+    EXPECT_DOUBLE_EQ(cmds[k].v, 0.0);
+    EXPECT_DOUBLE_EQ(cmds[k].omega, 0.95);  // left = positive
+  }
+  EXPECT_DOUBLE_EQ(cmds[5].v, 0.6);
+  EXPECT_EQ(more_open_side(angles, std::vector<double>{3.0, 1.0, 0.4}), -1.0);
+}
+
+TEST(Grasp, TriggerGeometry) {
+  GraspConfig cfg;  // 0.42 m, +/- 40 deg
+  EXPECT_TRUE(grasp_in_reach(cfg, 0.41, deg_to_rad(39.0)));
+  EXPECT_TRUE(grasp_in_reach(cfg, 0.41, deg_to_rad(-39.0)));
+  EXPECT_FALSE(grasp_in_reach(cfg, 0.43, 0.0));
+  EXPECT_FALSE(grasp_in_reach(cfg, 0.30, deg_to_rad(41.0)));
+}
+
+TEST(Grasp, CaptureNeedsObjectBetweenFingers) {
+  GraspConfig cfg;
+  RobotConfig robot;
+  ArmGeometry arm;
+  const Pose2 pose{1.0, 1.0, kPi / 2};  // facing +y
+  const double ext = 0.05;
+  const double tip = tip_forward(robot, arm, ext);  // 0.2 + 0.04 + 0.05 = 0.29
+  EXPECT_NEAR(tip, 0.29, 1e-12);
+  // Object exactly tip_offset ahead of the tip, centred: captured.
+  EXPECT_TRUE(object_between_fingers(pose, {1.0, 1.0 + tip + 0.03}, 0.08, ext, robot, arm, cfg));
+  // Off to the side by more than (0.20 - 0.08) / 2 = 0.06: missed.
+  EXPECT_FALSE(object_between_fingers(pose, {1.07, 1.0 + tip + 0.03}, 0.08, ext, robot, arm, cfg));
+  // Too far ahead (beyond capture depth 0.07): missed.
+  EXPECT_FALSE(object_between_fingers(pose, {1.0, 1.0 + tip + 0.03 + 0.08}, 0.08, ext, robot, arm, cfg));
+}
+
+TEST(Grasp, PhasesRunReachCloseRetract) {
+  Config cfg;
+  ArmGeometry arm;
+  GraspRoutine g = make_grasp_routine(cfg.grasp);
+  start_grasp(g);
+  const PlanarState s{1.0, 1.0, 0.0, 0.0, 0.0};
+  const Vec2 object{1.0 + 0.36, 1.0};  // straight ahead
+  int steps = 0;
+  GraspEvent closing = GraspEvent::kNone;
+  while (g.active()) {
+    const GraspStepResult r = grasp_step(g, cfg, arm, s, cfg.model.initial, object);
+    if (r.event == GraspEvent::kCaptured || r.event == GraspEvent::kMissed) closing = r.event;
+    ++steps;
+    if (steps == cfg.grasp.reach_steps) {
+      // Extended so that the object sits tip_offset ahead of the tip: 0.36 - 0.24 - 0.03.
+      EXPECT_NEAR(g.arm_extension, 0.09, 1e-12);
+    }
+  }
+  EXPECT_EQ(steps, cfg.grasp.reach_steps + cfg.grasp.close_steps + cfg.grasp.retract_steps);
+  EXPECT_EQ(closing, GraspEvent::kCaptured);
+  EXPECT_NEAR(g.arm_extension, 0.0, 1e-12);
+  EXPECT_NEAR(g.finger_gap, cfg.object.size, 1e-12);
+}
+
+TEST(MotionHelpers, BrakeAndTurnInvertTheModel) {
+  const MotionParams m{0.82, 1.05, 0.76, 1.35, 0.18};
+  // v_cmd = -0.82 * 0.5 / 1.05 makes v_hat = 0.
+  EXPECT_NEAR(brake_v_command(m, 0.5, 0.0, 0.2, 1.0), -0.82 * 0.5 / 1.05, 1e-12);
+  EXPECT_DOUBLE_EQ(brake_v_command(m, 5.0, 0.0, 0.2, 1.0), -1.0);  // clipped
+  // Turn 0.1 rad in 2 steps of 0.1 s: omega_hat = 0.5 -> (0.5 - 0.76*0.2) / 1.35.
+  EXPECT_NEAR(turn_omega_command(m, 0.2, 0.1, 2, 0.1, 1.2), (0.5 - 0.152) / 1.35, 1e-12);
+}
+
+TEST(PostPickup, ReversePivotUntilFacingHomeSettle) {
+  PostPickupConfig cfg;
+  cfg.reverse_steps = 2;
+  cfg.settle_steps = 2;
+  PostPickupRoutine r;
+  start_post_pickup(r);
+  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, 2.0).v, -0.6);
+  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, 2.0).v, -0.6);
+  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, -2.0).omega, -0.95);  // home on the right
+  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, 0.1).v, 0.5);  // within 20 deg: settle
+  EXPECT_TRUE(r.active());
+  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, 0.1).v, 0.5);
+  EXPECT_FALSE(r.active());
+}
+
+}  // namespace
+}  // namespace aif
