@@ -3,9 +3,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "aif/config.hpp"
+#include "aif/observation.hpp"
 #include "aif/scene.hpp"
 #include "aif/world.hpp"
 
@@ -26,13 +28,7 @@ std::vector<Pose2> free_poses(const Scene& scene, double radius) {
   return poses;
 }
 
-std::vector<double> fan_angles(const Config& c) {
-  std::vector<double> a(static_cast<size_t>(c.sensing.rays));
-  const double fov = deg_to_rad(c.sensing.fov_deg);
-  for (int i = 0; i < c.sensing.rays; ++i)
-    a[static_cast<size_t>(i)] = -0.5 * fov + fov * i / (c.sensing.rays - 1);
-  return a;
-}
+std::vector<double> fan_angles(const Config& c) { return ray_angles(c.sensing); }
 
 // One observation: 17 rays over 90 deg, 4 m.
 void BM_Rays17(benchmark::State& state) {
@@ -100,27 +96,25 @@ BENCHMARK(BM_StepPhysics);
 void BM_StepPhysicsPushing(benchmark::State& state) {
   const Config c;
   Scene scene;  // an empty 6 m x 6 m room: long straight pushes
-  Pose2 p{0.5, 3.0, kPi};  // reversing, so that the base (not the gripper) pushes
-  auto start = [&](World*& w) {
-    delete w;
-    w = new World(scene, c, {0.85, 3.0});
-    p = {0.5, 3.0, kPi};
-    w->set_robot(p, 0.0, c.grasp.finger_open_gap);
+  Pose2 p;
+  std::unique_ptr<World> world;
+  auto start = [&] {
+    world = std::make_unique<World>(scene, c, Vec2{0.85, 3.0});
+    p = {0.5, 3.0, kPi};  // reversing, so that the base (not the gripper) pushes
+    world->set_robot(p, 0.0, c.grasp.finger_open_gap);
   };
-  World* world = nullptr;
-  start(world);
+  start();
   for (auto _ : state) {
     p.x += 0.02;
     if (p.x > 5.0) {
       state.PauseTiming();
-      start(world);
+      start();
       state.ResumeTiming();
     }
     world->set_robot(p, 0.0, c.grasp.finger_open_gap);
     world->step_physics();
   }
   benchmark::DoNotOptimize(world->object_pose());
-  delete world;
 }
 BENCHMARK(BM_StepPhysicsPushing);
 

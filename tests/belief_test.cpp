@@ -2,9 +2,11 @@
 // visit decay, and the exact grid traversal.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "aif/belief.hpp"
+#include "aif/error.hpp"
 
 namespace aif {
 namespace {
@@ -117,6 +119,45 @@ TEST(Belief, WindowMean) {
   EXPECT_DOUBLE_EQ(window_mean(m, kGrid, 0, 0, 1), (1.0 + 0.5) / 4.0);  // corner: 2x2 cells
   EXPECT_DOUBLE_EQ(window_mean(m, kGrid, 1, 1, 1), 1.5 / 9.0);
   EXPECT_DOUBLE_EQ(window_mean(m, kGrid, 0, 0, 0), 1.0);
+}
+
+}  // namespace
+}  // namespace aif
+
+namespace aif {
+namespace {
+
+TEST(LogOddsLattice, DefaultsAreTwentiethsAndExact) {
+  const LogOddsLattice l = make_lattice(MapConfig{});
+  EXPECT_EQ(l.denominator, 20);  // -0.05, 0.55, -4, 4 are all multiples of 1/20
+  EXPECT_EQ(l.free, -1);
+  EXPECT_EQ(l.hit, 11);
+  EXPECT_EQ(l.min, -80);
+  EXPECT_EQ(l.max, 80);
+  EXPECT_DOUBLE_EQ(l.probability(0), 0.5);
+  EXPECT_DOUBLE_EQ(l.probability(11), 1.0 / (1.0 + std::exp(-0.55)));
+}
+
+TEST(LogOddsLattice, FinerIncrementsAndBadValues) {
+  MapConfig cfg;
+  cfg.logodds_free = -0.0333;
+  EXPECT_EQ(make_lattice(cfg).denominator, 10000);
+  cfg.logodds_free = -1.0 / 30.0;
+  EXPECT_THROW(make_lattice(cfg), InputError);
+}
+
+TEST(LogOddsLattice, NoDriftOverLongSequences) {
+  // 1000 x (+0.55 then 11 x -0.05) returns exactly to 0: the lattice sums are exact, where
+  // repeated floating-point additions of 0.05 would drift.
+  Belief b = make_belief(kGrid);
+  MapConfig cfg;
+  cfg.uncertainty_decrement = 0.0;
+  for (int n = 0; n < 1000; ++n) {
+    integrate_ray(b, cfg, {0.5, 0.5}, 0.0, 0.7, 5.0);  // hit in cell 1, free cell 0
+    for (int m = 0; m < 11; ++m) integrate_ray(b, cfg, {0.5, 0.5}, 0.0, 1.7, 5.0);  // 1 free
+  }
+  EXPECT_EQ(b.logodds[1], 0.0);
+  EXPECT_EQ(b.occupancy[1], 0.5);
 }
 
 }  // namespace

@@ -29,6 +29,11 @@ struct Fixture {
     obs.touch = false;
   }
   PlanningContext ctx(Vec2 goal = {4.0, 0.0}) { return {belief, obs, goal}; }
+  // Voices are prepared once per planning step, after the belief changed.
+  double score(Voice& v, const Rollout& r, const PlanningContext& c) {
+    v.prepare(c);
+    return v.score(r, c);
+  }
 };
 
 TEST(GoalVoice, DistanceProgressHeading) {
@@ -36,10 +41,10 @@ TEST(GoalVoice, DistanceProgressHeading) {
   GoalVoice v(GoalVoiceConfig{});
   // start 3 m, end 2 m from (4,0): J = 2 - 2.8 * 1 + 0.18 * 0
   const Rollout r = rollout_through({{1, 0, 0, 0, 0}, {2, 0, 0, 0, 0}});
-  EXPECT_NEAR(v.score(r, f.ctx()), -0.8, 1e-12);
+  EXPECT_NEAR(f.score(v, r, f.ctx()), -0.8, 1e-12);
   // Same path, ending facing +y: heading error pi/2 adds 0.18 * pi/2.
   const Rollout q = rollout_through({{1, 0, 0, 0, 0}, {2, 0, kPi / 2, 0, 0}});
-  EXPECT_NEAR(v.score(q, f.ctx()), -0.8 + 0.18 * kPi / 2, 1e-12);
+  EXPECT_NEAR(f.score(v, q, f.ctx()), -0.8 + 0.18 * kPi / 2, 1e-12);
 }
 
 TEST(SafetyVoice, OccupancyWindowAndDirectPenalties) {
@@ -50,19 +55,19 @@ TEST(SafetyVoice, OccupancyWindowAndDirectPenalties) {
   f.belief.occupancy[kGrid.index(2, 3)] = 0.2;  // the other cell keeps the prior 0.5
   const Rollout r = rollout_through({{1.5, 1.5, 0, 0, 0}, {2.5, 3.5, 0, 0, 0}});
   // (5*0.25 + 1.5*0.5 + 5*0.04 + 1.5*0.2) / 2 = (2.0 + 0.5) / 2
-  EXPECT_NEAR(v.score(r, f.ctx()), 1.25, 1e-12);
+  EXPECT_NEAR(f.score(v, r, f.ctx()), 1.25, 1e-12);
   f.obs.touch = true;
-  EXPECT_NEAR(v.score(r, f.ctx()), 1.25 + 2.0, 1e-12);
+  EXPECT_NEAR(f.score(v, r, f.ctx()), 1.25 + 2.0, 1e-12);
   f.obs.min_range = 0.2;
-  EXPECT_NEAR(v.score(r, f.ctx()), 1.25 + 2.0 + 1.0, 1e-12);
+  EXPECT_NEAR(f.score(v, r, f.ctx()), 1.25 + 2.0 + 1.0, 1e-12);
   // Reversing away earns no direct penalty.
   const Rollout back = rollout_through(r.states, {-0.6, 0.0});
-  EXPECT_NEAR(v.score(back, f.ctx()), 1.25, 1e-12);
+  EXPECT_NEAR(f.score(v, back, f.ctx()), 1.25, 1e-12);
   // ... unless the last reverse step was blocked (blocked_penalty 3); forward is then free of it.
   PlanningContext bumped = f.ctx();
   bumped.blocked_direction = -1;
-  EXPECT_NEAR(v.score(back, bumped), 1.25 + 3.0, 1e-12);
-  EXPECT_NEAR(v.score(r, bumped), 1.25 + 2.0 + 1.0, 1e-12);
+  EXPECT_NEAR(f.score(v, back, bumped), 1.25 + 3.0, 1e-12);
+  EXPECT_NEAR(f.score(v, r, bumped), 1.25 + 2.0 + 1.0, 1e-12);
 }
 
 TEST(SafetyVoice, WindowAveragesNeighbours) {
@@ -73,7 +78,7 @@ TEST(SafetyVoice, WindowAveragesNeighbours) {
   f.belief.occupancy[kGrid.index(5, 5)] = 1.0;
   const Rollout r = rollout_through({{4.5, 4.5, 0, 0, 0}});  // cell (4,4): window holds (5,5)
   const double p = 1.0 / 25.0;
-  EXPECT_NEAR(v.score(r, f.ctx()), 5 * p * p + 1.5 * p, 1e-12);
+  EXPECT_NEAR(f.score(v, r, f.ctx()), 5 * p * p + 1.5 * p, 1e-12);
 }
 
 TEST(EpistemicVoice, NoveltyFactorForNewCells) {
@@ -84,13 +89,13 @@ TEST(EpistemicVoice, NoveltyFactorForNewCells) {
   f.belief.uncertainty[kGrid.index(2, 1)] = 0.5;
   // Cells A=(1,1) (U=1), A again, B=(2,1) (U=0.5): EV = (1*1 + 0.3*1 + 1*0.5) / 3 = 0.6
   const Rollout r = rollout_through({{1.2, 1.5, 0, 0, 0}, {1.8, 1.5, 0, 0, 0}, {2.5, 1.5, 0, 0, 0}});
-  EXPECT_NEAR(v.score(r, f.ctx()), -0.25 * 0.6, 1e-12);
+  EXPECT_NEAR(f.score(v, r, f.ctx()), -0.25 * 0.6, 1e-12);
 }
 
 TEST(EfficiencyVoice, MagnitudesReversePivot) {
   Fixture f;
   EfficiencyVoice v(EfficiencyVoiceConfig{});
-  const auto j = [&](Command u) { return v.score(rollout_through({{}}, u), f.ctx()); };
+  const auto j = [&](Command u) { return f.score(v, rollout_through({{}}, u), f.ctx()); };
   EXPECT_NEAR(j({1.0, 0.0}), 0.12, 1e-12);
   EXPECT_NEAR(j({0.55, 0.75}), 0.12 * 0.55 + 0.10 * 0.75, 1e-12);        // 0.141
   EXPECT_NEAR(j({-0.6, 0.0}), 0.12 * 0.6 + 0.25, 1e-12);                 // reverse: 0.322
@@ -104,7 +109,7 @@ TEST(MemoryVoice, VisitsWithReducedRepeats) {
   f.belief.visits[kGrid.index(2, 1)] = 1.0;
   // A, A, B: 0.45 * (2 + 0.3*2 + 1) / 3 = 0.45 * 1.2
   const Rollout r = rollout_through({{1.2, 1.5, 0, 0, 0}, {1.8, 1.5, 0, 0, 0}, {2.5, 1.5, 0, 0, 0}});
-  EXPECT_NEAR(v.score(r, f.ctx()), 0.54, 1e-12);
+  EXPECT_NEAR(f.score(v, r, f.ctx()), 0.54, 1e-12);
 }
 
 TEST(Planner, SumsWeightedVoicesAndPicksLowest) {

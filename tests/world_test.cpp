@@ -106,15 +106,16 @@ TEST(World, SweepBlocksAMoveIntoTheBox) {
 TEST(World, SweepLetsATouchingRobotBackAwayAndSlide) {
   const Config c;
   const World w(small_scene(), c, {3.2, 0.8});
-  // Exactly touching the box face x = 1.5, and touching the wall x = 0.
-  for (const Pose2& p : {Pose2{1.3, 2.0, 0.0}}) {
-    EXPECT_FALSE(w.motion_blocked(p, {p.x - 0.05, p.y, 0.0})) << "away";
-    EXPECT_FALSE(w.motion_blocked(p, {p.x, p.y + 0.05, 0.0})) << "along";
-    EXPECT_FALSE(w.motion_blocked(p, {p.x, p.y - 0.05, 0.0})) << "along";
-    EXPECT_FALSE(w.motion_blocked(p, {p.x - 0.03, p.y + 0.05, 0.0})) << "away and along";
-    EXPECT_TRUE(w.motion_blocked(p, {p.x + 0.002, p.y, 0.0})) << "in";
-    EXPECT_TRUE(w.motion_blocked(p, {p.x + 0.01, p.y + 0.05, 0.0})) << "in and along";
-  }
+  // Exactly touching the box face x = 1.5.
+  const Pose2 p0{1.3, 2.0, 0.0};
+  EXPECT_FALSE(w.motion_blocked(p0, {p0.x - 0.05, p0.y, 0.0})) << "away";
+  EXPECT_FALSE(w.motion_blocked(p0, {p0.x, p0.y + 0.05, 0.0})) << "along";
+  EXPECT_FALSE(w.motion_blocked(p0, {p0.x, p0.y - 0.05, 0.0})) << "along";
+  EXPECT_FALSE(w.motion_blocked(p0, {p0.x - 0.03, p0.y + 0.05, 0.0})) << "away and along";
+  EXPECT_FALSE(w.motion_blocked(p0, {p0.x, p0.y + 0.8, 0.0})) << "along, past the corner";
+  EXPECT_TRUE(w.motion_blocked(p0, {p0.x + 0.002, p0.y, 0.0})) << "in";
+  EXPECT_TRUE(w.motion_blocked(p0, {p0.x + 0.01, p0.y + 0.05, 0.0})) << "in and along";
+  // Touching the wall x = 0.
   const Pose2 at_wall{0.2, 1.0, 0.0};
   EXPECT_FALSE(w.motion_blocked(at_wall, {0.3, 1.0, 0.0}));
   EXPECT_FALSE(w.motion_blocked(at_wall, {0.2, 1.2, 0.0}));

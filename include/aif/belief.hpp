@@ -3,26 +3,51 @@
 // map, and the decaying visit memory.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
 #include "aif/config.hpp"
 #include "aif/grid.hpp"
+#include "aif/observation.hpp"
 #include "aif/plant.hpp"
 
 namespace aif {
 
+// Log-odds live on an exact lattice: every value is an integer multiple of 1/denominator, with
+// the increments (eqs 11-12) and the clip bounds on it too. Sums are then exact integer sums
+// (no floating-point drift however long the episode), and sigma(L) is a table lookup.
+// The denominator is the smallest D <= kMaxDenominator that represents all four map numbers.
+struct LogOddsLattice {
+  static constexpr int kMaxDenominator = 10000;
+  int denominator = 20;
+  int32_t free = -1, hit = 11, min = -80, max = 80;  // in lattice steps
+  std::vector<double> sigma;                          // sigma(q / D) for q in [min, max]
+
+  double value(int32_t q) const { return static_cast<double>(q) / denominator; }
+  double probability(int32_t q) const { return sigma[static_cast<size_t>(q - min)]; }
+};
+
+// Throws InputError naming the map entry that is not a multiple of 1/kMaxDenominator.
+LogOddsLattice make_lattice(const MapConfig& cfg);
+
 struct Belief {
   GridGeometry grid;
   PlanarState mu;                  // mean state, sec 6.1
-  std::vector<double> logodds;     // L(i,j) in [min, max], sec 6.2
+  LogOddsLattice lattice;
+  std::vector<int32_t> logodds_steps;  // L(i,j) in lattice steps
+  std::vector<double> logodds;     // L(i,j) in [min, max], sec 6.2 (= steps / denominator)
   std::vector<double> occupancy;   // P(i,j) = sigma(L(i,j)), kept in step with logodds
   std::vector<double> uncertainty; // U(i,j) in [0,1], starts at 1, sec 6.3
   std::vector<double> visits;      // V(i,j), sec 6.4
+  // Cells with V > 0, each once: decaying only these equals decaying the whole map (0 stays 0)
+  // at a fraction of the cost.
+  std::vector<int> visited_cells;
+  std::vector<uint8_t> visited_flag;
   bool has_velocity = false;       // the filter starts from the first measurement
 };
 
-Belief make_belief(const GridGeometry& grid);
+Belief make_belief(const GridGeometry& grid, const MapConfig& map = MapConfig{});
 
 double logistic(double l);
 
@@ -34,11 +59,13 @@ void update_state_belief(Belief& b, const PlanarState& measured, double velocity
 // every updated cell loses uncertainty_decrement of uncertainty (floored at 0).
 void integrate_ray(Belief& b, const MapConfig& cfg, Vec2 origin, double angle, double d,
                    double range);
+// The same with the ray's unit direction (cos, sin) given.
+void integrate_ray_dir(Belief& b, const MapConfig& cfg, Vec2 origin, double c, double s,
+                       double d, double range);
 
-// All rays of one scan: relative angles to the heading and their ranges.
-void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose,
-                    std::span<const double> relative_angles, std::span<const double> ranges,
-                    double range);
+// All rays of one scan from `pose`: the fan's directions and the measured ranges.
+void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose, const RayFan& fan,
+                    std::span<const double> ranges, double range);
 
 // Sec 6.4: V <- lambda V, then the cell under `position` gains visit_increment.
 void update_visits(Belief& b, const MapConfig& cfg, Vec2 position);

@@ -97,7 +97,7 @@ class Episode {
   const PlanarState& plant_state() const { return plant_; }
   const Belief& belief() const { return belief_; }
   const Observation& observation() const { return observation_; }
-  const std::vector<double>& ray_angles() const { return ray_angles_; }
+  const std::vector<double>& ray_angles() const { return ray_fan_.angles; }
   const MotionParams& model() const { return model_; }
   Planner& planner() { return planner_; }
   const Planner& planner() const { return planner_; }
@@ -127,7 +127,7 @@ class Episode {
   PlanarState plant_;
   Belief belief_;
   Observation observation_;
-  std::vector<double> ray_angles_;
+  RayFan ray_fan_;
   MotionParams model_;
   Planner planner_;
   int safety_index_ = -1;

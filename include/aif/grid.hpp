@@ -22,15 +22,17 @@ struct GridGeometry {
   bool inside(int i, int j) const { return i >= 0 && j >= 0 && i < nx && j < ny; }
   // Cell holding (x, y), clamped into the grid (points on or past the border map to the
   // border cells, where walls are).
-  int col(double x) const {
-    const int i = static_cast<int>(std::floor(x / cell_w()));
-    return i < 0 ? 0 : (i >= nx ? nx - 1 : i);
-  }
-  int row(double y) const {
-    const int j = static_cast<int>(std::floor(y / cell_h()));
-    return j < 0 ? 0 : (j >= ny ? ny - 1 : j);
-  }
+  int col(double x) const { return clamp_index(floor_to_int(x / cell_w()), nx); }
+  int row(double y) const { return clamp_index(floor_to_int(y / cell_h()), ny); }
   int cell_index(double x, double y) const { return index(col(x), row(y)); }
+  // floor() for the grid's range of values, without the libm call baseline x86-64 makes;
+  // values beyond int range saturate first.
+  static int floor_to_int(double q) {
+    q = q < -1e9 ? -1e9 : (q > 1e9 ? 1e9 : q);
+    const int i = static_cast<int>(q);
+    return q < i ? i - 1 : i;
+  }
+  static int clamp_index(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
   double center_x(int i) const { return (i + 0.5) * cell_w(); }
   double center_y(int j) const { return (j + 0.5) * cell_h(); }
 };

@@ -59,19 +59,19 @@ void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, do
   int remaining = std::abs(i_end - i) + std::abs(j_end - j);
   visit(g.index(i, j));
   while (remaining-- > 0) {
-    if (t_max_x < t_max_y) {
-      i += step_i;
-      t_max_x += t_delta_x;
-    } else {
-      j += step_j;
-      t_max_y += t_delta_y;
-    }
+    // Step along whichever axis reaches its next border first. Written without branches on the
+    // (unpredictable) comparison so the compiler can use conditional moves.
+    const bool along_x = t_max_x < t_max_y;
+    i += along_x ? step_i : 0;
+    j += along_x ? 0 : step_j;
+    t_max_x += along_x ? t_delta_x : 0.0;
+    t_max_y += along_x ? 0.0 : t_delta_y;
     // Drift can step one axis past its end cell; fold it back onto the straight path.
-    if ((step_i > 0 && i > i_end) || (step_i < 0 && i < i_end)) {
+    if ((step_i > 0 && i > i_end) || (step_i < 0 && i < i_end)) [[unlikely]] {
       i = i_end;
       j += step_j;
     }
-    if ((step_j > 0 && j > j_end) || (step_j < 0 && j < j_end)) {
+    if ((step_j > 0 && j > j_end) || (step_j < 0 && j < j_end)) [[unlikely]] {
       j = j_end;
       i += step_i;
     }

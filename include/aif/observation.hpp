@@ -22,6 +22,12 @@ struct Observation {
 // alpha_i uniformly over [-fov/2, fov/2] (rad), relative to the heading; one ray looks ahead.
 std::vector<double> ray_angles(const SensingConfig& sensing);
 
+// The fan's angles with their unit directions in the robot frame, computed once per run.
+struct RayFan {
+  std::vector<double> angles, cos, sin;
+};
+RayFan make_ray_fan(const SensingConfig& sensing);
+
 // Fills every field but the ranges (already measured) from the state and the goal.
 void complete_observation(Observation& o, const SensingConfig& sensing, const PlanarState& s,
                           Vec2 goal);

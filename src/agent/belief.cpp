@@ -2,17 +2,60 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <string>
+
+#include "aif/error.hpp"
 
 namespace aif {
 
-Belief make_belief(const GridGeometry& grid) {
+LogOddsLattice make_lattice(const MapConfig& cfg) {
+  const struct {
+    const char* key;
+    double value;
+  } entries[] = {{"map.logodds_free", cfg.logodds_free},
+                 {"map.logodds_hit", cfg.logodds_hit},
+                 {"map.logodds_min", cfg.logodds_min},
+                 {"map.logodds_max", cfg.logodds_max}};
+  auto on_lattice = [](double x, int d) {
+    const double scaled = x * d;
+    return std::abs(scaled - std::round(scaled)) <= 1e-9 * std::max(1.0, std::abs(scaled));
+  };
+  for (const auto& e : entries)
+    if (!on_lattice(e.value, LogOddsLattice::kMaxDenominator))
+      throw InputError(std::string(e.key) + ": expected a multiple of 0.0001, got " +
+                       std::to_string(e.value));
+  LogOddsLattice l;
+  for (int d = 1; d <= LogOddsLattice::kMaxDenominator; ++d) {
+    bool all = true;
+    for (const auto& e : entries) all = all && on_lattice(e.value, d);
+    if (!all) continue;
+    l.denominator = d;
+    auto steps = [d](double x) { return static_cast<int32_t>(std::lround(x * d)); };
+    l.free = steps(cfg.logodds_free);
+    l.hit = steps(cfg.logodds_hit);
+    l.min = steps(cfg.logodds_min);
+    l.max = steps(cfg.logodds_max);
+    break;
+  }
+  l.sigma.resize(static_cast<size_t>(l.max - l.min + 1));
+  for (int32_t q = l.min; q <= l.max; ++q) l.sigma[static_cast<size_t>(q - l.min)] = logistic(l.value(q));
+  return l;
+}
+
+Belief make_belief(const GridGeometry& grid, const MapConfig& map) {
   Belief b;
   b.grid = grid;
+  b.lattice = make_lattice(map);
   const auto n = static_cast<size_t>(grid.size());
-  b.logodds.assign(n, 0.0);
-  b.occupancy.assign(n, 0.5);
+  // The prior L = 0 (P = 0.5), clipped into the configured range.
+  const int32_t q0 = std::clamp<int32_t>(0, b.lattice.min, b.lattice.max);
+  b.logodds_steps.assign(n, q0);
+  b.logodds.assign(n, b.lattice.value(q0));
+  b.occupancy.assign(n, b.lattice.probability(q0));
   b.uncertainty.assign(n, 1.0);
   b.visits.assign(n, 0.0);
+  b.visited_flag.assign(n, 0);
   return b;
 }
 
@@ -33,23 +76,29 @@ void update_state_belief(Belief& b, const PlanarState& measured, double velocity
 }
 
 namespace {
-// Applies one log-odds increment to cell k; the probability view is refreshed only when the
-// clipped value actually changed (saturated cells are the common case and cost no exp()).
-inline void add_evidence(Belief& b, const MapConfig& cfg, int k, double delta) {
-  double& l = b.logodds[static_cast<size_t>(k)];
-  const double updated = std::clamp(l + delta, cfg.logodds_min, cfg.logodds_max);
-  if (updated != l) {
-    l = updated;
-    b.occupancy[static_cast<size_t>(k)] = logistic(updated);
+// Applies one log-odds increment (in lattice steps) to cell k. Saturated cells, the common
+// case near the robot, change nothing but their uncertainty.
+inline void add_evidence(Belief& b, const MapConfig& cfg, int k, int32_t delta) {
+  const auto i = static_cast<size_t>(k);
+  int32_t& q = b.logodds_steps[i];
+  const int32_t updated = std::clamp(q + delta, b.lattice.min, b.lattice.max);
+  if (updated != q) {
+    q = updated;
+    b.logodds[i] = b.lattice.value(updated);
+    b.occupancy[i] = b.lattice.probability(updated);
   }
-  double& u = b.uncertainty[static_cast<size_t>(k)];
-  u = std::max(0.0, u - cfg.uncertainty_decrement);
+  double& u = b.uncertainty[i];
+  if (u > 0.0) u = std::max(0.0, u - cfg.uncertainty_decrement);
 }
 }  // namespace
 
 void integrate_ray(Belief& b, const MapConfig& cfg, Vec2 origin, double angle, double d,
                    double range) {
-  const double c = std::cos(angle), s = std::sin(angle);
+  integrate_ray_dir(b, cfg, origin, std::cos(angle), std::sin(angle), d, range);
+}
+
+void integrate_ray_dir(Belief& b, const MapConfig& cfg, Vec2 origin, double c, double s,
+                       double d, double range) {
   const bool hit = d < range;
   const GridGeometry& g = b.grid;
   // The hit cell is the one just behind the surface: nudge the end point into the obstacle
@@ -58,21 +107,29 @@ void integrate_ray(Belief& b, const MapConfig& cfg, Vec2 origin, double angle, d
   const double ex = origin.x + (d + nudge) * c, ey = origin.y + (d + nudge) * s;
   const int hit_cell = hit ? g.cell_index(ex, ey) : -1;
   traverse_segment(g, origin.x, origin.y, ex, ey, [&](int k) {
-    if (k != hit_cell) add_evidence(b, cfg, k, cfg.logodds_free);  // (11)
+    if (k != hit_cell) add_evidence(b, cfg, k, b.lattice.free);  // (11)
   });
-  if (hit) add_evidence(b, cfg, hit_cell, cfg.logodds_hit);  // (12)
+  if (hit) add_evidence(b, cfg, hit_cell, b.lattice.hit);  // (12)
 }
 
-void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose,
-                    std::span<const double> relative_angles, std::span<const double> ranges,
-                    double range) {
-  for (size_t r = 0; r < ranges.size(); ++r)
-    integrate_ray(b, cfg, {pose.x, pose.y}, pose.theta + relative_angles[r], ranges[r], range);
+void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose, const RayFan& fan,
+                    std::span<const double> ranges, double range) {
+  // One sincos per scan: each ray's direction is its fan direction rotated by the heading.
+  const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
+  for (size_t r = 0; r < ranges.size(); ++r) {
+    const double ca = fan.cos[r], sa = fan.sin[r];
+    integrate_ray_dir(b, cfg, {pose.x, pose.y}, ch * ca - sh * sa, sh * ca + ch * sa, ranges[r], range);
+  }
 }
 
 void update_visits(Belief& b, const MapConfig& cfg, Vec2 position) {
-  for (double& v : b.visits) v *= cfg.visit_decay;
-  b.visits[static_cast<size_t>(b.grid.cell_index(position.x, position.y))] += cfg.visit_increment;
+  for (int k : b.visited_cells) b.visits[static_cast<size_t>(k)] *= cfg.visit_decay;
+  const int k = b.grid.cell_index(position.x, position.y);
+  if (!b.visited_flag[static_cast<size_t>(k)]) {
+    b.visited_flag[static_cast<size_t>(k)] = 1;
+    b.visited_cells.push_back(k);
+  }
+  b.visits[static_cast<size_t>(k)] += cfg.visit_increment;
 }
 
 double window_mean(const std::vector<double>& map, const GridGeometry& g, int i, int j, int w) {

@@ -14,6 +14,16 @@ std::vector<double> ray_angles(const SensingConfig& sensing) {
   return a;
 }
 
+RayFan make_ray_fan(const SensingConfig& sensing) {
+  RayFan f;
+  f.angles = ray_angles(sensing);
+  for (double a : f.angles) {
+    f.cos.push_back(std::cos(a));
+    f.sin.push_back(std::sin(a));
+  }
+  return f;
+}
+
 double bearing_to(const Pose2& pose, Vec2 target) {
   return wrap_angle(std::atan2(target.y - pose.y, target.x - pose.x) - pose.theta);
 }

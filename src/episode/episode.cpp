@@ -46,8 +46,8 @@ Episode::Episode(const Config& config, const Scene& scene, uint64_t seed)
       scene_(scene),
       seed_(seed),
       world_(scene_, config_, draw_episode_start(config, scene, seed).object),
-      belief_(make_belief(grid_for(config, scene))),
-      ray_angles_(aif::ray_angles(config.sensing)),
+      belief_(make_belief(grid_for(config, scene), config.map)),
+      ray_fan_(make_ray_fan(config.sensing)),
       model_(config.model.initial),
       planner_(config_, make_primitives(config.primitives)),
       grasp_(make_grasp_routine(config.grasp)),
@@ -57,7 +57,7 @@ Episode::Episode(const Config& config, const Scene& scene, uint64_t seed)
   object_start_ = start.object;
   start_heading_ = start.heading;
   plant_ = PlanarState{home_.x, home_.y, start_heading_, 0.0, 0.0};
-  observation_.ranges.assign(ray_angles_.size(), config.sensing.range);
+  observation_.ranges.assign(ray_fan_.angles.size(), config.sensing.range);
   for (size_t m = 0; m < planner_.voices().size(); ++m)
     if (planner_.voices()[m]->name() == "safety") safety_index_ = static_cast<int>(m);
   world_.set_robot(plant_.pose(), grasp_.arm_extension, grasp_.finger_gap);
@@ -128,7 +128,7 @@ const StepRecord& Episode::step() {
 
   // 1-2. Observe: rays from the Bullet world, goal from the task wrapper (sec 5).
   const Vec2 goal = this->goal();
-  world_.cast_rays(plant_.pose(), ray_angles_, config_.sensing.range, observation_.ranges);
+  world_.cast_rays(plant_.pose(), ray_fan_.angles, config_.sensing.range, observation_.ranges);
   complete_observation(observation_, config_.sensing, plant_, goal);
   rec.goal = goal;
   rec.goal_distance = observation_.goal_distance;
@@ -138,7 +138,7 @@ const StepRecord& Episode::step() {
 
   // 3. Infer: state belief, occupancy and uncertainty, visit memory (sec 6).
   update_state_belief(belief_, plant_, config_.belief.velocity_keep);
-  integrate_scan(belief_, config_.map, plant_.pose(), ray_angles_, observation_.ranges,
+  integrate_scan(belief_, config_.map, plant_.pose(), ray_fan_, observation_.ranges,
                  config_.sensing.range);
   update_visits(belief_, config_.map, {plant_.x, plant_.y});
   update_progress(progress_, config_.escape, observation_.goal_distance, observation_.touch,
@@ -219,7 +219,7 @@ Command Episode::decide(StepRecord& rec) {
   if (escape_.active()) {
     rec.phase = "escape";
     rec.policy = std::string("escape:") + to_string(escape_.stage);
-    const Command u = escape_step(escape_, config_.escape, ray_angles_, observation_.ranges);
+    const Command u = escape_step(escape_, config_.escape, ray_fan_.angles, observation_.ranges);
     if (!escape_.active()) {
       reset_progress(progress_);
       commitment_ = CommitmentState{};

@@ -4,6 +4,8 @@
 // of config.hpp, so no number of the paper is repeated here.
 #include "aif/config_io.hpp"
 
+#include "aif/belief.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -521,6 +523,12 @@ void validate_config(const Config& config, const std::string& source) {
     fail(lead, "map.logodds_min",
          "expected less than map.logodds_max (" + format_short(config.map.logodds_max) + "), got " +
              format_short(config.map.logodds_min));
+  }
+  // The occupancy map sums log-odds exactly on a lattice of step 1/D (D <= 10000).
+  try {
+    (void)make_lattice(config.map);
+  } catch (const InputError& e) {
+    throw InputError(lead + e.what());
   }
   if (!(config.sensing.touch_range < config.sensing.range)) {
     fail(lead, "sensing.touch_range",

@@ -22,7 +22,7 @@ class RolloutCells {
   }
 
  private:
-  std::array<int, 32> inline_{};
+  std::array<int, 32> inline_;  // only the first count_ entries are meaningful
   int count_ = 0;
   std::vector<int> overflow_;
 };

@@ -2,11 +2,18 @@
 
 namespace aif {
 
+void SafetyVoice::prepare(const PlanningContext& ctx) {
+  window_means_.begin_step(static_cast<size_t>(ctx.belief.grid.size()));
+}
+
 double SafetyVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   const GridGeometry& g = ctx.belief.grid;
   double sum = 0.0;
   for (const PlanarState& s : r.states) {
-    const double p = window_mean(ctx.belief.occupancy, g, g.col(s.x), g.row(s.y), cfg_.window);
+    const int i = g.col(s.x), j = g.row(s.y);
+    const double p = window_means_.get(g.index(i, j), [&] {
+      return window_mean(ctx.belief.occupancy, g, i, j, cfg_.window);
+    });
     sum += cfg_.quadratic * p * p + cfg_.linear * p;
   }
   double j = sum / static_cast<double>(r.states.size());

@@ -17,6 +17,8 @@ namespace aif {
 namespace {
 
 // Collision groups of our own (bit masks), so that every pair that may interact is explicit.
+// Extra distance beyond the robot's reach at which a sleeping object is left alone (m).
+constexpr double kIdleMargin = 0.05;
 constexpr int kGroupFloor = 1 << 0;
 constexpr int kGroupStatic = 1 << 1;  // walls and furniture
 constexpr int kGroupObject = 1 << 2;
@@ -159,6 +161,7 @@ struct World::Impl {
   ObjectConfig object_config;
   WorldConfig world_config;
   double tip_offset;
+  double reach;       // farthest any robot body gets from the base centre (m)
   bool sweep_motion;  // plant.collision == "sweep"
   ArmGeometry arm;
 
@@ -207,6 +210,7 @@ struct World::Impl {
   void place_held_object(const RobotPlacement& p);
   void set_object_transform(const btTransform& t);
   void readd_object(int mask);
+  bool dynamics_idle() const;
 };
 
 World::Impl::Impl(const Scene& scene, const Config& config, Vec2 object_start)
@@ -214,6 +218,10 @@ World::Impl::Impl(const Scene& scene, const Config& config, Vec2 object_start)
       object_config(config.object),
       world_config(config.world),
       tip_offset(config.grasp.tip_offset),
+      reach(tip_forward(config.robot, ArmGeometry{}, config.grasp.arm_max_extension) +
+            ArmGeometry{}.finger_length +
+            std::hypot(0.5 * config.grasp.finger_open_gap + ArmGeometry{}.finger_thickness,
+                       config.robot.radius)),
       sweep_motion(config.plant.collision != "ray"),
       footprint(btScalar(config.robot.radius),
                 btScalar(std::max(config.robot.height - 2.0 * kFootprintClearance,
@@ -394,8 +402,27 @@ void World::set_robot(const Pose2& pose, double arm_extension, double finger_gap
   if (w.held) w.place_held_object(w.robot_target);
 }
 
+// Nothing in the world can move while the object is held (then nothing is dynamic) or asleep
+// with every robot body clear of it: Bullet's step would change nothing, so it is skipped.
+bool World::Impl::dynamics_idle() const {
+  if (!robot_placed) return false;
+  if (held) return true;
+  if (object->isActive()) return false;
+  const btVector3& o = object->getWorldTransform().getOrigin();
+  const double clear = reach + object_config.size + kIdleMargin;  // size >= half-diagonal
+  for (const RobotPlacement* p : {&robot_now, &robot_target})
+    if (std::hypot(double(o.x()) - p->pose.x, double(o.y()) - p->pose.y) < clear) return false;
+  return true;
+}
+
 void World::step_physics() {
   Impl& w = *impl_;
+  if (w.dynamics_idle()) {
+    // Keep the bodies where they belong, without a velocity from the skipped motion.
+    w.place_robot(w.robot_target, true);
+    w.robot_now = w.robot_target;
+    return;
+  }
   const int n = std::max(1, w.world_config.substeps);
   const btScalar h = btScalar(w.world_config.dt / n);
   // One stepSimulation per substep, with the robot's bodies moved a fraction of the way each

@@ -5,6 +5,7 @@
 
 #include "aif/config.hpp"
 #include "aif/voice.hpp"
+#include "aif/cell_memo.hpp"
 
 namespace aif {
 
@@ -12,9 +13,11 @@ class EpistemicVoice final : public Voice {
  public:
   explicit EpistemicVoice(const EpistemicVoiceConfig& cfg)
       : Voice("epistemic", cfg.weight, cfg.enabled), cfg_(cfg) {}
+  void prepare(const PlanningContext& context) override;
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 
  private:
+  mutable CellMemo window_means_;  // this step's window means, by cell
   EpistemicVoiceConfig cfg_;
 };
 

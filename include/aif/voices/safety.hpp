@@ -6,6 +6,7 @@
 
 #include "aif/config.hpp"
 #include "aif/voice.hpp"
+#include "aif/cell_memo.hpp"
 
 namespace aif {
 
@@ -13,9 +14,11 @@ class SafetyVoice final : public Voice {
  public:
   explicit SafetyVoice(const SafetyVoiceConfig& cfg)
       : Voice("safety", cfg.weight, cfg.enabled), cfg_(cfg) {}
+  void prepare(const PlanningContext& context) override;
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 
  private:
+  mutable CellMemo window_means_;  // this step's window means, by cell
   SafetyVoiceConfig cfg_;
 };
 
