@@ -121,7 +121,7 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-TEST(Cli, TwoRunsWithOneSeedWriteIdenticalStepsCsv) {
+TEST(CliDeterminism, TwoRunsWithOneSeedWriteIdenticalFiles) {
   namespace fs = std::filesystem;
   const fs::path base = fs::temp_directory_path() / "aif_cli_determinism";
   fs::remove_all(base);

@@ -17,7 +17,7 @@ namespace {
 
 struct BenchOptions {
   CommonOptions common;
-  int episodes = 5;
+  int episodes = 20;
   bool json = false;
 };
 
@@ -26,35 +26,38 @@ using Clock = std::chrono::steady_clock;
 int bench(const BenchOptions& o) {
   const Config config = resolve_config(o.common);
   const Scene scene = resolve_scene(o.common, config);
+  // The floor: the same ray fans at the same poses, with nothing else. Each episode's replay
+  // runs right after it, so both see the same machine state (clock, caches, neighbours).
+  World floor_world(scene, config, {scene.object[0], scene.object[1]});
+  const std::vector<double> angles = ray_angles(config.sensing);
+  std::vector<double> ranges(angles.size());
+  double sink = 0.0;
+
   long long steps = 0;
-  double step_seconds = 0.0;
+  double step_seconds = 0.0, ray_seconds = 0.0;
   std::vector<Pose2> poses;
   for (int e = 0; e < o.episodes; ++e) {
     Episode episode(config, scene, o.common.seed + static_cast<uint64_t>(e));
     if (config.calibration.enabled) episode.calibrate();
+    poses.clear();
     const auto t0 = Clock::now();
     while (!episode.done()) {
       poses.push_back(episode.plant_state().pose());
       episode.step();
     }
-    step_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    const auto t1 = Clock::now();
+    for (const Pose2& p : poses) {
+      floor_world.cast_rays(p, angles, config.sensing.range, ranges);
+      sink += ranges[0];
+    }
+    const auto t2 = Clock::now();
+    step_seconds += std::chrono::duration<double>(t1 - t0).count();
+    ray_seconds += std::chrono::duration<double>(t2 - t1).count();
     steps += episode.steps_taken();
   }
 
-  // The floor: the same ray fans, at the same poses, with nothing else.
-  World world(scene, config, {scene.object[0], scene.object[1]});
-  const std::vector<double> angles = ray_angles(config.sensing);
-  std::vector<double> ranges(angles.size());
-  double sink = 0.0;
-  const auto r0 = Clock::now();
-  for (const Pose2& p : poses) {
-    world.cast_rays(p, angles, config.sensing.range, ranges);
-    sink += ranges[0];
-  }
-  const double ray_seconds = std::chrono::duration<double>(Clock::now() - r0).count();
-
   const double step_us = 1e6 * step_seconds / static_cast<double>(steps);
-  const double ray_us = 1e6 * ray_seconds / static_cast<double>(poses.size());
+  const double ray_us = 1e6 * ray_seconds / static_cast<double>(steps);
   const double sps = static_cast<double>(steps) / step_seconds;
   if (o.json) {
     nlohmann::ordered_json j{{"steps_per_second", sps}, {"ray_floor_us", ray_us},

@@ -1,0 +1,177 @@
+// The command line end to end: bad input of every kind gives one line on stderr naming what is
+// wrong, exit status 2, and no output folder; good runs write their files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("aif_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliResult run(const std::string& args) {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string cmd = std::string(AIF_CLI_PATH) + " " + args + " >" + out.string() +
+                            " 2>" + err.string();
+    const int raw = std::system(cmd.c_str());
+    CliResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, BadInputTable) {
+  const std::string good_scene =
+      "room: {width: 6.0, height: 6.0}\nhome: [0.8, 0.8]\nobject: [4.8, 4.8]\nobstacles: []\n";
+  const fs::path home_in_box = write(
+      "home_in_box.yaml",
+      "room: {width: 6.0, height: 6.0}\nhome: [2.0, 2.0]\nobject: [4.8, 4.8]\n"
+      "obstacles:\n  - {center: [2.0, 2.0], size: [1.0, 1.0], height: 0.6}\n");
+  const fs::path malformed = write("malformed.yaml", "plant: {a_v: [1, 2\n");
+  const fs::path unknown = write("unknown.yaml", "plant:\n  a_vv: 0.9\n");
+  const fs::path wrong_type = write("wrong_type.yaml", "sensing:\n  rays: many\n");
+  const fs::path nan_value = write("nan.yaml", "world:\n  dt: .nan\n");
+  const fs::path zero_dt = write("zero_dt.yaml", "world:\n  dt: 0\n");
+  const fs::path object_out = write("object_out.yaml",
+                                    "room: {width: 6.0, height: 6.0}\nhome: [0.8, 0.8]\n"
+                                    "object: [7.0, 4.8]\n");
+  write("good_scene.yaml", good_scene);
+  const std::string out = (dir_ / "run").string();
+
+  struct Case {
+    std::string args;
+    std::string expect;  // substring of the one error line
+  };
+  const Case cases[] = {
+      {"run --config " + (dir_ / "missing.yaml").string(), "missing.yaml"},
+      {"run --config " + malformed.string(), "malformed YAML"},
+      {"run --config " + unknown.string(), "plant.a_vv"},
+      {"run --config " + wrong_type.string(), "sensing.rays"},
+      {"run --config " + nan_value.string(), "world.dt"},
+      {"run --config " + zero_dt.string(), "world.dt"},
+      {"run --set plant.a_v=abc", "plant.a_v"},
+      {"run --set no.such.key=1", "no.such.key"},
+      {"run --set sensing.fov_deg=400", "sensing.fov_deg"},
+      {"run --set sensing.rays=0", "sensing.rays"},
+      {"run --set map.cells=0", "map.cells"},
+      {"run --set robot.radius=-1", "robot.radius"},
+      {"run --set voices.goal.weight=-2", "voices.goal.weight"},
+      {"run --set plant.collision=teleport", "plant.collision"},
+      {"run --set plant.a_v", "plant.a_v"},
+      {"run --scene " + home_in_box.string(), "home"},
+      {"run --scene " + object_out.string(), "object"},
+      {"run --scene " + (dir_ / "nope.yaml").string(), "nope.yaml"},
+      {"run --max-steps -5", "max-steps"},
+      {"run --seed banana", "seed"},
+      {"run --no-such-flag", "no-such-flag"},
+      {"config --set task.max_steps=1.5", "task.max_steps"},
+      {"scene check " + (dir_ / "nope.yaml").string(), "nope.yaml"},
+      {"bench --episodes 0", "episodes"},
+  };
+  for (const Case& c : cases) {
+    const std::string args = c.args.rfind("run", 0) == 0 ? c.args + " --out " + out : c.args;
+    const CliResult r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << args << "\n" << r.err;
+    // Exactly one line.
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << args;
+    EXPECT_FALSE(fs::exists(out)) << args << ": wrote output despite bad input";
+  }
+}
+
+TEST_F(Cli, UnwritableOutputFolder) {
+  const fs::path blocker = write("a_file", "x");
+  const CliResult r = run("run --quiet --out " + (blocker / "sub").string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, RunWritesEveryOutput) {
+  const fs::path out = dir_ / "run";
+  const CliResult r = run("run --seed 2 --max-steps 40 --log-candidates --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("step_cap after 40 steps"), std::string::npos) << r.out;
+  for (const char* f : {"steps.csv", "candidates.csv", "summary.json", "map.pgm", "map.yaml",
+                        "uncertainty.pgm", "visits.pgm"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const auto& entry : fs::directory_iterator(out))
+    EXPECT_NE(entry.path().extension(), ".tmp") << "left behind: " << entry.path();
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(j["reason"], "step_cap");
+  EXPECT_EQ(j["steps"], 40);
+  for (const char* k : {"success", "reason", "steps", "sim_time_s", "pickup_step", "home_step",
+                        "path_length_m", "blocked_steps", "escapes", "grasp_attempts", "seed",
+                        "wall_time_s", "steps_per_second", "plant", "model_initial",
+                        "model_calibrated", "model_final", "map"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_TRUE(j["map"].contains("precision"));
+  EXPECT_TRUE(j["map"].contains("recall"));
+  // 40 data rows and a header.
+  const std::string steps = slurp(out / "steps.csv");
+  EXPECT_EQ(std::count(steps.begin(), steps.end(), '\n'), 41);
+  const std::string pgm = slurp(out / "map.pgm");
+  EXPECT_EQ(pgm.rfind("P5\n72 72\n255\n", 0), 0u);
+  EXPECT_EQ(pgm.size(), std::string("P5\n72 72\n255\n").size() + 72u * 72u);
+}
+
+TEST_F(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"", "run", "config", "scene", "bench"}) {
+    const CliResult r = run(std::string(sub) + " --help");
+    EXPECT_EQ(r.status, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+TEST_F(Cli, ConfigAndSceneRoundTripThroughTheCli) {
+  const CliResult c = run("config --set voices.goal.weight=1.5");
+  ASSERT_EQ(c.status, 0) << c.err;
+  const fs::path cfg = write("printed.yaml", c.out);
+  const CliResult again = run("config --config " + cfg.string());
+  EXPECT_EQ(again.out, c.out);
+  EXPECT_NE(c.out.find("weight: 1.5"), std::string::npos);
+  const CliResult s = run("scene default");
+  ASSERT_EQ(s.status, 0);
+  const fs::path scene = write("default.yaml", s.out);
+  EXPECT_EQ(run("scene check " + scene.string()).status, 0);
+}
+
+}  // namespace
