@@ -74,6 +74,14 @@ struct EpisodeSummary {
   std::optional<ObjectPose> placed_object;  // where a placed object came to rest
 };
 
+// Home and object positions for a seed: the scene's nominal ones jittered by +/- task.jitter,
+// redrawn (deterministically) while they would not be valid; and a uniform start heading.
+struct EpisodeStart {
+  Vec2 home, object;
+  double heading = 0.0;
+};
+EpisodeStart draw_episode_start(const Config& config, const Scene& scene, uint64_t seed);
+
 class Episode {
  public:
   Episode(const Config& config, const Scene& scene, uint64_t seed);
@@ -106,7 +114,7 @@ class Episode {
   const EscapeRoutine& escape() const { return escape_; }
   const CommitmentState& commitment() const { return commitment_; }
   bool has_object() const { return has_object_; }
-  Vec2 home() const { return home_; }
+  Vec2 home() const { return start_.home; }
   Vec2 goal() const;
   int steps_taken() const { return step_; }
 
@@ -119,9 +127,7 @@ class Episode {
   Config config_;
   Scene scene_;
   uint64_t seed_;
-  Vec2 home_;
-  Vec2 object_start_;
-  double start_heading_ = 0.0;
+  EpisodeStart start_;  // drawn once from the seed; the world is built around it
 
   World world_;
   PlanarState plant_;
@@ -146,12 +152,5 @@ class Episode {
   EpisodeSummary summary_;
 };
 
-// Home and object positions for a seed: the scene's nominal ones jittered by +/- task.jitter,
-// redrawn (deterministically) while they would not be valid; and a uniform start heading.
-struct EpisodeStart {
-  Vec2 home, object;
-  double heading = 0.0;
-};
-EpisodeStart draw_episode_start(const Config& config, const Scene& scene, uint64_t seed);
 
 }  // namespace aif

@@ -45,18 +45,15 @@ Episode::Episode(const Config& config, const Scene& scene, uint64_t seed)
     : config_(config),
       scene_(scene),
       seed_(seed),
-      world_(scene_, config_, draw_episode_start(config, scene, seed).object),
+      start_(draw_episode_start(config, scene, seed)),
+      world_(scene_, config_, start_.object),
       belief_(make_belief(grid_for(config, scene), config.map)),
       ray_fan_(make_ray_fan(config.sensing)),
       model_(config.model.initial),
       planner_(config_, make_primitives(config.primitives)),
       grasp_(make_grasp_routine(config.grasp)),
       true_map_(true_occupancy(scene, belief_.grid)) {
-  const EpisodeStart start = draw_episode_start(config, scene, seed);
-  home_ = start.home;
-  object_start_ = start.object;
-  start_heading_ = start.heading;
-  plant_ = PlanarState{home_.x, home_.y, start_heading_, 0.0, 0.0};
+  plant_ = PlanarState{start_.home.x, start_.home.y, start_.heading, 0.0, 0.0};
   observation_.ranges.assign(ray_fan_.angles.size(), config.sensing.range);
   for (size_t m = 0; m < planner_.voices().size(); ++m)
     if (planner_.voices()[m]->name() == "safety") safety_index_ = static_cast<int>(m);
@@ -64,16 +61,16 @@ Episode::Episode(const Config& config, const Scene& scene, uint64_t seed)
 
   summary_.reason = "running";
   summary_.seed = seed;
-  summary_.home = home_;
-  summary_.object_start = object_start_;
-  summary_.start_heading = start_heading_;
+  summary_.home = start_.home;
+  summary_.object_start = start_.object;
+  summary_.start_heading = start_.heading;
   summary_.plant = config.plant.params;
   summary_.model_initial = model_;
   summary_.model_calibrated = model_;
 }
 
 Vec2 Episode::goal() const {
-  if (has_object_) return home_;  // sec 13
+  if (has_object_) return start_.home;  // sec 13
   const ObjectPose o = world_.object_pose();
   return {o.x, o.y};
 }
@@ -171,7 +168,7 @@ const StepRecord& Episode::step() {
 
   // 9-10. Goal switching happened on capture; stop at home with the object (sec 13).
   if (has_object_ && !grasp_.active() &&
-      distance({plant_.x, plant_.y}, home_) < config_.task.goal_radius) {
+      distance({plant_.x, plant_.y}, start_.home) < config_.task.goal_radius) {
     done_ = true;
     summary_.success = true;
     summary_.reason = "success";
@@ -207,7 +204,7 @@ Command Episode::decide(StepRecord& rec) {
     rec.phase = "post_pickup";
     rec.policy = std::string("post_pickup:") + to_string(post_pickup_.stage);
     const Command u = post_pickup_step(post_pickup_, config_.post_pickup,
-                                       bearing_to(plant_.pose(), home_));
+                                       bearing_to(plant_.pose(), start_.home));
     if (!post_pickup_.active()) reset_progress(progress_);
     return u;
   }

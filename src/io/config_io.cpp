@@ -4,8 +4,6 @@
 // of config.hpp, so no number of the paper is repeated here.
 #include "aif/config_io.hpp"
 
-#include "aif/belief.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,6 +12,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "aif/belief.hpp"
 #include "aif/error.hpp"
 #include "io/yaml_read.hpp"
 
