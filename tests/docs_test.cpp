@@ -22,8 +22,17 @@ TEST(Docs, ReadmeConfigReferenceIsCurrent) {
   const size_t from = at + begin.size();
   const size_t to = readme.find("```\n<!-- END aif config -->", from);
   ASSERT_NE(to, std::string::npos);
-  EXPECT_EQ(readme.substr(from, to - from), config_to_yaml(Config{}))
-      << "run scripts/update-readme.sh";
+  const std::string documented = readme.substr(from, to - from);
+  const std::string actual = config_to_yaml(Config{});
+  if (documented != actual) {
+    // Name the first line that differs rather than dumping both texts.
+    std::istringstream a(documented), b(actual);
+    std::string la, lb;
+    int line = 0;
+    while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
+    ADD_FAILURE() << "README.md config reference is stale at line " << line + 1 << ":\n  README: "
+                  << la << "\n  aif config: " << lb << "\nrun scripts/update-readme.sh";
+  }
 }
 
 }  // namespace

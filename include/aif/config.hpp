@@ -194,6 +194,22 @@ struct PostPickupConfig {
   double settle_v = 0.5;
 };
 
+// Which decision rule acts when no scripted routine does (sec 14, step 6). The baselines share
+// the world, sensing, belief, grasp and escape machinery; only this rule differs.
+struct ControllerConfig {
+  std::string kind = "aif";  // "aif": the paper's planner with its five voices;
+                             // "reactive": goal attraction + ray repulsion, no map, no model;
+                             // "random": a random primitive, held for commitment.steps
+  // Reactive baseline (ours): steer toward the ray that best trades goal direction for room.
+  double reactive_goal_weight = 1.0;       // weight of cos(ray angle - goal bearing)
+  double reactive_clearance_weight = 0.8;  // weight of the ray's free range / sensing.range
+  double reactive_min_clearance = 0.45;    // rays shorter than this (m) are not steered along
+  double reactive_turn_gain = 1.5;         // omega_cmd per rad of steering angle
+  double reactive_max_v = 0.6;             // v_cmd with the way ahead clear
+  double reactive_stop_range = 0.3;        // v_cmd falls to 0 as the way ahead shrinks to this (m)
+  double reactive_slow_range = 2.0;        // ... from full speed at stop + slow range (m)
+};
+
 struct TaskConfig {
   double goal_radius = 0.40;   // success radius around home (m), sec 2 / 13
   int max_steps = 3000;        // step cap of an episode (ours)
@@ -236,6 +252,7 @@ struct Config {
   EscapeConfig escape;
   GraspConfig grasp;
   PostPickupConfig post_pickup;
+  ControllerConfig controller;
   TaskConfig task;
   ObjectConfig object;
   PrimitivesConfig primitives;

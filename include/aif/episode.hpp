@@ -16,6 +16,7 @@
 #include "aif/observation.hpp"
 #include "aif/planner.hpp"
 #include "aif/plant.hpp"
+#include "aif/rng.hpp"
 #include "aif/routines/escape.hpp"
 #include "aif/routines/grasp.hpp"
 #include "aif/routines/post_pickup.hpp"
@@ -93,6 +94,13 @@ class Episode {
   // One control step of the loop; returns its record (valid until the next step).
   const StepRecord& step();
 
+  // One step where an outside controller decides instead of config.controller: the command
+  // (or primitive) goes through the same clip, plant, Bullet world, sensing and belief. With
+  // `routines` the scripted grasp, post-pickup and escape routines still take over when they
+  // trigger, exactly as for the built-in controllers.
+  const StepRecord& step_with(Command u, bool routines = true);
+  const StepRecord& step_primitive(const std::string& name, bool routines = true);
+
   // Calibrates (if config.calibration.enabled) and steps until done.
   void run();
 
@@ -119,8 +127,15 @@ class Episode {
   int steps_taken() const { return step_; }
 
  private:
-  Command decide(StepRecord& rec);
+  // What decides this step when no routine acts.
+  struct External {
+    Command command;
+    std::string policy;
+  };
+  const StepRecord& advance(const External* external, bool routines);
+  Command decide(StepRecord& rec, const External* external, bool routines);
   Command plan(StepRecord& rec);
+  Command plan_random(StepRecord& rec);
   void on_grasp_event(GraspEvent event);
   void place_object();
 
@@ -136,6 +151,8 @@ class Episode {
   RayFan ray_fan_;
   MotionParams model_;
   Planner planner_;
+  enum class ControllerKind { kActiveInference, kReactive, kRandom } controller_;
+  Rng decision_rng_;  // the random baseline's own stream
   int safety_index_ = -1;
   CommitmentState commitment_;
   ProgressMonitor progress_;

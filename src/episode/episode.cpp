@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "aif/controllers/reactive.hpp"
+#include "aif/error.hpp"
 #include "aif/model.hpp"
 #include "aif/rng.hpp"
 
@@ -51,6 +53,10 @@ Episode::Episode(const Config& config, const Scene& scene, uint64_t seed)
       ray_fan_(make_ray_fan(config.sensing)),
       model_(config.model.initial),
       planner_(config_, make_primitives(config.primitives)),
+      controller_(config.controller.kind == "reactive" ? ControllerKind::kReactive
+                  : config.controller.kind == "random" ? ControllerKind::kRandom
+                                                       : ControllerKind::kActiveInference),
+      decision_rng_(seed ^ 0x6A09E667F3BCC909ull),
       grasp_(make_grasp_routine(config.grasp)),
       true_map_(true_occupancy(scene, belief_.grid)) {
   plant_ = PlanarState{start_.home.x, start_.home.y, start_.heading, 0.0, 0.0};
@@ -109,7 +115,23 @@ void Episode::run() {
   while (!done_) step();
 }
 
-const StepRecord& Episode::step() {
+const StepRecord& Episode::step() { return advance(nullptr, true); }
+
+const StepRecord& Episode::step_with(Command u, bool routines) {
+  const External e{u, "external"};
+  return advance(&e, routines);
+}
+
+const StepRecord& Episode::step_primitive(const std::string& name, bool routines) {
+  for (const Primitive& p : planner_.primitives())
+    if (p.name == name) {
+      const External e{p.command, p.name};
+      return advance(&e, routines);
+    }
+  throw InputError("step_primitive: no primitive named \"" + name + "\"");
+}
+
+const StepRecord& Episode::advance(const External* external, bool routines) {
   StepRecord& rec = record_;
   if (done_) return rec;
   const double dt = config_.world.dt;
@@ -142,7 +164,8 @@ const StepRecord& Episode::step() {
                   blocked_direction_ != 0);
 
   // 4-6. Decide: a scripted routine, or the planner.
-  const Command u = clip_command(decide(rec), config_.plant.v_cmd_max, config_.plant.omega_cmd_max);
+  const Command u = clip_command(decide(rec, external, routines), config_.plant.v_cmd_max,
+                                 config_.plant.omega_cmd_max);
   rec.command = u;
 
   // 7. Act: the plant (sec 4.1), accepted only if Bullet finds the motion free (sec 4.2).
@@ -181,9 +204,14 @@ const StepRecord& Episode::step() {
   return rec;
 }
 
-Command Episode::decide(StepRecord& rec) {
+Command Episode::decide(StepRecord& rec, const External* external, bool routines) {
   rec.phase = has_object_ ? "return" : "seek";
   if (!grasp_.active()) tick_grasp_cooldown(grasp_);
+  auto outside = [&] {
+    rec.policy = external->policy;
+    return external->command;
+  };
+  if (external && !routines) return outside();
 
   const bool can_grasp = !has_object_ && !grasp_.active() && grasp_.cooldown == 0 &&
                          grasp_in_reach(config_.grasp, observation_.goal_distance,
@@ -223,7 +251,29 @@ Command Episode::decide(StepRecord& rec) {
     }
     return u;
   }
+  if (external) return outside();
+  switch (controller_) {
+    case ControllerKind::kActiveInference: return plan(rec);
+    case ControllerKind::kRandom: return plan_random(rec);
+    case ControllerKind::kReactive:
+      rec.policy = "reactive";
+      return reactive_command(config_.controller, config_.sensing, ray_fan_, observation_);
+  }
   return plan(rec);
+}
+
+Command Episode::plan_random(StepRecord& rec) {
+  // A uniformly random primitive, kept for commitment.steps steps like the planner's choices.
+  if (commitment_.current < 0 || commitment_.remaining <= 0) {
+    const auto n = planner_.primitives().size();
+    commitment_.current = static_cast<int>(decision_rng_.next_u64() % n);
+    commitment_.remaining = config_.commitment.steps;
+  }
+  --commitment_.remaining;
+  const Primitive& p = planner_.primitives()[static_cast<size_t>(commitment_.current)];
+  rec.primitive = commitment_.current;
+  rec.policy = p.name;
+  return p.command;
 }
 
 Command Episode::plan(StepRecord& rec) {
