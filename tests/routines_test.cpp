@@ -12,11 +12,13 @@
 namespace aif {
 namespace {
 
+// Two voices per candidate: a dummy and safety (index 1).
 Evaluation eval_with(std::vector<double> totals, std::vector<double> safety) {
   Evaluation e;
+  e.resize(totals.size(), 2);
   e.total = totals;
   for (size_t k = 0; k < totals.size(); ++k) {
-    e.raw.push_back({0.0, safety[k]});
+    e.raw_scores[k * 2 + 1] = safety[k];
     if (totals[k] < totals[static_cast<size_t>(e.best)]) e.best = static_cast<int>(k);
   }
   return e;

@@ -124,8 +124,8 @@ TEST(Planner, SumsWeightedVoicesAndPicksLowest) {
   for (size_t k = 0; k < 9; ++k) {
     double sum = 0.0;
     for (size_t m = 0; m < 5; ++m) {
-      EXPECT_DOUBLE_EQ(e.weighted[k][m], planner.voices()[m]->weight() * e.raw[k][m]);
-      sum += e.weighted[k][m];
+      EXPECT_DOUBLE_EQ(e.weighted(k, m), planner.voices()[m]->weight() * e.raw(k, m));
+      sum += e.weighted(k, m);
     }
     EXPECT_DOUBLE_EQ(e.total[k], sum);
     EXPECT_LE(e.total[static_cast<size_t>(e.best)], e.total[k]);
@@ -135,7 +135,7 @@ TEST(Planner, SumsWeightedVoicesAndPicksLowest) {
   // Switch the goal voice off: its terms vanish from every total.
   planner.find_voice("goal")->set_enabled(false);
   const Evaluation& off = planner.evaluate(f.ctx({5.0, 1.0}), cfg.model.initial);
-  for (size_t k = 0; k < 9; ++k) EXPECT_DOUBLE_EQ(off.weighted[k][0], 0.0);
+  for (size_t k = 0; k < 9; ++k) EXPECT_DOUBLE_EQ(off.weighted(k, 0), 0.0);
 }
 
 }  // namespace

@@ -14,13 +14,30 @@
 
 namespace aif {
 
-// Scores of one planning step. raw[k][m] = J_m(pi_k); weighted[k][m] = w_m J_m(pi_k) (0 for a
-// disabled voice); total[k] = sum_m weighted[k][m].
+// Scores of one planning step, candidates x voices, row-major (one contiguous block each, so
+// the viewer and the Python bindings can show them without copying).
+// raw(k, m) = J_m(pi_k); weighted(k, m) = w_m J_m(pi_k) (0 for a disabled voice);
+// total[k] = sum_m weighted(k, m).
 struct Evaluation {
-  std::vector<std::vector<double>> raw;
-  std::vector<std::vector<double>> weighted;
-  std::vector<double> total;
+  size_t candidates = 0;
+  size_t voices = 0;
+  std::vector<double> raw_scores;       // candidates * voices
+  std::vector<double> weighted_scores;  // candidates * voices
+  std::vector<double> total;            // candidates
   int best = 0;  // argmin total (first on ties: the library order decides)
+
+  double raw(size_t k, size_t m) const { return raw_scores[k * voices + m]; }
+  double weighted(size_t k, size_t m) const { return weighted_scores[k * voices + m]; }
+  // One candidate's row.
+  const double* raw_row(size_t k) const { return raw_scores.data() + k * voices; }
+  const double* weighted_row(size_t k) const { return weighted_scores.data() + k * voices; }
+  void resize(size_t k, size_t m) {
+    candidates = k;
+    voices = m;
+    raw_scores.assign(k * m, 0.0);
+    weighted_scores.assign(k * m, 0.0);
+    total.assign(k, 0.0);
+  }
 };
 
 class Planner {

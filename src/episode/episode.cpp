@@ -285,7 +285,7 @@ Command Episode::plan(StepRecord& rec) {
   rec.primitive = d.primitive;
   rec.policy = planner_.primitives()[k].name;
   rec.commitment = to_string(d.reason);
-  rec.voice_terms = e.weighted[k];
+  rec.voice_terms.assign(e.weighted_row(k), e.weighted_row(k) + e.voices);
   rec.total = e.total[k];
   return planner_.primitives()[k].command;
 }

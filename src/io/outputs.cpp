@@ -129,8 +129,8 @@ void append_candidates_csv_rows(std::string& o, const StepRecord& r, const Plann
     o += planner.primitives()[k].name; o += ',';
     append_double(o, planner.primitives()[k].command.v); o += ',';
     append_double(o, planner.primitives()[k].command.omega);
-    for (double x : e.raw[k]) { o += ','; append_double(o, x); }
-    for (double x : e.weighted[k]) { o += ','; append_double(o, x); }
+    for (size_t m = 0; m < e.voices; ++m) { o += ','; append_double(o, e.raw(k, m)); }
+    for (size_t m = 0; m < e.voices; ++m) { o += ','; append_double(o, e.weighted(k, m)); }
     o += ',';
     append_double(o, e.total[k]);
     o += static_cast<int>(k) == r.primitive ? ",1\n" : ",0\n";

@@ -13,7 +13,7 @@ CommitmentDecision commit(CommitmentState& st, const Evaluation& e, const Commit
   if (st.current < 0 || st.remaining <= 0) return choose(CommitmentReason::kNew);
   const auto cur = static_cast<size_t>(st.current);
   const bool unsafe =
-      safety_index >= 0 && e.raw[cur][static_cast<size_t>(safety_index)] > cfg.unsafe_safety;
+      safety_index >= 0 && e.raw(cur, static_cast<size_t>(safety_index)) > cfg.unsafe_safety;
   if (unsafe && best != st.current) return choose(CommitmentReason::kUnsafe);
   if (e.total[static_cast<size_t>(best)] < e.total[cur] - cfg.margin)
     return choose(CommitmentReason::kBetter);

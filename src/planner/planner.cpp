@@ -42,22 +42,19 @@ Voice* Planner::find_voice(const std::string& name) {
 const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionParams& model) {
   const size_t nk = primitives_.size(), nm = voices_.size();
   Evaluation& e = evaluation_;
-  e.raw.resize(nk);
-  e.weighted.resize(nk);
-  e.total.assign(nk, 0.0);
+  e.resize(nk, nm);
   for (auto& v : voices_)
     if (v->enabled()) v->prepare(ctx);
   for (size_t k = 0; k < nk; ++k) {
     Rollout& r = rollouts_[k];
     roll_out(r, model, ctx.belief.mu, primitives_[k].command, horizon_, dt_, drag_floor_);
-    e.raw[k].assign(nm, 0.0);
-    e.weighted[k].assign(nm, 0.0);
     for (size_t m = 0; m < nm; ++m) {
       const Voice& v = *voices_[m];
       if (!v.enabled()) continue;
-      e.raw[k][m] = v.score(r, ctx);
-      e.weighted[k][m] = v.weight() * e.raw[k][m];
-      e.total[k] += e.weighted[k][m];
+      const double raw = v.score(r, ctx);
+      e.raw_scores[k * nm + m] = raw;
+      e.weighted_scores[k * nm + m] = v.weight() * raw;
+      e.total[k] += v.weight() * raw;
     }
   }
   e.best = 0;
