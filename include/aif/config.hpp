@@ -210,6 +210,24 @@ struct ControllerConfig {
   double reactive_slow_range = 2.0;        // ... from full speed at stop + slow range (m)
 };
 
+// Faults injected into the world to test robustness (issue "trust it"); all off by default.
+// A step of -1 disables a one-off fault. Random draws come from the episode's own fault stream.
+struct FaultsConfig {
+  double ray_noise_sigma = 0.0;     // Gaussian noise added to every range (m)
+  double ray_dropout = 0.0;         // probability that a ray returns max range (-)
+  double actuator_noise_v = 0.0;    // Gaussian noise added to v_cmd before the clip (-)
+  double actuator_noise_omega = 0.0;  // ... and to omega_cmd (-)
+  int plant_change_step = -1;       // at this step the plant changes (e.g. carpet): ...
+  double plant_change_a_v = 1.0;    // ... a_v is multiplied by this (-)
+  double plant_change_b_v = 1.0;    // ... b_v is multiplied by this (-)
+  int object_move_step = -1;        // at this step (before pickup) the object is moved ...
+  double object_move_distance = 1.0;  // ... this far, in a random free direction (m)
+  int kidnap_step = -1;             // at this step the robot is displaced ...
+  double kidnap_distance = 1.0;     // ... this far, in a random free direction (m)
+  int slip_step = -1;               // a held object slips out of the gripper at this step, or
+                                    // at the first later step at which it is held
+};
+
 struct TaskConfig {
   double goal_radius = 0.40;   // success radius around home (m), sec 2 / 13
   int max_steps = 3000;        // step cap of an episode (ours)
@@ -253,6 +271,7 @@ struct Config {
   GraspConfig grasp;
   PostPickupConfig post_pickup;
   ControllerConfig controller;
+  FaultsConfig faults;
   TaskConfig task;
   ObjectConfig object;
   PrimitivesConfig primitives;

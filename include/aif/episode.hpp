@@ -54,6 +54,13 @@ struct CalibrationReport {
   int blocked = 0;              // rollout steps that hit geometry (not used)
 };
 
+// A one-off fault that happened (faults.* in the config).
+struct FaultEvent {
+  int step = 0;
+  std::string kind;  // plant_change | object_move | kidnap | slip
+  Vec2 where;        // new object / robot position (object_move, kidnap, slip)
+};
+
 struct EpisodeSummary {
   bool success = false;
   std::string reason;           // "success" | "step_cap" | "running"
@@ -69,6 +76,8 @@ struct EpisodeSummary {
   Vec2 home, object_start;
   double start_heading = 0.0;
   MotionParams plant, model_initial, model_calibrated, model_final;
+  MotionParams plant_final;         // differs from plant after a faults.plant_change
+  std::vector<FaultEvent> faults;
   bool calibrated = false;
   CalibrationReport calibration;
   MapScore map;
@@ -138,6 +147,12 @@ class Episode {
   Command plan_random(StepRecord& rec);
   void on_grasp_event(GraspEvent event);
   void place_object();
+  void apply_scheduled_faults();
+  void perturb_ranges();
+  Command perturb_command(Command u);
+  // A position `distance` away from `from` in a random direction, clear of walls and boxes by
+  // `clearance`; nullopt if 64 directions fail.
+  std::optional<Vec2> random_free_position(Vec2 from, double distance, double clearance);
 
   Config config_;
   Scene scene_;
@@ -153,6 +168,8 @@ class Episode {
   Planner planner_;
   enum class ControllerKind { kActiveInference, kReactive, kRandom } controller_;
   Rng decision_rng_;  // the random baseline's own stream
+  Rng fault_rng_;     // fault injection's own stream (faults never perturb other draws)
+  MotionParams plant_params_;  // the true plant now (faults.plant_change alters it)
   int safety_index_ = -1;
   CommitmentState commitment_;
   ProgressMonitor progress_;

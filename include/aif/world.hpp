@@ -50,6 +50,9 @@ class World {
   // Repositions the robot's kinematic bodies: base at `pose`, arm extension (m, 0 = retracted),
   // inner gap between the fingers (m). A held object is moved with the tip.
   void set_robot(const Pose2& pose, double arm_extension, double finger_gap);
+  // Moves the robot's bodies without sweeping through the space between (a kidnapping): no
+  // velocity is derived from the jump, so nothing on the way is pushed.
+  void teleport_robot(const Pose2& pose, double arm_extension, double finger_gap);
 
   // Advances the dynamics by one control step (world.dt, in world.substeps substeps).
   void step_physics();

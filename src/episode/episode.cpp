@@ -1,5 +1,6 @@
 #include "aif/episode.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "aif/controllers/reactive.hpp"
@@ -57,6 +58,8 @@ Episode::Episode(const Config& config, const Scene& scene, uint64_t seed)
                   : config.controller.kind == "random" ? ControllerKind::kRandom
                                                        : ControllerKind::kActiveInference),
       decision_rng_(seed ^ 0x6A09E667F3BCC909ull),
+      fault_rng_(seed ^ 0xBB67AE8584CAA73Bull),
+      plant_params_(config.plant.params),
       grasp_(make_grasp_routine(config.grasp)),
       true_map_(true_occupancy(scene, belief_.grid)) {
   plant_ = PlanarState{start_.home.x, start_.home.y, start_.heading, 0.0, 0.0};
@@ -71,6 +74,7 @@ Episode::Episode(const Config& config, const Scene& scene, uint64_t seed)
   summary_.object_start = start_.object;
   summary_.start_heading = start_.heading;
   summary_.plant = config.plant.params;
+  summary_.plant_final = config.plant.params;
   summary_.model_initial = model_;
   summary_.model_calibrated = model_;
 }
@@ -145,9 +149,12 @@ const StepRecord& Episode::advance(const External* external, bool routines) {
   rec.voice_terms.clear();
   rec.total = 0.0;
 
+  apply_scheduled_faults();
+
   // 1-2. Observe: rays from the Bullet world, goal from the task wrapper (sec 5).
   const Vec2 goal = this->goal();
   world_.cast_rays(plant_.pose(), ray_fan_.angles, config_.sensing.range, observation_.ranges);
+  perturb_ranges();
   complete_observation(observation_, config_.sensing, plant_, goal);
   rec.goal = goal;
   rec.goal_distance = observation_.goal_distance;
@@ -170,7 +177,8 @@ const StepRecord& Episode::advance(const External* external, bool routines) {
 
   // 7. Act: the plant (sec 4.1), accepted only if Bullet finds the motion free (sec 4.2).
   const PlantConfig& pc = config_.plant;
-  const PlanarState proposed = motion_step(pc.params, plant_, u, dt, pc.drag_floor);
+  const Command applied = perturb_command(u);
+  const PlanarState proposed = motion_step(plant_params_, plant_, applied, dt, pc.drag_floor);
   const bool blocked = world_.motion_blocked(plant_.pose(), proposed.pose());
   const PlanarState next =
       blocked ? blocked_step(plant_, proposed, pc.blocked_v_factor, pc.blocked_omega_factor)
@@ -306,6 +314,86 @@ void Episode::on_grasp_event(GraspEvent event) {
     case GraspEvent::kMissed:
     case GraspEvent::kNone:
       break;
+  }
+}
+
+void Episode::perturb_ranges() {
+  const FaultsConfig& f = config_.faults;
+  if (f.ray_noise_sigma <= 0.0 && f.ray_dropout <= 0.0) return;
+  const double range = config_.sensing.range;
+  for (double& d : observation_.ranges) {
+    if (f.ray_dropout > 0.0 && fault_rng_.uniform01() < f.ray_dropout) {
+      d = range;
+      continue;
+    }
+    if (f.ray_noise_sigma > 0.0) d = clip(d + f.ray_noise_sigma * fault_rng_.normal(), 0.0, range);
+  }
+}
+
+Command Episode::perturb_command(Command u) {
+  const FaultsConfig& f = config_.faults;
+  if (f.actuator_noise_v <= 0.0 && f.actuator_noise_omega <= 0.0) return u;
+  // The agent believes it sent `u` (its model adapts on that); the plant gets the noisy one.
+  if (f.actuator_noise_v > 0.0) u.v += f.actuator_noise_v * fault_rng_.normal();
+  if (f.actuator_noise_omega > 0.0) u.omega += f.actuator_noise_omega * fault_rng_.normal();
+  return clip_command(u, config_.plant.v_cmd_max, config_.plant.omega_cmd_max);
+}
+
+std::optional<Vec2> Episode::random_free_position(Vec2 from, double distance, double clearance) {
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    const double a = fault_rng_.uniform(-kPi, kPi);
+    const Vec2 p{from.x + distance * std::cos(a), from.y + distance * std::sin(a)};
+    if (position_clear(scene_, p, clearance)) return p;
+  }
+  return std::nullopt;
+}
+
+void Episode::apply_scheduled_faults() {
+  const FaultsConfig& f = config_.faults;
+  auto record = [&](const char* kind, Vec2 where) {
+    summary_.faults.push_back(FaultEvent{step_, kind, where});
+  };
+  if (step_ == f.plant_change_step) {
+    plant_params_.a_v *= f.plant_change_a_v;
+    plant_params_.b_v *= f.plant_change_b_v;
+    summary_.plant_final = plant_params_;
+    record("plant_change", {plant_.x, plant_.y});
+  }
+  if (step_ == f.object_move_step && !has_object_ && !grasp_.active()) {
+    const ObjectPose o = world_.object_pose();
+    if (auto p = random_free_position({o.x, o.y}, f.object_move_distance,
+                                      0.5 * config_.object.size + 0.05)) {
+      world_.teleport_object(*p);
+      record("object_move", *p);
+    }
+  }
+  if (step_ == f.kidnap_step) {
+    if (auto p = random_free_position({plant_.x, plant_.y}, f.kidnap_distance,
+                                      config_.robot.radius + 0.05)) {
+      plant_.x = p->x;
+      plant_.y = p->y;
+      plant_.v = plant_.omega = 0.0;
+      world_.teleport_robot(plant_.pose(), grasp_.arm_extension, grasp_.finger_gap);
+      reset_progress(progress_);
+      commitment_ = CommitmentState{};
+      escape_ = EscapeRoutine{};
+      record("kidnap", *p);
+    }
+  }
+  // The slip happens at slip_step, or, if the object is not held then, as soon as it is.
+  const bool slipped_before = std::any_of(summary_.faults.begin(), summary_.faults.end(),
+                                          [](const FaultEvent& e) { return e.kind == "slip"; });
+  if (f.slip_step >= 0 && step_ >= f.slip_step && has_object_ && !grasp_.active() &&
+      !slipped_before) {
+    // The object drops where the gripper holds it; the agent has to go back for it.
+    world_.release_object();
+    has_object_ = false;
+    grasp_ = make_grasp_routine(config_.grasp);
+    post_pickup_ = PostPickupRoutine{};
+    reset_progress(progress_);
+    commitment_ = CommitmentState{};
+    const ObjectPose o = world_.object_pose();
+    record("slip", {o.x, o.y});
   }
 }
 

@@ -163,9 +163,17 @@ nlohmann::ordered_json summary_to_json(const EpisodeSummary& s, double wall_time
   j["model_initial"] = params_to_json(s.model_initial);
   j["model_calibrated"] = params_to_json(s.model_calibrated);
   j["model_final"] = params_to_json(s.model_final);
+  // The final model is judged against the plant as it is at the end (a fault may change it).
   j["model_error"] = {{"initial", params_distance(s.model_initial, s.plant)},
                       {"calibrated", params_distance(s.model_calibrated, s.plant)},
-                      {"final", params_distance(s.model_final, s.plant)}};
+                      {"final", params_distance(s.model_final, s.plant_final)}};
+  if (!s.faults.empty()) {
+    j["plant_final"] = params_to_json(s.plant_final);
+    nlohmann::ordered_json events = nlohmann::ordered_json::array();
+    for (const FaultEvent& f : s.faults)
+      events.push_back({{"step", f.step}, {"kind", f.kind}, {"x", f.where.x}, {"y", f.where.y}});
+    j["faults"] = events;
+  }
   j["calibration"] = {{"enabled", s.calibrated},
                       {"transitions", s.calibration.transitions},
                       {"blocked", s.calibration.blocked}};

@@ -415,6 +415,15 @@ bool World::Impl::dynamics_idle() const {
   return true;
 }
 
+void World::teleport_robot(const Pose2& pose, double arm_extension, double finger_gap) {
+  Impl& w = *impl_;
+  w.robot_target = RobotPlacement{pose, arm_extension, finger_gap};
+  w.place_robot(w.robot_target, true);
+  w.robot_now = w.robot_target;
+  w.robot_placed = true;
+  if (w.held) w.place_held_object(w.robot_target);
+}
+
 void World::step_physics() {
   Impl& w = *impl_;
   if (w.dynamics_idle()) {

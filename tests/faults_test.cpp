@@ -1,0 +1,87 @@
+// Faults the agent must survive (faults.* in the config): at a moderate level each, at least 90
+// of 100 seeds on the default room succeed, every fault actually fires, and no run goes NaN.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "aif/episode.hpp"
+#include "aif/model.hpp"
+
+namespace aif {
+namespace {
+
+struct FaultCase {
+  const char* name;
+  std::function<void(FaultsConfig&)> set;
+  const char* event;  // the one-off event that must fire, or nullptr for continuous faults
+};
+
+// The documented moderate levels (README, "Faults").
+const FaultCase kCases[] = {
+    {"ray_noise", [](FaultsConfig& f) { f.ray_noise_sigma = 0.05; }, nullptr},
+    {"ray_dropout", [](FaultsConfig& f) { f.ray_dropout = 0.10; }, nullptr},
+    {"actuator_noise", [](FaultsConfig& f) { f.actuator_noise_v = f.actuator_noise_omega = 0.2; }, nullptr},
+    {"plant_change", [](FaultsConfig& f) { f.plant_change_step = 100; f.plant_change_a_v = 0.9; f.plant_change_b_v = 0.7; }, "plant_change"},
+    {"object_move", [](FaultsConfig& f) { f.object_move_step = 20; f.object_move_distance = 1.0; }, "object_move"},
+    {"kidnap", [](FaultsConfig& f) { f.kidnap_step = 100; f.kidnap_distance = 1.0; }, "kidnap"},
+    {"slip", [](FaultsConfig& f) { f.slip_step = 0; }, "slip"},
+};
+
+bool finite_state(const PlanarState& s) {
+  return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.theta) && std::isfinite(s.v) &&
+         std::isfinite(s.omega);
+}
+
+class Faults : public ::testing::TestWithParam<FaultCase> {};
+
+TEST_P(Faults, NinetyOfHundredSeedsStillSucceed) {
+  const FaultCase& fc = GetParam();
+  Config cfg;
+  fc.set(cfg.faults);
+  int successes = 0, fired = 0;
+  for (uint64_t seed = 0; seed < 100; ++seed) {
+    Episode e(cfg, default_scene(), seed);
+    e.calibrate();
+    while (!e.done()) {
+      e.step();
+      ASSERT_TRUE(finite_state(e.plant_state())) << fc.name << " seed " << seed;
+    }
+    const EpisodeSummary s = e.summary();
+    successes += s.success ? 1 : 0;
+    for (const FaultEvent& ev : s.faults) fired += fc.event && ev.kind == fc.event ? 1 : 0;
+    if (fc.event && std::string(fc.event) == "slip") EXPECT_LE(s.faults.size(), 1u);
+  }
+  EXPECT_GE(successes, 90) << fc.name;
+  if (fc.event) EXPECT_GE(fired, 95) << fc.name << ": the fault must actually happen";
+  RecordProperty("successes", successes);
+  std::printf("[ fault    ] %-15s %d/100 succeed\n", fc.name, successes);
+}
+
+INSTANTIATE_TEST_SUITE_P(Moderate, Faults, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<FaultCase>& i) { return i.param.name; });
+
+TEST(FaultsOff, DefaultsInjectNothing) {
+  const Config cfg;
+  Episode e(cfg, default_scene(), 3);
+  e.run();
+  EXPECT_TRUE(e.summary().faults.empty());
+}
+
+TEST(FaultsModel, LearnedModelTracksAPlantChange) {
+  Config cfg;
+  cfg.faults.plant_change_step = 50;
+  cfg.faults.plant_change_a_v = 0.9;
+  cfg.faults.plant_change_b_v = 0.7;
+  Episode e(cfg, default_scene(), 5);
+  e.run();
+  const EpisodeSummary s = e.summary();
+  ASSERT_FALSE(s.faults.empty());
+  // Judged against the new plant, the model ends closer than the calibrated one was.
+  EXPECT_LT(params_distance(s.model_final, s.plant_final),
+            params_distance(s.model_calibrated, s.plant_final));
+}
+
+}  // namespace
+}  // namespace aif
