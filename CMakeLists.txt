@@ -10,6 +10,7 @@ endif()
 
 option(AIF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AIF_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(AIF_BUILD_PYTHON "Build the Python module aif (pybind11; skipped when pybind11 is missing)" ON)
 
 # Bullet from Debian (libbullet-dev). CMake's FindBullet locates the double-free single
 # precision build that PyBullet also uses by default.
@@ -19,6 +20,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 file(GLOB_RECURSE AIF_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER AIF_LIB_SOURCES EXCLUDE REGEX "/src/render/")  # its own target, below
 add_library(aiflib STATIC ${AIF_LIB_SOURCES})
 set_target_properties(aiflib PROPERTIES OUTPUT_NAME aif POSITION_INDEPENDENT_CODE ON)
 target_include_directories(aiflib PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
@@ -26,9 +28,34 @@ target_include_directories(aiflib SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(aiflib PUBLIC ${BULLET_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(aiflib PRIVATE -Wall -Wextra -Wpedantic)
 
+# Figures (topdown.png/svg of `aif run`) are drawn with cairo (libcairo2-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(aiflib PRIVATE PkgConfig::CAIRO)
+# `aif eval` runs episodes on worker threads (src/eval/runner.cpp); its plots use cairo too.
+find_package(Threads REQUIRED)
+target_link_libraries(aiflib PUBLIC Threads::Threads)
+
+# The renderer of `aif view` and `aif render`: OpenGL 3.3 core through GLVND (libopengl-dev),
+# EGL for offscreen frames (libegl-dev + Mesa), the Dear ImGui panel (libimgui-dev: the library
+# with its GLFW and OpenGL3 backends), PNG frames through libpng; the window through GLFW.
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(glfw3 3.3 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+file(GLOB AIF_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/*.cpp)
+add_library(aifrender STATIC ${AIF_RENDER_SOURCES})
+target_include_directories(aifrender PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(aifrender PUBLIC aiflib OpenGL::OpenGL OpenGL::EGL PkgConfig::IMGUI PNG::PNG
+                      Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_options(aifrender PRIVATE -Wall -Wextra)
+
 file(GLOB AIF_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/aif/*.cpp)
 add_executable(aif ${AIF_APP_SOURCES})
 target_link_libraries(aif PRIVATE aiflib CLI11::CLI11)
+target_link_libraries(aif PRIVATE aifrender glfw)
 target_include_directories(aif PRIVATE ${CMAKE_SOURCE_DIR}/apps/aif)
 target_compile_options(aif PRIVATE -Wall -Wextra)
 # The CLI lives at build/aif, as the README promises.
@@ -38,9 +65,16 @@ if(AIF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(AIF_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(AIF_BUILD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_subdirectory(bench)
+    # bench/render_bench.cpp measures the renderer's frame cost.
+    if(TARGET aif_bench)
+      target_link_libraries(aif_bench PRIVATE aifrender)
+    endif()
   endif()
 endif()

@@ -1,11 +1,22 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the build and the tests need (idempotent; needs root or sudo).
+# Installs the Debian 12 packages the build and the tests need, or the packages named as
+# arguments (idempotent; needs root or sudo).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libbullet-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
+  # Python module and its tests (issue 6), for the system python3
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  # renderer, viewer, video and figures (issue 3): OpenGL/EGL through GLVND and Mesa (llvmpipe),
+  # GLFW + Dear ImGui, cairo, libpng, ffmpeg; Xvfb for the viewer's screenshot test
+  libgl-dev libopengl-dev libegl-dev libgles-dev libegl1-mesa-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0
+  libglfw3-dev libimgui-dev libcairo2-dev libpng-dev ffmpeg xvfb xauth
+  # evaluation (issue 4): plots with cairo (above); the Slurm sweep test's one-node cluster
+  slurmctld slurmd slurm-client munge
 )
+# Extra packages for one job (e.g. scripts/fuzz.sh asks for clang) come as arguments.
+if [ $# -gt 0 ]; then packages=("$@"); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

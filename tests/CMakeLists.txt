@@ -5,6 +5,8 @@ include(GoogleTest)
 file(GLOB AIF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(aif_tests ${AIF_TEST_SOURCES})
 target_link_libraries(aif_tests PRIVATE aiflib GTest::gtest GTest::gtest_main)
+# render_*_test.cpp and topdown_test.cpp: the renderer, EGL and PNG reading.
+target_link_libraries(aif_tests PRIVATE aifrender)
 target_include_directories(aif_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(aif_tests SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 # Tests that run the CLI find it and the repository's data through these.
@@ -12,4 +14,11 @@ target_compile_definitions(aif_tests PRIVATE
   AIF_CLI_PATH="$<TARGET_FILE:aif>"
   AIF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(aif_tests aif)
-gtest_discover_tests(aif_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# GTEST_SKIP()ed cases (no display server for the viewer test, say) show as skipped, not passed.
+gtest_discover_tests(aif_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+                     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# A one-node Slurm cluster on localhost runs a 4-task array sweep and its merge, which must
+# equal the unsharded run (skipped, exit 77, where Slurm or munge cannot start).
+add_test(NAME slurm_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:aif>)
+set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

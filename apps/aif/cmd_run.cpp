@@ -11,6 +11,7 @@
 #include "aif/error.hpp"
 #include "aif/model.hpp"
 #include "aif/outputs.hpp"
+#include "aif/topdown.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 
@@ -51,12 +52,14 @@ int run(const RunOptions& o) {
   if (config.calibration.enabled) episode.calibrate();
 
   std::string steps = steps_csv_header(episode.planner());
+  TopdownPath topdown;
   std::string candidates;
   if (o.log_candidates) candidates = candidates_csv_header(episode.planner());
   auto last_print = t0;
   while (!episode.done()) {
     const StepRecord& r = episode.step();
     append_steps_csv_row(steps, r, episode.planner());
+    topdown.add(r);
     if (o.log_candidates) append_candidates_csv_rows(candidates, r, episode.planner());
     if (live) {
       const auto now = std::chrono::steady_clock::now();
@@ -80,6 +83,8 @@ int run(const RunOptions& o) {
   put("steps.csv", steps);
   if (o.log_candidates) put("candidates.csv", candidates);
   write_maps(o.out, episode.belief());
+  topdown.finish(episode);
+  write_topdown(o.out, episode, s, topdown);  // topdown.png, topdown.svg
   put("summary.json", summary_to_json(s, wall).dump(2) + "\n");
 
   if (!o.quiet) {

@@ -1,4 +1,5 @@
-// aif scene default | aif scene check FILE: print the built-in room, or validate a scene file.
+// aif scene default | aif scene check FILE | aif scene random: print the built-in room, validate a
+// scene file, or print a procedural room.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -24,7 +25,9 @@ Action register_scene(CLI::App& app) {
   CLI::App* check = cmd->add_subcommand("check", "validate a scene file against the config");
   check->add_option("file", o->check_path, "scene YAML file")->required();
   add_config_options(*check, o->common);
-  return [o, def, check] {
+  const Action random = register_scene_random(*cmd);  // aif scene random (cmd_scene_random.cpp)
+  return [o, def, check, random] {
+    if (const int status = random(); status >= 0) return status;
     if (def->parsed()) {
       std::fputs(scene_to_yaml(default_scene()).c_str(), stdout);
       return 0;

@@ -13,5 +13,12 @@ Action register_run(CLI::App& app);
 Action register_config(CLI::App& app);
 Action register_scene(CLI::App& app);
 Action register_bench(CLI::App& app);
+Action register_soak(CLI::App& app);    // cmd_soak.cpp (memory over a million steps)
+Action register_view(CLI::App& app);    // cmd_view.cpp (window)
+Action register_render(CLI::App& app);  // cmd_render.cpp (offscreen video)
+Action register_eval(CLI::App& app);    // cmd_eval.cpp (many episodes)
+Action register_report(CLI::App& app);  // cmd_report.cpp (tables and plots)
+// `aif scene random` under the scene command; its action returns -1 unless it was parsed.
+Action register_scene_random(CLI::App& scene);  // cmd_scene_random.cpp
 
 }  // namespace aif::cli

@@ -21,6 +21,11 @@ int main(int argc, char** argv) {
   add(aif::cli::register_config);
   add(aif::cli::register_scene);
   add(aif::cli::register_bench);
+  add(aif::cli::register_soak);
+  add(aif::cli::register_view);
+  add(aif::cli::register_render);
+  add(aif::cli::register_eval);
+  add(aif::cli::register_report);
 
   try {
     app.parse(argc, argv);

@@ -13,6 +13,9 @@ namespace aif {
 // Unknown keys, wrong types and out-of-range values throw InputError.
 void load_config_file(const std::string& path, Config& config);
 
+// The same for YAML text; `source` names it in error messages.
+void parse_config_yaml(const std::string& text, const std::string& source, Config& config);
+
 // Overrides one entry from "key.path=value" (value parsed as YAML, e.g. "1.5", "true", "[1,0]").
 void apply_config_override(const std::string& assignment, Config& config);
 

@@ -130,6 +130,10 @@ class Episode {
   const GraspRoutine& grasp() const { return grasp_; }
   const EscapeRoutine& escape() const { return escape_; }
   const CommitmentState& commitment() const { return commitment_; }
+  const PostPickupRoutine& post_pickup() const { return post_pickup_; }
+  // The true plant now (config.plant.params until a faults.plant_change).
+  const MotionParams& plant_params() const { return plant_params_; }
+  const std::string& reason() const { return summary_.reason; }
   bool has_object() const { return has_object_; }
   Vec2 home() const { return start_.home; }
   Vec2 goal() const;

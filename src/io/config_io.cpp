@@ -531,14 +531,18 @@ std::string trim(std::string_view s) {
 }  // namespace
 
 void load_config_file(const std::string& path, Config& config) {
-  const YAML::Node root = io::parse_yaml(io::read_text_file(path), path);
+  parse_config_yaml(io::read_text_file(path), path, config);
+}
+
+void parse_config_yaml(const std::string& text, const std::string& source, Config& config) {
+  const YAML::Node root = io::parse_yaml(text, source);
   if (root.IsNull()) return;  // empty or comment-only file: nothing to override
   if (!root.IsMap())
-    throw InputError(path + ": expected a map of config sections, got " + io::describe(root));
+    throw InputError(source + ": expected a map of config sections, got " + io::describe(root));
   // Assign into a copy so a bad file leaves `config` untouched.
   Config updated = config;
   std::set<std::string> seen;
-  read_map(root, "", updated, path + ": ", seen);
+  read_map(root, "", updated, source + ": ", seen);
   config = updated;
 }
 

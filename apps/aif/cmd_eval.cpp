@@ -1,0 +1,177 @@
+// aif eval: many episodes in parallel (default room, procedural rooms or a folder of scenes),
+// for one controller and ablation, sharded and resumable; episodes.jsonl + summary.json.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "aif/config_io.hpp"
+#include "aif/error.hpp"
+#include "aif/eval/runner.hpp"
+#include "aif/eval/summary.hpp"
+#include "commands.hpp"
+#include "common.hpp"
+#include "random_scene_options.hpp"
+
+namespace aif::cli {
+
+namespace {
+
+struct EvalCliOptions {
+  CommonOptions common;  // --config, --set (the seed is --seed below)
+  RandomSceneOptions room;
+  int episodes = -1;
+  std::string scenes = "default";
+  uint64_t seed = 0;
+  int jobs = 0;
+  std::string controller;
+  std::string out = "out/eval";
+  std::string shard = "1/1";
+  bool resume = false;
+  std::string ablate;
+  bool no_adapt = false;
+  bool no_calibrate = false;
+  int max_steps = -1;
+  std::string label;
+  bool quiet = false;
+};
+
+const char* const kVoices[] = {"goal", "safety", "epistemic", "efficiency", "memory"};
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string clock(double s) {
+  if (!(s >= 0.0) || s > 359999.0) return "--:--";
+  const int t = static_cast<int>(s + 0.5);
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%d:%02d:%02d", t / 3600, t / 60 % 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%d:%02d", t / 60, t % 60);
+  return buf;
+}
+
+// "[########------] 523/1000  52%  41.3 ep/s  ETA 0:11  success 95.0%", redrawn in place.
+void draw_progress(const eval::Progress& p, bool final) {
+  const int width = 28;
+  const double f = p.total > 0 ? static_cast<double>(p.done) / p.total : 1.0;
+  const int fill = static_cast<int>(f * width);
+  std::string bar(static_cast<size_t>(fill), '#');
+  bar += std::string(static_cast<size_t>(width - fill), '-');
+  const int fresh = p.done - p.resumed;
+  const double rate = p.elapsed_s > 0.0 ? fresh / p.elapsed_s : 0.0;
+  const double eta = rate > 0.0 ? (p.total - p.done) / rate : -1.0;
+  std::fprintf(stderr, "\r  eval [%s] %d/%d %3d%%  %.1f ep/s  %s %s  success %.1f%%   ", bar.c_str(),
+               p.done, p.total, static_cast<int>(100.0 * f), rate, final ? "took" : "ETA",
+               clock(final ? p.elapsed_s : eta).c_str(), p.done > 0 ? 100.0 * p.successes / p.done : 0.0);
+  if (final) std::fprintf(stderr, "\n");
+}
+
+int run(const EvalCliOptions& o) {
+  eval::EvalSpec spec;
+  Config config;
+  if (!o.common.config_path.empty()) load_config_file(o.common.config_path, config);
+  nlohmann::ordered_json choices;
+  // The choices of this command line, in the order they apply: controller, ablations, --set.
+  if (!o.controller.empty()) {
+    if (o.controller != "aif" && o.controller != "reactive" && o.controller != "random")
+      throw InputError("--controller " + o.controller + ": expected aif, reactive or random");
+    config.controller.kind = o.controller;
+  }
+  std::string label = config.controller.kind;
+  std::vector<std::string> ablated;
+  for (const std::string& v : split_list(o.ablate)) {
+    if (std::find(std::begin(kVoices), std::end(kVoices), v) == std::end(kVoices))
+      throw InputError("--ablate " + o.ablate + ": " + v +
+                       ": expected voice names from goal, safety, epistemic, efficiency, memory");
+    apply_config_override("voices." + v + ".enabled=false", config);
+    ablated.push_back(v);
+    label += " -" + v;
+  }
+  if (o.no_adapt) {
+    config.model.adapt = false;
+    label += " -adapt";
+  }
+  if (o.no_calibrate) {
+    config.calibration.enabled = false;
+    label += " -calibrate";
+  }
+  if (o.max_steps >= 0) config.task.max_steps = o.max_steps;
+  for (const std::string& a : o.common.overrides) {
+    apply_config_override(a, config);
+    label += " " + a;
+  }
+  validate_config(config, o.common.config_path.empty() ? "config" : o.common.config_path);
+  choices["controller"] = config.controller.kind;
+  choices["ablate"] = ablated;
+  choices["adapt"] = config.model.adapt;
+  choices["calibrate"] = config.calibration.enabled;
+  choices["max_steps"] = config.task.max_steps;
+  choices["set"] = o.common.overrides;
+  choices["config_file"] = o.common.config_path;
+
+  spec.config = config;
+  spec.scenes = eval::load_scene_set(o.scenes, resolve_random_scene(o.room), config);
+  spec.episodes = o.episodes >= 0 ? o.episodes
+                  : spec.scenes.kind == eval::SceneSet::Kind::kFiles ? static_cast<int>(spec.scenes.scenes.size())
+                                                                      : 100;
+  spec.seed = o.seed;
+  spec.shard = eval::parse_shard(o.shard);
+  spec.label = o.label.empty() ? label : o.label;
+  spec.choices = choices;
+
+  eval::EvalOptions options;
+  options.out = o.out;
+  options.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  options.resume = o.resume;
+  const bool live = !o.quiet && ::isatty(STDERR_FILENO);
+  if (live) {
+    options.progress = [](const eval::Progress& p) { draw_progress(p, p.finished); };
+  }
+  const nlohmann::ordered_json summary = eval::run_eval(spec, options);
+  if (!o.quiet) {
+    std::fputs(eval::markdown_table({summary}).c_str(), stdout);
+    std::printf("episodes in %s/episodes.jsonl, summary in %s/summary.json\n", o.out.c_str(), o.out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+Action register_eval(CLI::App& app) {
+  auto o = std::make_shared<EvalCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "run many episodes in parallel and write episodes.jsonl and summary.json (means, 95% CIs, SPL)");
+  cmd->add_option("--episodes", o->episodes, "episodes in the run (default 100; with a folder: one per file)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--scenes", o->scenes, "default | random | a folder of scene files")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "run seed: episode i's seed and room come from it and i alone")
+      ->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "worker threads (default: the number of cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--controller", o->controller, "aif (the paper's agent) | reactive | random (default: the config's)");
+  cmd->add_option("--out", o->out, "run folder")->capture_default_str();
+  cmd->add_option("--shard", o->shard, "run only shard K of N: episodes i with i mod N = K - 1")
+      ->capture_default_str();
+  cmd->add_flag("--resume", o->resume, "keep the episodes already in --out and run the rest");
+  cmd->add_option("--ablate", o->ablate, "voices to switch off, e.g. epistemic,memory");
+  cmd->add_flag("--no-adapt", o->no_adapt, "no online model adaptation (sec 7.1)");
+  cmd->add_flag("--no-calibrate", o->no_calibrate, "no calibration phase (sec 7.2)");
+  cmd->add_option("--max-steps", o->max_steps, "step cap (overrides task.max_steps)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--label", o->label, "name of the run in tables and plots (default from the choices)");
+  cmd->add_flag("--quiet", o->quiet, "no progress bar and no summary table");
+  add_config_options(*cmd, o->common);
+  add_random_scene_options(*cmd, o->room);
+  return [o] { return run(*o); };
+}
+
+}  // namespace aif::cli

@@ -1,0 +1,205 @@
+// aif render: one episode rendered offscreen (EGL, no display), one frame per control step at
+// 30 fps, with the viewer's renderer and panel, encoded by ffmpeg or written as PNG frames.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "aif/error.hpp"
+#include "aif/render/camera.hpp"
+#include "aif/render/image_io.hpp"
+#include "aif/render/offscreen.hpp"
+#include "aif/render/panel.hpp"
+#include "aif/render/playback.hpp"
+#include "aif/render/renderer.hpp"
+#include "aif/render/video.hpp"
+#include "commands.hpp"
+#include "common.hpp"
+
+namespace aif::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct RenderOptions {
+  CommonOptions common;
+  std::string out;
+  std::string frames_dir;
+  int width = 960;  // keeps up with real time on llvmpipe (2 cores)
+  int height = 540;
+  std::string camera = "follow";
+  std::string map = "none";
+  int max_steps = -1;
+  int max_frames = -1;
+  double hold_s = 1.0;
+  int samples = 0;
+  bool no_panel = false;
+  bool no_calibrate = false;
+  bool quiet = false;
+};
+
+void ensure_parent_dir(const std::string& file, const char* option) {
+  namespace fs = std::filesystem;
+  const fs::path parent = fs::path(file).parent_path();
+  if (parent.empty()) return;
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent))
+    throw InputError(std::string(option) + " " + file + ": cannot create the folder " + parent.string());
+}
+
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+int render_episode(const RenderOptions& o) {
+  if (o.out.empty() && o.frames_dir.empty())
+    throw InputError("render: give --out FILE.mp4 and/or --frames-dir DIR");
+  if (o.width < 64 || o.height < 64 || o.width > 7680 || o.height > 4320)
+    throw InputError("--width/--height: expected 64..7680 x 64..4320 pixels");
+  if (!o.out.empty() && (o.width % 2 || o.height % 2))
+    throw InputError("--width/--height: the video needs even sizes");
+  const auto camera_mode = render::parse_camera_mode(o.camera);
+  if (!camera_mode) throw InputError("--camera " + o.camera + ": expected follow, orbit or top");
+  render::Overlays overlays;
+  const auto map = render::parse_floor_map(o.map);
+  if (!map) throw InputError("--map " + o.map + ": expected none, occupancy, uncertainty or visits");
+  overlays.map = *map;
+
+  Config config = resolve_config(o.common);
+  if (o.max_steps >= 0) config.task.max_steps = o.max_steps;
+  if (o.no_calibrate) config.calibration.enabled = false;
+  const Scene scene = resolve_scene(o.common, config);
+  if (!o.out.empty()) ensure_parent_dir(o.out, "--out");
+  if (!o.frames_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.frames_dir, ec);
+    if (ec || !std::filesystem::is_directory(o.frames_dir))
+      throw InputError("--frames-dir " + o.frames_dir + ": cannot create the folder");
+  }
+
+  try {
+    render::EglContext egl;
+    if (!o.quiet) std::fprintf(stderr, "aif render: %s\n", egl.description().c_str());
+    render::Framebuffer fb(o.width, o.height, o.samples);
+    render::Renderer renderer(config, scene);
+    std::unique_ptr<render::OffscreenImGui> imgui;
+    if (!o.no_panel) imgui = std::make_unique<render::OffscreenImGui>();
+    render::Playback play(config, scene, o.common.seed);
+    render::CameraRig camera(scene.width, scene.height);
+    camera.mode = *camera_mode;
+    camera.reset_follow(play.episode().plant_state().pose());
+
+    constexpr int kFps = 30;
+    const double frame_dt = 1.0 / kFps;
+    std::unique_ptr<render::VideoEncoder> video;
+    if (!o.out.empty()) video = std::make_unique<render::VideoEncoder>(o.out, o.width, o.height, kFps);
+
+    const render::Viewport vp = render::scene_viewport(o.width, o.height, !o.no_panel);
+    std::vector<uint8_t> rgb;
+    render::Image png;
+    int frames = 0, hold = 0;
+    const int hold_frames = static_cast<int>(o.hold_s * kFps + 0.5);
+    Clock::duration t_step{}, t_draw{}, t_read{}, t_out{};
+    const bool live = !o.quiet && ::isatty(STDERR_FILENO);
+    const auto t0 = Clock::now();
+    for (;;) {
+      if (o.max_frames >= 0 && frames >= o.max_frames) break;
+      // Frame k shows the world after k control steps; then the final state is held.
+      auto a = Clock::now();
+      if (frames > 0 && !play.step()) {
+        if (hold >= hold_frames) break;
+        ++hold;
+      }
+      auto b = Clock::now();
+      t_step += b - a;
+      camera.update(play.episode().plant_state().pose(), frame_dt);
+      fb.bind();
+      renderer.draw(play.frame(), overlays, camera.matrices(vp), vp);
+      if (imgui) {
+        imgui->new_frame(o.width, o.height, frame_dt);
+        render::draw_panel({play.episode(), play.history(), play.seed()}, o.width, o.height, nullptr);
+        imgui->render();
+      }
+      a = Clock::now();
+      t_draw += a - b;
+      fb.read_rgb(rgb);
+      b = Clock::now();
+      t_read += b - a;
+      if (video) video->write_frame(rgb);
+      if (!o.frames_dir.empty()) {
+        png.width = o.width;
+        png.height = o.height;
+        png.channels = 3;
+        png.pixels = rgb;
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05d.png", frames);
+        render::write_png_atomic((std::filesystem::path(o.frames_dir) / name).string(), png, 1);
+      }
+      t_out += Clock::now() - b;
+      ++frames;
+      if (live && frames % 30 == 0) {
+        const double el = seconds(Clock::now() - t0);
+        std::fprintf(stderr, "\r  frame %5d  step %5d  %5.1f fps", frames, play.episode().steps_taken(),
+                     frames / el);
+      }
+    }
+    const std::string codec = video ? video->codec() : "";
+    if (video) video->finish();
+    const double wall = seconds(Clock::now() - t0);
+    if (live) std::fprintf(stderr, "\n");
+    if (!o.quiet) {
+      const auto ms = [&](Clock::duration d) { return frames ? 1000.0 * seconds(d) / frames : 0.0; };
+      const EpisodeSummary s = play.episode().summary();
+      std::printf("%s after %d steps; %d frames at %dx%d (%s) in %.2f s: %.1f fps, %.2fx real time\n",
+                  s.success ? "success" : s.reason.c_str(), s.steps, frames, o.width, o.height,
+                  video ? codec.c_str() : "png", wall, wall > 0 ? frames / wall : 0.0,
+                  wall > 0 ? frames / wall / kFps : 0.0);
+      std::printf("  per frame: step %.2f ms, draw %.2f ms, read %.2f ms, %s %.2f ms\n", ms(t_step),
+                  ms(t_draw), ms(t_read), video ? "encode pipe" : "png", ms(t_out));
+      if (video) std::printf("  wrote %s\n", o.out.c_str());
+      if (!o.frames_dir.empty()) std::printf("  wrote %d frames to %s/\n", frames, o.frames_dir.c_str());
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aif render: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Action register_render(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "render one episode offscreen (EGL) to an mp4 through ffmpeg, or to PNG frames");
+  add_config_options(*cmd, o->common);
+  add_scene_options(*cmd, o->common);
+  cmd->add_option("--out", o->out, "video file (.mp4), one frame per control step at 30 fps");
+  cmd->add_option("--frames-dir", o->frames_dir, "write PNG frames frame_00000.png ... here");
+  cmd->add_option("--width", o->width, "frame width (px)")->capture_default_str();
+  cmd->add_option("--height", o->height, "frame height (px)")->capture_default_str();
+  cmd->add_option("--camera", o->camera, "follow | orbit | top")->capture_default_str();
+  cmd->add_option("--map", o->map, "belief map on the floor: none | occupancy | uncertainty | visits")
+      ->capture_default_str();
+  cmd->add_option("--max-steps", o->max_steps, "step cap (overrides task.max_steps)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--frames", o->max_frames, "stop after this many frames")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--hold", o->hold_s, "seconds the final state is held at the end")
+      ->check(CLI::Range(0.0, 60.0))
+      ->capture_default_str();
+  cmd->add_option("--samples", o->samples, "multisample anti-aliasing samples (0 = off)")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  cmd->add_flag("--no-panel", o->no_panel, "the 3D view only, without the side panel");
+  cmd->add_flag("--no-calibrate", o->no_calibrate, "skip the calibration phase (sec 7.2)");
+  cmd->add_flag("--quiet", o->quiet, "no progress and no summary");
+  return [o] { return render_episode(*o); };
+}
+
+}  // namespace aif::cli

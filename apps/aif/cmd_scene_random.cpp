@@ -1,0 +1,70 @@
+// aif scene random: a procedural room (include/aif/random_scene.hpp) as scene YAML, on stdout or
+// into --out FILE (written whole or not at all).
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "aif/outputs.hpp"
+#include "aif/random_scene.hpp"
+#include "aif/scene_io.hpp"
+#include "commands.hpp"
+#include "common.hpp"
+#include "random_scene_options.hpp"
+
+namespace aif::cli {
+
+namespace {
+
+struct SceneRandomOptions {
+  CommonOptions common;
+  RandomSceneOptions room;
+  uint64_t seed = 0;
+  std::string out;
+};
+
+// A comment that says how to make the same room again.
+std::string provenance(const SceneRandomOptions& o, const RandomSceneParams& p, const RandomSceneResult& r) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "# aif scene random --seed %llu --obstacles %d --clutter %s --min-gap %s --narrow-gaps %d"
+                " --narrow-gap %s --dead-ends %d --room-width %s --room-height %s --min-separation %s"
+                " --flush %s\n# drawn clutter %.4f, covered after placement; %d draw(s)\n",
+                static_cast<unsigned long long>(o.seed), p.obstacles,
+                o.room.clutter.empty() ? "0.12" : o.room.clutter.c_str(), format_double(p.min_gap).c_str(),
+                p.narrow_gaps, format_double(p.narrow_gap).c_str(), p.dead_ends,
+                format_double(p.width).c_str(), format_double(p.height).c_str(),
+                format_double(p.min_separation).c_str(), format_double(p.flush_fraction).c_str(), r.clutter,
+                r.attempts);
+  return buf;
+}
+
+}  // namespace
+
+Action register_scene_random(CLI::App& scene) {
+  auto o = std::make_shared<SceneRandomOptions>();
+  CLI::App* cmd = scene.add_subcommand(
+      "random", "print a procedural room (furniture of random size, place and yaw; home and object apart, "
+                "joined by a collision-free path)");
+  cmd->add_option("--seed", o->seed, "room seed: the same seed always gives the same room");
+  cmd->add_option("--out", o->out, "write the scene to this file instead of stdout");
+  add_random_scene_options(*cmd, o->room);
+  add_config_options(*cmd, o->common);
+  return [o, cmd]() -> int {
+    if (!cmd->parsed()) return -1;
+    const Config config = resolve_config(o->common);
+    const RandomSceneParams p = resolve_random_scene(o->room);
+    const RandomSceneResult r = random_scene(p, config, o->seed);
+    validate_scene(r.scene, config, "random scene");
+    const std::string text = provenance(*o, p, r) + scene_to_yaml(r.scene);
+    if (o->out.empty()) {
+      std::fputs(text.c_str(), stdout);
+    } else {
+      AtomicFile f(o->out);
+      f.write(text);
+      f.commit();
+    }
+    return 0;
+  };
+}
+
+}  // namespace aif::cli

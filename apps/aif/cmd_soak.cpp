@@ -1,0 +1,104 @@
+// aif soak: many episodes back to back in one process, to show that memory does not grow.
+// Resident memory is sampled after the first episode (when every buffer has reached its working
+// size) and at the end; growth is reported as a percentage of the first sample.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "aif/episode.hpp"
+#include "commands.hpp"
+#include "common.hpp"
+
+namespace aif::cli {
+
+namespace {
+
+struct SoakOptions {
+  CommonOptions common;
+  long long steps = 1000000;
+  double max_growth_percent = 5.0;
+  bool json = false;
+};
+
+// VmRSS of this process in KiB (Linux /proc); 0 when unavailable.
+long resident_kib() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      long kib = 0;
+      status >> kib;
+      return kib;
+    }
+    status.ignore(1 << 12, '\n');
+  }
+  return 0;
+}
+
+int soak(const SoakOptions& o) {
+  const Config config = resolve_config(o.common);
+  const Scene scene = resolve_scene(o.common, config);
+  const auto t0 = std::chrono::steady_clock::now();
+  long long steps = 0;
+  int episodes = 0, successes = 0;
+  long after_first = 0, peak = 0;
+  while (steps < o.steps) {
+    Episode e(config, scene, o.common.seed + static_cast<uint64_t>(episodes));
+    if (config.calibration.enabled) e.calibrate();
+    while (!e.done() && steps < o.steps) {
+      e.step();
+      ++steps;
+    }
+    successes += e.success() ? 1 : 0;
+    ++episodes;
+    const long rss = resident_kib();
+    if (episodes == 1) after_first = rss;
+    peak = std::max(peak, rss);
+  }
+  const long end = resident_kib();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double growth = after_first > 0 ? 100.0 * (end - after_first) / after_first : 0.0;
+  if (o.json) {
+    nlohmann::ordered_json j{{"steps", steps},           {"episodes", episodes},
+                             {"successes", successes},   {"rss_after_first_kib", after_first},
+                             {"rss_end_kib", end},       {"rss_peak_kib", peak},
+                             {"growth_percent", growth}, {"seconds", seconds}};
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("steps %lld in %d episodes (%d successes), %.1f s\n", steps, episodes, successes,
+                seconds);
+    std::printf("resident memory: %ld KiB after the first episode, %ld KiB at the end "
+                "(peak %ld KiB): %+.2f%%\n",
+                after_first, end, peak, growth);
+  }
+  if (growth >= o.max_growth_percent) {
+    std::fprintf(stderr, "aif soak: resident memory grew %.2f%% (limit %.2f%%)\n", growth,
+                 o.max_growth_percent);
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Action register_soak(CLI::App& app) {
+  auto o = std::make_shared<SoakOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "soak", "run episodes back to back for N steps and report resident-memory growth");
+  add_config_options(*cmd, o->common);
+  add_scene_options(*cmd, o->common);
+  cmd->add_option("--steps", o->steps, "agent steps in total")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--max-growth", o->max_growth_percent,
+                  "exit 1 if memory grows by this many percent or more")
+      ->capture_default_str();
+  cmd->add_flag("--json", o->json, "print one JSON object");
+  return [o] { return soak(*o); };
+}
+
+}  // namespace aif::cli

@@ -1,0 +1,316 @@
+// aif view: the episode loop live in a GLFW window, with the renderer and the Dear ImGui panel.
+// Keys: space pause, n single step, -/+ speed, f as fast as possible, r restart with a new
+// seed, 1/2/3 (or c) camera follow/orbit/top, l rays, p rollouts, t trail, o/u/v floor maps,
+// q or Esc quit. Orbit camera: left drag rotates, right drag pans, wheel zooms.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "aif/error.hpp"
+#include "aif/render/camera.hpp"
+#include "aif/render/image_io.hpp"
+#include "aif/render/offscreen.hpp"
+#include "aif/render/panel.hpp"
+#include "aif/render/playback.hpp"
+#include "aif/render/renderer.hpp"
+#include "commands.hpp"
+#include "common.hpp"
+
+namespace aif::cli {
+
+namespace {
+
+struct ViewOptions {
+  CommonOptions common;
+  std::string screenshot;
+  int frames = 90;
+  int width = 1280;
+  int height = 720;
+  std::string camera = "follow";
+  std::string map = "none";
+  bool no_calibrate = false;
+};
+
+// State the GLFW callbacks change.
+struct ViewState {
+  render::PanelControls controls;
+  render::CameraMode camera = render::CameraMode::kFollow;
+  render::Overlays overlays;
+  render::CameraRig* rig = nullptr;
+  double scroll = 0.0;
+  int last_speed = render::kSpeedRealTime;
+};
+
+void toggle_map(render::Overlays& o, render::FloorMap m) {
+  o.map = o.map == m ? render::FloorMap::kNone : m;
+}
+
+void on_key(GLFWwindow* window, int key, int, int action, int mods) {
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
+  auto* s = static_cast<ViewState*>(glfwGetWindowUserPointer(window));
+  render::PanelControls& c = s->controls;
+  switch (key) {
+    case GLFW_KEY_ESCAPE:
+    case GLFW_KEY_Q: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
+    case GLFW_KEY_SPACE: c.paused = !c.paused; break;
+    case GLFW_KEY_N:
+    case GLFW_KEY_PERIOD: c.step_once = true; break;
+    case GLFW_KEY_R: c.restart = true; break;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT: c.speed = std::max(0, std::min(c.speed, render::kSpeedCount - 2) - 1); break;
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD: c.speed = std::min(render::kSpeedCount - 1, c.speed + 1); break;
+    case GLFW_KEY_F:
+      if (c.speed == render::kSpeedCount - 1) {
+        c.speed = s->last_speed;
+      } else {
+        s->last_speed = c.speed;
+        c.speed = render::kSpeedCount - 1;
+      }
+      break;
+    case GLFW_KEY_1: s->camera = render::CameraMode::kFollow; break;
+    case GLFW_KEY_2: s->camera = render::CameraMode::kOrbit; break;
+    case GLFW_KEY_3: s->camera = render::CameraMode::kTop; break;
+    case GLFW_KEY_C: s->camera = static_cast<render::CameraMode>((static_cast<int>(s->camera) + 1) % 3); break;
+    case GLFW_KEY_L: s->overlays.rays = !s->overlays.rays; break;
+    case GLFW_KEY_P: s->overlays.rollouts = !s->overlays.rollouts; break;
+    case GLFW_KEY_T: s->overlays.trail = !s->overlays.trail; break;
+    case GLFW_KEY_O: toggle_map(s->overlays, render::FloorMap::kOccupancy); break;
+    case GLFW_KEY_U: toggle_map(s->overlays, render::FloorMap::kUncertainty); break;
+    case GLFW_KEY_V: toggle_map(s->overlays, render::FloorMap::kVisits); break;
+    default: break;
+  }
+  (void)mods;
+}
+
+void on_scroll(GLFWwindow* window, double, double dy) {
+  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
+  static_cast<ViewState*>(glfwGetWindowUserPointer(window))->scroll += dy;
+}
+
+std::string& last_glfw_error() {
+  static std::string e;
+  return e;
+}
+
+void on_glfw_error(int code, const char* what) {
+  last_glfw_error() = "GLFW " + std::to_string(code) + ": " + (what ? what : "?");
+}
+
+struct GlfwSession {
+  GlfwSession() {
+    glfwSetErrorCallback(on_glfw_error);
+    if (!glfwInit())
+      throw std::runtime_error("no display to open a window on (" + last_glfw_error() +
+                               "); is DISPLAY set? without one: xvfb-run, or aif render");
+  }
+  ~GlfwSession() { glfwTerminate(); }
+};
+
+int view(const ViewOptions& o) {
+  if (o.width < 320 || o.height < 240) throw InputError("--width/--height: expected at least 320 x 240");
+  const auto camera_mode = render::parse_camera_mode(o.camera);
+  if (!camera_mode) throw InputError("--camera " + o.camera + ": expected follow, orbit or top");
+  if (!o.screenshot.empty() && o.frames < 1) throw InputError("--frames: expected at least 1");
+  const auto map = render::parse_floor_map(o.map);
+  if (!map) throw InputError("--map " + o.map + ": expected none, occupancy, uncertainty or visits");
+  Config config = resolve_config(o.common);
+  if (o.no_calibrate) config.calibration.enabled = false;
+  const Scene scene = resolve_scene(o.common, config);
+  const bool shot = !o.screenshot.empty();
+  if (shot) {
+    const auto parent = std::filesystem::path(o.screenshot).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    if (!parent.empty() && !std::filesystem::is_directory(parent))
+      throw InputError("--screenshot " + o.screenshot + ": cannot create the folder");
+  }
+
+  try {
+    GlfwSession glfw;
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 4);
+    GLFWwindow* window = glfwCreateWindow(o.width, o.height, "aif view", nullptr, nullptr);
+    if (!window) throw std::runtime_error("cannot open an OpenGL 3.3 core window (" + last_glfw_error() + ")");
+    struct WindowCloser {
+      GLFWwindow* w;
+      ~WindowCloser() { glfwDestroyWindow(w); }
+    } closer{window};
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(shot ? 0 : 1);
+
+    ViewState state;
+    state.camera = *camera_mode;
+    state.overlays.map = *map;
+    state.controls.camera = &state.camera;
+    state.controls.overlays = &state.overlays;
+    state.controls.next_seed = o.common.seed + 1;
+    glfwSetWindowUserPointer(window, &state);
+    // Ours first: the ImGui backend chains to callbacks installed before it.
+    glfwSetKeyCallback(window, on_key);
+    glfwSetScrollCallback(window, on_scroll);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    render::apply_panel_style();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    struct ImGuiCloser {
+      ~ImGuiCloser() {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+      }
+    } imgui_closer;
+
+    auto renderer = std::make_unique<render::Renderer>(config, scene);
+    render::Playback play(config, scene, o.common.seed);
+    render::CameraRig rig(scene.width, scene.height);
+    state.rig = &rig;
+    rig.reset_follow(play.episode().plant_state().pose());
+
+    const double dt = config.world.dt;
+    double acc = 0.0, last = glfwGetTime(), fps = 0.0, mouse_x = 0, mouse_y = 0;
+    glfwGetCursorPos(window, &mouse_x, &mouse_y);
+    int frame = 0;
+    while (!glfwWindowShouldClose(window)) {
+      glfwPollEvents();
+      const double now = glfwGetTime();
+      const double wall_dt = std::clamp(now - last, 0.0, 0.25);
+      last = now;
+      if (wall_dt > 0) fps = fps == 0.0 ? 1.0 / wall_dt : 0.95 * fps + 0.05 / wall_dt;
+      render::PanelControls& c = state.controls;
+      c.render_fps = fps;
+
+      if (c.restart) {
+        c.restart = false;
+        play.restart(c.next_seed);
+        c.next_seed = play.seed() + 1;
+        acc = 0.0;
+        rig.reset_follow(play.episode().plant_state().pose());
+      }
+      // Advance the episode: one step per frame for screenshots (deterministic), else with
+      // the wall clock times the speed, or as many steps as fit in ~12 ms.
+      double f = 1.0;
+      if (shot) {
+        if (frame > 0) play.step();
+      } else if (c.step_once) {
+        c.step_once = false;
+        c.paused = true;
+        play.step();
+        acc = 0.0;
+      } else if (!c.paused && !play.episode().done()) {
+        const double speed = render::kSpeeds[c.speed];
+        if (speed <= 0.0) {
+          const double until = glfwGetTime() + 0.012;
+          do play.step();
+          while (glfwGetTime() < until && !play.episode().done());
+          acc = 0.0;
+        } else {
+          acc += wall_dt * speed;
+          int n = 0;
+          while (acc >= dt && n < 64 && !play.episode().done()) {
+            play.step();
+            acc -= dt;
+            ++n;
+          }
+          if (n == 64) acc = 0.0;
+          f = play.episode().done() ? 1.0 : std::clamp(acc / dt, 0.0, 1.0);
+        }
+      }
+
+      // Camera input (orbit) and smoothing.
+      rig.mode = state.camera;
+      double mx = 0, my = 0;
+      glfwGetCursorPos(window, &mx, &my);
+      const bool ui_mouse = ImGui::GetIO().WantCaptureMouse;
+      if (!ui_mouse && rig.mode == render::CameraMode::kOrbit) {
+        if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) rig.orbit_drag(mx - mouse_x, my - mouse_y);
+        if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) rig.orbit_pan(mx - mouse_x, my - mouse_y);
+      }
+      if (rig.mode == render::CameraMode::kOrbit && state.scroll != 0.0) rig.orbit_zoom(state.scroll);
+      state.scroll = 0.0;
+      mouse_x = mx;
+      mouse_y = my;
+      const render::BodyState bodies = play.bodies(f);
+      rig.update(bodies.robot, shot ? dt : wall_dt);
+
+      int win_w = 0, win_h = 0, fb_w = 0, fb_h = 0;
+      glfwGetWindowSize(window, &win_w, &win_h);
+      glfwGetFramebufferSize(window, &fb_w, &fb_h);
+      if (fb_w <= 0 || fb_h <= 0 || win_w <= 0) continue;  // minimised
+      const render::Viewport panel_vp = render::scene_viewport(win_w, win_h, true);
+      const double scale = static_cast<double>(fb_w) / win_w;
+      const render::Viewport vp{0, 0, static_cast<int>(panel_vp.width * scale), fb_h};
+      renderer->draw(render::FrameInput{play.episode(), play.history(), bodies}, state.overlays,
+                     rig.matrices(vp), vp);
+
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      render::draw_panel({play.episode(), play.history(), play.seed()}, win_w, win_h, &c);
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      ++frame;
+
+      if (shot && frame >= o.frames) {
+        std::vector<uint8_t> rgba;
+        render::read_pixels_rgba(fb_w, fb_h, rgba);
+        render::Image img{fb_w, fb_h, 3, {}};
+        img.pixels.resize(static_cast<size_t>(fb_w) * static_cast<size_t>(fb_h) * 3);
+        for (size_t i = 0, n = static_cast<size_t>(fb_w) * static_cast<size_t>(fb_h); i < n; ++i)
+          for (size_t ch = 0; ch < 3; ++ch) img.pixels[3 * i + ch] = rgba[4 * i + ch];
+        render::write_png_atomic(o.screenshot, img);
+        std::printf("wrote %s (%dx%d, %d frames, step %d)\n", o.screenshot.c_str(), fb_w, fb_h, frame,
+                    play.episode().steps_taken());
+        break;
+      }
+      glfwSwapBuffers(window);
+    }
+    renderer.reset();  // while the context is current
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aif view: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Action register_view(CLI::App& app) {
+  auto o = std::make_shared<ViewOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "view", "watch an episode live in a window (3D view + panel); keys: space n r -/+ f 1 2 3 l p t o u v q");
+  add_config_options(*cmd, o->common);
+  add_scene_options(*cmd, o->common);
+  cmd->add_option("--screenshot", o->screenshot,
+                  "render --frames frames (one control step each), save the last as PNG and exit");
+  cmd->add_option("--frames", o->frames, "frames before the screenshot")->capture_default_str();
+  cmd->add_option("--width", o->width, "window width")->capture_default_str();
+  cmd->add_option("--height", o->height, "window height")->capture_default_str();
+  cmd->add_option("--camera", o->camera, "follow | orbit | top")->capture_default_str();
+  cmd->add_option("--map", o->map, "belief map on the floor: none | occupancy | uncertainty | visits")
+      ->capture_default_str();
+  cmd->add_flag("--no-calibrate", o->no_calibrate, "skip the calibration phase (sec 7.2)");
+  return [o] { return view(*o); };
+}
+
+}  // namespace aif::cli

@@ -1,0 +1,20 @@
+# libFuzzer targets for the config and scene parsers (clang only: configure this folder on its
+# own with CXX=clang++; scripts/fuzz.sh does). They compile just the parsing sources, with
+# AddressSanitizer and UndefinedBehaviorSanitizer.
+cmake_minimum_required(VERSION 3.20)
+project(aif_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(yaml-cpp REQUIRED)
+set(root ${CMAKE_CURRENT_SOURCE_DIR}/..)
+set(parsing_sources
+  ${root}/src/io/config_io.cpp ${root}/src/io/yaml_read.cpp ${root}/src/io/scene_io.cpp
+  ${root}/src/world/scene.cpp ${root}/src/agent/belief.cpp ${root}/src/agent/observation.cpp)
+foreach(target config_fuzz scene_fuzz)
+  add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp ${parsing_sources})
+  target_include_directories(${target} PRIVATE ${root}/include ${root}/src)
+  target_compile_options(${target} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
+                         -fno-sanitize-recover=undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${target} PRIVATE yaml-cpp)
+endforeach()

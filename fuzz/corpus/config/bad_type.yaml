@@ -1,0 +1,1 @@
+plant: {a_v: abc}

@@ -1,0 +1,50 @@
+// Per-episode evaluation metrics: what one line of episodes.jsonl holds. Success, reason and the
+// counters come from the EpisodeSummary; the oracle's round-trip length (include/aif/oracle.hpp)
+// turns path length into SPL (Anderson et al. 2018).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "aif/episode.hpp"
+
+namespace aif::eval {
+
+// Success weighted by (normalised inverse) path length: success x oracle / max(path, oracle).
+// An oracle length of 0 (home on the object) gives 1 for a success; a failure gives 0.
+double spl(bool success, double oracle_length, double path_length);
+
+struct EpisodeMetrics {
+  int index = 0;              // episode number in the run (0-based); fixes scene and seed
+  std::string scene;          // "default", "random" or the scene file's name
+  uint64_t scene_seed = 0;    // the room's seed (random scenes; `aif scene random --seed`)
+  uint64_t seed = 0;          // the episode's seed (`aif run --seed`)
+  double clutter = 0.0;       // floor fraction covered by furniture (-)
+  bool success = false;
+  std::string reason;         // success | step_cap
+  int steps = 0;
+  int pickup_step = -1;       // -1: never picked up
+  int home_step = -1;
+  double path_length_m = 0.0;
+  double oracle_length_m = 0.0;  // shortest home -> object -> home for the robot (m); -1: none
+  double spl = 0.0;
+  int blocked_steps = 0;
+  int escapes = 0;
+  int grasp_attempts = 0;
+  double model_error = 0.0;   // final learned model vs the plant (Euclidean, 5 parameters)
+  double map_precision = 0.0;
+  double map_recall = 0.0;
+  double wall_time_s = 0.0;   // the only field that differs between identical runs
+};
+
+// Fills everything but index, scene, scene_seed, clutter and wall_time_s.
+EpisodeMetrics episode_metrics(const EpisodeSummary& summary, double oracle_length_m);
+
+// One JSON object, keys in the order above (wall_time_s last).
+nlohmann::ordered_json metrics_to_json(const EpisodeMetrics& m);
+// Throws InputError naming `where` (e.g. "out/episodes.jsonl:12") on a missing or bad key.
+EpisodeMetrics metrics_from_json(const nlohmann::json& j, const std::string& where);
+
+}  // namespace aif::eval

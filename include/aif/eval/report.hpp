@@ -1,0 +1,46 @@
+// `aif report`: finds the runs under the given folders, merges the shards (and repeated pieces)
+// of each run, and compares the runs: a Markdown table, merged episodes and summaries, plots.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "aif/eval/metrics.hpp"
+
+namespace aif::eval {
+
+struct RunGroup {
+  nlohmann::ordered_json identity;  // run.json without "shard"
+  std::string label;                // unique among the groups on the same scenes
+  std::string legend;               // unique among all groups (label, plus scenes if shared)
+  std::string slug;                 // label as a file name
+  int expected = 0;                 // episodes of the whole run
+  std::vector<std::string> folders;
+  std::vector<EpisodeMetrics> episodes;  // merged, sorted by index, one per index
+  int duplicates = 0;                    // identical copies dropped
+  std::vector<int> conflicts;            // indices whose copies differ beyond wall time
+};
+
+// Every folder holding a run.json at or below each path (three levels deep at most), grouped
+// by identity, in the order first seen. Throws InputError when a path holds no run.
+std::vector<RunGroup> load_runs(const std::vector<std::string>& paths);
+
+// summary.json of a merged group (as `aif eval` writes for one folder).
+nlohmann::ordered_json group_summary(const RunGroup& group);
+
+struct ReportOptions {
+  std::string out;            // folder for report.md, summary.json, episodes/, plots ("": none)
+  bool plots = true;
+  double clutter_bin = 0.04;  // width of the clutter bins of the plots (-)
+  int min_bin_episodes = 5;   // bins with fewer episodes are left out
+};
+
+// The Markdown report (the table first); with options.out also writes the files.
+std::string write_report(const std::vector<RunGroup>& groups, const ReportOptions& options);
+
+// Equal apart from wall_time_s?
+bool same_outcome(const EpisodeMetrics& a, const EpisodeMetrics& b);
+
+}  // namespace aif::eval

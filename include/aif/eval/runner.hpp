@@ -1,0 +1,101 @@
+// Running many episodes (`aif eval`): which scene and seed episode i gets, sharding, parallel
+// workers, and the run folder (run.json, config.yaml, episodes.jsonl, summary.json).
+//
+// Determinism: episode i's seed, and for random scenes its room, are derived from the run seed
+// and i alone, and every aggregate is computed over the episodes sorted by index, so results do
+// not depend on --jobs, on sharding or on resuming (only wall_time_s and "timing" do).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "aif/config.hpp"
+#include "aif/eval/metrics.hpp"
+#include "aif/random_scene.hpp"
+#include "aif/scene.hpp"
+
+namespace aif::eval {
+
+// A 53-bit seed (exact in a double, so JSON tools keep it) from a run seed, an index and a
+// stream; different streams give unrelated seeds for one index.
+uint64_t derive_seed(uint64_t base, uint64_t index, uint64_t stream);
+uint64_t episode_seed(uint64_t run_seed, int index);
+uint64_t scene_seed(uint64_t run_seed, int index);
+
+struct SceneSet {
+  enum class Kind { kDefault, kRandom, kFiles };
+  Kind kind = Kind::kDefault;
+  std::string spec = "default";    // "default", "random" or the folder as given
+  RandomSceneParams random;        // kRandom
+  std::vector<std::string> names;  // kFiles: file names, sorted
+  std::vector<Scene> scenes;       // kFiles: loaded and validated; episode i runs i mod size
+  std::vector<double> coverage;    // kFiles / kDefault: floor_coverage per scene
+};
+
+// "default" | "random" | a folder of *.yaml / *.yml scene files. Every file is validated
+// against the config first. Throws InputError.
+SceneSet load_scene_set(const std::string& spec, const RandomSceneParams& random, const Config& config);
+
+// Episode i belongs to shard (i mod count) + 1.
+struct Shard {
+  int index = 1;
+  int count = 1;
+  bool contains(int episode) const { return episode % count == index - 1; }
+};
+Shard parse_shard(const std::string& text);  // "K/N", 1 <= K <= N; throws InputError
+
+struct EvalSpec {
+  Config config;       // controller, ablations and --set already applied, validated
+  SceneSet scenes;
+  int episodes = 100;
+  uint64_t seed = 0;
+  Shard shard;
+  std::string label;               // how tables name the run ("aif", "aif -epistemic", ...)
+  nlohmann::ordered_json choices;  // the command-line choices, recorded in run.json
+};
+
+// What run.json holds: label, choices, scenes (and the generator's knobs), seed, episodes,
+// shard and a digest of the whole effective config. Two folders with equal identities but for
+// the shard are shards of one run.
+nlohmann::ordered_json run_identity(const EvalSpec& spec);
+std::string config_digest(const Config& config);
+
+// Episodes of the spec's shard, ascending.
+std::vector<int> shard_episodes(const EvalSpec& spec);
+
+// Scene, seed and metrics of episode `index` (wall time included).
+EpisodeMetrics run_episode(const EvalSpec& spec, int index);
+// The scene episode `index` runs in (and its floor coverage).
+Scene episode_scene(const EvalSpec& spec, int index, double* coverage = nullptr);
+
+struct Progress {
+  int total = 0;      // episodes of this shard
+  int done = 0;       // finished, including those found on --resume
+  int resumed = 0;    // found on --resume
+  int successes = 0;
+  double elapsed_s = 0.0;  // since this invocation started
+  bool finished = false;   // the last call: every worker has stopped
+};
+
+struct EvalOptions {
+  std::string out;
+  int jobs = 1;
+  bool resume = false;
+  std::function<void(const Progress&)> progress;  // called ~5 times a second and at the end
+};
+
+// Runs the spec's shard into options.out and returns its summary (also in summary.json).
+// episodes.jsonl gets one line per episode as it finishes, each written whole and flushed, so
+// a killed run leaves complete lines only; --resume keeps them (cutting off a trailing partial
+// line) and runs the rest. Throws InputError on bad input, before writing anything.
+nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options);
+
+// The complete lines of an episodes.jsonl (a missing file has none); `truncate_partial` also
+// cuts a trailing partial line off the file. Throws InputError on a malformed complete line.
+std::vector<EpisodeMetrics> read_episodes(const std::string& path, bool truncate_partial = false);
+
+}  // namespace aif::eval

@@ -1,0 +1,78 @@
+// The oracle: the shortest collision-free path of the robot's centre on the *true* room, the
+// yardstick of SPL (Anderson et al. 2018). The free space is the room shrunk by the robot radius
+// minus every furniture footprint grown by it (a Minkowski sum: a rounded rectangle, here its
+// circumscribed polygon, so the oracle never cuts a corner the robot could not). The shortest
+// path in such a polygonal free space bends only at obstacle vertices, so a visibility graph
+// searched with A* gives it exactly up to the polygon's rounding (below 2 mm per corner with the
+// default 4 segments per quarter circle).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "aif/math.hpp"
+#include "aif/scene.hpp"
+
+namespace aif {
+
+// The four corners of an obstacle's footprint, counter-clockwise.
+std::array<Vec2, 4> footprint_corners(const Obstacle& o);
+
+// Distance between two footprints (0 when they touch or overlap).
+double footprint_distance(const Obstacle& a, const Obstacle& b);
+
+// Smallest distance from a footprint to each of the room's four walls: {left x=0, right x=width,
+// bottom y=0, top y=height}; negative when the footprint crosses that wall.
+std::array<double, 4> footprint_wall_distances(const Obstacle& o, double width, double height);
+
+// Fraction of the floor covered by furniture (the union, sampled on a 2 cm grid).
+double floor_coverage(const Scene& scene);
+
+struct OraclePath {
+  bool reachable = false;
+  double length = 0.0;          // (m); 0 when unreachable
+  std::vector<Vec2> waypoints;  // start, bends, goal (the snapped ones, see Oracle)
+};
+
+class Oracle {
+ public:
+  // `radius`: the robot's (m); `arc_segments`: polygon sides per rounded quarter corner.
+  Oracle(const Scene& scene, double radius, int arc_segments = 4);
+
+  // Is the robot's centre allowed at p (inside the shrunk room, outside every grown box)?
+  bool free(Vec2 p) const;
+
+  // The free point nearest to p (p itself when free): a home or object that the robot's centre
+  // cannot reach exactly (an object against a wall) is replaced by the nearest point it can.
+  // nullopt when no free point exists.
+  std::optional<Vec2> nearest_free(Vec2 p) const;
+
+  // Shortest collision-free path a -> b (both snapped with nearest_free).
+  OraclePath shortest_path(Vec2 a, Vec2 b) const;
+
+  // Home -> object -> home: twice the one-way length (the free space is symmetric).
+  OraclePath round_trip(Vec2 home, Vec2 object) const;
+
+  // The grown footprints, counter-clockwise (for tests and plots).
+  const std::vector<std::vector<Vec2>>& polygons() const { return polygons_; }
+
+ private:
+  bool segment_free(Vec2 a, Vec2 b) const;
+  bool inside_room(Vec2 p) const;
+
+  struct Node {
+    Vec2 p;
+    int polygon = -1;  // -1 for the start and goal
+    int index = 0;     // vertex index in its polygon
+  };
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  double x0_, y0_, x1_, y1_;  // the room shrunk by the radius
+  std::vector<std::vector<Vec2>> polygons_;
+  std::vector<Box> bounds_;   // per polygon
+  std::vector<Node> vertices_;  // polygon vertices in free space
+};
+
+}  // namespace aif

@@ -1,0 +1,47 @@
+// Colours shared by the 3D renderer, the panel and the top-down figures, so a phase or a voice
+// has the same colour everywhere. Linear RGB in [0, 1].
+#pragma once
+
+#include <array>
+#include <string_view>
+
+namespace aif::render::palette {
+
+using Rgb = std::array<float, 3>;
+
+// The robot's body and the object: distinct hues the render test looks for.
+inline constexpr Rgb kRobotBody{0.16f, 0.36f, 0.86f};   // blue
+inline constexpr Rgb kRobotTrim{0.85f, 0.87f, 0.90f};   // light grey (arm, sensor head)
+inline constexpr Rgb kFingers{0.20f, 0.20f, 0.22f};
+inline constexpr Rgb kWheels{0.10f, 0.10f, 0.11f};
+inline constexpr Rgb kObject{0.96f, 0.50f, 0.06f};      // orange
+inline constexpr Rgb kHome{0.15f, 0.72f, 0.35f};        // green
+inline constexpr Rgb kFurniture{0.62f, 0.47f, 0.33f};   // wood
+inline constexpr Rgb kWalls{0.82f, 0.80f, 0.76f};
+inline constexpr Rgb kFloor{0.74f, 0.74f, 0.72f};
+inline constexpr Rgb kRayHit{0.92f, 0.12f, 0.16f};
+inline constexpr Rgb kRay{1.00f, 0.30f, 0.25f};
+inline constexpr Rgb kChosen{1.00f, 0.86f, 0.10f};      // chosen rollout
+
+// Trail / path colour of a phase, in the order seek, return, grasp, post_pickup, escape.
+inline constexpr std::array<Rgb, 5> kPhase{{
+    {0.13f, 0.55f, 0.90f},  // seek: sky blue
+    {0.10f, 0.62f, 0.30f},  // return: green
+    {0.80f, 0.20f, 0.72f},  // grasp: magenta
+    {0.55f, 0.36f, 0.85f},  // post_pickup: violet
+    {0.90f, 0.16f, 0.12f},  // escape: red
+}};
+inline constexpr std::array<std::string_view, 5> kPhaseNames{
+    "seek", "return", "grasp", "post_pickup", "escape"};
+
+// The five voices, in the planner's order goal, safety, epistemic, efficiency, memory; more
+// voices cycle.
+inline constexpr std::array<Rgb, 5> kVoice{{
+    {0.20f, 0.63f, 0.17f},  // goal
+    {0.89f, 0.10f, 0.11f},  // safety
+    {0.12f, 0.47f, 0.71f},  // epistemic
+    {1.00f, 0.50f, 0.00f},  // efficiency
+    {0.42f, 0.24f, 0.60f},  // memory
+}};
+
+}  // namespace aif::render::palette

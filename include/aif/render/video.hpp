@@ -1,0 +1,58 @@
+// Video out through ffmpeg in a child process: raw rgb24 frames down a pipe, encoded with
+// libx264 (or MPEG-4 part 2 when this ffmpeg has no x264) into an .mp4 written under a
+// temporary name and renamed when ffmpeg has finished it. Frames are handed to a writer thread
+// (a few frames deep), so rendering the next frame overlaps with ffmpeg encoding this one.
+#pragma once
+
+#include <sys/types.h>
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace aif::render {
+
+// Path of ffmpeg on PATH, or "" when there is none.
+std::string find_ffmpeg();
+// Does this ffmpeg list the libx264 encoder?
+bool ffmpeg_has_x264(const std::string& ffmpeg);
+
+class VideoEncoder {
+ public:
+  // Starts ffmpeg; throws std::runtime_error when it cannot. Width and height must be even.
+  VideoEncoder(const std::string& path, int width, int height, int fps);
+  ~VideoEncoder();  // without finish(): kills ffmpeg and removes the partial file
+  VideoEncoder(const VideoEncoder&) = delete;
+  VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+  // One frame, width * height * 3 bytes, top row first (copied; waits only while the queue is
+  // full). Throws when ffmpeg has gone away.
+  void write_frame(const std::vector<uint8_t>& rgb);
+  // Closes the pipe, waits for ffmpeg, renames the file into place. Throws on failure.
+  void finish();
+
+  const std::string& codec() const { return codec_; }
+
+ private:
+  std::string path_, tmp_, codec_;
+  int width_, height_;
+  int fd_ = -1;
+  pid_t pid_ = -1;
+
+  void writer_loop();
+  void stop_writer();
+  static constexpr size_t kQueueDepth = 3;
+  std::thread writer_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::vector<uint8_t>> queue_;
+  std::vector<std::vector<uint8_t>> spare_;  // recycled frame buffers
+  bool closing_ = false;
+  bool failed_ = false;
+};
+
+}  // namespace aif::render

@@ -1,0 +1,63 @@
+// The top-down figure of an episode (topdown.png and topdown.svg of `aif run`), drawn with
+// cairo: the final occupancy map, the true obstacle outlines, home (goal radius), the object's
+// start, the pickup point, the path coloured by phase with blocked steps marked, a legend and
+// a scale bar.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aif/belief.hpp"
+#include "aif/config.hpp"
+#include "aif/episode.hpp"
+#include "aif/scene.hpp"
+
+namespace aif {
+
+struct TopdownPoint {
+  Vec2 position;       // plant position at the start of the step
+  int phase = 0;       // 0 seek, 1 return, 2 grasp, 3 post_pickup, 4 escape
+  bool blocked = false;
+};
+
+// The path as the loop produces it: add() every StepRecord, finish() with the final state.
+struct TopdownPath {
+  std::vector<TopdownPoint> points;
+  std::optional<Vec2> pickup;  // where the robot was when it first held the object
+  std::optional<Vec2> end;
+
+  void add(const StepRecord& r);
+  void finish(const Episode& episode);
+};
+
+struct TopdownFigure {
+  const Scene& scene;
+  const Config& config;
+  const Belief& belief;
+  Vec2 home, object_start;
+  const TopdownPath& path;
+  std::string caption;  // e.g. "seed 3: success in 340 steps"
+};
+
+// Pixel size of the PNG for a scene (the SVG has the same size in points).
+struct TopdownSize {
+  int width = 0, height = 0;
+  double pixels_per_metre = 0.0;
+  double margin = 0.0;  // left/top/bottom margin around the room (px)
+};
+TopdownSize topdown_size(const Scene& scene);
+
+// The figure as PNG / SVG bytes.
+std::string topdown_png(const TopdownFigure& figure);
+std::string topdown_svg(const TopdownFigure& figure);
+
+// Writes dir/topdown.png and dir/topdown.svg, each through a temporary file renamed when
+// complete (AtomicFile).
+void write_topdown(const std::string& dir, const TopdownFigure& figure);
+
+// The figure for a finished episode (its summary()), with `path` recorded step by step.
+void write_topdown(const std::string& dir, const Episode& episode, const EpisodeSummary& summary,
+                   const TopdownPath& path);
+
+}  // namespace aif

@@ -1,0 +1,254 @@
+// aif.Episode: one collect-and-return episode driven from Python. The loop, the logs and the
+// summary are the library's (Episode, outputs.hpp); this file only mirrors what `aif run`
+// (apps/aif/cmd_run.cpp) does around them, so the same config and seed give the same
+// summary.json from either side.
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "aif/config_io.hpp"
+#include "aif/episode.hpp"
+#include "aif/error.hpp"
+#include "aif/outputs.hpp"
+#include "aif/scene_io.hpp"
+#include "bindings.hpp"
+
+namespace aif::py_bindings {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class EpisodeHandle {
+ public:
+  EpisodeHandle(const ConfigHandle* config, const SceneHandle* scene, uint64_t seed,
+                bool log_steps, bool log_candidates)
+      : log_steps_(log_steps), log_candidates_(log_candidates) {
+    // As resolve_config / resolve_scene: cross-entry checks, then the scene against the robot.
+    const ConfigHandle c = config ? *config : ConfigHandle{};
+    validate_config(c.config, c.source);
+    const SceneHandle s = scene ? *scene : SceneHandle{};
+    validate_scene(s.scene, c.config, s.source);
+    t0_ = Clock::now();
+    episode_ = std::make_unique<Episode>(c.config, s.scene, seed);
+  }
+
+  Episode& episode() { return *episode_; }
+  const Episode& episode() const { return *episode_; }
+
+  const StepRecord& after_step(const StepRecord& r) {
+    if (log_steps_ || log_candidates_) log(r);
+    if (episode_->done() && !wall_) wall_ = seconds_since_start();
+    return r;
+  }
+
+  void run() {
+    if (episode_->config().calibration.enabled) episode_->calibrate();
+    if (!log_steps_ && !log_candidates_) {
+      episode_->run();
+    } else {
+      while (!episode_->done()) log(episode_->step());
+    }
+    if (!wall_) wall_ = seconds_since_start();
+  }
+
+  // Wall time from construction to the end of the episode (or to now while it runs), like the
+  // `wall_time_s` of `aif run`.
+  double wall_time() const { return wall_ ? *wall_ : seconds_since_start(); }
+
+  std::string reason() const { return episode_->done() ? episode_->summary().reason : "running"; }
+
+  // What `aif run --out DIR` writes: steps.csv (when logging steps), candidates.csv (when
+  // logging candidates), map.pgm/map.yaml/uncertainty.pgm/visits.pgm and summary.json.
+  void write_outputs(const std::string& dir) const {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir))
+      throw InputError("write_outputs " + dir + ": cannot create the output folder" +
+                       (ec ? ": " + ec.message() : std::string()));
+    auto put = [&](const char* name, const std::string& text) {
+      AtomicFile f((fs::path(dir) / name).string());
+      f.write(text);
+      f.commit();
+    };
+    if (log_steps_) put("steps.csv", steps_.empty() ? steps_csv_header(episode_->planner()) : steps_);
+    if (log_candidates_)
+      put("candidates.csv",
+          candidates_.empty() ? candidates_csv_header(episode_->planner()) : candidates_);
+    write_maps(dir, episode_->belief());
+    put("summary.json", summary_to_json(episode_->summary(), wall_time()).dump(2) + "\n");
+  }
+
+  // The ranges the rays read from the current pose (a fresh Bullet ray test that leaves the
+  // belief alone: what the next step will sense first).
+  py::array current_rays() const {
+    const std::vector<double>& angles = episode_->ray_angles();
+    py::array_t<double> out(static_cast<py::ssize_t>(angles.size()));
+    episode_->world().cast_rays(episode_->plant_state().pose(), angles,
+                                episode_->config().sensing.range,
+                                std::span<double>(out.mutable_data(), angles.size()));
+    return out;
+  }
+
+ private:
+  double seconds_since_start() const {
+    return std::chrono::duration<double>(Clock::now() - t0_).count();
+  }
+
+  void log(const StepRecord& r) {
+    const Planner& p = episode_->planner();
+    if (log_steps_) {
+      if (steps_.empty()) steps_ = steps_csv_header(p);
+      append_steps_csv_row(steps_, r, p);
+    }
+    if (log_candidates_) {
+      if (candidates_.empty()) candidates_ = candidates_csv_header(p);
+      append_candidates_csv_rows(candidates_, r, p);
+    }
+  }
+
+  std::unique_ptr<Episode> episode_;
+  bool log_steps_, log_candidates_;
+  std::string steps_, candidates_;
+  Clock::time_point t0_;
+  std::optional<double> wall_;
+};
+
+const Episode& ep(const py::object& self) { return self.cast<const EpisodeHandle&>().episode(); }
+
+py::array grid_view(const py::object& self, std::vector<double> Belief::*map) {
+  const Belief& b = ep(self).belief();
+  return readonly_matrix((b.*map).data(), static_cast<size_t>(b.grid.ny),
+                         static_cast<size_t>(b.grid.nx), self);
+}
+
+}  // namespace
+
+void bind_episode(py::module_& m) {
+  py::class_<EpisodeHandle>(m, "Episode", R"doc(
+One collect-and-return episode (the loop of sec 14) in the Bullet world.
+
+    ep = aif.Episode(aif.Config(), aif.Scene.default(), seed=3)
+    ep.run()                       # calibrates (if calibration.enabled) and steps until done
+    ep.summary()                   # the dict of summary.json
+
+or step by step: ep.calibrate(), then ep.step() (the agent decides), ep.step_with(v, omega)
+or ep.step_primitive("pivot_left") (you decide; the grasp / post-pickup / escape routines
+still take over when they trigger unless routines=False). step() does not calibrate: call
+calibrate() first to match `aif run`.
+
+occupancy, uncertainty, visits, logodds, rays, plant_state and model are read-only NumPy
+views of the C++ memory (no copy) that change in place as the episode steps; they keep the
+episode alive. With log=True / log_candidates=True the steps.csv / candidates.csv rows are
+kept and write_outputs(dir) writes what `aif run --out dir` would.)doc")
+      .def(py::init([](const ConfigHandle* config, const SceneHandle* scene, uint64_t seed,
+                       bool log, bool log_candidates) {
+             return std::make_unique<EpisodeHandle>(config, scene, seed, log, log_candidates);
+           }),
+           py::arg("config") = nullptr, py::arg("scene") = nullptr, py::arg("seed") = 0,
+           py::arg("log") = false, py::arg("log_candidates") = false)
+      .def("calibrate", [](EpisodeHandle& h) { h.episode().calibrate(); },
+           "Sec 7.2: adapts the model on short imagined rollouts checked against the world.")
+      .def("step", [](EpisodeHandle& h) { return h.after_step(h.episode().step()); },
+           py::return_value_policy::copy, "One control step decided by the agent; its StepRecord.")
+      .def(
+          "step_with",
+          [](EpisodeHandle& h, double v, double omega, bool routines) {
+            return h.after_step(h.episode().step_with(Command{v, omega}, routines));
+          },
+          py::arg("v"), py::arg("omega"), py::arg("routines") = true, py::return_value_policy::copy,
+          "One step with your command (clipped to plant.v_cmd_max / omega_cmd_max) through the same "
+          "plant, Bullet world, sensing and belief.")
+      .def(
+          "step_primitive",
+          [](EpisodeHandle& h, const std::string& name, bool routines) {
+            return h.after_step(h.episode().step_primitive(name, routines));
+          },
+          py::arg("name"), py::arg("routines") = true, py::return_value_policy::copy,
+          "One step with the named primitive; ValueError for an unknown name.")
+      .def("run", [](EpisodeHandle& h) {
+             py::gil_scoped_release nogil;  // Python voices take the GIL back when called
+             h.run();
+           }, "Calibrates (if calibration.enabled) and steps until done.")
+      .def("summary", [](const EpisodeHandle& h) {
+             return json_to_python(summary_to_json(h.episode().summary(), h.wall_time()));
+           }, "The dict of summary.json (wall_time_s from construction to the end).")
+      .def("write_outputs", &EpisodeHandle::write_outputs, py::arg("out"),
+           "Writes what `aif run --out` writes (steps.csv / candidates.csv only when logged).")
+      .def("current_rays", &EpisodeHandle::current_rays,
+           "Fresh ranges from the current pose (copy); the belief is not touched.")
+      .def_property_readonly("done", [](const EpisodeHandle& h) { return h.episode().done(); })
+      .def_property_readonly("success", [](const EpisodeHandle& h) { return h.episode().success(); })
+      .def_property_readonly("reason", &EpisodeHandle::reason, "running | success | step_cap")
+      .def_property_readonly("steps", [](const EpisodeHandle& h) { return h.episode().steps_taken(); })
+      .def_property_readonly("has_object", [](const EpisodeHandle& h) { return h.episode().has_object(); })
+      .def_property_readonly("goal", [](const EpisodeHandle& h) {
+        const Vec2 g = h.episode().goal();
+        return py::make_tuple(g.x, g.y);
+      }, "The object while seeking, home once it is held (sec 13).")
+      .def_property_readonly("home", [](const EpisodeHandle& h) {
+        const Vec2 g = h.episode().home();
+        return py::make_tuple(g.x, g.y);
+      })
+      .def_property_readonly("dt", [](const EpisodeHandle& h) { return h.episode().config().world.dt; })
+      .def_property_readonly("plant_state", [](py::object self) {
+        return readonly_vector(&ep(self).plant_state().x, 5, self);
+      }, "[x, y, theta, v, omega] of the plant (view; aif.STATE_FIELDS).")
+      .def_property_readonly("model", [](py::object self) {
+        return readonly_vector(&ep(self).model().a_v, 5, self);
+      }, "The learned model [a_v, b_v, a_w, b_w, d_turn] (view; aif.MODEL_FIELDS).")
+      .def_property_readonly("plant_params", [](const EpisodeHandle& h) {
+        return h.episode().config().plant.params;
+      }, "The true plant's parameters (a copy).")
+      .def_property_readonly("occupancy", [](py::object self) { return grid_view(self, &Belief::occupancy); },
+                             "(ny, nx) view: P(i,j) at [j, i].")
+      .def_property_readonly("uncertainty", [](py::object self) { return grid_view(self, &Belief::uncertainty); },
+                             "(ny, nx) view: U(i,j) at [j, i].")
+      .def_property_readonly("visits", [](py::object self) { return grid_view(self, &Belief::visits); },
+                             "(ny, nx) view: V(i,j) at [j, i].")
+      .def_property_readonly("logodds", [](py::object self) { return grid_view(self, &Belief::logodds); },
+                             "(ny, nx) view: L(i,j) at [j, i].")
+      .def_property_readonly("rays", [](py::object self) {
+        const Observation& o = ep(self).observation();
+        return readonly_vector(o.ranges.data(), o.ranges.size(), self);
+      }, "Ranges sensed at the start of the last step (view, one per ray).")
+      .def_property_readonly("ray_angles", [](py::object self) {
+        const std::vector<double>& a = ep(self).ray_angles();
+        return readonly_vector(a.data(), a.size(), self);
+      }, "Ray angles relative to the heading (rad, view).")
+      .def_property_readonly("belief", [](EpisodeHandle& h) -> const Belief& { return h.episode().belief(); },
+                             py::return_value_policy::reference_internal)
+      .def_property_readonly("observation",
+                             [](EpisodeHandle& h) -> const Observation& { return h.episode().observation(); },
+                             py::return_value_policy::reference_internal)
+      .def_property_readonly("planner", [](EpisodeHandle& h) -> Planner& { return h.episode().planner(); },
+                             py::return_value_policy::reference_internal)
+      .def(
+          "_address",
+          [](const py::object& self, const std::string& what) -> uintptr_t {
+            const Episode& e = ep(self);
+            const Belief& b = e.belief();
+            const Evaluation& ev = e.planner().last_evaluation();
+            if (what == "occupancy") return reinterpret_cast<uintptr_t>(b.occupancy.data());
+            if (what == "uncertainty") return reinterpret_cast<uintptr_t>(b.uncertainty.data());
+            if (what == "visits") return reinterpret_cast<uintptr_t>(b.visits.data());
+            if (what == "logodds") return reinterpret_cast<uintptr_t>(b.logodds.data());
+            if (what == "rays") return reinterpret_cast<uintptr_t>(e.observation().ranges.data());
+            if (what == "plant_state") return reinterpret_cast<uintptr_t>(&e.plant_state());
+            if (what == "model") return reinterpret_cast<uintptr_t>(&e.model());
+            if (what == "raw_scores") return reinterpret_cast<uintptr_t>(ev.raw_scores.data());
+            if (what == "weighted_scores") return reinterpret_cast<uintptr_t>(ev.weighted_scores.data());
+            throw py::key_error(what);
+          },
+          py::arg("what"), "Address of a C++ buffer (for zero-copy checks).")
+      .def("__repr__", [](const EpisodeHandle& h) {
+        return "<aif.Episode step " + std::to_string(h.episode().steps_taken()) + " " + h.reason() + ">";
+      });
+}
+
+}  // namespace aif::py_bindings

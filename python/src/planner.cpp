@@ -1,0 +1,283 @@
+// The planner from Python: its voices (reweight, switch off, add one written in Python), the
+// last planning step's candidates x voices scores as zero-copy views, and PyVoice, a Voice whose
+// score is a Python callable. A Python voice takes part in the sum like the built-in five, so
+// its scores land in Evaluation and from there in candidates.csv and the viewer.
+#include <pybind11/stl.h>
+
+#include <memory>
+
+#include "aif/planner.hpp"
+#include "bindings.hpp"
+
+namespace aif::py_bindings {
+
+namespace {
+
+// One candidate as a Python voice sees it. Valid during the call only: the planner reuses the
+// memory at its next planning step.
+struct RolloutView {
+  const Rollout* rollout = nullptr;
+  const Primitive* primitive = nullptr;
+};
+
+// The rest of the planning context, for callables that take a third argument.
+struct ContextView {
+  const PlanningContext* context = nullptr;
+};
+
+// How many positional arguments `fn` accepts (3 or more: it also gets the context).
+int positional_arity(const py::object& fn) {
+  try {
+    const py::object inspect = py::module_::import("inspect");
+    const py::object params = inspect.attr("signature")(fn).attr("parameters").attr("values")();
+    const py::object positional_kinds = py::make_tuple(
+        inspect.attr("Parameter").attr("POSITIONAL_ONLY"),
+        inspect.attr("Parameter").attr("POSITIONAL_OR_KEYWORD"));
+    const py::object var_positional = inspect.attr("Parameter").attr("VAR_POSITIONAL");
+    int n = 0;
+    for (const py::handle p : params) {
+      const py::object kind = p.attr("kind");
+      if (kind.equal(var_positional)) return 1 << 20;
+      if (positional_kinds.contains(kind)) ++n;
+    }
+    return n;
+  } catch (const py::error_already_set&) {
+    return 2;  // builtins without a signature: (rollout, belief)
+  }
+}
+
+class PyVoice final : public Voice {
+ public:
+  PyVoice(std::string name, double weight, bool enabled, py::object fn, const Planner* planner)
+      : Voice(std::move(name), weight, enabled), fn_(std::move(fn)), planner_(planner) {
+    with_context_ = positional_arity(fn_) >= 3;
+    if (py::hasattr(fn_, "prepare")) prepare_ = fn_.attr("prepare");
+  }
+
+  ~PyVoice() override {
+    if (!Py_IsInitialized()) {  // interpreter gone: nothing left to release
+      fn_.release();
+      prepare_.release();
+      belief_.release();
+      context_.release();
+      return;
+    }
+    py::gil_scoped_acquire gil;
+    fn_ = py::object();
+    prepare_ = py::object();
+    belief_ = py::object();
+    context_ = py::object();
+  }
+
+  const py::object& fn() const { return fn_; }
+
+  void prepare(const PlanningContext& ctx) override {
+    py::gil_scoped_acquire gil;
+    belief_ = py::cast(&ctx.belief, py::return_value_policy::reference);
+    context_ = py::cast(ContextView{&ctx});
+    if (prepare_) prepare_(belief_, context_);
+  }
+
+  double score(const Rollout& r, const PlanningContext& ctx) const override {
+    py::gil_scoped_acquire gil;
+    if (!belief_) {  // score without prepare (not done by the planner, but be safe)
+      belief_ = py::cast(&ctx.belief, py::return_value_policy::reference);
+      context_ = py::cast(ContextView{&ctx});
+    }
+    const auto k = static_cast<size_t>(r.primitive);
+    const Primitive* p = k < planner_->primitives().size() ? &planner_->primitives()[k] : nullptr;
+    py::object view = py::cast(RolloutView{&r, p});
+    py::object result = with_context_ ? fn_(view, belief_, context_) : fn_(view, belief_);
+    return result.cast<double>();
+  }
+
+ private:
+  py::object fn_, prepare_;
+  const Planner* planner_;
+  bool with_context_ = false;
+  mutable py::object belief_, context_;
+};
+
+py::array rollout_states(const Rollout& r, py::handle base) {
+  return readonly_matrix(&r.states.data()->x, r.states.size(), 5, base);
+}
+
+py::array rollout_poses(const Rollout& r, py::handle base) {
+  const auto d = static_cast<py::ssize_t>(sizeof(double));
+  return readonly_view(&r.states.data()->x, {static_cast<py::ssize_t>(r.states.size()), 3},
+                       {5 * d, d}, base);
+}
+
+py::list names_of_voices(const Planner& p) {
+  py::list l;
+  for (const auto& v : p.voices()) l.append(v->name());
+  return l;
+}
+
+py::list names_of_primitives(const Planner& p) {
+  py::list l;
+  for (const auto& q : p.primitives()) l.append(q.name);
+  return l;
+}
+
+}  // namespace
+
+void bind_planner(py::module_& m) {
+  py::class_<RolloutView>(m, "Rollout", R"doc(
+One candidate's imagined future under the learned model (sec 8), as a Python voice receives it.
+states: (H, 5) [x, y, theta, v, omega] for h = 1..H; poses: (H, 3) [x, y, theta] (same memory);
+command: (v_cmd, omega_cmd), held over the horizon. The arrays are read-only views valid during
+the call only (the planner reuses them); copy them to keep.)doc")
+      .def_property_readonly("states", [](py::object self) {
+        return rollout_states(*self.cast<const RolloutView&>().rollout, self);
+      })
+      .def_property_readonly("poses", [](py::object self) {
+        return rollout_poses(*self.cast<const RolloutView&>().rollout, self);
+      })
+      .def_property_readonly("command", [](const RolloutView& r) {
+        py::array_t<double> a(2);
+        a.mutable_at(0) = r.rollout->command.v;
+        a.mutable_at(1) = r.rollout->command.omega;
+        return a;
+      })
+      .def_property_readonly("v_cmd", [](const RolloutView& r) { return r.rollout->command.v; })
+      .def_property_readonly("omega_cmd", [](const RolloutView& r) { return r.rollout->command.omega; })
+      .def_property_readonly("primitive", [](const RolloutView& r) { return r.rollout->primitive; },
+                             "Index of the candidate in the policy library.")
+      .def_property_readonly("name", [](const RolloutView& r) {
+        return r.primitive ? r.primitive->name : std::string();
+      }, "The primitive's name (forward, slow_forward, ..., reverse).")
+      .def_property_readonly("horizon", [](const RolloutView& r) { return r.rollout->states.size(); })
+      .def("__repr__", [](const RolloutView& r) {
+        return "<aif.Rollout " + (r.primitive ? r.primitive->name : std::string("?")) + ">";
+      });
+
+  py::class_<ContextView>(m, "PlanningContext", R"doc(
+The rest of what a voice may read at one planning step (passed as the third argument to a
+callable that takes three). Valid during the call only.)doc")
+      .def_property_readonly("goal", [](const ContextView& c) {
+        return py::make_tuple(c.context->goal.x, c.context->goal.y);
+      })
+      .def_property_readonly("rays", [](py::object self) {
+        const Observation& o = self.cast<const ContextView&>().context->observation;
+        return readonly_vector(o.ranges.data(), o.ranges.size(), self);
+      })
+      .def_property_readonly("min_ray", [](const ContextView& c) { return c.context->observation.min_range; })
+      .def_property_readonly("touch", [](const ContextView& c) { return c.context->observation.touch; })
+      .def_property_readonly("goal_distance", [](const ContextView& c) { return c.context->observation.goal_distance; })
+      .def_property_readonly("goal_bearing", [](const ContextView& c) { return c.context->observation.goal_bearing; })
+      .def_property_readonly("blocked_direction", [](const ContextView& c) { return c.context->blocked_direction; },
+                             "+1 / -1 when the plant blocked the last step driving forward / back, else 0.");
+
+  py::class_<Voice, std::unique_ptr<Voice, py::nodelete>>(m, "Voice", R"doc(
+One term of the polyphonic objective J = sum_m w_m J_m (sec 9). Owned by the planner.)doc")
+      .def_property_readonly("name", &Voice::name)
+      .def_property("weight", &Voice::weight, &Voice::set_weight)
+      .def_property("enabled", &Voice::enabled, &Voice::set_enabled)
+      .def_property_readonly("is_python", [](const Voice& v) { return dynamic_cast<const PyVoice*>(&v) != nullptr; })
+      .def_property_readonly("fn", [](const Voice& v) -> py::object {
+        const auto* p = dynamic_cast<const PyVoice*>(&v);
+        return p ? p->fn() : py::object(py::none());
+      }, "The Python callable of a Python voice (None for a built-in one).")
+      .def("__repr__", [](const Voice& v) {
+        return "<aif.Voice " + v.name() + " weight " + py::repr(py::float_(v.weight())).cast<std::string>() +
+               (v.enabled() ? "" : " disabled") + ">";
+      });
+
+  py::class_<Evaluation>(m, "Evaluation", R"doc(
+Scores of the last planning step, candidates x voices (9 x 5 with the built-in voices):
+raw[k, m] = J_m(pi_k), weighted[k, m] = w_m J_m(pi_k) (0 for a disabled voice),
+total[k] = sum_m weighted[k, m]. Read-only views of the planner's memory (no copy), updated in
+place at every planning step; re-read them after adding a voice.)doc")
+      .def_readonly("candidates", &Evaluation::candidates)
+      .def_readonly("voices", &Evaluation::voices)
+      .def_readonly("best", &Evaluation::best, "argmin total (commitment may keep another one).")
+      .def_property_readonly("raw", [](py::object self) {
+        const auto& e = self.cast<const Evaluation&>();
+        return readonly_matrix(e.raw_scores.data(), e.candidates, e.voices, self);
+      })
+      .def_property_readonly("weighted", [](py::object self) {
+        const auto& e = self.cast<const Evaluation&>();
+        return readonly_matrix(e.weighted_scores.data(), e.candidates, e.voices, self);
+      })
+      .def_property_readonly("total", [](py::object self) {
+        const auto& e = self.cast<const Evaluation&>();
+        return readonly_vector(e.total.data(), e.candidates, self);
+      });
+
+  py::class_<Planner>(m, "Planner", R"doc(
+Policy selection (sec 9): every primitive rolled out H steps under the learned model and scored
+by every voice. Reach it as episode.planner.)doc")
+      .def(
+          "add_voice",
+          [](Planner& p, const std::string& name, double weight, py::object fn, bool enabled) -> Voice& {
+            if (name.empty() || name.find_first_of(",\n\r\" ") != std::string::npos)
+              throw py::value_error("add_voice: name \"" + name +
+                                    "\": expected a non-empty name without spaces, commas or quotes");
+            if (p.find_voice(name))
+              throw py::value_error("add_voice: name \"" + name + "\": a voice of that name exists");
+            if (!PyCallable_Check(fn.ptr()))
+              throw py::type_error("add_voice: fn must be callable as fn(rollout, belief[, context])");
+            auto voice = std::make_unique<PyVoice>(name, weight, enabled, std::move(fn), &p);
+            Voice& ref = *voice;
+            p.add_voice(std::move(voice));
+            return ref;
+          },
+          py::arg("name"), py::arg("weight"), py::arg("fn"), py::arg("enabled") = true,
+          py::return_value_policy::reference_internal, R"doc(
+Adds a voice written in Python: fn(rollout, belief) -> float (lower is better) is called for
+every candidate at every planning step and enters J with `weight`, like the built-in voices.
+fn may take a third argument, the PlanningContext (goal, rays, ...); an object with a
+prepare(belief, context) method has it called once per planning step first. Add voices before
+the first step when the episode logs steps or candidates (the CSV columns follow the voices).)doc")
+      .def(
+          "voice",
+          [](Planner& p, const std::string& name) -> Voice& {
+            Voice* v = p.find_voice(name);
+            if (!v) throw py::key_error("no voice named \"" + name + "\"");
+            return *v;
+          },
+          py::arg("name"), py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "voices",
+          [](py::object self) {
+            py::list l;
+            for (const auto& v : self.cast<const Planner&>().voices())
+              l.append(py::cast(v.get(), py::return_value_policy::reference_internal, self));
+            return l;
+          })
+      .def_property_readonly("voice_names", [](const Planner& p) { return names_of_voices(p); })
+      .def_property_readonly("primitive_names", [](const Planner& p) { return names_of_primitives(p); })
+      .def_property_readonly(
+          "primitives",
+          [](const Planner& p) {
+            py::list l;
+            for (const auto& q : p.primitives()) l.append(py::make_tuple(q.name, q.command.v, q.command.omega));
+            return l;
+          },
+          "(name, v_cmd, omega_cmd) per primitive, commands as clipped for the plant.")
+      .def_property_readonly("last_evaluation", &Planner::last_evaluation,
+                             py::return_value_policy::reference_internal)
+      .def_property_readonly("raw_scores", [](py::object self) {
+        const Evaluation& e = self.cast<const Planner&>().last_evaluation();
+        return readonly_matrix(e.raw_scores.data(), e.candidates, e.voices, self);
+      }, "Last planning step's raw voice scores, (candidates, voices) view.")
+      .def_property_readonly("weighted_scores", [](py::object self) {
+        const Evaluation& e = self.cast<const Planner&>().last_evaluation();
+        return readonly_matrix(e.weighted_scores.data(), e.candidates, e.voices, self);
+      }, "Last planning step's weighted voice scores, (candidates, voices) view.")
+      .def_property_readonly("total_scores", [](py::object self) {
+        const Evaluation& e = self.cast<const Planner&>().last_evaluation();
+        return readonly_vector(e.total.data(), e.candidates, self);
+      }, "Last planning step's J per candidate, (candidates,) view.")
+      .def_property_readonly(
+          "rollouts",
+          [](py::object self) {
+            py::list l;
+            for (const Rollout& r : self.cast<const Planner&>().rollouts()) l.append(rollout_states(r, self));
+            return l;
+          },
+          "Last planning step's predicted states per candidate, each an (H, 5) view.");
+}
+
+}  // namespace aif::py_bindings

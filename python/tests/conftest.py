@@ -1,0 +1,27 @@
+"""Shared fixtures: the `aif` command line next to the module in the build tree (or $AIF_CLI)."""
+
+import os
+import pathlib
+
+import pytest
+
+import aif
+
+
+@pytest.fixture(scope="session")
+def aif_cli():
+    path = os.environ.get("AIF_CLI")
+    if not path:
+        # build/python/aif/__init__.py -> build/aif
+        path = str(pathlib.Path(aif.__file__).resolve().parents[2] / "aif")
+    if not os.access(path, os.X_OK):
+        pytest.skip(f"the aif command line is not at {path} (set AIF_CLI)")
+    return path
+
+
+@pytest.fixture
+def episode():
+    """Seed 3 of the default room, calibrated, no step taken."""
+    ep = aif.Episode(aif.Config(), aif.Scene.default(), 3)
+    ep.calibrate()
+    return ep

@@ -1,0 +1,146 @@
+"""Voices from Python: a voice written in Python takes part in the sum, built-in voices can be
+reweighted and switched off, and the scores reach the candidate log."""
+
+import csv
+import io
+
+import numpy as np
+import pytest
+
+import aif
+
+
+def first_planned(ep, limit=200):
+    for _ in range(limit):
+        rec = ep.step()
+        if rec.planned:
+            return rec
+    raise AssertionError("no planned step")
+
+
+def make_episode(seed=3, **config):
+    c = aif.Config()
+    for k, v in config.items():
+        c.set(k, v)
+    ep = aif.Episode(c, aif.Scene.default(), seed)
+    ep.calibrate()
+    return ep
+
+
+def test_huge_weight_voice_decides_the_primitive():
+    baseline = first_planned(make_episode()).policy
+    target = "pivot_left" if baseline != "pivot_left" else "pivot_right"
+
+    ep = make_episode()
+    calls = []
+
+    def prefer_target(rollout, belief):
+        calls.append(rollout.name)
+        return 0.0 if rollout.name == target else 1.0
+
+    voice = ep.planner.add_voice("prefer_target", 1e6, prefer_target)
+    assert voice.is_python and voice.weight == 1e6 and voice.fn is prefer_target
+    assert ep.planner.voice_names[-1] == "prefer_target"
+    rec = first_planned(ep)
+    assert rec.policy == target != baseline
+    assert calls[:9] == ep.planner.primitive_names  # once per candidate, in library order
+    raw = ep.planner.raw_scores
+    assert raw.shape == (9, 6)
+    assert list(raw[:, 5]) == [0.0 if n == target else 1.0 for n in ep.planner.primitive_names]
+    assert rec.voice_terms[5] == 0.0 and len(rec.voice_terms) == 6
+    # Every later planned choice follows it too (commitment switches to a better one at once).
+    for _ in range(100):
+        r = ep.step()
+        if r.planned:
+            assert r.policy == target
+
+    # Switched off, it no longer counts.
+    ep.planner.voice("prefer_target").enabled = False
+    first_planned(ep)
+    assert np.all(ep.planner.raw_scores[:, 5] == 0.0)
+
+
+def test_python_voice_sees_rollouts_and_belief():
+    ep = make_episode()
+    seen = {}
+    commands = {name: (v, w) for name, v, w in ep.planner.primitives}
+
+    def probe(rollout, belief, context):
+        assert rollout.states.shape == (5, 5) and rollout.poses.shape == (5, 3)
+        assert np.shares_memory(rollout.states, rollout.poses)
+        assert tuple(rollout.command) == commands[rollout.name]
+        assert belief.occupancy.shape == (belief.ny, belief.nx)
+        assert len(context.goal) == 2 and context.rays.shape == (17,)
+        seen[rollout.name] = rollout.states.copy()
+        return 0.0
+
+    ep.planner.add_voice("probe", 1.0, probe)
+    first_planned(ep)
+    assert sorted(seen) == sorted(commands)
+    for k, name in enumerate(ep.planner.primitive_names):
+        assert np.array_equal(seen[name], ep.planner.rollouts[k])
+
+
+def test_voice_object_with_prepare():
+    ep = make_episode()
+
+    class Counting:
+        def __init__(self):
+            self.prepared = self.scored = 0
+
+        def prepare(self, belief, context):
+            self.prepared += 1
+
+        def __call__(self, rollout, belief):
+            self.scored += 1
+            return 0.0
+
+    v = Counting()
+    ep.planner.add_voice("counting", 1.0, v)
+    first_planned(ep)
+    assert v.prepared >= 1 and v.scored == 9 * v.prepared
+
+
+def test_reweighting_from_python_equals_config():
+    a = make_episode(seed=6, **{"voices.memory.weight": 0.1, "voices.epistemic.enabled": False})
+    b = make_episode(seed=6)
+    b.planner.voice("memory").weight = 0.1
+    b.planner.voice("epistemic").enabled = False
+    a.run()
+    b.run()
+    strip = lambda s: {k: v for k, v in s.items() if k not in ("wall_time_s", "steps_per_second")}
+    assert strip(a.summary()) == strip(b.summary())
+    assert np.all(b.planner.weighted_scores[:, 2] == 0.0)
+
+
+def test_python_voice_in_candidate_log(tmp_path):
+    c = aif.Config().set("task.max_steps", 60)
+    ep = aif.Episode(c, aif.Scene.default(), 3, log=True, log_candidates=True)
+    ep.planner.add_voice("wall", 2.0, lambda r, b: float(r.poses[-1, 0]))
+    ep.run()
+    ep.write_outputs(str(tmp_path))
+    rows = list(csv.DictReader(io.StringIO((tmp_path / "candidates.csv").read_text())))
+    assert rows and "raw_wall" in rows[0] and "J_wall" in rows[0]
+    for row in rows:
+        assert float(row["J_wall"]) == pytest.approx(2.0 * float(row["raw_wall"]))
+    steps = (tmp_path / "steps.csv").read_text().splitlines()
+    assert steps[0].endswith(",J_wall")
+
+
+def test_voice_errors():
+    ep = make_episode()
+    with pytest.raises(ValueError, match="exists"):
+        ep.planner.add_voice("goal", 1.0, lambda r, b: 0.0)
+    with pytest.raises(ValueError):
+        ep.planner.add_voice("a,b", 1.0, lambda r, b: 0.0)
+    with pytest.raises(TypeError):
+        ep.planner.add_voice("x", 1.0, 42)
+    with pytest.raises(KeyError):
+        ep.planner.voice("nobody")
+
+    def broken(rollout, belief):
+        raise RuntimeError("boom")
+
+    ep.planner.add_voice("broken", 1.0, broken)
+    with pytest.raises(RuntimeError, match="boom"):
+        first_planned(ep)

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer, then the parallel
+# evaluation tests under ThreadSanitizer. Each build lives in its own folder.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+jobs=$(nproc)
+common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DAIF_BUILD_BENCH=OFF -DAIF_BUILD_PYTHON=OFF)
+
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer: all tests"
+cmake -S . -B build-asan "${common[@]}" \
+  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+cmake --build build-asan -j"$jobs"
+# Mesa's software renderer keeps a few allocations for the life of the process; they are not ours.
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+ctest --test-dir build-asan --output-on-failure -j"$jobs"
+
+echo "== ThreadSanitizer: parallel evaluation tests"
+cmake -S . -B build-tsan "${common[@]}" \
+  -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
+cmake --build build-tsan -j"$jobs" --target aif aif_tests
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R "${TSAN_TESTS:-Eval|Parallel|Jobs}"

@@ -1,0 +1,125 @@
+// Per-episode metrics and their JSON line (see include/aif/eval/metrics.hpp).
+#include "aif/eval/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "aif/error.hpp"
+#include "aif/model.hpp"
+
+namespace aif::eval {
+
+double spl(bool success, double oracle_length, double path_length) {
+  if (!success) return 0.0;
+  if (!(oracle_length > 0.0)) return 1.0;
+  return oracle_length / std::max(path_length, oracle_length);
+}
+
+EpisodeMetrics episode_metrics(const EpisodeSummary& s, double oracle_length_m) {
+  EpisodeMetrics m;
+  m.seed = s.seed;
+  m.success = s.success;
+  m.reason = s.reason;
+  m.steps = s.steps;
+  m.pickup_step = s.pickup_step;
+  m.home_step = s.home_step;
+  m.path_length_m = s.path_length_m;
+  m.oracle_length_m = oracle_length_m;
+  m.spl = oracle_length_m >= 0.0 ? spl(s.success, oracle_length_m, s.path_length_m) : 0.0;
+  m.blocked_steps = s.blocked_steps;
+  m.escapes = s.escapes;
+  m.grasp_attempts = s.grasp_attempts;
+  m.model_error = params_distance(s.model_final, s.plant);
+  m.map_precision = s.map.precision;
+  m.map_recall = s.map.recall;
+  return m;
+}
+
+nlohmann::ordered_json metrics_to_json(const EpisodeMetrics& m) {
+  nlohmann::ordered_json j;
+  j["index"] = m.index;
+  j["scene"] = m.scene;
+  j["scene_seed"] = m.scene_seed;
+  j["seed"] = m.seed;
+  j["clutter"] = m.clutter;
+  j["success"] = m.success;
+  j["reason"] = m.reason;
+  j["steps"] = m.steps;
+  j["pickup_step"] = m.pickup_step;
+  j["home_step"] = m.home_step;
+  j["path_length_m"] = m.path_length_m;
+  j["oracle_length_m"] = m.oracle_length_m;
+  j["spl"] = m.spl;
+  j["blocked_steps"] = m.blocked_steps;
+  j["escapes"] = m.escapes;
+  j["grasp_attempts"] = m.grasp_attempts;
+  j["model_error"] = m.model_error;
+  j["map_precision"] = m.map_precision;
+  j["map_recall"] = m.map_recall;
+  j["wall_time_s"] = m.wall_time_s;
+  return j;
+}
+
+namespace {
+
+const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.is_object()) throw InputError(where + ": expected a JSON object per line");
+  const auto it = j.find(key);
+  if (it == j.end()) throw InputError(where + ": " + key + ": missing");
+  return *it;
+}
+
+double number(const nlohmann::json& j, const char* key, const std::string& where) {
+  const auto& v = field(j, key, where);
+  if (!v.is_number()) throw InputError(where + ": " + key + ": expected a number");
+  return v.get<double>();
+}
+
+int integer(const nlohmann::json& j, const char* key, const std::string& where) {
+  const auto& v = field(j, key, where);
+  if (!v.is_number_integer()) throw InputError(where + ": " + key + ": expected an integer");
+  return v.get<int>();
+}
+
+uint64_t unsigned_integer(const nlohmann::json& j, const char* key, const std::string& where) {
+  const auto& v = field(j, key, where);
+  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<int64_t>() >= 0))
+    throw InputError(where + ": " + key + ": expected a non-negative integer");
+  return v.get<uint64_t>();
+}
+
+}  // namespace
+
+EpisodeMetrics metrics_from_json(const nlohmann::json& j, const std::string& where) {
+  EpisodeMetrics m;
+  m.index = integer(j, "index", where);
+  if (m.index < 0) throw InputError(where + ": index: expected a non-negative integer");
+  const auto& scene = field(j, "scene", where);
+  if (!scene.is_string()) throw InputError(where + ": scene: expected a string");
+  m.scene = scene.get<std::string>();
+  m.scene_seed = unsigned_integer(j, "scene_seed", where);
+  m.seed = unsigned_integer(j, "seed", where);
+  m.clutter = number(j, "clutter", where);
+  const auto& success = field(j, "success", where);
+  if (!success.is_boolean()) throw InputError(where + ": success: expected true or false");
+  m.success = success.get<bool>();
+  const auto& reason = field(j, "reason", where);
+  if (!reason.is_string()) throw InputError(where + ": reason: expected a string");
+  m.reason = reason.get<std::string>();
+  m.steps = integer(j, "steps", where);
+  m.pickup_step = integer(j, "pickup_step", where);
+  m.home_step = integer(j, "home_step", where);
+  m.path_length_m = number(j, "path_length_m", where);
+  m.oracle_length_m = number(j, "oracle_length_m", where);
+  m.spl = number(j, "spl", where);
+  m.blocked_steps = integer(j, "blocked_steps", where);
+  m.escapes = integer(j, "escapes", where);
+  m.grasp_attempts = integer(j, "grasp_attempts", where);
+  m.model_error = number(j, "model_error", where);
+  m.map_precision = number(j, "map_precision", where);
+  m.map_recall = number(j, "map_recall", where);
+  m.wall_time_s = number(j, "wall_time_s", where);
+  return m;
+}
+
+}  // namespace aif::eval

@@ -1,0 +1,182 @@
+// Means with confidence intervals, success rates, summary.json and the Markdown table.
+#include "aif/eval/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace aif::eval {
+
+double t_quantile_975(int df) {
+  static const double table[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
+                                 2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
+                                 2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+                                 2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
+  if (df < 1) df = 1;
+  if (df <= 30) return table[df - 1];
+  // Cornish-Fisher expansion to second order in 1/df (within 1e-4 for df > 30).
+  const double z = 1.959964, z3 = z * z * z, z5 = z3 * z * z;
+  const double v = static_cast<double>(df);
+  return z + (z3 + z) / (4.0 * v) + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * v * v);
+}
+
+Estimate mean_ci(std::span<const double> v) {
+  Estimate e;
+  e.n = static_cast<int>(v.size());
+  if (e.n == 0) return e;
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  e.mean = sum / e.n;
+  e.lo = e.hi = e.mean;
+  if (e.n < 2) return e;
+  double ss = 0.0;
+  for (double x : v) ss += (x - e.mean) * (x - e.mean);
+  e.sd = std::sqrt(ss / (e.n - 1));
+  const double half = t_quantile_975(e.n - 1) * e.sd / std::sqrt(static_cast<double>(e.n));
+  e.lo = e.mean - half;
+  e.hi = e.mean + half;
+  return e;
+}
+
+Proportion wilson(int k, int n) {
+  Proportion p;
+  p.n = n;
+  p.k = k;
+  if (n <= 0) return p;
+  const double z = 1.959964, z2 = z * z;
+  p.rate = static_cast<double>(k) / n;
+  const double denom = 1.0 + z2 / n;
+  const double centre = (p.rate + z2 / (2.0 * n)) / denom;
+  const double half = z * std::sqrt(p.rate * (1.0 - p.rate) / n + z2 / (4.0 * n * n)) / denom;
+  p.lo = std::max(0.0, centre - half);
+  p.hi = std::min(1.0, centre + half);
+  return p;
+}
+
+const std::vector<MetricColumn>& summary_metrics() {
+  static const std::vector<MetricColumn> columns = {
+      {"spl", [](const EpisodeMetrics& m) { return m.spl; }},
+      {"steps", [](const EpisodeMetrics& m) { return static_cast<double>(m.steps); }},
+      {"path_length_m", [](const EpisodeMetrics& m) { return m.path_length_m; }},
+      {"oracle_length_m", [](const EpisodeMetrics& m) { return m.oracle_length_m; }},
+      {"blocked_steps", [](const EpisodeMetrics& m) { return static_cast<double>(m.blocked_steps); }},
+      {"escapes", [](const EpisodeMetrics& m) { return static_cast<double>(m.escapes); }},
+      {"grasp_attempts", [](const EpisodeMetrics& m) { return static_cast<double>(m.grasp_attempts); }},
+      {"model_error", [](const EpisodeMetrics& m) { return m.model_error; }},
+      {"map_precision", [](const EpisodeMetrics& m) { return m.map_precision; }},
+      {"map_recall", [](const EpisodeMetrics& m) { return m.map_recall; }},
+      {"clutter", [](const EpisodeMetrics& m) { return m.clutter; }},
+  };
+  return columns;
+}
+
+namespace {
+
+nlohmann::ordered_json estimate_json(const Estimate& e) {
+  nlohmann::ordered_json j;
+  j["mean"] = e.mean;
+  j["sd"] = e.sd;
+  j["ci95"] = {e.lo, e.hi};
+  return j;
+}
+
+}  // namespace
+
+nlohmann::ordered_json summarize(const std::vector<EpisodeMetrics>& episodes,
+                                 const nlohmann::ordered_json& run, int expected,
+                                 double run_wall_time_s) {
+  nlohmann::ordered_json j;
+  j["run"] = run;
+  const int n = static_cast<int>(episodes.size());
+  j["episodes"] = n;
+  j["expected"] = expected;
+  j["complete"] = n == expected;
+  int k = 0;
+  std::map<std::string, int> reasons;
+  for (const EpisodeMetrics& m : episodes) {
+    k += m.success ? 1 : 0;
+    ++reasons[m.reason];
+  }
+  const Proportion p = wilson(k, n);
+  j["success_rate"] = {{"value", p.rate}, {"successes", k}, {"ci95", {p.lo, p.hi}}};
+  nlohmann::ordered_json metrics;
+  std::vector<double> values(episodes.size());
+  for (const MetricColumn& c : summary_metrics()) {
+    for (size_t i = 0; i < episodes.size(); ++i) values[i] = c.get(episodes[i]);
+    metrics[c.key] = estimate_json(mean_ci(values));
+  }
+  j["metrics"] = metrics;
+  nlohmann::ordered_json r = nlohmann::ordered_json::object();
+  for (const auto& [reason, count] : reasons) r[reason] = count;
+  j["reasons"] = r;
+  double episode_wall = 0.0;
+  for (const EpisodeMetrics& m : episodes) episode_wall += m.wall_time_s;
+  nlohmann::ordered_json timing;
+  timing["episode_wall_time_s"] = {{"sum", episode_wall}, {"mean", n > 0 ? episode_wall / n : 0.0}};
+  timing["run_wall_time_s"] = run_wall_time_s;
+  timing["episodes_per_second"] = run_wall_time_s > 0.0 ? n / run_wall_time_s : 0.0;
+  j["timing"] = timing;
+  return j;
+}
+
+namespace {
+
+std::string fmt(const char* f, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, a);
+  return buf;
+}
+
+double get(const nlohmann::ordered_json& j, std::initializer_list<const char*> path) {
+  const nlohmann::ordered_json* p = &j;
+  for (const char* key : path) {
+    if (!p->is_object() || !p->contains(key)) return NAN;
+    p = &(*p)[key];
+  }
+  return p->is_number() ? p->get<double>() : NAN;
+}
+
+std::string mean_pm(const nlohmann::ordered_json& s, const char* key, const char* f) {
+  const double mean = get(s, {"metrics", key, "mean"});
+  const auto& ci = s["metrics"][key]["ci95"];
+  const double half = 0.5 * (ci[1].get<double>() - ci[0].get<double>());
+  std::string out = fmt(f, mean);
+  if (half > 0.0) out += " ± " + fmt(f, half);
+  return out;
+}
+
+}  // namespace
+
+std::string markdown_table(const std::vector<nlohmann::ordered_json>& summaries) {
+  std::string out =
+      "| run | scenes | episodes | success [95% CI] | SPL | path (m) | oracle (m) | steps | "
+      "blocked | escapes | grasps | model err | map P | map R | s/episode |\n"
+      "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+  for (const auto& s : summaries) {
+    const auto& run = s["run"];
+    const std::string label = run.contains("label") ? run["label"].get<std::string>() : "?";
+    const std::string scenes = run.contains("scenes") ? run["scenes"].get<std::string>() : "?";
+    const int n = s["episodes"].get<int>(), expected = s["expected"].get<int>();
+    std::string episodes = std::to_string(n);
+    if (n != expected) episodes += "/" + std::to_string(expected);
+    const auto& sr = s["success_rate"];
+    std::string success = fmt("%.1f%%", 100.0 * sr["value"].get<double>()) + " [" +
+                          fmt("%.1f", 100.0 * sr["ci95"][0].get<double>()) + ", " +
+                          fmt("%.1f", 100.0 * sr["ci95"][1].get<double>()) + "]";
+    const double wall = get(s, {"timing", "episode_wall_time_s", "mean"});
+    out += "| " + label + " | " + scenes + " | " + episodes + " | " + success + " | " +
+           mean_pm(s, "spl", "%.3f") + " | " + mean_pm(s, "path_length_m", "%.1f") + " | " +
+           fmt("%.1f", get(s, {"metrics", "oracle_length_m", "mean"})) + " | " +
+           mean_pm(s, "steps", "%.0f") + " | " + fmt("%.1f", get(s, {"metrics", "blocked_steps", "mean"})) +
+           " | " + fmt("%.2f", get(s, {"metrics", "escapes", "mean"})) + " | " +
+           fmt("%.2f", get(s, {"metrics", "grasp_attempts", "mean"})) + " | " +
+           fmt("%.3f", get(s, {"metrics", "model_error", "mean"})) + " | " +
+           fmt("%.3f", get(s, {"metrics", "map_precision", "mean"})) + " | " +
+           fmt("%.3f", get(s, {"metrics", "map_recall", "mean"})) + " | " + fmt("%.3f", wall) +
+           " |\n";
+  }
+  return out;
+}
+
+}  // namespace aif::eval

@@ -1,0 +1,102 @@
+#include "aif/render/image_io.hpp"
+
+#include <png.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+namespace aif::render {
+
+namespace {
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+}  // namespace
+
+void write_png(const std::string& path, const Image& img, int compression) {
+  if (img.channels != 3 && img.channels != 4) throw std::runtime_error("write_png: 3 or 4 channels");
+  File f(std::fopen(path.c_str(), "wb"));
+  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error("write_png: out of memory");
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error(path + ": PNG write failed");
+  }
+  png_init_io(png, f.get());
+  png_set_compression_level(png, compression);
+  if (compression <= 2) png_set_filter(png, 0, PNG_FILTER_SUB);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
+               8, img.channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  const size_t stride = static_cast<size_t>(img.width) * static_cast<size_t>(img.channels);
+  for (int y = 0; y < img.height; ++y)
+    png_write_row(png, const_cast<png_bytep>(&img.pixels[static_cast<size_t>(y) * stride]));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fflush(f.get()) != 0) throw std::runtime_error(path + ": write failed");
+}
+
+void write_png_atomic(const std::string& path, const Image& image, int compression) {
+  const std::string tmp = path + ".tmp";
+  try {
+    write_png(tmp, image, compression);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(path + ": cannot rename the finished file into place");
+  }
+}
+
+Image read_png(const std::string& path) {
+  File f(std::fopen(path.c_str(), "rb"));
+  if (!f) throw std::runtime_error(path + ": cannot open");
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw std::runtime_error("read_png: out of memory");
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw std::runtime_error(path + ": not a readable PNG");
+  }
+  png_init_io(png, f.get());
+  png_read_info(png, info);
+  png_set_expand(png);
+  png_set_strip_16(png);
+  png_set_gray_to_rgb(png);
+  png_read_update_info(png, info);
+  Image img;
+  img.width = static_cast<int>(png_get_image_width(png, info));
+  img.height = static_cast<int>(png_get_image_height(png, info));
+  img.channels = png_get_channels(png, info);
+  img.pixels.resize(static_cast<size_t>(img.width) * static_cast<size_t>(img.height) *
+                    static_cast<size_t>(img.channels));
+  std::vector<png_bytep> rows(static_cast<size_t>(img.height));
+  for (int y = 0; y < img.height; ++y)
+    rows[static_cast<size_t>(y)] =
+        &img.pixels[static_cast<size_t>(y) * static_cast<size_t>(img.width) * static_cast<size_t>(img.channels)];
+  png_read_image(png, rows.data());
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return img;
+}
+
+}  // namespace aif::render

@@ -1,0 +1,317 @@
+#include "aif/render/panel.hpp"
+
+#include <imgui.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "aif/render/palette.hpp"
+
+namespace aif::render {
+
+int panel_width(int image_width) {
+  return std::clamp(static_cast<int>(std::lround(0.3 * image_width)), 240, 380);
+}
+
+Viewport scene_viewport(int width, int height, bool with_panel) {
+  const int pw = with_panel ? std::min(panel_width(width), width - 1) : 0;
+  return Viewport{0, 0, width - pw, height};
+}
+
+std::string speed_label(int index) {
+  if (index < 0 || index >= kSpeedCount) return "?";
+  if (kSpeeds[index] <= 0.0) return "max";
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%gx", kSpeeds[index]);
+  return buf;
+}
+
+namespace {
+
+ImU32 color(const palette::Rgb& c, float a = 1.0f) {
+  return ImGui::GetColorU32(ImVec4(c[0], c[1], c[2], a));
+}
+ImVec4 color4(const palette::Rgb& c) { return ImVec4(c[0], c[1], c[2], 1.0f); }
+
+const char* short_name(const std::string& primitive) {
+  static const std::map<std::string, const char*> names = {
+      {"forward", "fwd"},     {"slow_forward", "slw"}, {"left_arc", "arL"},
+      {"right_arc", "arR"},   {"gentle_left", "gnL"},  {"gentle_right", "gnR"},
+      {"pivot_left", "pvL"},  {"pivot_right", "pvR"},  {"reverse", "rev"}};
+  const auto it = names.find(primitive);
+  return it == names.end() ? primitive.c_str() : it->second;
+}
+
+void section(const char* title) {
+  ImGui::Spacing();
+  ImGui::TextDisabled("%s", title);
+  ImGui::Separator();
+}
+
+// Stacked bars: positive weighted terms stacked up from zero, negative ones down; a white tick
+// at each candidate's total; the chosen candidate outlined in yellow.
+void voice_chart(const Episode& e, const StepRecord* last) {
+  const Evaluation& ev = e.planner().last_evaluation();
+  const auto& voices = e.planner().voices();
+  const auto& prims = e.planner().primitives();
+  const bool fresh = last && last->planned;
+  const float width = ImGui::GetContentRegionAvail().x;
+  const float height = 118.0f, label_h = 14.0f;
+  const ImVec2 o = ImGui::GetCursorScreenPos();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(o, ImVec2(o.x + width, o.y + height), ImGui::GetColorU32(ImVec4(0.1f, 0.1f, 0.12f, 1.0f)));
+  if (ev.candidates == 0) {
+    dl->AddText(ImVec2(o.x + 6, o.y + 6), ImGui::GetColorU32(ImGuiCol_TextDisabled), "no planning step yet");
+    ImGui::Dummy(ImVec2(width, height + label_h));
+    return;
+  }
+  double pos_max = 0, neg_max = 0;
+  for (size_t k = 0; k < ev.candidates; ++k) {
+    double pos = 0, neg = 0;
+    for (size_t m = 0; m < ev.voices; ++m) (ev.weighted(k, m) > 0 ? pos : neg) += ev.weighted(k, m);
+    pos_max = std::max(pos_max, pos);
+    neg_max = std::max(neg_max, -neg);
+  }
+  const double range = std::max(pos_max + neg_max, 1e-9);
+  const float pad = 4.0f;
+  const float zero_y = o.y + pad + static_cast<float>(pos_max / range) * (height - 2 * pad);
+  const float px_per_unit = static_cast<float>((height - 2 * pad) / range);
+  const float slot = width / static_cast<float>(ev.candidates);
+  const float alpha = fresh ? 1.0f : 0.35f;
+  for (size_t k = 0; k < ev.candidates; ++k) {
+    const float x0 = o.x + slot * k + 0.18f * slot, x1 = o.x + slot * (k + 1) - 0.18f * slot;
+    float up = zero_y, down = zero_y;
+    for (size_t m = 0; m < ev.voices; ++m) {
+      const float h = static_cast<float>(ev.weighted(k, m)) * px_per_unit;
+      const ImU32 c = color(palette::kVoice[m % palette::kVoice.size()], alpha);
+      if (h > 0) {
+        dl->AddRectFilled(ImVec2(x0, up - h), ImVec2(x1, up), c);
+        up -= h;
+      } else if (h < 0) {
+        dl->AddRectFilled(ImVec2(x0, down), ImVec2(x1, down - h), c);
+        down -= h;
+      }
+    }
+    const float ty = zero_y - static_cast<float>(ev.total[k]) * px_per_unit;
+    dl->AddLine(ImVec2(x0 - 2, ty), ImVec2(x1 + 2, ty), ImGui::GetColorU32(ImVec4(1, 1, 1, alpha)), 2.0f);
+    const bool chosen = fresh && static_cast<int>(k) == last->primitive;
+    if (chosen)
+      dl->AddRect(ImVec2(x0 - 3, o.y + 1), ImVec2(x1 + 3, o.y + height - 1), color(palette::kChosen), 0.0f, 0, 2.0f);
+    const char* name = k < prims.size() ? short_name(prims[k].name) : "?";
+    const ImVec2 ts = ImGui::CalcTextSize(name);
+    dl->AddText(ImVec2(o.x + slot * (k + 0.5f) - 0.5f * ts.x, o.y + height + 1),
+                chosen ? color(palette::kChosen) : ImGui::GetColorU32(ImGuiCol_Text), name);
+  }
+  dl->AddLine(ImVec2(o.x, zero_y), ImVec2(o.x + width, zero_y), ImGui::GetColorU32(ImVec4(0.6f, 0.6f, 0.6f, 1)));
+  ImGui::Dummy(ImVec2(width, height + label_h));
+  // Legend.
+  for (size_t m = 0; m < voices.size(); ++m) {
+    if (m > 0) ImGui::SameLine(0.0f, 6.0f);
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float s = ImGui::GetTextLineHeight() - 3.0f;
+    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + 2), ImVec2(p.x + s, p.y + 2 + s),
+                                              color(palette::kVoice[m % palette::kVoice.size()]));
+    ImGui::Dummy(ImVec2(s, s));
+    ImGui::SameLine(0.0f, 2.0f);
+    const std::string& n = voices[m]->name();
+    ImGui::TextUnformatted(n.substr(0, std::min<size_t>(n.size(), 4)).c_str());
+  }
+}
+
+// One learned parameter over the steps so far against the plant's value (dashed).
+void param_plot(const char* name, const History& h, double MotionParams::*field, double plant,
+                double initial) {
+  const auto& steps = h.steps();
+  const double now = steps.empty() ? initial : steps.back().model.*field;
+  ImGui::Text("%-6s %.3f", name, now);
+  ImGui::SameLine();
+  ImGui::TextDisabled("plant %.3f", plant);
+  const float width = ImGui::GetContentRegionAvail().x, height = 22.0f;
+  const ImVec2 o = ImGui::GetCursorScreenPos();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(o, ImVec2(o.x + width, o.y + height), ImGui::GetColorU32(ImVec4(0.1f, 0.1f, 0.12f, 1)));
+  double lo = std::min(plant, initial), hi = std::max(plant, initial);
+  for (const HistoryStep& s : steps) {
+    lo = std::min(lo, s.model.*field);
+    hi = std::max(hi, s.model.*field);
+  }
+  // At least +/-5 % of the plant's value, so learning noise does not fill the plot.
+  const double span = std::max({hi - lo, 0.1 * std::fabs(plant), 1e-6}) * 1.15;
+  const double mid = 0.5 * (lo + hi);
+  auto y_of = [&](double v) {
+    return o.y + height * static_cast<float>(0.5 - (v - mid) / span);
+  };
+  // Plant value, dashed.
+  const float py = y_of(plant);
+  for (float x = o.x; x < o.x + width; x += 8.0f)
+    dl->AddLine(ImVec2(x, py), ImVec2(std::min(x + 4.0f, o.x + width), py),
+                ImGui::GetColorU32(ImVec4(0.9f, 0.9f, 0.9f, 0.8f)));
+  // Model: the initial value, then one point per step, at most one per pixel column.
+  const size_t n = steps.size() + 1;
+  auto value = [&](size_t i) { return i == 0 ? initial : steps[i - 1].model.*field; };
+  const size_t columns = std::max<size_t>(2, static_cast<size_t>(width));
+  ImVec2 prev(o.x, y_of(initial));
+  const size_t stride = std::max<size_t>(1, n / columns);
+  const float max_steps = std::max(1.0f, static_cast<float>(n - 1));
+  for (size_t i = stride; i < n + stride; i += stride) {
+    const size_t j = std::min(i, n - 1);
+    const ImVec2 p(o.x + width * static_cast<float>(j) / max_steps, y_of(value(j)));
+    dl->AddLine(prev, p, ImGui::GetColorU32(ImVec4(0.35f, 0.8f, 1.0f, 1.0f)), 1.5f);
+    prev = p;
+    if (j == n - 1) break;
+  }
+  ImGui::Dummy(ImVec2(width, height));
+}
+
+}  // namespace
+
+void apply_panel_style() {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& s = ImGui::GetStyle();
+  s.WindowRounding = 0.0f;
+  s.WindowPadding = ImVec2(8, 6);
+  s.ItemSpacing = ImVec2(6, 3);
+  s.FramePadding = ImVec2(5, 2);
+  s.WindowBorderSize = 0.0f;
+  s.Colors[ImGuiCol_WindowBg] = ImVec4(0.13f, 0.14f, 0.16f, 1.0f);
+}
+
+void draw_panel(const PanelInput& in, int width, int height, PanelControls* controls) {
+  const Episode& e = in.episode;
+  const History& h = in.history;
+  const StepRecord* last = h.last() ? &*h.last() : nullptr;
+  const int pw = panel_width(width);
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width - pw), 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(pw), static_cast<float>(height)));
+  ImGui::Begin("aif", nullptr,
+               ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+
+  // Status.
+  const double t = e.steps_taken() * e.config().world.dt;
+  const Phase phase = last ? parse_phase(last->phase) : Phase::kSeek;
+  ImGui::Text("seed %llu  step %d  t %.2f s", static_cast<unsigned long long>(in.seed), e.steps_taken(), t);
+  ImGui::TextColored(color4(palette::kPhase[static_cast<size_t>(phase)]), "phase %s", to_string(phase));
+  ImGui::SameLine();
+  if (e.done())
+    ImGui::TextColored(e.success() ? ImVec4(0.3f, 0.9f, 0.4f, 1) : ImVec4(0.95f, 0.5f, 0.3f, 1), "  %s",
+                       e.success() ? "SUCCESS" : "step cap");
+  else
+    ImGui::TextDisabled("  %s", e.has_object() ? "carrying" : "searching");
+  if (last) {
+    ImGui::Text("goal %s  %.2f m  bearing %+.0f deg", e.has_object() ? "home" : "object",
+                last->goal_distance, rad_to_deg(last->goal_bearing));
+    ImGui::Text("policy %s", last->policy.c_str());
+    if (last->planned)
+      ImGui::Text("commitment %s, %d left", last->commitment, e.commitment().remaining);
+    else
+      ImGui::TextDisabled("commitment -, %d left", e.commitment().remaining);
+    ImGui::Text("v %.2f m/s  w %+.2f rad/s  min ray %.2f m", last->state.v, last->state.omega, last->min_ray);
+  } else {
+    ImGui::TextDisabled("not started");
+  }
+  const EscapeRoutine& esc = e.escape();
+  if (esc.active())
+    ImGui::TextColored(color4(palette::kPhase[4]), "escape %s (step %d)", to_string(esc.stage), esc.step);
+  else
+    ImGui::TextDisabled("escape idle");
+  ImGui::SameLine();
+  const GraspRoutine& g = e.grasp();
+  if (g.active())
+    ImGui::TextColored(color4(palette::kPhase[2]), " grasp %s", to_string(g.stage));
+  else
+    ImGui::TextDisabled(" grasp idle");
+
+  if (controls) {
+    section("controls");
+    if (ImGui::Button(controls->paused ? "Resume (space)" : "Pause (space)")) controls->paused = !controls->paused;
+    ImGui::SameLine();
+    if (ImGui::Button("Step (n)")) controls->step_once = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Restart (r)")) controls->restart = true;
+    const std::string label = speed_label(controls->speed);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+    ImGui::SliderInt("speed (-/+)", &controls->speed, 0, kSpeedCount - 1, label.c_str());
+    int seed = static_cast<int>(controls->next_seed);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+    if (ImGui::InputInt("next seed", &seed)) controls->next_seed = static_cast<uint64_t>(std::max(seed, 0));
+    if (controls->camera) {
+      int m = static_cast<int>(*controls->camera);
+      ImGui::TextUnformatted("camera");
+      ImGui::SameLine();
+      ImGui::RadioButton("follow 1", &m, 0);
+      ImGui::SameLine();
+      ImGui::RadioButton("orbit 2", &m, 1);
+      ImGui::SameLine();
+      ImGui::RadioButton("top 3", &m, 2);
+      *controls->camera = static_cast<CameraMode>(m);
+    }
+    if (controls->overlays) {
+      Overlays& ov = *controls->overlays;
+      ImGui::Checkbox("rays (l)", &ov.rays);
+      ImGui::SameLine();
+      ImGui::Checkbox("rollouts (p)", &ov.rollouts);
+      ImGui::SameLine();
+      ImGui::Checkbox("trail (t)", &ov.trail);
+      int m = static_cast<int>(ov.map);
+      ImGui::TextUnformatted("map");
+      ImGui::SameLine();
+      ImGui::RadioButton("off", &m, 0);
+      ImGui::SameLine();
+      ImGui::RadioButton("occ o", &m, 1);
+      ImGui::SameLine();
+      ImGui::RadioButton("unc u", &m, 2);
+      ImGui::SameLine();
+      ImGui::RadioButton("vis v", &m, 3);
+      ov.map = static_cast<FloorMap>(m);
+    }
+    if (controls->render_fps > 0) ImGui::TextDisabled("%.0f fps", controls->render_fps);
+  }
+
+  section(last && !last->planned ? "voices (weighted; a routine acts)" : "voices (weighted J per candidate)");
+  voice_chart(e, last);
+
+  section("learned model vs plant");
+  const MotionParams& plant = e.config().plant.params;
+  const MotionParams& m0 = h.initial_model();
+  param_plot("a_v", h, &MotionParams::a_v, plant.a_v, m0.a_v);
+  param_plot("b_v", h, &MotionParams::b_v, plant.b_v, m0.b_v);
+  param_plot("a_w", h, &MotionParams::a_w, plant.a_w, m0.a_w);
+  param_plot("b_w", h, &MotionParams::b_w, plant.b_w, m0.b_w);
+  param_plot("d_turn", h, &MotionParams::d_turn, plant.d_turn, m0.d_turn);
+  ImGui::End();
+}
+
+OffscreenImGui::OffscreenImGui() {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.LogFilename = nullptr;
+  apply_panel_style();
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+OffscreenImGui::~OffscreenImGui() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+}
+
+void OffscreenImGui::new_frame(int width, int height, double dt) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+  io.DeltaTime = static_cast<float>(dt > 0 ? dt : 1.0 / 30.0);
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+}
+
+void OffscreenImGui::render() {
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace aif::render

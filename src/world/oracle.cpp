@@ -1,0 +1,327 @@
+// The oracle planner: a visibility graph on the true room grown by the robot radius, searched
+// with A*. See include/aif/oracle.hpp.
+#include "aif/oracle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace aif {
+
+namespace {
+
+constexpr double kInsideEps = 1e-7;  // a point this close to a polygon's edge is on it (m)
+
+double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return distance(p, {a.x + t * dx, a.y + t * dy});
+}
+
+Vec2 closest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return {a.x + t * dx, a.y + t * dy};
+}
+
+// Projections of a polygon on an axis.
+std::pair<double, double> project(const std::array<Vec2, 4>& poly, Vec2 axis) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Vec2& v : poly) {
+    const double s = v.x * axis.x + v.y * axis.y;
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  return {lo, hi};
+}
+
+// Strictly inside the convex counter-clockwise polygon (by more than kInsideEps)?
+bool strictly_inside(const std::vector<Vec2>& poly, Vec2 p) {
+  const size_t n = poly.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 a = poly[i], b = poly[(i + 1) % n];
+    const double len = distance(a, b);
+    if (len <= 0.0) continue;
+    // Signed distance of p to the left of a->b (inside for a CCW polygon).
+    if (cross(a, b, p) / len <= kInsideEps) return false;
+  }
+  return true;
+}
+
+// Does the segment a-b run through the interior of the convex CCW polygon (Cyrus-Beck clipping
+// against the polygon shrunk by kInsideEps)? Grazing an edge or a vertex is not a crossing.
+bool segment_crosses(const std::vector<Vec2>& poly, Vec2 a, Vec2 b) {
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d{b.x - a.x, b.y - a.y};
+  const size_t n = poly.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 v = poly[i], w = poly[(i + 1) % n];
+    const double len = distance(v, w);
+    if (len <= 0.0) continue;
+    // Outward unit normal of edge v->w of a CCW polygon.
+    const Vec2 nrm{(w.y - v.y) / len, -(w.x - v.x) / len};
+    const double num = nrm.x * (a.x - v.x) + nrm.y * (a.y - v.y) + kInsideEps;
+    const double den = nrm.x * d.x + nrm.y * d.y;
+    if (den == 0.0) {
+      if (num >= 0.0) return false;
+      continue;
+    }
+    const double t = -num / den;
+    if (den < 0.0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 >= t1) return false;
+  }
+  return t1 - t0 > 1e-12;
+}
+
+}  // namespace
+
+std::array<Vec2, 4> footprint_corners(const Obstacle& o) {
+  const double c = std::cos(deg_to_rad(o.yaw_deg)), s = std::sin(deg_to_rad(o.yaw_deg));
+  const double hx = 0.5 * o.size[0], hy = 0.5 * o.size[1];
+  const double lx[4] = {-hx, hx, hx, -hx}, ly[4] = {-hy, -hy, hy, hy};
+  std::array<Vec2, 4> out;
+  for (int k = 0; k < 4; ++k)
+    out[k] = {o.center[0] + c * lx[k] - s * ly[k], o.center[1] + s * lx[k] + c * ly[k]};
+  return out;
+}
+
+double footprint_distance(const Obstacle& a, const Obstacle& b) {
+  const auto pa = footprint_corners(a), pb = footprint_corners(b);
+  // Separating-axis test over the four edge normals.
+  bool separated = false;
+  for (const auto* poly : {&pa, &pb})
+    for (int k = 0; k < 2 && !separated; ++k) {
+      const Vec2 e{(*poly)[k + 1].x - (*poly)[k].x, (*poly)[k + 1].y - (*poly)[k].y};
+      const Vec2 axis{-e.y, e.x};
+      const auto [alo, ahi] = project(pa, axis);
+      const auto [blo, bhi] = project(pb, axis);
+      if (ahi <= blo || bhi <= alo) separated = true;
+    }
+  if (!separated) return 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      d = std::min(d, point_segment_distance(pa[i], pb[j], pb[(j + 1) % 4]));
+      d = std::min(d, point_segment_distance(pb[i], pa[j], pa[(j + 1) % 4]));
+    }
+  return d;
+}
+
+std::array<double, 4> footprint_wall_distances(const Obstacle& o, double width, double height) {
+  std::array<double, 4> d;
+  d.fill(std::numeric_limits<double>::infinity());
+  for (const Vec2& p : footprint_corners(o)) {
+    d[0] = std::min(d[0], p.x);
+    d[1] = std::min(d[1], width - p.x);
+    d[2] = std::min(d[2], p.y);
+    d[3] = std::min(d[3], height - p.y);
+  }
+  return d;
+}
+
+double floor_coverage(const Scene& scene) {
+  constexpr double kCell = 0.02;
+  const int nx = std::max(1, static_cast<int>(std::lround(scene.width / kCell)));
+  const int ny = std::max(1, static_cast<int>(std::lround(scene.height / kCell)));
+  const double cx = scene.width / nx, cy = scene.height / ny;
+  std::vector<char> covered(static_cast<size_t>(nx) * static_cast<size_t>(ny), 0);
+  for (const Obstacle& o : scene.obstacles) {
+    // Only the cells under the box's bounding square can be covered by it.
+    double bx0 = o.center[0], bx1 = o.center[0], by0 = o.center[1], by1 = o.center[1];
+    for (const Vec2& v : footprint_corners(o)) {
+      bx0 = std::min(bx0, v.x), bx1 = std::max(bx1, v.x);
+      by0 = std::min(by0, v.y), by1 = std::max(by1, v.y);
+    }
+    const int i0 = std::max(0, static_cast<int>(std::floor(bx0 / cx)));
+    const int i1 = std::min(nx - 1, static_cast<int>(std::floor(bx1 / cx)));
+    const int j0 = std::max(0, static_cast<int>(std::floor(by0 / cy)));
+    const int j1 = std::min(ny - 1, static_cast<int>(std::floor(by1 / cy)));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+        if (obstacle_contains(o, {(i + 0.5) * cx, (j + 0.5) * cy}))
+          covered[static_cast<size_t>(j) * static_cast<size_t>(nx) + static_cast<size_t>(i)] = 1;
+  }
+  const long n = std::count(covered.begin(), covered.end(), 1);
+  return static_cast<double>(n) / (static_cast<double>(nx) * ny);
+}
+
+Oracle::Oracle(const Scene& scene, double radius, int arc_segments)
+    : x0_(radius), y0_(radius), x1_(scene.width - radius), y1_(scene.height - radius) {
+  const int m = std::max(1, arc_segments);
+  const double step = 0.5 * kPi / m;
+  const double reach = radius / std::cos(0.5 * step);  // circumscribed polygon of the arc
+  for (const Obstacle& o : scene.obstacles) {
+    const auto corners = footprint_corners(o);
+    const double yaw = deg_to_rad(o.yaw_deg);
+    std::vector<Vec2> poly;
+    if (radius <= 0.0) {
+      poly.assign(corners.begin(), corners.end());
+    } else {
+      // Corner k's arc runs from the outward normal of the edge before it to that of the edge
+      // after it: 180..270, 270..360, 0..90, 90..180 degrees in the box frame.
+      const double start[4] = {kPi, 1.5 * kPi, 0.0, 0.5 * kPi};
+      for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < m; ++i) {
+          const double a = yaw + start[k] + (i + 0.5) * step;
+          poly.push_back({corners[k].x + reach * std::cos(a), corners[k].y + reach * std::sin(a)});
+        }
+    }
+    Box b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (const Vec2& v : poly) {
+      b.x0 = std::min(b.x0, v.x);
+      b.y0 = std::min(b.y0, v.y);
+      b.x1 = std::max(b.x1, v.x);
+      b.y1 = std::max(b.y1, v.y);
+    }
+    polygons_.push_back(std::move(poly));
+    bounds_.push_back(b);
+  }
+  for (size_t p = 0; p < polygons_.size(); ++p)
+    for (size_t i = 0; i < polygons_[p].size(); ++i) {
+      const Vec2 v = polygons_[p][i];
+      if (free(v)) vertices_.push_back({v, static_cast<int>(p), static_cast<int>(i)});
+    }
+}
+
+bool Oracle::inside_room(Vec2 p) const {
+  return p.x >= x0_ - kInsideEps && p.x <= x1_ + kInsideEps && p.y >= y0_ - kInsideEps &&
+         p.y <= y1_ + kInsideEps;
+}
+
+bool Oracle::free(Vec2 p) const {
+  if (!inside_room(p)) return false;
+  for (size_t k = 0; k < polygons_.size(); ++k) {
+    const Box& b = bounds_[k];
+    if (p.x <= b.x0 || p.x >= b.x1 || p.y <= b.y0 || p.y >= b.y1) continue;
+    if (strictly_inside(polygons_[k], p)) return false;
+  }
+  return true;
+}
+
+bool Oracle::segment_free(Vec2 a, Vec2 b) const {
+  const double sx0 = std::min(a.x, b.x), sx1 = std::max(a.x, b.x);
+  const double sy0 = std::min(a.y, b.y), sy1 = std::max(a.y, b.y);
+  for (size_t k = 0; k < polygons_.size(); ++k) {
+    const Box& bb = bounds_[k];
+    if (sx1 <= bb.x0 || sx0 >= bb.x1 || sy1 <= bb.y0 || sy0 >= bb.y1) continue;
+    if (segment_crosses(polygons_[k], a, b)) return false;
+  }
+  return true;
+}
+
+std::optional<Vec2> Oracle::nearest_free(Vec2 p) const {
+  if (free(p)) return p;
+  if (x0_ > x1_ || y0_ > y1_) return std::nullopt;
+  const Vec2 clamped{std::clamp(p.x, x0_, x1_), std::clamp(p.y, y0_, y1_)};
+  if (free(clamped)) return clamped;
+  std::optional<Vec2> best;
+  double best_d = std::numeric_limits<double>::infinity();
+  auto consider = [&](Vec2 q) {
+    if (!free(q)) return;
+    const double d = distance(p, q);
+    if (d < best_d) best_d = d, best = q;
+  };
+  for (const auto& poly : polygons_) {
+    const size_t n = poly.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 a = poly[i], b = poly[(i + 1) % n];
+      const double len = distance(a, b);
+      if (len <= 0.0) continue;
+      const Vec2 out{(b.y - a.y) / len, -(b.x - a.x) / len};
+      for (const Vec2 from : {p, clamped}) {
+        const Vec2 q = closest_on_segment(from, a, b);
+        const Vec2 pushed{q.x + 1e-6 * out.x, q.y + 1e-6 * out.y};
+        consider(pushed);
+        consider({std::clamp(pushed.x, x0_, x1_), std::clamp(pushed.y, y0_, y1_)});
+      }
+    }
+  }
+  for (const Node& v : vertices_) consider(v.p);
+  return best;
+}
+
+OraclePath Oracle::shortest_path(Vec2 a, Vec2 b) const {
+  OraclePath out;
+  const auto start = nearest_free(a), goal = nearest_free(b);
+  if (!start || !goal) return out;
+  if (segment_free(*start, *goal)) {
+    out.reachable = true;
+    out.length = distance(*start, *goal);
+    out.waypoints = {*start, *goal};
+    return out;
+  }
+  // Nodes: 0 = start, 1 = goal, then the free polygon vertices.
+  std::vector<Node> nodes;
+  nodes.reserve(vertices_.size() + 2);
+  nodes.push_back({*start, -1, 0});
+  nodes.push_back({*goal, -1, 0});
+  nodes.insert(nodes.end(), vertices_.begin(), vertices_.end());
+  const size_t n = nodes.size();
+
+  // A path bends at a vertex only where it is tangent to that vertex's polygon: both polygon
+  // neighbours of the vertex lie on one side of the line through it.
+  auto tangent = [&](const Node& at, Vec2 other) {
+    if (at.polygon < 0) return true;
+    const auto& poly = polygons_[static_cast<size_t>(at.polygon)];
+    const size_t m = poly.size(), i = static_cast<size_t>(at.index);
+    const double c1 = cross(other, at.p, poly[(i + m - 1) % m]);
+    const double c2 = cross(other, at.p, poly[(i + 1) % m]);
+    return !((c1 > 1e-12 && c2 < -1e-12) || (c1 < -1e-12 && c2 > 1e-12));
+  };
+
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> g(n, inf);
+  std::vector<int> parent(n, -1);
+  std::vector<char> closed(n, 0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  g[0] = 0.0;
+  open.push({distance(nodes[0].p, nodes[1].p), 0});
+  while (!open.empty()) {
+    const int u = open.top().second;
+    open.pop();
+    if (closed[static_cast<size_t>(u)]) continue;
+    closed[static_cast<size_t>(u)] = 1;
+    if (u == 1) break;
+    const Node& nu = nodes[static_cast<size_t>(u)];
+    for (size_t v = 1; v < n; ++v) {
+      if (closed[v] || static_cast<int>(v) == u) continue;
+      const Node& nv = nodes[v];
+      const double cand = g[static_cast<size_t>(u)] + distance(nu.p, nv.p);
+      if (cand >= g[v]) continue;
+      if (v != 1 && !tangent(nv, nu.p)) continue;
+      if (!tangent(nu, nv.p)) continue;
+      if (!segment_free(nu.p, nv.p)) continue;
+      g[v] = cand;
+      parent[v] = u;
+      open.push({cand + distance(nv.p, nodes[1].p), static_cast<int>(v)});
+    }
+  }
+  if (!std::isfinite(g[1])) return out;
+  out.reachable = true;
+  out.length = g[1];
+  for (int v = 1; v >= 0; v = parent[static_cast<size_t>(v)]) out.waypoints.push_back(nodes[static_cast<size_t>(v)].p);
+  std::reverse(out.waypoints.begin(), out.waypoints.end());
+  return out;
+}
+
+OraclePath Oracle::round_trip(Vec2 home, Vec2 object) const {
+  OraclePath there = shortest_path(home, object);
+  if (!there.reachable) return there;
+  OraclePath out = there;
+  out.length = 2.0 * there.length;
+  for (auto it = there.waypoints.rbegin() + 1; it != there.waypoints.rend(); ++it)
+    out.waypoints.push_back(*it);
+  return out;
+}
+
+}  // namespace aif

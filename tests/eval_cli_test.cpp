@@ -1,0 +1,189 @@
+// aif eval, aif report and aif scene random end to end: bad input gives one line, exit 2 and no
+// output; good runs write their files; the same sweep with --jobs 1 and 2 and as shards agrees.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Lines of an episodes.jsonl without wall_time_s, sorted.
+std::vector<std::string> outcome_lines(const fs::path& p) {
+  std::vector<std::string> out;
+  std::stringstream ss(slurp(p));
+  for (std::string l; std::getline(ss, l);) {
+    auto j = nlohmann::ordered_json::parse(l);
+    j.erase("wall_time_s");
+    out.push_back(j.dump());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+class EvalCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("aif_evalcli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliResult run(const std::string& args) {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string cmd = std::string(AIF_CLI_PATH) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int raw = std::system(cmd.c_str());
+    CliResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  fs::path dir_;
+};
+
+TEST_F(EvalCli, BadInputTable) {
+  const std::string out = (dir_ / "out").string();
+  fs::create_directories(dir_ / "empty");
+  std::ofstream(dir_ / "bad_scene.yaml") << "room: {width: 6.0}\n";
+  fs::create_directories(dir_ / "scenes");
+  std::ofstream(dir_ / "scenes" / "a.yaml") << "room: {width: 6, height: 6}\nhome: [9, 9]\nobject: [3, 3]\n";
+  struct Case {
+    std::string args, expect;
+  };
+  const Case cases[] = {
+      {"eval --shard 0/2", "--shard"},
+      {"eval --shard 3/2", "--shard"},
+      {"eval --shard x", "--shard"},
+      {"eval --controller foo", "--controller"},
+      {"eval --ablate epistemic,bogus", "bogus"},
+      {"eval --scenes " + (dir_ / "nowhere").string(), "--scenes"},
+      {"eval --scenes " + (dir_ / "empty").string(), "no *.yaml"},
+      {"eval --scenes " + (dir_ / "scenes").string(), "home"},
+      {"eval --scenes random --clutter abc", "--clutter"},
+      {"eval --scenes random --clutter 0.3:0.1", "--clutter"},
+      {"eval --scenes random --clutter 0.9", "clutter"},
+      {"eval --scenes random --narrow-gap 0.2", "narrow_gap"},
+      {"eval --scenes random --room-width 2.2 --room-height 2.2 --obstacles 30 --clutter 0.5 "
+       "--min-separation 0.5", "no valid room"},
+      {"eval --set voices.goal.weight=-1", "voices.goal.weight"},
+      {"eval --jobs 0", "jobs"},
+      {"eval --episodes -3", "episodes"},
+      {"scene random --clutter 2", "clutter"},
+      {"scene random --dead-ends 9", "dead_ends"},
+      {"report " + (dir_ / "empty").string(), "no aif eval run"},
+      {"report " + (dir_ / "nowhere").string(), "not a folder"},
+  };
+  for (const Case& c : cases) {
+    std::string args = c.args + " --out " + out;
+    if (c.args.rfind("eval", 0) == 0 && c.args.find("--episodes") == std::string::npos) args += " --episodes 2";
+    const CliResult r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << args << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(out)) << args << ": wrote output despite bad input";
+  }
+}
+
+TEST_F(EvalCli, SceneRandomIsDeterministicAndValid) {
+  const CliResult a = run("scene random --seed 5 --dead-ends 1 --narrow-gaps 1");
+  const CliResult b = run("scene random --seed 5 --dead-ends 1 --narrow-gaps 1");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out, run("scene random --seed 6").out);
+  const fs::path file = dir_ / "room.yaml";
+  ASSERT_EQ(run("scene random --seed 5 --dead-ends 1 --narrow-gaps 1 --out " + file.string()).status, 0);
+  EXPECT_EQ(slurp(file), a.out);
+  const CliResult check = run("scene check " + file.string());
+  EXPECT_EQ(check.status, 0) << check.err;
+  EXPECT_NE(check.out.find("9 obstacles"), std::string::npos) << check.out;  // 6 + one U of 3
+  const CliResult ran = run("run --quiet --scene " + file.string() + " --out " + (dir_ / "r").string());
+  EXPECT_EQ(ran.status, 0) << ran.err;
+}
+
+TEST_F(EvalCli, EvalWritesItsFilesAndAgreesAcrossJobsAndShards) {
+  const std::string sweep = "eval --quiet --episodes 6 --scenes random --seed 3 --max-steps 1500 ";
+  ASSERT_EQ(run(sweep + "--jobs 1 --out " + (dir_ / "j1").string()).status, 0);
+  const CliResult two = run("eval --episodes 6 --scenes random --seed 3 --max-steps 1500 --jobs 2 --out " +
+                            (dir_ / "j2").string());
+  ASSERT_EQ(two.status, 0) << two.err;
+  EXPECT_NE(two.out.find("| aif | random | 6 |"), std::string::npos) << two.out;
+  for (const char* f : {"run.json", "config.yaml", "episodes.jsonl", "summary.json"})
+    EXPECT_TRUE(fs::exists(dir_ / "j2" / f)) << f;
+  EXPECT_EQ(outcome_lines(dir_ / "j1" / "episodes.jsonl"), outcome_lines(dir_ / "j2" / "episodes.jsonl"));
+  for (int k = 1; k <= 3; ++k)
+    ASSERT_EQ(run(sweep + "--jobs 2 --shard " + std::to_string(k) + "/3 --out " +
+                  (dir_ / "shards" / std::to_string(k)).string())
+                  .status,
+              0);
+  // Without --resume a used folder is refused and left as it was.
+  const std::string before = slurp(dir_ / "j1" / "episodes.jsonl");
+  const CliResult again = run(sweep + "--out " + (dir_ / "j1").string());
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.err.find("--resume"), std::string::npos) << again.err;
+  EXPECT_EQ(slurp(dir_ / "j1" / "episodes.jsonl"), before);
+
+  // The report merges the three shards into the run that j1 holds whole.
+  const fs::path rep = dir_ / "report";
+  const CliResult r = run("report " + (dir_ / "shards").string() + " --out " + rep.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("| aif | random | 6 |"), std::string::npos) << r.out;
+  EXPECT_EQ(outcome_lines(rep / "episodes" / "aif.jsonl"), outcome_lines(dir_ / "j1" / "episodes.jsonl"));
+  for (const char* f : {"success_vs_clutter", "spl_vs_clutter", "spl_distribution"})
+    for (const char* ext : {".png", ".svg"}) {
+      const fs::path p = rep / (std::string(f) + ext);
+      ASSERT_TRUE(fs::exists(p)) << p;
+      EXPECT_GT(fs::file_size(p), 1000u) << p;
+    }
+  EXPECT_EQ(slurp(rep / "spl_distribution.png").substr(1, 3), "PNG");
+  EXPECT_NE(slurp(rep / "spl_distribution.svg").find("<svg"), std::string::npos);
+  EXPECT_NE(slurp(rep / "report.md").find("| run |"), std::string::npos);
+  const auto summary = nlohmann::json::parse(slurp(rep / "summary.json"));
+  EXPECT_EQ(summary["groups"][0]["episodes"], 6);
+  EXPECT_TRUE(summary["groups"][0]["complete"].get<bool>());
+}
+
+TEST_F(EvalCli, AblationsAndControllersAreLabelledAndRecorded) {
+  const std::string common = "eval --quiet --episodes 2 --max-steps 200 --jobs 2 ";
+  ASSERT_EQ(run(common + "--ablate epistemic,memory --no-adapt --out " + (dir_ / "a").string()).status, 0);
+  ASSERT_EQ(run(common + "--controller reactive --no-calibrate --out " + (dir_ / "b").string()).status, 0);
+  ASSERT_EQ(run(common + "--set voices.goal.weight=1.5 --label mine --out " + (dir_ / "c").string()).status, 0);
+  const auto a = nlohmann::json::parse(slurp(dir_ / "a" / "run.json"));
+  EXPECT_EQ(a["label"], "aif -epistemic -memory -adapt");
+  EXPECT_EQ(a["choices"]["ablate"], nlohmann::json({"epistemic", "memory"}));
+  EXPECT_NE(slurp(dir_ / "a" / "config.yaml").find("adapt: false"), std::string::npos);
+  const auto b = nlohmann::json::parse(slurp(dir_ / "b" / "run.json"));
+  EXPECT_EQ(b["label"], "reactive -calibrate");
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "c" / "run.json"))["label"], "mine");
+  const CliResult r = run("report " + dir_.string() + " --no-plots --out " + (dir_ / "rep").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* label : {"| aif -epistemic -memory -adapt |", "| reactive -calibrate |", "| mine |"})
+    EXPECT_NE(r.out.find(label), std::string::npos) << r.out;
+}
+
+}  // namespace

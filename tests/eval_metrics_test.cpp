@@ -1,0 +1,131 @@
+// Evaluation arithmetic: SPL (Anderson et al. 2018), confidence intervals, the JSON line of an
+// episode and the summary's independence from the order episodes finished in.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "aif/error.hpp"
+#include "aif/eval/metrics.hpp"
+#include "aif/eval/summary.hpp"
+
+namespace aif::eval {
+namespace {
+
+TEST(EvalMetrics, SplIsSuccessTimesOracleOverTheLongerOfPathAndOracle) {
+  EXPECT_DOUBLE_EQ(spl(true, 8.0, 10.0), 0.8);
+  EXPECT_DOUBLE_EQ(spl(true, 8.0, 8.0), 1.0);
+  EXPECT_DOUBLE_EQ(spl(true, 8.0, 6.0), 1.0);  // shorter than the oracle (goal radii): capped
+  EXPECT_DOUBLE_EQ(spl(false, 8.0, 10.0), 0.0);
+  EXPECT_DOUBLE_EQ(spl(false, 8.0, 4.0), 0.0);
+  EXPECT_DOUBLE_EQ(spl(true, 0.0, 3.0), 1.0);  // home on the object
+}
+
+TEST(EvalMetrics, EpisodeMetricsFromASummary) {
+  EpisodeSummary s;
+  s.success = true;
+  s.reason = "success";
+  s.steps = 400;
+  s.path_length_m = 12.5;
+  s.blocked_steps = 3;
+  s.escapes = 1;
+  s.grasp_attempts = 2;
+  s.seed = 9;
+  s.plant = {0.86, 1.1, 0.82, 1.45, 0.16};
+  s.model_final = {0.86, 1.1, 0.82, 1.45, 0.19};
+  s.map.precision = 0.9;
+  s.map.recall = 0.7;
+  const EpisodeMetrics m = episode_metrics(s, 10.0);
+  EXPECT_DOUBLE_EQ(m.spl, 0.8);
+  EXPECT_NEAR(m.model_error, 0.03, 1e-12);
+  EXPECT_EQ(m.seed, 9u);
+  EXPECT_EQ(m.blocked_steps, 3);
+  EXPECT_DOUBLE_EQ(episode_metrics(s, -1.0).spl, 0.0);  // no oracle path: no SPL credit
+}
+
+TEST(EvalMetrics, JsonLineRoundTripsAndEndsWithWallTime) {
+  EpisodeMetrics m;
+  m.index = 17;
+  m.scene = "random";
+  m.scene_seed = (1ull << 53) - 1;
+  m.seed = 12345;
+  m.clutter = 0.1234;
+  m.success = true;
+  m.reason = "success";
+  m.steps = 321;
+  m.pickup_step = 100;
+  m.home_step = 321;
+  m.path_length_m = 0.1 + 0.2;
+  m.oracle_length_m = 7.25;
+  m.spl = 0.5;
+  m.model_error = 1e-5;
+  m.wall_time_s = 0.02;
+  const auto j = metrics_to_json(m);
+  EXPECT_EQ(j.back(), 0.02);
+  const std::string line = j.dump();
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  const EpisodeMetrics back = metrics_from_json(nlohmann::json::parse(line), "x");
+  EXPECT_EQ(metrics_to_json(back).dump(), line);
+  nlohmann::json bad = nlohmann::json::parse(line);
+  bad.erase("spl");
+  EXPECT_THROW(metrics_from_json(bad, "x:3"), InputError);
+  bad = nlohmann::json::parse(line);
+  bad["steps"] = "many";
+  EXPECT_THROW(metrics_from_json(bad, "x:3"), InputError);
+}
+
+TEST(EvalStats, MeanCiAndWilson) {
+  const std::vector<double> v = {1.0, 2.0, 3.0, 4.0};
+  const Estimate e = mean_ci(v);
+  EXPECT_DOUBLE_EQ(e.mean, 2.5);
+  EXPECT_NEAR(e.sd, std::sqrt(5.0 / 3.0), 1e-12);
+  EXPECT_NEAR(e.hi - e.mean, 3.182 * std::sqrt(5.0 / 3.0) / 2.0, 1e-9);
+  EXPECT_NEAR(t_quantile_975(1000), 1.962, 1e-3);
+  EXPECT_NEAR(t_quantile_975(40), 2.021, 1e-3);
+  const Estimate one = mean_ci(std::vector<double>{7.0});
+  EXPECT_EQ(one.lo, 7.0);
+  EXPECT_EQ(one.hi, 7.0);
+  // Wilson: 90 of 100 -> [0.8256, 0.9448]; all successes keep a lower bound below 1.
+  const Proportion p = wilson(90, 100);
+  EXPECT_NEAR(p.lo, 0.8256, 1e-4);
+  EXPECT_NEAR(p.hi, 0.9448, 1e-4);
+  const Proportion all = wilson(100, 100);
+  EXPECT_EQ(all.hi, 1.0);
+  EXPECT_NEAR(all.lo, 0.9630, 1e-4);
+}
+
+TEST(EvalStats, SummaryDependsOnTheEpisodesNotTheirOrder) {
+  std::vector<EpisodeMetrics> eps;
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 50; ++i) {
+    EpisodeMetrics m;
+    m.index = i;
+    m.success = u(gen) < 0.8;
+    m.reason = m.success ? "success" : "step_cap";
+    m.spl = m.success ? u(gen) : 0.0;
+    m.path_length_m = 10.0 * u(gen);
+    m.wall_time_s = u(gen);
+    eps.push_back(m);
+  }
+  const auto a = summarize(eps, {{"label", "x"}}, 50, 1.0);
+  auto shuffled = eps;
+  std::shuffle(shuffled.begin(), shuffled.end(), gen);
+  for (auto& m : shuffled) m.wall_time_s = 0.5;  // wall time only changes "timing"
+  std::sort(shuffled.begin(), shuffled.end(),
+            [](const EpisodeMetrics& x, const EpisodeMetrics& y) { return x.index < y.index; });
+  auto b = summarize(shuffled, {{"label", "x"}}, 50, 9.0);
+  auto a2 = a;
+  a2.erase("timing");
+  b.erase("timing");
+  EXPECT_EQ(a2.dump(), b.dump());
+  EXPECT_EQ(a.back().dump(), a["timing"].dump());  // timing is the last key
+  EXPECT_TRUE(a["complete"].get<bool>());
+  const std::string table = markdown_table({a});
+  EXPECT_NE(table.find("| x |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace aif::eval

@@ -1,0 +1,138 @@
+// The oracle against hand-computed shortest paths: an empty room, one box in the way (a tangent
+// path around two rounded corners), gaps just too narrow and just wide enough, a room cut in
+// two; and its geometry helpers.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "aif/oracle.hpp"
+#include "aif/scene.hpp"
+
+namespace aif {
+namespace {
+
+// Distance from p to the obstacle's footprint (0 inside).
+double footprint_gap(const Obstacle& o, std::array<double, 2> p) {
+  const double yaw = o.yaw_deg * 3.14159265358979323846 / 180.0;
+  const double dx = p[0] - o.center[0], dy = p[1] - o.center[1];
+  const double x = std::cos(yaw) * dx + std::sin(yaw) * dy;
+  const double y = -std::sin(yaw) * dx + std::cos(yaw) * dy;
+  return std::hypot(std::max(std::abs(x) - 0.5 * o.size[0], 0.0),
+                    std::max(std::abs(y) - 0.5 * o.size[1], 0.0));
+}
+
+Scene empty_room() {
+  Scene s;
+  s.obstacles.clear();
+  return s;
+}
+
+TEST(Oracle, EmptyRoomRoundTripIsTwiceTheDistance) {
+  const Oracle oracle(empty_room(), 0.2);
+  const OraclePath p = oracle.round_trip({0.8, 0.8}, {4.8, 4.3});
+  ASSERT_TRUE(p.reachable);
+  EXPECT_DOUBLE_EQ(p.length, 2.0 * std::hypot(4.0, 3.5));
+  EXPECT_EQ(p.waypoints.size(), 3u);
+}
+
+// Home (1, 3), object (5, 3), a 1 m x 1 m box centred between them, robot radius r = 0.2. The
+// shortest path leaves home on the tangent to the circle of radius r about the box corner
+// (2.5, 3.5), follows that circle up to (2.5, 3.7), runs along the grown top edge to
+// (3.5, 3.7), and mirrors down to the object.
+TEST(Oracle, OneBoxInTheWayMatchesTheTangentPath) {
+  Scene s = empty_room();
+  s.obstacles.push_back({{3.0, 3.0}, {1.0, 1.0}, 0.6, 0.0});
+  const double r = 0.2;
+  const double d = std::hypot(1.5, 0.5);
+  const double tangent = std::sqrt(d * d - r * r);
+  const double arc = r * (std::atan2(0.5, 1.5) + std::asin(r / d));
+  const double one_way = 2.0 * (tangent + arc) + 1.0;
+  for (int segments : {4, 16}) {
+    const Oracle oracle(s, r, segments);
+    const OraclePath p = oracle.round_trip({1.0, 3.0}, {5.0, 3.0});
+    ASSERT_TRUE(p.reachable);
+    // The circumscribed polygon never lets the path cut the true corner ...
+    EXPECT_GE(p.length, 2.0 * one_way - 1e-9);
+    // ... and costs at most a few millimetres per corner.
+    EXPECT_NEAR(p.length, 2.0 * one_way, segments == 4 ? 0.02 : 0.002) << segments;
+  }
+  // The same box turned by 45 degrees about its centre: a diamond, corners on the line home ->
+  // object at x = 3 -/+ sqrt(0.5); the path wraps one rounded vertex at the top (3, 3+sqrt(0.5)).
+  s.obstacles[0].yaw_deg = 45.0;
+  const Oracle turned(s, r, 16);
+  const OraclePath q = turned.shortest_path({1.0, 3.0}, {5.0, 3.0});
+  ASSERT_TRUE(q.reachable);
+  const double h = std::sqrt(0.5);
+  const double dc = std::hypot(2.0, h);
+  const double t2 = std::sqrt(dc * dc - r * r);
+  const double a2 = r * 2.0 * (std::atan2(h, 2.0) + std::asin(r / dc));
+  EXPECT_NEAR(q.length, 2.0 * t2 + a2, 0.002);
+}
+
+TEST(Oracle, GapNarrowerThanTheRobotIsClosed) {
+  // A wall of two boxes across the room (x = 3), with a gap in the middle of width w.
+  auto split = [](double w) {
+    Scene s;
+    s.obstacles.clear();
+    const double lower = 3.0 - 0.5 * w, upper = 3.0 + 0.5 * w;
+    s.obstacles.push_back({{3.0, 0.5 * lower}, {0.2, lower}, 0.6, 0.0});
+    s.obstacles.push_back({{3.0, 0.5 * (6.0 + upper)}, {0.2, 6.0 - upper}, 0.6, 0.0});
+    return s;
+  };
+  EXPECT_FALSE(Oracle(split(0.39), 0.2).shortest_path({1.0, 3.0}, {5.0, 3.0}).reachable);
+  const OraclePath p = Oracle(split(0.41), 0.2).shortest_path({1.0, 3.0}, {5.0, 3.0});
+  ASSERT_TRUE(p.reachable);
+  EXPECT_NEAR(p.length, 4.0, 1e-9);  // straight through the middle of the gap
+  EXPECT_FALSE(Oracle(split(0.0), 0.2).round_trip({1.0, 3.0}, {5.0, 3.0}).reachable);
+}
+
+TEST(Oracle, PathKeepsTheRadiusFromEveryBox) {
+  Scene s = default_scene();
+  const Oracle oracle(s, 0.2);
+  const OraclePath p = oracle.round_trip({0.8, 0.8}, {4.8, 4.8});
+  ASSERT_TRUE(p.reachable);
+  EXPECT_GT(p.length, 2.0 * std::hypot(4.0, 4.0));  // the table is in the way
+  for (size_t k = 0; k + 1 < p.waypoints.size(); ++k)
+    for (int i = 0; i <= 200; ++i) {
+      const double t = i / 200.0;
+      const Vec2 a = p.waypoints[k], b = p.waypoints[k + 1];
+      const std::array<double, 2> q{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+      for (const Obstacle& o : s.obstacles) EXPECT_GE(footprint_gap(o, q), 0.2 - 1e-6);
+      EXPECT_GE(std::min({q[0], q[1], s.width - q[0], s.height - q[1]}), 0.2 - 1e-9);
+    }
+}
+
+TEST(Oracle, UnreachableTargetsSnapToTheNearestFreePoint) {
+  Scene s = empty_room();
+  s.obstacles.push_back({{3.0, 3.0}, {1.0, 1.0}, 0.6, 0.0});
+  const Oracle oracle(s, 0.2);
+  EXPECT_FALSE(oracle.free({3.0, 3.65}));
+  const auto q = oracle.nearest_free({3.0, 3.65});
+  ASSERT_TRUE(q);
+  EXPECT_NEAR(q->x, 3.0, 1e-6);
+  EXPECT_NEAR(q->y, 3.7, 1e-5);
+  // An object against the wall: the robot's centre can only come to 0.2 m from it.
+  const auto w = oracle.nearest_free({0.05, 1.0});
+  ASSERT_TRUE(w);
+  EXPECT_NEAR(w->x, 0.2, 1e-9);
+}
+
+TEST(Oracle, FootprintHelpers) {
+  const Obstacle a{{1.0, 1.0}, {1.0, 1.0}, 0.5, 0.0};
+  const Obstacle b{{3.0, 1.0}, {1.0, 1.0}, 0.5, 0.0};
+  EXPECT_NEAR(footprint_distance(a, b), 1.0, 1e-12);
+  const Obstacle c{{2.0, 1.0}, {1.0, 1.0}, 0.5, 45.0};  // overlaps both
+  EXPECT_EQ(footprint_distance(a, c), 0.0);
+  const Obstacle d{{1.0, 3.0}, {1.0, 1.0}, 0.5, 45.0};  // diamond: lowest corner at y = 3 - 0.707
+  EXPECT_NEAR(footprint_distance(a, d), 3.0 - std::sqrt(0.5) - 1.5, 1e-12);
+  const auto walls = footprint_wall_distances(a, 6.0, 6.0);
+  EXPECT_NEAR(walls[0], 0.5, 1e-12);
+  EXPECT_NEAR(walls[1], 4.5, 1e-12);
+  Scene s = empty_room();
+  s.obstacles = {{{1.5, 1.5}, {3.0, 3.0}, 0.5, 0.0}};
+  EXPECT_NEAR(floor_coverage(s), 0.25, 1e-9);
+}
+
+}  // namespace
+}  // namespace aif

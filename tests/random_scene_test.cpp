@@ -1,0 +1,134 @@
+// The room generator: every seed gives a valid scene whose home and object are apart and joined
+// by a collision-free path, the knobs do what they say, a seed always gives the same room, and
+// the YAML it prints reads back bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "aif/error.hpp"
+#include "aif/oracle.hpp"
+#include "aif/random_scene.hpp"
+#include "aif/scene_io.hpp"
+
+namespace aif {
+namespace {
+
+void expect_valid(const RandomSceneParams& p, const Config& c, uint64_t seed) {
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  const RandomSceneResult r = random_scene(p, c, seed);
+  const Scene& s = r.scene;
+  EXPECT_NO_THROW(validate_scene(s, c, "random"));
+  const Vec2 home{s.home[0], s.home[1]}, object{s.object[0], s.object[1]};
+  EXPECT_GE(distance(home, object), p.min_separation);
+  // Reachable for the robot grown by the clearance, from every corner of the jitter squares.
+  const Oracle oracle(s, c.robot.radius + p.clearance);
+  const double j = c.task.jitter;
+  for (double dx : {-j, j})
+    for (double dy : {-j, j}) {
+      const Vec2 h{home.x + dx, home.y + dy}, o{object.x - dy, object.y + dx};
+      EXPECT_TRUE(oracle.free(h));
+      EXPECT_TRUE(oracle.free(o));
+      EXPECT_TRUE(oracle.shortest_path(h, o).reachable);
+    }
+  // Every box inside the room; every opening at least min_gap unless flush (or a dead end's own
+  // touching walls, or a deliberate narrow gap).
+  for (const Obstacle& o : s.obstacles)
+    for (double d : footprint_wall_distances(o, s.width, s.height)) EXPECT_GE(d, -1e-9);
+  if (p.narrow_gaps == 0 && p.dead_ends == 0)
+    for (size_t a = 0; a < s.obstacles.size(); ++a)
+      for (size_t b = a + 1; b < s.obstacles.size(); ++b)
+        EXPECT_GE(footprint_distance(s.obstacles[a], s.obstacles[b]), p.min_gap - 1e-9);
+  // The YAML round trip is exact.
+  const Scene back = parse_scene_yaml(scene_to_yaml(s), "yaml");
+  EXPECT_EQ(scene_to_yaml(back), scene_to_yaml(s));
+  ASSERT_EQ(back.obstacles.size(), s.obstacles.size());
+  for (size_t k = 0; k < s.obstacles.size(); ++k) {
+    EXPECT_EQ(back.obstacles[k].center, s.obstacles[k].center);
+    EXPECT_EQ(back.obstacles[k].size, s.obstacles[k].size);
+    EXPECT_EQ(back.obstacles[k].yaw_deg, s.obstacles[k].yaw_deg);
+  }
+}
+
+TEST(RandomScene, DefaultKnobsAlwaysGiveValidReachableRooms) {
+  const Config c;
+  const RandomSceneParams p;
+  for (uint64_t seed = 0; seed < 200; ++seed) expect_valid(p, c, seed);
+}
+
+TEST(RandomScene, HardKnobsAlwaysGiveValidReachableRooms) {
+  const Config c;
+  RandomSceneParams p;
+  p.obstacles = 8;
+  p.clutter = 0.2;
+  p.clutter_max = 0.3;
+  p.min_gap = 0.6;
+  p.narrow_gaps = 2;
+  p.dead_ends = 1;
+  for (uint64_t seed = 0; seed < 60; ++seed) expect_valid(p, c, seed);
+}
+
+TEST(RandomScene, SameSeedSameRoomOtherSeedOtherRoom) {
+  const Config c;
+  const RandomSceneParams p;
+  EXPECT_EQ(scene_to_yaml(random_scene(p, c, 7).scene), scene_to_yaml(random_scene(p, c, 7).scene));
+  EXPECT_NE(scene_to_yaml(random_scene(p, c, 7).scene), scene_to_yaml(random_scene(p, c, 8).scene));
+}
+
+TEST(RandomScene, ClutterSetsTheCoveredFloor) {
+  const Config c;
+  RandomSceneParams p;
+  for (double clutter : {0.05, 0.15, 0.25}) {
+    p.clutter = clutter;
+    double sum = 0.0;
+    for (uint64_t seed = 0; seed < 10; ++seed) sum += floor_coverage(random_scene(p, c, seed).scene);
+    EXPECT_NEAR(sum / 10.0, clutter, 0.2 * clutter + 0.005) << clutter;
+  }
+  p.clutter = 0.1;
+  p.clutter_max = 0.2;
+  const RandomSceneResult r = random_scene(p, c, 3);
+  EXPECT_GE(r.clutter, 0.1);
+  EXPECT_LE(r.clutter, 0.2);
+}
+
+TEST(RandomScene, DeadEndsAndNarrowGapsAreBuilt) {
+  const Config c;
+  RandomSceneParams p;
+  p.obstacles = 4;
+  p.dead_ends = 1;
+  p.narrow_gaps = 1;
+  const Scene s = random_scene(p, c, 11).scene;
+  EXPECT_EQ(s.obstacles.size(), 3u + 4u);
+  // The dead end's three walls touch; the narrow box stands narrow_gap from a box or a wall.
+  EXPECT_EQ(footprint_distance(s.obstacles[0], s.obstacles[1]), 0.0);
+  EXPECT_EQ(footprint_distance(s.obstacles[0], s.obstacles[2]), 0.0);
+  const Obstacle& narrow = s.obstacles[3];
+  double nearest = 1e9;
+  for (size_t k = 0; k < s.obstacles.size(); ++k)
+    if (k != 3) nearest = std::min(nearest, footprint_distance(narrow, s.obstacles[k]));
+  for (double d : footprint_wall_distances(narrow, s.width, s.height))
+    if (d > 1e-9) nearest = std::min(nearest, d);
+  EXPECT_NEAR(nearest, p.narrow_gap, 0.003);
+}
+
+TEST(RandomScene, ImpossibleKnobsAreInputErrors) {
+  const Config c;
+  RandomSceneParams p;
+  p.clutter = 0.7;
+  EXPECT_THROW(random_scene(p, c, 0), InputError);
+  p = RandomSceneParams{};
+  p.narrow_gap = 0.3;  // below the robot's diameter
+  EXPECT_THROW(random_scene(p, c, 0), InputError);
+  p = RandomSceneParams{};
+  p.min_separation = 50.0;
+  EXPECT_THROW(random_scene(p, c, 0), InputError);
+  p = RandomSceneParams{};
+  p.width = 2.5;
+  p.height = 2.5;
+  p.obstacles = 20;
+  p.clutter = 0.5;
+  p.min_separation = 1.0;
+  EXPECT_THROW(random_scene(p, c, 0), InputError);  // 2000 draws fail
+}
+
+}  // namespace
+}  // namespace aif
