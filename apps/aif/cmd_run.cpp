@@ -11,7 +11,7 @@
 #include "aif/error.hpp"
 #include "aif/model.hpp"
 #include "aif/outputs.hpp"
-#include "aif/topdown.hpp"
+#include "aif/run_log.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 
@@ -28,39 +28,23 @@ struct RunOptions {
   bool log_candidates = false;
 };
 
-void ensure_writable_dir(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw InputError("--out " + dir + ": cannot create the output folder" +
-                     (ec ? ": " + ec.message() : std::string()));
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw InputError("--out " + dir + ": the output folder is not writable");
-}
-
 int run(const RunOptions& o) {
   Config config = resolve_config(o.common);
   if (o.max_steps >= 0) config.task.max_steps = o.max_steps;
   if (o.no_calibrate) config.calibration.enabled = false;
   const Scene scene = resolve_scene(o.common, config);
-  ensure_writable_dir(o.out);
+  ensure_output_dir(o.out);
 
   const bool live = !o.quiet && ::isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   Episode episode(config, scene, o.common.seed);
   if (config.calibration.enabled) episode.calibrate();
 
-  std::string steps = steps_csv_header(episode.planner());
-  TopdownPath topdown;
-  std::string candidates;
-  if (o.log_candidates) candidates = candidates_csv_header(episode.planner());
+  RunLog log(RunLog::Options{true, o.log_candidates, true});
   auto last_print = t0;
   while (!episode.done()) {
     const StepRecord& r = episode.step();
-    append_steps_csv_row(steps, r, episode.planner());
-    topdown.add(r);
-    if (o.log_candidates) append_candidates_csv_rows(candidates, r, episode.planner());
+    log.record(r, episode.planner());
     if (live) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_print > std::chrono::milliseconds(100) || episode.done()) {
@@ -72,20 +56,8 @@ int run(const RunOptions& o) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (live) std::fprintf(stderr, "\n");
-
+  log.write(o.out, episode, wall);
   const EpisodeSummary s = episode.summary();
-  namespace fs = std::filesystem;
-  auto put = [&](const char* name, const std::string& text) {
-    AtomicFile f((fs::path(o.out) / name).string());
-    f.write(text);
-    f.commit();
-  };
-  put("steps.csv", steps);
-  if (o.log_candidates) put("candidates.csv", candidates);
-  write_maps(o.out, episode.belief());
-  topdown.finish(episode);
-  write_topdown(o.out, episode, s, topdown);  // topdown.png, topdown.svg
-  put("summary.json", summary_to_json(s, wall).dump(2) + "\n");
 
   if (!o.quiet) {
     std::printf("%s after %d steps (%.1f s simulated, %.2f s wall, %.0f steps/s)\n",
@@ -97,7 +69,7 @@ int run(const RunOptions& o) {
     std::printf("  model error vs plant: initial %.4f, calibrated %.4f, final %.4f\n",
                 params_distance(s.model_initial, s.plant),
                 params_distance(s.model_calibrated, s.plant),
-                params_distance(s.model_final, s.plant));
+                params_distance(s.model_final, s.plant_final));
     std::printf("  map precision %.3f, recall %.3f; outputs in %s/\n", s.map.precision,
                 s.map.recall, o.out.c_str());
   }

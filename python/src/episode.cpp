@@ -6,7 +6,6 @@
 
 #include <chrono>
 #include <cstdint>
-#include <filesystem>
 #include <memory>
 #include <optional>
 
@@ -14,6 +13,7 @@
 #include "aif/episode.hpp"
 #include "aif/error.hpp"
 #include "aif/outputs.hpp"
+#include "aif/run_log.hpp"
 #include "aif/scene_io.hpp"
 #include "bindings.hpp"
 
@@ -27,7 +27,8 @@ class EpisodeHandle {
  public:
   EpisodeHandle(const ConfigHandle* config, const SceneHandle* scene, uint64_t seed,
                 bool log_steps, bool log_candidates)
-      : log_steps_(log_steps), log_candidates_(log_candidates) {
+      // The figures are drawn from the recorded path, so they come with the step log.
+      : log_(RunLog::Options{log_steps, log_candidates, log_steps}) {
     // As resolve_config / resolve_scene: cross-entry checks, then the scene against the robot.
     const ConfigHandle c = config ? *config : ConfigHandle{};
     validate_config(c.config, c.source);
@@ -41,17 +42,17 @@ class EpisodeHandle {
   const Episode& episode() const { return *episode_; }
 
   const StepRecord& after_step(const StepRecord& r) {
-    if (log_steps_ || log_candidates_) log(r);
+    if (logging()) log_.record(r, episode_->planner());
     if (episode_->done() && !wall_) wall_ = seconds_since_start();
     return r;
   }
 
   void run() {
     if (episode_->config().calibration.enabled) episode_->calibrate();
-    if (!log_steps_ && !log_candidates_) {
+    if (!logging()) {
       episode_->run();
     } else {
-      while (!episode_->done()) log(episode_->step());
+      while (!episode_->done()) log_.record(episode_->step(), episode_->planner());
     }
     if (!wall_) wall_ = seconds_since_start();
   }
@@ -60,28 +61,13 @@ class EpisodeHandle {
   // `wall_time_s` of `aif run`.
   double wall_time() const { return wall_ ? *wall_ : seconds_since_start(); }
 
-  std::string reason() const { return episode_->done() ? episode_->summary().reason : "running"; }
+  std::string reason() const { return episode_->reason(); }
 
-  // What `aif run --out DIR` writes: steps.csv (when logging steps), candidates.csv (when
-  // logging candidates), map.pgm/map.yaml/uncertainty.pgm/visits.pgm and summary.json.
+  // What `aif run --out DIR` writes (the same RunLog): steps.csv and the figures when logging
+  // steps, candidates.csv when logging candidates, the maps and summary.json always.
   void write_outputs(const std::string& dir) const {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir))
-      throw InputError("write_outputs " + dir + ": cannot create the output folder" +
-                       (ec ? ": " + ec.message() : std::string()));
-    auto put = [&](const char* name, const std::string& text) {
-      AtomicFile f((fs::path(dir) / name).string());
-      f.write(text);
-      f.commit();
-    };
-    if (log_steps_) put("steps.csv", steps_.empty() ? steps_csv_header(episode_->planner()) : steps_);
-    if (log_candidates_)
-      put("candidates.csv",
-          candidates_.empty() ? candidates_csv_header(episode_->planner()) : candidates_);
-    write_maps(dir, episode_->belief());
-    put("summary.json", summary_to_json(episode_->summary(), wall_time()).dump(2) + "\n");
+    ensure_output_dir(dir, "write_outputs");
+    log_.write(dir, *episode_, wall_time());
   }
 
   // The ranges the rays read from the current pose (a fresh Bullet ray test that leaves the
@@ -100,21 +86,10 @@ class EpisodeHandle {
     return std::chrono::duration<double>(Clock::now() - t0_).count();
   }
 
-  void log(const StepRecord& r) {
-    const Planner& p = episode_->planner();
-    if (log_steps_) {
-      if (steps_.empty()) steps_ = steps_csv_header(p);
-      append_steps_csv_row(steps_, r, p);
-    }
-    if (log_candidates_) {
-      if (candidates_.empty()) candidates_ = candidates_csv_header(p);
-      append_candidates_csv_rows(candidates_, r, p);
-    }
-  }
+  bool logging() const { return log_.options().steps || log_.options().candidates; }
 
   std::unique_ptr<Episode> episode_;
-  bool log_steps_, log_candidates_;
-  std::string steps_, candidates_;
+  RunLog log_;
   Clock::time_point t0_;
   std::optional<double> wall_;
 };

@@ -1,0 +1,40 @@
+// What `aif run` records while an episode runs and writes when it ends: steps.csv,
+// candidates.csv (optional), the ROS-format maps, topdown.png/svg and summary.json. The CLI and
+// the Python bindings share this, so the same config and seed give the same files from either.
+#pragma once
+
+#include <string>
+
+#include "aif/episode.hpp"
+#include "aif/topdown.hpp"
+
+namespace aif {
+
+// Creates `dir` (and parents) or throws InputError "<what> <dir>: cannot create ...".
+void ensure_output_dir(const std::string& dir, const std::string& what = "--out");
+
+class RunLog {
+ public:
+  struct Options {
+    bool steps = true;        // steps.csv
+    bool candidates = false;  // candidates.csv
+    bool figures = true;      // topdown.png and topdown.svg
+  };
+  explicit RunLog(Options options) : options_(options) {}
+
+  // After every step, with its record. Headers are taken at the first record, so voices added
+  // before the first step get their columns.
+  void record(const StepRecord& r, const Planner& planner);
+
+  // Writes every file into `dir` (each through a temporary name renamed when complete).
+  void write(const std::string& dir, const Episode& episode, double wall_time_s) const;
+
+  const Options& options() const { return options_; }
+
+ private:
+  Options options_;
+  std::string steps_, candidates_;
+  TopdownPath path_;
+};
+
+}  // namespace aif

@@ -1,0 +1,58 @@
+#include "aif/run_log.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <system_error>
+
+#include "aif/error.hpp"
+#include "aif/outputs.hpp"
+
+namespace aif {
+
+void ensure_output_dir(const std::string& dir, const std::string& what) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw InputError(what + " " + dir + ": cannot create the output folder" +
+                     (ec ? ": " + ec.message() : std::string()));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError(what + " " + dir + ": the output folder is not writable");
+}
+
+void RunLog::record(const StepRecord& r, const Planner& planner) {
+  if (options_.steps) {
+    if (steps_.empty()) steps_ = steps_csv_header(planner);
+    append_steps_csv_row(steps_, r, planner);
+  }
+  if (options_.candidates) {
+    if (candidates_.empty()) candidates_ = candidates_csv_header(planner);
+    append_candidates_csv_rows(candidates_, r, planner);
+  }
+  if (options_.figures) path_.add(r);
+}
+
+void RunLog::write(const std::string& dir, const Episode& episode, double wall_time_s) const {
+  namespace fs = std::filesystem;
+  auto put = [&](const char* name, const std::string& text) {
+    AtomicFile f((fs::path(dir) / name).string());
+    f.write(text);
+    f.commit();
+  };
+  const Planner& planner = episode.planner();
+  if (options_.steps) put("steps.csv", steps_.empty() ? steps_csv_header(planner) : steps_);
+  if (options_.candidates)
+    put("candidates.csv", candidates_.empty() ? candidates_csv_header(planner) : candidates_);
+  write_maps(dir, episode.belief());
+  const EpisodeSummary s = episode.summary();
+  if (options_.figures) {
+    TopdownPath path = path_;
+    path.finish(episode);
+    write_topdown(dir, episode, s, path);
+  }
+  // Last, so a summary.json next to the others means the run's files are all complete.
+  put("summary.json", summary_to_json(s, wall_time_s).dump(2) + "\n");
+}
+
+}  // namespace aif
