@@ -10,6 +10,7 @@ endif()
 
 option(AIF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AIF_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(AIF_BUILD_RENDER "Build the renderer (aif view, aif render) and its tests" ON)
 option(AIF_BUILD_PYTHON "Build the Python module aif (pybind11; skipped when pybind11 is missing)" ON)
 
 # Bullet from Debian (libbullet-dev). CMake's FindBullet locates the double-free single
@@ -36,6 +37,7 @@ target_link_libraries(aiflib PRIVATE PkgConfig::CAIRO)
 find_package(Threads REQUIRED)
 target_link_libraries(aiflib PUBLIC Threads::Threads)
 
+if(AIF_BUILD_RENDER)
 # The renderer of `aif view` and `aif render`: OpenGL 3.3 core through GLVND (libopengl-dev),
 # EGL for offscreen frames (libegl-dev + Mesa), the Dear ImGui panel (libimgui-dev: the library
 # with its GLFW and OpenGL3 backends), PNG frames through libpng; the window through GLFW.
@@ -51,11 +53,19 @@ target_include_directories(aifrender PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(aifrender PUBLIC aiflib OpenGL::OpenGL OpenGL::EGL PkgConfig::IMGUI PNG::PNG
                       Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(aifrender PRIVATE -Wall -Wextra)
+endif()
 
 file(GLOB AIF_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/aif/*.cpp)
+if(NOT AIF_BUILD_RENDER)
+  list(REMOVE_ITEM AIF_APP_SOURCES ${CMAKE_SOURCE_DIR}/apps/aif/cmd_view.cpp
+       ${CMAKE_SOURCE_DIR}/apps/aif/cmd_render.cpp)
+endif()
 add_executable(aif ${AIF_APP_SOURCES})
 target_link_libraries(aif PRIVATE aiflib CLI11::CLI11)
-target_link_libraries(aif PRIVATE aifrender glfw)
+if(AIF_BUILD_RENDER)
+  target_link_libraries(aif PRIVATE aifrender glfw)
+  target_compile_definitions(aif PRIVATE AIF_WITH_RENDER=1)
+endif()
 target_include_directories(aif PRIVATE ${CMAKE_SOURCE_DIR}/apps/aif)
 target_compile_options(aif PRIVATE -Wall -Wextra)
 # The CLI lives at build/aif, as the README promises.
@@ -73,7 +83,7 @@ if(AIF_BUILD_BENCH)
   if(benchmark_FOUND)
     add_subdirectory(bench)
     # bench/render_bench.cpp measures the renderer's frame cost.
-    if(TARGET aif_bench)
+    if(TARGET aif_bench AND AIF_BUILD_RENDER)
       target_link_libraries(aif_bench PRIVATE aifrender)
     endif()
   endif()

@@ -49,5 +49,10 @@ for name in aif reactive random; do
   "$aif" eval --quiet --episodes 500 --scenes random --clutter 0.04:0.30 --seed 2 --jobs "$jobs" $args \
     --out "$out/clutter/$name"
 done
-"$aif" report "$out/random" "$out/default" --no-plots --out "$out/report"
-"$aif" report "$out/clutter" --out "$out/report-clutter"
+# The table in the order of the variants above: random rooms first, then the default room.
+folders=()
+for set in random default; do
+  for v in "${variants[@]}"; do folders+=("$out/$set/${v%%|*}"); done
+done
+"$aif" report "${folders[@]}" --no-plots --out "$out/report"
+"$aif" report "$out/clutter/aif" "$out/clutter/reactive" "$out/clutter/random" --out "$out/report-clutter"

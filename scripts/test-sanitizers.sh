@@ -5,22 +5,29 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 jobs=$(nproc)
-common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DAIF_BUILD_BENCH=OFF -DAIF_BUILD_PYTHON=OFF)
+# Build type "Sanitize" adds no flags of its own: -O1 -g below. -O1 builds compile faster and still run the suite in well under a minute.
+common=(-DCMAKE_BUILD_TYPE=Sanitize -DAIF_BUILD_BENCH=OFF -DAIF_BUILD_PYTHON=OFF)
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer: all tests"
 cmake -S . -B build-asan "${common[@]}" \
-  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+  -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build build-asan -j"$jobs"
 # Mesa's software renderer keeps a few allocations for the life of the process; they are not ours.
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-asan --output-on-failure -j"$jobs"
+ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "^Render"
+# The OpenGL tests load Mesa's drivers with dlopen and unload them before LeakSanitizer reports,
+# so their allocations carry no module name a suppression could match: for these tests the
+# address and undefined-behaviour checks stay on, only the leak report is off.
+ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" \
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -R "^Render"
 
 echo "== ThreadSanitizer: parallel evaluation tests"
-cmake -S . -B build-tsan "${common[@]}" \
-  -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer" \
+# The renderer has no threads of ours worth checking and is the slowest part to build: left out.
+cmake -S . -B build-tsan "${common[@]}" -DAIF_BUILD_RENDER=OFF \
+  -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=thread -fno-omit-frame-pointer" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
 cmake --build build-tsan -j"$jobs" --target aif aif_tests
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"

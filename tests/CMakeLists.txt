@@ -3,10 +3,15 @@ include(GoogleTest)
 
 # One test binary: every tests/*_test.cpp, beside the concept it tests.
 file(GLOB AIF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT AIF_BUILD_RENDER)
+  list(FILTER AIF_TEST_SOURCES EXCLUDE REGEX "/(render_[a-z_]*|topdown)_test\\.cpp$")
+endif()
 add_executable(aif_tests ${AIF_TEST_SOURCES})
 target_link_libraries(aif_tests PRIVATE aiflib GTest::gtest GTest::gtest_main)
 # render_*_test.cpp and topdown_test.cpp: the renderer, EGL and PNG reading.
-target_link_libraries(aif_tests PRIVATE aifrender)
+if(AIF_BUILD_RENDER)
+  target_link_libraries(aif_tests PRIVATE aifrender)
+endif()
 target_include_directories(aif_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(aif_tests SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 # Tests that run the CLI find it and the repository's data through these.

@@ -85,6 +85,7 @@ TEST_F(EvalCli, BadInputTable) {
       {"eval --scenes " + (dir_ / "empty").string(), "no *.yaml"},
       {"eval --scenes " + (dir_ / "scenes").string(), "home"},
       {"eval --scenes random --clutter abc", "--clutter"},
+      {"eval --clutter 0.2", "--scenes random"},
       {"eval --scenes random --clutter 0.3:0.1", "--clutter"},
       {"eval --scenes random --clutter 0.9", "clutter"},
       {"eval --scenes random --narrow-gap 0.2", "narrow_gap"},
@@ -166,6 +167,24 @@ TEST_F(EvalCli, EvalWritesItsFilesAndAgreesAcrossJobsAndShards) {
   const auto summary = nlohmann::json::parse(slurp(rep / "summary.json"));
   EXPECT_EQ(summary["groups"][0]["episodes"], 6);
   EXPECT_TRUE(summary["groups"][0]["complete"].get<bool>());
+}
+
+TEST_F(EvalCli, ScenesFromAFolderRunOneEpisodePerFile) {
+  fs::create_directories(dir_ / "rooms");
+  ASSERT_EQ(run("scene default").status, 0);
+  std::ofstream(dir_ / "rooms" / "a_default.yaml") << slurp(dir_ / "stdout");
+  ASSERT_EQ(run("scene random --seed 4 --out " + (dir_ / "rooms" / "b_random.yml").string()).status, 0);
+  std::ofstream(dir_ / "rooms" / "notes.txt") << "not a scene\n";
+  const CliResult r = run("eval --quiet --max-steps 300 --scenes " + (dir_ / "rooms").string() + " --out " +
+                          (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::set<std::string> scenes;
+  std::stringstream ss(slurp(dir_ / "out" / "episodes.jsonl"));
+  for (std::string l; std::getline(ss, l);) scenes.insert(nlohmann::json::parse(l)["scene"].get<std::string>());
+  EXPECT_EQ(scenes, (std::set<std::string>{"a_default.yaml", "b_random.yml"}));
+  const auto run_json = nlohmann::json::parse(slurp(dir_ / "out" / "run.json"));
+  EXPECT_EQ(run_json["episodes"], 2);
+  EXPECT_EQ(run_json["scene_files"], nlohmann::json({"a_default.yaml", "b_random.yml"}));
 }
 
 TEST_F(EvalCli, AblationsAndControllersAreLabelledAndRecorded) {

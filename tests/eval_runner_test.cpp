@@ -1,7 +1,10 @@
 // aif eval's engine: results do not depend on --jobs; shards 1/N..N/N together are the
 // unsharded run; --resume keeps finished episodes (and a killed run's partial line is cut off);
 // folders of another run are refused; report merges shards back into the run.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -11,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "aif/episode.hpp"
 #include "aif/error.hpp"
 #include "aif/eval/report.hpp"
 #include "aif/eval/runner.hpp"
@@ -165,6 +169,19 @@ TEST_F(EvalRunner, ResumeRefusesAnotherRun) {
   spec_.config.voices.memory.enabled = false;
   EXPECT_THROW(run("a", 2, {}, true), InputError);
   EXPECT_EQ(slurp(dir_ / "a" / "episodes.jsonl"), before);
+}
+
+TEST_F(EvalRunner, OneWriterPerFolder) {
+  run("a", 2);
+  EXPECT_TRUE(fs::exists(dir_ / "a" / "summary.json"));
+  // Another process appending to the folder holds its lock: a second run must not join it.
+  const int fd = ::open((dir_ / "a" / "episodes.jsonl").c_str(), O_WRONLY | O_APPEND);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  EXPECT_THROW(run("a", 2, {}, true), InputError);
+  ::close(fd);
+  run("a", 2, {}, true);
+  EXPECT_TRUE(fs::exists(dir_ / "a" / "summary.json"));
 }
 
 TEST_F(EvalRunner, EpisodesReproduceFromTheirRecordedSeeds) {

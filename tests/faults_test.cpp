@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <ostream>
 #include <string>
 
 #include "aif/episode.hpp"
@@ -28,6 +29,9 @@ const FaultCase kCases[] = {
     {"kidnap", [](FaultsConfig& f) { f.kidnap_step = 100; f.kidnap_distance = 1.0; }, "kidnap"},
     {"slip", [](FaultsConfig& f) { f.slip_step = 0; }, "slip"},
 };
+
+// Test names and failure messages show the case's name, not its bytes.
+void PrintTo(const FaultCase& c, std::ostream* os) { *os << c.name; }
 
 bool finite_state(const PlanarState& s) {
   return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.theta) && std::isfinite(s.v) &&

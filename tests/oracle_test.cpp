@@ -55,7 +55,7 @@ TEST(Oracle, OneBoxInTheWayMatchesTheTangentPath) {
     // The circumscribed polygon never lets the path cut the true corner ...
     EXPECT_GE(p.length, 2.0 * one_way - 1e-9);
     // ... and costs at most a few millimetres per corner.
-    EXPECT_NEAR(p.length, 2.0 * one_way, segments == 4 ? 0.02 : 0.002) << segments;
+    EXPECT_NEAR(p.length, 2.0 * one_way, segments == 4 ? 0.006 : 0.001) << segments;
   }
   // The same box turned by 45 degrees about its centre: a diamond, corners on the line home ->
   // object at x = 3 -/+ sqrt(0.5); the path wraps one rounded vertex at the top (3, 3+sqrt(0.5)).

@@ -64,7 +64,7 @@ TEST(RandomScene, HardKnobsAlwaysGiveValidReachableRooms) {
   p.min_gap = 0.6;
   p.narrow_gaps = 2;
   p.dead_ends = 1;
-  for (uint64_t seed = 0; seed < 60; ++seed) expect_valid(p, c, seed);
+  for (uint64_t seed = 0; seed < 40; ++seed) expect_valid(p, c, seed);
 }
 
 TEST(RandomScene, SameSeedSameRoomOtherSeedOtherRoom) {

@@ -77,7 +77,9 @@ void draw_progress(const eval::Progress& p, bool final) {
   if (final) std::fprintf(stderr, "\n");
 }
 
-int run(const EvalCliOptions& o) {
+int run(const EvalCliOptions& o, const CLI::App& cmd) {
+  if (const std::string knob = given_random_scene_option(cmd); !knob.empty() && o.scenes != "random")
+    throw InputError(knob + ": shapes procedural rooms; it needs --scenes random (got --scenes " + o.scenes + ")");
   eval::EvalSpec spec;
   Config config;
   if (!o.common.config_path.empty()) load_config_file(o.common.config_path, config);
@@ -171,7 +173,7 @@ Action register_eval(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "no progress bar and no summary table");
   add_config_options(*cmd, o->common);
   add_random_scene_options(*cmd, o->room);
-  return [o] { return run(*o); };
+  return [o, cmd] { return run(*o, *cmd); };
 }
 
 }  // namespace aif::cli

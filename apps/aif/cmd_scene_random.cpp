@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "aif/oracle.hpp"
 #include "aif/outputs.hpp"
 #include "aif/random_scene.hpp"
 #include "aif/scene_io.hpp"
@@ -22,18 +23,27 @@ struct SceneRandomOptions {
   std::string out;
 };
 
+// The config options that shape the room (robot radius, jitter), as given.
+std::string config_args(const CommonOptions& c) {
+  std::string out;
+  if (!c.config_path.empty()) out += " --config " + c.config_path;
+  for (const std::string& a : c.overrides) out += " --set " + a;
+  return out;
+}
+
 // A comment that says how to make the same room again.
 std::string provenance(const SceneRandomOptions& o, const RandomSceneParams& p, const RandomSceneResult& r) {
-  char buf[512];
+  char buf[2048];
   std::snprintf(buf, sizeof buf,
                 "# aif scene random --seed %llu --obstacles %d --clutter %s --min-gap %s --narrow-gaps %d"
                 " --narrow-gap %s --dead-ends %d --room-width %s --room-height %s --min-separation %s"
-                " --flush %s\n# drawn clutter %.4f, covered after placement; %d draw(s)\n",
+                " --flush %s%s\n# clutter drawn %.4f, floor covered %.4f; %d draw(s)\n",
                 static_cast<unsigned long long>(o.seed), p.obstacles,
                 o.room.clutter.empty() ? "0.12" : o.room.clutter.c_str(), format_double(p.min_gap).c_str(),
                 p.narrow_gaps, format_double(p.narrow_gap).c_str(), p.dead_ends,
                 format_double(p.width).c_str(), format_double(p.height).c_str(),
-                format_double(p.min_separation).c_str(), format_double(p.flush_fraction).c_str(), r.clutter,
+                format_double(p.min_separation).c_str(), format_double(p.flush_fraction).c_str(),
+                config_args(o.common).c_str(), r.clutter, floor_coverage(r.scene),
                 r.attempts);
   return buf;
 }

@@ -22,8 +22,10 @@ int main(int argc, char** argv) {
   add(aif::cli::register_scene);
   add(aif::cli::register_bench);
   add(aif::cli::register_soak);
+#ifdef AIF_WITH_RENDER
   add(aif::cli::register_view);
   add(aif::cli::register_render);
+#endif
   add(aif::cli::register_eval);
   add(aif::cli::register_report);
 

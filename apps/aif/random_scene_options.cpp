@@ -43,6 +43,13 @@ void add_random_scene_options(CLI::App& cmd, RandomSceneOptions& o) {
       ->default_val(d.flush_fraction)->group(g);
 }
 
+std::string given_random_scene_option(const CLI::App& cmd) {
+  for (const char* name : {"--obstacles", "--clutter", "--min-gap", "--narrow-gaps", "--narrow-gap", "--dead-ends",
+                           "--room-width", "--room-height", "--min-separation", "--flush"})
+    if (cmd.count(name) > 0) return name;
+  return "";
+}
+
 RandomSceneParams resolve_random_scene(const RandomSceneOptions& o) {
   RandomSceneParams p = o.params;
   if (!o.clutter.empty()) {

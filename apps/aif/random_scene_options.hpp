@@ -20,4 +20,7 @@ void add_random_scene_options(CLI::App& cmd, RandomSceneOptions& o);
 // The parameters with --clutter parsed. Throws InputError.
 RandomSceneParams resolve_random_scene(const RandomSceneOptions& o);
 
+// The first of those options given on `cmd`'s command line ("" if none).
+std::string given_random_scene_option(const CLI::App& cmd);
+
 }  // namespace aif::cli

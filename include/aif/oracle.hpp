@@ -3,8 +3,8 @@
 // minus every furniture footprint grown by it (a Minkowski sum: a rounded rectangle, here its
 // circumscribed polygon, so the oracle never cuts a corner the robot could not). The shortest
 // path in such a polygonal free space bends only at obstacle vertices, so a visibility graph
-// searched with A* gives it exactly up to the polygon's rounding (below 2 mm per corner with the
-// default 4 segments per quarter circle).
+// searched with A* gives it exactly up to the polygon's rounding (with the default 4 sides per
+// quarter circle at most 4 mm for a full quarter turn around a corner, about 1 mm typically).
 #pragma once
 
 #include <array>

@@ -2,6 +2,7 @@
 #include "aif/eval/runner.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -312,13 +313,23 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
   if (ec || !fs::is_directory(dir))
     throw InputError("--out " + options.out + ": cannot create the output folder" +
                      (ec ? ": " + ec.message() : std::string()));
+  const int fd = ::open(episodes_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(episodes_path.string() + ": cannot write: " + std::strerror(errno));
+  struct CloseOnExit {
+    int fd;
+    ~CloseOnExit() { ::close(fd); }
+  } close_on_exit{fd};
+  // One writer per folder (a second `aif eval --resume` on it would run episodes twice).
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
+    throw InputError("--out " + options.out + ": another aif eval is writing to this folder");
+  }
   if (has_episodes) read_episodes(episodes_path.string(), true);  // cut a partial last line
   if (!has_run || !options.resume) {
     put_atomic(run_path, identity.dump(2) + "\n");
     put_atomic(dir / "config.yaml", config_to_yaml(spec.config));
   }
-  const int fd = ::open(episodes_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(episodes_path.string() + ": cannot write: " + std::strerror(errno));
+  // A summary from before would not match the episodes once more are appended.
+  fs::remove(dir / "summary.json", ec);
 
   Progress progress;
   progress.total = static_cast<int>(mine.size());
@@ -373,7 +384,6 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
     }
   }
   for (std::thread& t : threads) t.join();
-  ::close(fd);
   if (error) std::rethrow_exception(error);
 
   std::sort(results.begin(), results.end(),

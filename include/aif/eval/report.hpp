@@ -34,7 +34,7 @@ struct ReportOptions {
   std::string out;            // folder for report.md, summary.json, episodes/, plots ("": none)
   bool plots = true;
   double clutter_bin = 0.04;  // width of the clutter bins of the plots (-)
-  int min_bin_episodes = 5;   // bins with fewer episodes are left out
+  int min_bin_episodes = 10;  // bins with fewer episodes are left out
 };
 
 // The Markdown report (the table first); with options.out also writes the files.
