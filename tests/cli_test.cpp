@@ -74,6 +74,11 @@ TEST_F(Cli, BadInputTable) {
                                     "room: {width: 6.0, height: 6.0}\nhome: [0.8, 0.8]\n"
                                     "object: [7.0, 4.8]\n");
   write("good_scene.yaml", good_scene);
+  // A wall of furniture across the whole room between home and the object.
+  const fs::path walled_off = write(
+      "walled_off.yaml",
+      "room: {width: 6.0, height: 6.0}\nhome: [0.8, 0.8]\nobject: [4.8, 4.8]\n"
+      "obstacles:\n  - {center: [3.0, 3.0], size: [9.0, 0.4], height: 0.6, yaw_deg: -45}\n");
   const std::string out = (dir_ / "run").string();
 
   struct Case {
@@ -98,6 +103,7 @@ TEST_F(Cli, BadInputTable) {
       {"run --set plant.a_v", "plant.a_v"},
       {"run --scene " + home_in_box.string(), "home"},
       {"run --scene " + object_out.string(), "object"},
+      {"run --scene " + walled_off.string(), "cannot be reached"},
       {"run --scene " + (dir_ / "nope.yaml").string(), "nope.yaml"},
       {"run --max-steps -5", "max-steps"},
       {"run --seed banana", "seed"},

@@ -1,7 +1,11 @@
 // aif eval, aif report and aif scene random end to end: bad input gives one line, exit 2 and no
 // output; good runs write their files; the same sweep with --jobs 1 and 2 and as shards agrees.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -203,6 +207,65 @@ TEST_F(EvalCli, AblationsAndControllersAreLabelledAndRecorded) {
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* label : {"| aif -epistemic -memory -adapt |", "| reactive -calibrate |", "| mine |"})
     EXPECT_NE(r.out.find(label), std::string::npos) << r.out;
+}
+
+}  // namespace
+
+namespace {
+
+// aif eval killed with SIGKILL mid-run, then restarted with --resume, ends with exactly the
+// episodes of an uninterrupted run: none lost, none duplicated, no truncated line.
+TEST_F(EvalCli, SigkillThenResumeEqualsAnUninterruptedRun) {
+  const std::string cli = AIF_CLI_PATH;
+  auto args = [&](const fs::path& out) {
+    return std::vector<std::string>{cli, "eval", "--quiet", "--episodes", "120", "--scenes",
+                                    "default", "--seed", "8", "--jobs", "2", "--out", out.string()};
+  };
+  auto spawn = [](std::vector<std::string> a) {
+    std::vector<char*> argv;
+    for (std::string& s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+    const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    return rc == 0 ? pid : pid_t{-1};
+  };
+  auto wait_for = [](pid_t pid) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return status;
+  };
+  const pid_t whole = spawn(args(dir_ / "whole"));
+  ASSERT_GT(whole, 0);
+  ASSERT_EQ(wait_for(whole), 0);
+
+  const fs::path cut = dir_ / "cut", lines = cut / "episodes.jsonl";
+  const pid_t victim = spawn(args(cut));
+  ASSERT_GT(victim, 0);
+  // Kill it once some, but not all, episodes are written.
+  bool killed = false;
+  for (int tries = 0; tries < 20000 && !killed; ++tries) {
+    const std::string text = fs::exists(lines) ? slurp(lines) : std::string();
+    if (std::count(text.begin(), text.end(), '\n') >= 5) killed = ::kill(victim, SIGKILL) == 0;
+    else ::usleep(1000);
+  }
+  const int status = wait_for(victim);
+  ASSERT_TRUE(killed && WIFSIGNALED(status)) << "the sweep finished before it could be killed";
+  EXPECT_LT(outcome_lines(lines).size(), 120u);
+
+  std::vector<std::string> resume = args(cut);
+  resume.push_back("--resume");
+  const pid_t again = spawn(resume);
+  ASSERT_GT(again, 0);
+  ASSERT_EQ(wait_for(again), 0);
+  const std::vector<std::string> resumed = outcome_lines(lines);
+  EXPECT_EQ(resumed.size(), 120u);
+  EXPECT_EQ(std::set<std::string>(resumed.begin(), resumed.end()).size(), 120u);  // no duplicates
+  EXPECT_EQ(resumed, outcome_lines(dir_ / "whole" / "episodes.jsonl"));
 }
 
 }  // namespace

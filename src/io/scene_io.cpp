@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "aif/error.hpp"
+#include "aif/oracle.hpp"
 #include "io/yaml_read.hpp"
 
 namespace aif {
@@ -210,6 +211,19 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
   };
   check_place("home", scene.home, radius, "robot.radius");
   check_place("object", scene.object, 0.5 * config.object.size, "half of object.size");
+
+  // The robot must be able to drive from home to within grasp range of the object.
+  const Oracle oracle(scene, radius);
+  const OraclePath path = oracle.shortest_path({scene.home[0], scene.home[1]},
+                                               {scene.object[0], scene.object[1]});
+  const bool in_reach = path.reachable && !path.waypoints.empty() &&
+                        distance(path.waypoints.back(), {scene.object[0], scene.object[1]}) <
+                            config.grasp.range;
+  if (!in_reach) {
+    fail("object", point_text(scene.object) + " cannot be reached from home " +
+                       point_text(scene.home) + " by a robot of robot.radius (" +
+                       format_short(radius) + "): the furniture closes every way");
+  }
 }
 
 std::string scene_to_yaml(const Scene& scene) {
