@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "aif/config_io.hpp"
 #include "aif/episode.hpp"
 #include "aif/model.hpp"
@@ -135,6 +137,14 @@ TEST(CliDeterminism, TwoRunsWithOneSeedWriteIdenticalFiles) {
     EXPECT_FALSE(a.empty()) << f;
     EXPECT_EQ(a, b) << f;
   }
+  // summary.json too, but for its two wall-clock fields.
+  auto summary = [&](const char* d) {
+    auto j = nlohmann::ordered_json::parse(slurp((base / d / "summary.json").string()));
+    j.erase("wall_time_s");
+    j.erase("steps_per_second");
+    return j.dump();
+  };
+  EXPECT_EQ(summary("a"), summary("b"));
   const std::string header = slurp((base / "a" / "steps.csv").string()).substr(0, 300);
   EXPECT_EQ(header.rfind(
                 "step,t,phase,x,y,theta,v,omega,v_cmd,omega_cmd,blocked,policy,has_object,goal_x,"
