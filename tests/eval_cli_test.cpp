@@ -18,21 +18,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_fixture.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliResult {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using aif::testing::CliResult;
+using aif::testing::slurp;
 
 // Lines of an episodes.jsonl without wall_time_s, sorted.
 std::vector<std::string> outcome_lines(const fs::path& p) {
@@ -47,27 +39,9 @@ std::vector<std::string> outcome_lines(const fs::path& p) {
   return out;
 }
 
-class EvalCli : public ::testing::Test {
+class EvalCli : public aif::testing::CliFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("aif_evalcli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliResult run(const std::string& args) {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = std::string(AIF_CLI_PATH) + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int raw = std::system(cmd.c_str());
-    CliResult r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-  fs::path dir_;
+  EvalCli() : CliFixture("aif_evalcli_") {}
 };
 
 TEST_F(EvalCli, BadInputTable) {
