@@ -1,6 +1,7 @@
 # libFuzzer targets for the config and scene parsers (clang only: configure this folder on its
 # own with CXX=clang++; scripts/fuzz.sh does). They compile just the parsing sources, with
-# AddressSanitizer and UndefinedBehaviorSanitizer.
+# AddressSanitizer and UndefinedBehaviorSanitizer. Scene validation asks the oracle whether the
+# object is reachable, so the oracle is part of parsing.
 cmake_minimum_required(VERSION 3.20)
 project(aif_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -9,7 +10,8 @@ find_package(yaml-cpp REQUIRED)
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set(parsing_sources
   ${root}/src/io/config_io.cpp ${root}/src/io/yaml_read.cpp ${root}/src/io/scene_io.cpp
-  ${root}/src/world/scene.cpp ${root}/src/agent/belief.cpp ${root}/src/agent/observation.cpp)
+  ${root}/src/world/scene.cpp ${root}/src/world/oracle.cpp
+  ${root}/src/agent/belief.cpp ${root}/src/agent/observation.cpp)
 foreach(target config_fuzz scene_fuzz)
   add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp ${parsing_sources})
   target_include_directories(${target} PRIVATE ${root}/include ${root}/src)
