@@ -73,6 +73,25 @@ TEST(FaultsOff, DefaultsInjectNothing) {
   EXPECT_TRUE(e.summary().faults.empty());
 }
 
+TEST(FaultsKidnap, TheStepRecordShowsThePoseTheRobotSensesFrom) {
+  Config cfg;
+  cfg.calibration.enabled = false;
+  cfg.faults.kidnap_step = 30;
+  cfg.faults.kidnap_distance = 1.0;
+  Episode e(cfg, default_scene(), 2);
+  PlanarState before{};
+  for (int k = 0; k < 30; ++k) before = e.step().state;
+  const StepRecord& r = e.step();
+  ASSERT_EQ(r.step, 30);
+  ASSERT_EQ(e.summary().faults.size(), 1u);
+  const Vec2 where = e.summary().faults.front().where;
+  // Row 30 holds the displaced pose (at rest), about a metre from where row 29 was.
+  EXPECT_DOUBLE_EQ(r.state.x, where.x);
+  EXPECT_DOUBLE_EQ(r.state.y, where.y);
+  EXPECT_EQ(r.state.v, 0.0);
+  EXPECT_GT(std::hypot(r.state.x - before.x, r.state.y - before.y), 0.5);
+}
+
 TEST(FaultsModel, LearnedModelTracksAPlantChange) {
   Config cfg;
   cfg.faults.plant_change_step = 50;

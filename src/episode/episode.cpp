@@ -141,15 +141,17 @@ const StepRecord& Episode::advance(const External* external, bool routines) {
   const double dt = config_.world.dt;
   rec.step = step_;
   rec.t = step_ * dt;
-  rec.state = plant_;
-  rec.has_object = has_object_;
   rec.planned = false;
   rec.primitive = -1;
   rec.commitment = "";
   rec.voice_terms.clear();
   rec.total = 0.0;
 
+  // Faults first, so the row's state is the one the robot senses and acts from this step
+  // (a kidnap or slip shows as a jump between rows, not as rays cast from elsewhere).
   apply_scheduled_faults();
+  rec.state = plant_;
+  rec.has_object = has_object_;
 
   // 1-2. Observe: rays from the Bullet world, goal from the task wrapper (sec 5).
   const Vec2 goal = this->goal();
