@@ -152,6 +152,60 @@ TEST(Grasp, PhasesRunReachCloseRetract) {
   EXPECT_NEAR(g.finger_gap, cfg.object.size, 1e-12);
 }
 
+TEST(Grasp, ReachHoldsTheArmBackUntilTheObjectIsCentred) {
+  Config cfg;
+  ArmGeometry arm;
+  GraspRoutine g = make_grasp_routine(cfg.grasp);
+  start_grasp(g);
+  // 0.05 m to the left of the axis (tolerance 0.03): turn toward it (omega_cmd > 0), arm stays in.
+  const PlanarState s{1.0, 1.0, 0.0, 0.0, 0.0};
+  const GraspStepResult r = grasp_step(g, cfg, arm, s, cfg.model.initial, {1.36, 1.05});
+  EXPECT_GT(r.command.omega, 0.0);
+  EXPECT_EQ(g.arm_extension, 0.0);
+  // Never centred (the state is frozen here): the phase gives up after reach_max_steps.
+  int steps = 1;
+  while (g.stage == GraspStage::kReach) {
+    grasp_step(g, cfg, arm, s, cfg.model.initial, {1.36, 1.05});
+    ++steps;
+  }
+  EXPECT_EQ(steps, cfg.grasp.reach_max_steps);
+}
+
+TEST(Grasp, ReachExtendsAtMostTheArmRatePerStep) {
+  Config cfg;
+  ArmGeometry arm;
+  GraspRoutine g = make_grasp_routine(cfg.grasp);
+  start_grasp(g);
+  const PlanarState s{1.0, 1.0, 0.0, 0.0, 0.0};
+  // Needs 0.20 m of arm (0.47 - 0.24 - 0.03); the rate is 0.30 / 6 = 0.05 m per step.
+  grasp_step(g, cfg, arm, s, cfg.model.initial, {1.47, 1.0});
+  EXPECT_NEAR(g.arm_extension, 0.05, 1e-12);
+  grasp_step(g, cfg, arm, s, cfg.model.initial, {1.47, 1.0});
+  EXPECT_NEAR(g.arm_extension, 0.10, 1e-12);
+}
+
+TEST(Grasp, ReachDrivesTheBaseWhereTheArmCannotReach) {
+  Config cfg;
+  ArmGeometry arm;
+  const MotionParams m = cfg.model.initial;
+  const PlanarState s{1.0, 1.0, 0.0, 0.0, 0.0};
+  {
+    // 0.74 ahead: 0.74 - 0.24 - 0.03 = 0.47 of arm wanted, 0.30 available; the base is to close
+    // 0.17 m over reach_steps (6 x 1/30 s): v_target = 0.85 m/s, v_cmd = 0.85 / b_v (no turn).
+    GraspRoutine g = make_grasp_routine(cfg.grasp);
+    start_grasp(g);
+    const GraspStepResult r = grasp_step(g, cfg, arm, s, m, {1.74, 1.0});
+    EXPECT_NEAR(r.command.v, 0.85 / m.b_v, 1e-9);
+  }
+  {
+    // Pressed against the body, 0.22 ahead: 0.05 m too close even with the arm in; back off.
+    GraspRoutine g = make_grasp_routine(cfg.grasp);
+    start_grasp(g);
+    const GraspStepResult r = grasp_step(g, cfg, arm, s, m, {1.22, 1.0});
+    EXPECT_NEAR(r.command.v, -0.25 / m.b_v, 1e-9);
+  }
+}
+
 TEST(MotionHelpers, BrakeAndTurnInvertTheModel) {
   const MotionParams m{0.82, 1.05, 0.76, 1.35, 0.18};
   // v_cmd = -0.82 * 0.5 / 1.05 makes v_hat = 0.

@@ -173,14 +173,15 @@ struct EscapeConfig {
 struct GraspConfig {
   double range = 0.42;           // pickup distance (m), sec 12
   double bearing_deg = 40.0;     // pickup bearing window +/- (deg), sec 12
-  int reach_steps = 6;           // reach phase length (steps) (ours)
+  int reach_steps = 6;           // shortest reach phase; the arm's full travel takes this long (steps) (ours)
+  int reach_max_steps = 15;      // longest reach phase, while the robot centres the object (steps) (ours)
+  double align_tolerance = 0.03; // the arm extends while the object is this close to its axis (m) (ours)
   int close_steps = 4;           // close phase length (steps) (ours)
   int retract_steps = 6;         // retract phase length (steps) (ours)
   double arm_max_extension = 0.30;  // arm travel beyond the body front (m) (ours)
   double tip_offset = 0.03;      // held object sits this far ahead of the tip (m), sec 12
   double finger_open_gap = 0.20; // inner gap of the open fingers (m) (ours)
   double capture_depth = 0.07;   // object centre must be within this of the fingers' line (m) (ours)
-  double align_gain = 2.0;       // omega_cmd per rad of bearing while reaching (ours)
   int retry_cooldown = 20;       // steps before a failed grasp may trigger again (ours)
 };
 

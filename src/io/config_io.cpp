@@ -242,7 +242,11 @@ const std::vector<Entry>& registry() {
       {"grasp.bearing_deg", AT(grasp.bearing_deg), above(0.0, 180.0),
        "pickup bearing window +/- (deg), sec 12"},
       {"grasp.reach_steps", AT(grasp.reach_steps), kPhase,
-       "reach phase length (steps), sec 12 (ours)"},
+       "shortest reach phase; the arm's full travel takes this long (steps), sec 12 (ours)"},
+      {"grasp.reach_max_steps", AT(grasp.reach_max_steps), kPhase,
+       "longest reach phase, while the robot centres the object (steps), sec 12 (ours)"},
+      {"grasp.align_tolerance", AT(grasp.align_tolerance), in(0.0, 1.0),
+       "the arm extends while the object is this close to its axis (m), sec 12 (ours)"},
       {"grasp.close_steps", AT(grasp.close_steps), kPhase,
        "close phase length (steps), sec 12 (ours)"},
       {"grasp.retract_steps", AT(grasp.retract_steps), kPhase,
@@ -255,8 +259,6 @@ const std::vector<Entry>& registry() {
        "inner gap of the open fingers (m), sec 12 (ours)"},
       {"grasp.capture_depth", AT(grasp.capture_depth), in(0.0, 1.0),
        "object centre must be within this of the fingers' line (m), sec 12 (ours)"},
-      {"grasp.align_gain", AT(grasp.align_gain), kWeight,
-       "omega_cmd per rad of bearing while reaching (1/rad), sec 12 (ours)"},
       {"grasp.retry_cooldown", AT(grasp.retry_cooldown), kSteps,
        "steps before a failed grasp may trigger again, sec 12 (ours)"},
 
@@ -588,6 +590,11 @@ void validate_config(const Config& config, const std::string& source) {
     fail(lead, "grasp.finger_open_gap",
          "expected more than object.size (" + format_short(config.object.size) + "), got " +
              format_short(config.grasp.finger_open_gap));
+  }
+  if (!(config.grasp.reach_max_steps >= config.grasp.reach_steps)) {
+    fail(lead, "grasp.reach_max_steps",
+         "expected at least grasp.reach_steps (" + std::to_string(config.grasp.reach_steps) +
+             "), got " + std::to_string(config.grasp.reach_max_steps));
   }
   // The learned model starts inside its own bounds, which are a non-empty interval.
   const char* names[] = {"a_v", "b_v", "a_w", "b_w", "d_turn"};

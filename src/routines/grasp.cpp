@@ -54,16 +54,34 @@ GraspStepResult grasp_step(GraspRoutine& g, const Config& cfg, const ArmGeometry
   switch (g.stage) {
     case GraspStage::kIdle: return out;
     case GraspStage::kReach: {
-      const int left = gc.reach_steps - g.step;
-      // Face the object while braking; extend so the object ends up tip_offset ahead of the tip.
-      const double bearing = bearing_to(pose, object);
-      out.command.omega = turn_omega_command(model, s.omega, bearing, left, dt, cfg.plant.omega_cmd_max);
-      out.command.v = brake_v_command(model, s.v, out.command.omega, cfg.plant.drag_floor, cfg.plant.v_cmd_max);
-      const double along = to_robot(pose, object).x;
-      const double target = std::clamp(along - tip_forward(cfg.robot, arm, 0.0) - gc.tip_offset,
-                                       0.0, gc.arm_max_extension);
-      g.arm_extension = approach(g.arm_extension, target, left);
-      if (++g.step >= gc.reach_steps) { g.stage = GraspStage::kClose; g.step = 0; }
+      // Face the object. The arm extends (at most arm_max_extension / reach_steps per step)
+      // toward the length that puts the object tip_offset ahead of the tip, but only while the
+      // object is centred between the fingers: an arm swung sideways into the object knocks it
+      // away. Where no extension can reach (an object knocked ahead, or one pressed against the
+      // body), the base closes the remaining gap over reach_steps instead of braking. The
+      // phase ends once the arm is in place (after reach_steps at least), or after
+      // reach_max_steps.
+      const Vec2 local = to_robot(pose, object);
+      const int left = std::max(1, gc.reach_steps - g.step);
+      out.command.omega = turn_omega_command(model, s.omega, std::atan2(local.y, local.x), left, dt,
+                                             cfg.plant.omega_cmd_max);
+      const double wanted = local.x - tip_forward(cfg.robot, arm, 0.0) - gc.tip_offset;
+      const double target = std::clamp(wanted, 0.0, gc.arm_max_extension);
+      const double base_gap = wanted - target;  // what the arm cannot cover (m)
+      out.command.v = speed_v_command(model, s.v, base_gap / (gc.reach_steps * dt), out.command.omega,
+                                      cfg.plant.drag_floor, cfg.plant.v_cmd_max);
+      const bool centred = std::abs(local.y) <= gc.align_tolerance;
+      if (centred) {
+        const double rate = gc.arm_max_extension / gc.reach_steps;
+        g.arm_extension += std::clamp(target - g.arm_extension, -rate, rate);
+      }
+      ++g.step;
+      const bool in_place = centred && std::abs(base_gap) <= gc.capture_depth &&
+                            std::abs(g.arm_extension - target) <= 1e-9;
+      if ((g.step >= gc.reach_steps && in_place) || g.step >= gc.reach_max_steps) {
+        g.stage = GraspStage::kClose;
+        g.step = 0;
+      }
       break;
     }
     case GraspStage::kClose: {

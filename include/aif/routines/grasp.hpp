@@ -1,6 +1,7 @@
 // The discrete grasp routine of sec 12. Triggered when the object is within `range` and within
 // +/- bearing_deg of the heading; then
-//   reach:   the arm extends toward the object while the robot brakes and turns to face it,
+//   reach:   the robot turns to face the object; the arm extends toward it while it is centred
+//            between the fingers, and the base brakes, or closes what the arm cannot reach,
 //   close:   the fingers close (still braking),
 //   retract: the arm retracts, with the object if it was really between the fingers.
 // Whether the object is captured is decided from its true pose when the fingers have closed;

@@ -7,7 +7,11 @@
 
 namespace aif {
 
-// v_cmd that the model predicts brings v to 0 next step: solve (13) for v_hat = 0.
+// v_cmd that the model predicts brings v to v_target next step: solve (13) for v_hat.
+double speed_v_command(const MotionParams& model, double v, double v_target, double omega_cmd,
+                       double drag_floor, double v_cmd_max);
+
+// The same for v_target = 0: brake.
 double brake_v_command(const MotionParams& model, double v, double omega_cmd, double drag_floor,
                        double v_cmd_max);
 
