@@ -216,17 +216,31 @@ TEST(MotionHelpers, BrakeAndTurnInvertTheModel) {
 }
 
 TEST(PostPickup, ReversePivotUntilFacingHomeSettle) {
-  PostPickupConfig cfg;
-  cfg.reverse_steps = 2;
-  cfg.settle_steps = 2;
+  Config cfg;
+  cfg.post_pickup.reverse_steps = 2;
+  cfg.post_pickup.settle_steps = 2;
+  const MotionParams m = cfg.model.initial;  // (0.82, 1.05, 0.76, 1.35, 0.18)
+  const PlanarState rest{1.0, 1.0, 0.0, 0.0, 0.0};
   PostPickupRoutine r;
   start_post_pickup(r);
-  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, 2.0).v, -0.6);
-  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, 2.0).v, -0.6);
-  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, -2.0).omega, -0.95);  // home on the right
-  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, 0.1).v, 0.5);  // within 20 deg: settle
+  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, rest, m, 2.0).v, -0.6);
+  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, rest, m, 2.0).v, -0.6);
+  // Home on the right, far: the model's inverse asks for -2 / (3 / 30) = -20 rad/s, clipped to
+  // the pivot's -0.95.
+  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, rest, m, -2.0).omega, -0.95);
+  // Home 0.1 rad to the left but still turning at 4 rad/s: the coast, 4 / 30 * 0.76 / 0.24 =
+  // 0.42 rad, is over the 20 deg (0.349 rad) tolerance, so keep pivoting: omega_cmd =
+  // (0.1 / 0.1 - 0.76 * 4) / 1.35 = -1.51, clipped to -0.95; v_cmd brakes the reverse motion.
+  const PlanarState turning{1.0, 1.0, 0.0, -1.0, 4.0};
+  const Command u = post_pickup_step(r, cfg, turning, m, 0.1);
+  EXPECT_EQ(r.stage, PostPickupStage::kPivot);
+  EXPECT_DOUBLE_EQ(u.omega, -0.95);
+  EXPECT_NEAR(u.v, 0.82 * 1.0 / (1.05 * (1.0 - 0.18 * 0.95)), 1e-12);
+  // At 3 rad/s the coast is 0.317 rad: facing home, settle forward.
+  const PlanarState slower{1.0, 1.0, 0.0, 0.0, 3.0};
+  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, slower, m, 0.1).v, 0.5);
   EXPECT_TRUE(r.active());
-  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, 0.1).v, 0.5);
+  EXPECT_DOUBLE_EQ(post_pickup_step(r, cfg, slower, m, 0.1).v, 0.5);
   EXPECT_FALSE(r.active());
 }
 

@@ -189,7 +189,8 @@ struct PostPickupConfig {
   int reverse_steps = 6;          // reverse ... (ours)
   double reverse_v = -0.6;
   int pivot_max_steps = 25;       // ... pivot toward home (at most) ...
-  double pivot_omega = 0.95;
+  double pivot_omega = 0.95;       // largest |omega_cmd| while pivoting
+  int pivot_aim_steps = 3;        // the turn toward home is spread over this many steps
   double pivot_tolerance_deg = 20.0;  // ... until home is within this bearing ...
   int settle_steps = 5;           // ... settle forward (ours), sec 12
   double settle_v = 0.5;

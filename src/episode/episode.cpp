@@ -241,7 +241,7 @@ Command Episode::decide(StepRecord& rec, const External* external, bool routines
   if (post_pickup_.active()) {
     rec.phase = "post_pickup";
     rec.policy = std::string("post_pickup:") + to_string(post_pickup_.stage);
-    const Command u = post_pickup_step(post_pickup_, config_.post_pickup,
+    const Command u = post_pickup_step(post_pickup_, config_, plant_, model_,
                                        bearing_to(plant_.pose(), start_.home));
     if (!post_pickup_.active()) reset_progress(progress_);
     return u;
