@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "world/object_containment.hpp"
 #include "world/static_queries.hpp"
 
 namespace aif {
@@ -219,6 +220,49 @@ TEST(World, RobotBasePushesTheObject) {
   // In front of the base, not inside it.
   EXPECT_GT(o.x, p.x + c.robot.radius + 0.5 * c.object.size - 0.01);
   EXPECT_NEAR(o.z, 0.5 * c.object.size, 0.005);
+}
+
+TEST(World, ObjectPressedIntoAWallStaysInTheRoom) {
+  // The sweep keeps the base out of the walls, but the arm reaches past the base: driven at the
+  // right wall (x = 4), it presses the object into it. The object must end up back inside,
+  // not pushed through to the outside.
+  const Config c;
+  for (double extension : {0.0, 0.15, 0.3}) {
+    World w(small_scene(), c, {3.5, 0.8});
+    for (int i = 0; i < 30; ++i) w.step_physics();
+    Pose2 p{2.9, 0.8, 0.0};
+    w.set_robot(p, extension, c.grasp.finger_open_gap);
+    w.step_physics();
+    for (int i = 0; i < 90; ++i) {
+      p.x = std::min(p.x + 0.1, 4.0 - c.robot.radius);  // 3 m/s, up to the wall
+      w.set_robot(p, extension, c.object.size);
+      w.step_physics();
+    }
+    for (int i = 0; i < 60; ++i) w.step_physics();
+    const ObjectPose o = w.object_pose();
+    EXPECT_LE(o.x, 4.0 - 0.5 * c.object.size + 0.003) << "extension " << extension;
+  }
+}
+
+TEST(ObjectContainment, PointsAreMovedOutOfWallsAndBoxesToTheNearestFace) {
+  using world_detail::contain_point;
+  const std::vector<Obstacle> boxes = small_scene().obstacles;  // [1.5, 2.5]^2
+  // Free points stay where they are.
+  EXPECT_EQ(contain_point({1.0, 1.0}, 0.04, 4.0, 4.0, boxes).x, 1.0);
+  // In the right wall: back to 4 - 0.04.
+  const Vec2 wall = contain_point({4.1, 1.0}, 0.04, 4.0, 4.0, boxes);
+  EXPECT_DOUBLE_EQ(wall.x, 3.96);
+  EXPECT_DOUBLE_EQ(wall.y, 1.0);
+  // In the box, nearer its top face (y = 2.5) than its sides: to y = 2.54.
+  const Vec2 top = contain_point({2.1, 2.4}, 0.04, 4.0, 4.0, boxes);
+  EXPECT_NEAR(top.x, 2.1, 1e-12);
+  EXPECT_NEAR(top.y, 2.54, 1e-12);
+  // A box turned by 90 degrees is the same box.
+  std::vector<Obstacle> turned = boxes;
+  turned[0].yaw_deg = 90.0;
+  const Vec2 t = contain_point({2.1, 2.4}, 0.04, 4.0, 4.0, turned);
+  EXPECT_NEAR(t.x, 2.1, 1e-12);
+  EXPECT_NEAR(t.y, 2.54, 1e-12);
 }
 
 TEST(World, HeldObjectFollowsTheTipAndDropsWhenReleased) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "world/object_containment.hpp"
 #include "world/static_queries.hpp"
 
 namespace aif {
@@ -43,6 +44,7 @@ constexpr btScalar kRobotMargin = btScalar(0.002);
 
 constexpr double kFloorThickness = 1.0;     // (m), ours; its top face is z = 0
 constexpr double kFloorOverhang = 1.0;      // floor reaches this far beyond the walls (m), ours
+constexpr double kContainSlack = 0.002;      // intrusion into a wall or box that is tolerated (m)
 constexpr btScalar kStaticFriction = 1.0f;  // floor, walls, furniture: the combined friction
                                             // (a product in Bullet) is then the object's own
 constexpr double kFootprintClearance = 0.01;  // the sweep's straight part is this much shorter at
@@ -193,6 +195,9 @@ struct World::Impl {
   std::unique_ptr<btRigidBody> object;
   btVector3 object_inertia;
   bool held = false;
+  // Where a free object may be (see object_containment.hpp).
+  double room_width, room_height;
+  std::vector<Obstacle> furniture;
 
   // Robot: base, arm (a unit box scaled to the current length), two fingers.
   KinematicPart base;
@@ -209,6 +214,7 @@ struct World::Impl {
   void place_robot(const RobotPlacement& p, bool teleport);
   void place_held_object(const RobotPlacement& p);
   void set_object_transform(const btTransform& t);
+  void contain_object();
   void readd_object(int mask);
   bool dynamics_idle() const;
 };
@@ -234,6 +240,9 @@ World::Impl::Impl(const Scene& scene, const Config& config, Vec2 object_start)
           vec(0.5 * arm.finger_length, 0.5 * arm.finger_thickness, 0.5 * arm.finger_height))),
       finger_right(std::make_unique<btBoxShape>(
           vec(0.5 * arm.finger_length, 0.5 * arm.finger_thickness, 0.5 * arm.finger_height))) {
+  room_width = scene.width;
+  room_height = scene.height;
+  furniture = scene.obstacles;
   dynamics.setGravity(vec(0.0, 0.0, -world_config.gravity));
   // Sleeping and static bodies keep their AABBs; only moving bodies are refreshed each substep.
   dynamics.setForceUpdateAllAabbs(false);
@@ -341,6 +350,23 @@ void World::Impl::place_held_object(const RobotPlacement& p) {
       planar_transform(c.x, c.y, 0.5 * object_config.size + kHeldLift, p.pose.theta));
 }
 
+void World::Impl::contain_object() {
+  if (held) return;
+  btTransform t = object->getWorldTransform();
+  const btVector3 at = t.getOrigin();
+  const Vec2 p{at.x(), at.y()};
+  // Only a real intrusion counts (a resting contact sits at the margin, in float).
+  const double margin = 0.5 * object_config.size;
+  const Vec2 inside = world_detail::contain_point(p, margin - kContainSlack, room_width,
+                                                  room_height, furniture);
+  if (inside.x == p.x && inside.y == p.y) return;
+  const Vec2 q = world_detail::contain_point(p, margin, room_width, room_height, furniture);
+  t.setOrigin(btVector3(btScalar(q.x), btScalar(q.y), at.z()));
+  set_object_transform(t);
+  object->setLinearVelocity(btVector3(0, 0, 0));
+  object->setAngularVelocity(btVector3(0, 0, 0));
+}
+
 void World::Impl::set_object_transform(const btTransform& t) {
   object->setWorldTransform(t);
   object->setInterpolationWorldTransform(t);
@@ -442,6 +468,7 @@ void World::step_physics() {
     if (w.robot_placed)
       w.place_robot(interpolate(w.robot_now, w.robot_target, double(i + 1) / n), false);
     w.dynamics.stepSimulation(h, 1, h);
+    w.contain_object();
   }
   w.robot_now = w.robot_target;
 }
