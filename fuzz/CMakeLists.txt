@@ -10,6 +10,7 @@ find_package(yaml-cpp REQUIRED)
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set(parsing_sources
   ${root}/src/io/config_io.cpp ${root}/src/io/yaml_read.cpp ${root}/src/io/scene_io.cpp
+  ${root}/src/io/files.cpp
   ${root}/src/world/scene.cpp ${root}/src/world/oracle.cpp
   ${root}/src/agent/belief.cpp ${root}/src/agent/observation.cpp)
 foreach(target config_fuzz scene_fuzz)

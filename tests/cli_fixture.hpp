@@ -1,5 +1,5 @@
-// What the CLI tests share: running build/aif with its output captured, reading files, and a
-// scratch folder per test.
+// What the CLI tests share: running build/aif with its output captured, reading files (slurp:
+// the one file reader of the tests; a missing file reads as ""), and a scratch folder per test.
 #pragma once
 
 #include <gtest/gtest.h>

@@ -14,6 +14,7 @@
 #include "aif/episode.hpp"
 #include "aif/model.hpp"
 #include "aif/outputs.hpp"
+#include "cli_fixture.hpp"
 
 namespace aif {
 namespace {
@@ -116,12 +117,7 @@ TEST(Episode, SameSeedSameTrajectoryDifferentSeedDifferent) {
   EXPECT_NE(trace(11), trace(12));
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using aif::testing::slurp;
 
 TEST(CliDeterminism, TwoRunsWithOneSeedWriteIdenticalFiles) {
   namespace fs = std::filesystem;

@@ -18,18 +18,14 @@
 #include "aif/error.hpp"
 #include "aif/eval/report.hpp"
 #include "aif/eval/runner.hpp"
+#include "cli_fixture.hpp"
 
 namespace aif::eval {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using aif::testing::slurp;
 
 // Episode lines without wall time, sorted by index.
 std::vector<std::string> outcomes(std::vector<EpisodeMetrics> eps) {

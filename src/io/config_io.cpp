@@ -14,6 +14,7 @@
 
 #include "aif/belief.hpp"
 #include "aif/error.hpp"
+#include "aif/files.hpp"
 #include "io/yaml_read.hpp"
 
 namespace aif {
@@ -531,7 +532,7 @@ std::string trim(std::string_view s) {
 }  // namespace
 
 void load_config_file(const std::string& path, Config& config) {
-  parse_config_yaml(io::read_text_file(path), path, config);
+  parse_config_yaml(read_file(path), path, config);
 }
 
 void parse_config_yaml(const std::string& text, const std::string& source, Config& config) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "aif/error.hpp"
+#include "aif/files.hpp"
 #include "aif/oracle.hpp"
 #include "io/yaml_read.hpp"
 
@@ -116,7 +117,7 @@ std::string point_text(std::array<double, 2> p) {
 }  // namespace
 
 Scene load_scene_file(const std::string& path) {
-  return parse_scene_yaml(io::read_text_file(path), path);
+  return parse_scene_yaml(read_file(path), path);
 }
 
 Scene parse_scene_yaml(const std::string& text, const std::string& source) {

@@ -4,11 +4,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <set>
-#include <sstream>
 #include <string_view>
 
 #include "aif/error.hpp"
@@ -32,19 +29,6 @@ std::string quoted(const std::string& s) {
 }
 
 }  // namespace
-
-std::string read_text_file(const std::string& path) {
-  // A directory opens fine as an ifstream on Linux and only fails on read; say so up front.
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path + ": cannot open file (a directory)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read file");
-  return text.str();
-}
 
 YAML::Node parse_yaml(const std::string& text, const std::string& source) {
   try {

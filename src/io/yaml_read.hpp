@@ -11,9 +11,6 @@
 
 namespace aif::io {
 
-// The whole text of a file; InputError "<path>: cannot open file" when it cannot be read.
-std::string read_text_file(const std::string& path);
-
 // Parses YAML text; malformed input throws InputError
 // "<source>: malformed YAML at line L, column C: <yaml-cpp's reason>".
 YAML::Node parse_yaml(const std::string& text, const std::string& source);
