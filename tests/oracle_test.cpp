@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "aif/oracle.hpp"
+#include "aif/rng.hpp"
 #include "aif/scene.hpp"
 
 namespace aif {
@@ -116,6 +118,90 @@ TEST(Oracle, UnreachableTargetsSnapToTheNearestFreePoint) {
   const auto w = oracle.nearest_free({0.05, 1.0});
   ASSERT_TRUE(w);
   EXPECT_NEAR(w->x, 0.2, 1e-9);
+}
+
+// No free point lies closer to p than the oracle's answer: a search of a fine grid over the disk
+// about p (2 mm; a free region thinner than that could slip through, never a false alarm).
+void expect_nearest(const Oracle& oracle, Vec2 p, const std::string& what) {
+  const auto q = oracle.nearest_free(p);
+  ASSERT_TRUE(q) << what;
+  EXPECT_TRUE(oracle.free(*q)) << what;
+  const double d = distance(p, *q);
+  const double h = 0.002, reach = d - 0.003;
+  for (double y = p.y - reach; y <= p.y + reach; y += h)
+    for (double x = p.x - reach; x <= p.x + reach; x += h)
+      if (distance(p, {x, y}) <= reach && oracle.free({x, y})) {
+        ADD_FAILURE() << what << ": (" << x << ", " << y << ") is free and " << distance(p, {x, y})
+                      << " m from p, nearer than the answer (" << q->x << ", " << q->y << ") at " << d;
+        return;
+      }
+}
+
+// An object in the inner corner of an L of two boxes: the nearest free point is where the two
+// grown edges cross, not a projection onto either edge (tests/data/scenes/L.yaml).
+TEST(Oracle, NearestFreeInTheInnerCornerOfTwoBoxes) {
+  Scene s = empty_room();
+  s.obstacles = {{{3.0, 2.5}, {2.0, 1.0}, 0.5, 0.0}, {{2.5, 3.5}, {1.0, 1.0}, 0.5, 0.0}};
+  const Oracle oracle(s, 0.2);
+  const auto q = oracle.nearest_free({3.1, 3.1});
+  ASSERT_TRUE(q);
+  EXPECT_NEAR(q->x, 3.2, 1e-6);
+  EXPECT_NEAR(q->y, 3.2, 1e-6);
+  EXPECT_NEAR(distance({3.1, 3.1}, *q), std::sqrt(0.02), 1e-6);
+  expect_nearest(oracle, {3.1, 3.1}, "L corner");
+  expect_nearest(oracle, {3.15, 3.05}, "L corner, off the diagonal");
+}
+
+TEST(Oracle, NearestFreeWithTouchingAndOverlappingBoxes) {
+  // Side by side, sharing the edge x = 3: the grown top edges run along one line.
+  Scene row = empty_room();
+  row.obstacles = {{{2.5, 2.5}, {1.0, 1.0}, 0.5, 0.0}, {{3.5, 2.5}, {1.0, 1.0}, 0.5, 0.0}};
+  const Oracle touching(row, 0.2);
+  const auto q = touching.nearest_free({3.0, 3.1});
+  ASSERT_TRUE(q);
+  EXPECT_NEAR(q->x, 3.0, 1e-6);
+  EXPECT_NEAR(q->y, 3.2, 1e-6);
+  expect_nearest(touching, {3.0, 3.1}, "touching");
+  expect_nearest(touching, {3.0, 2.5}, "touching, at the seam");
+  // A box against the left wall: the nearest free points are where its grown edges meet the
+  // room's side x = 0.2.
+  Scene wall = empty_room();
+  wall.obstacles = {{{0.5, 1.0}, {1.0, 1.0}, 0.5, 0.0}};
+  const Oracle flush(wall, 0.2);
+  const auto w = flush.nearest_free({0.1, 1.1});
+  ASSERT_TRUE(w);
+  EXPECT_NEAR(w->x, 0.2, 1e-6);
+  EXPECT_NEAR(w->y, 1.7, 1e-6);
+  expect_nearest(flush, {0.1, 1.1}, "against the wall");
+  // Random clusters of overlapping, touching and turned boxes, points inside them.
+  Rng rng(7);
+  for (int t = 0; t < 40; ++t) {
+    Scene s = empty_room();
+    const Vec2 c{rng.uniform(1.5, 4.5), rng.uniform(1.5, 4.5)};
+    for (int k = 0; k < 4; ++k) {
+      const bool flat = rng.uniform01() < 0.5;
+      s.obstacles.push_back({{c.x + rng.uniform(-0.8, 0.8), c.y + rng.uniform(-0.8, 0.8)},
+                             {rng.uniform(0.2, 1.2), rng.uniform(0.2, 1.2)}, 0.5,
+                             flat ? 0.0 : rng.uniform(0.0, 180.0)});
+    }
+    const Oracle oracle(s, 0.2);
+    const Vec2 p{c.x + rng.uniform(-0.8, 0.8), c.y + rng.uniform(-0.8, 0.8)};
+    expect_nearest(oracle, p, "cluster " + std::to_string(t));
+  }
+}
+
+TEST(Oracle, LineClearOfFurniture) {
+  Scene s = empty_room();
+  s.obstacles = {{{3.0, 3.0}, {0.4, 0.05}, 0.5, 0.0}};
+  EXPECT_FALSE(line_clear_of_furniture(s, {3.0, 2.5}, {3.0, 3.5}));  // through the thin wall
+  EXPECT_TRUE(line_clear_of_furniture(s, {2.5, 2.5}, {2.5, 3.5}));   // beside it
+  EXPECT_TRUE(line_clear_of_furniture(s, {2.5, 3.025}, {3.5, 3.025}));  // along its edge
+}
+
+TEST(Oracle, FloorCoverageOfABoxFarAway) {
+  Scene s = empty_room();
+  s.obstacles = {{{1e12, 3.0}, {1.0, 1.0}, 0.5, 0.0}, {{-1e300, -1e300}, {1.0, 1.0}, 0.5, 30.0}};
+  EXPECT_EQ(floor_coverage(s), 0.0);  // and no overflowing cast (UBSan)
 }
 
 TEST(Oracle, FootprintHelpers) {

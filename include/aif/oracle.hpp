@@ -19,6 +19,10 @@ namespace aif {
 // The four corners of an obstacle's footprint, counter-clockwise.
 std::array<Vec2, 4> footprint_corners(const Obstacle& o);
 
+// Does the segment a-b run through no furniture footprint (grazing an edge or a corner is
+// clear)? The walls need no check for points inside the room, which is convex.
+bool line_clear_of_furniture(const Scene& scene, Vec2 a, Vec2 b);
+
 // Distance between two footprints (0 when they touch or overlap).
 double footprint_distance(const Obstacle& a, const Obstacle& b);
 
@@ -44,8 +48,10 @@ class Oracle {
   bool free(Vec2 p) const;
 
   // The free point nearest to p (p itself when free): a home or object that the robot's centre
-  // cannot reach exactly (an object against a wall) is replaced by the nearest point it can.
-  // nullopt when no free point exists.
+  // cannot reach exactly (an object against a wall, or in the inner corner of two boxes) is
+  // replaced by the nearest point it can. Exact up to the polygons' rounding: it tries every
+  // piece of the free space's boundary (grown-box edges and room sides, cut where they enter
+  // another box). nullopt when no free point exists.
   std::optional<Vec2> nearest_free(Vec2 p) const;
 
   // Shortest collision-free path a -> b (both snapped with nearest_free).

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <span>
 
 namespace aif {
 
@@ -15,20 +16,18 @@ constexpr double kInsideEps = 1e-7;  // a point this close to a polygon's edge i
 
 double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+// The parameter t in [lo, hi] of the point of segment a + t (b - a) nearest to p.
+double nearest_parameter(Vec2 p, Vec2 a, Vec2 b, double lo = 0.0, double hi = 1.0) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return distance(p, {a.x + t * dx, a.y + t * dy});
+  const double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  return std::clamp(t, lo, hi);
 }
 
-Vec2 closest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return {a.x + t * dx, a.y + t * dy};
+Vec2 at_parameter(Vec2 a, Vec2 b, double t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; }
+
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  return distance(p, at_parameter(a, b, nearest_parameter(p, a, b)));
 }
 
 // Projections of a polygon on an axis.
@@ -55,9 +54,9 @@ bool strictly_inside(const std::vector<Vec2>& poly, Vec2 p) {
   return true;
 }
 
-// Does the segment a-b run through the interior of the convex CCW polygon (Cyrus-Beck clipping
-// against the polygon shrunk by kInsideEps)? Grazing an edge or a vertex is not a crossing.
-bool segment_crosses(const std::vector<Vec2>& poly, Vec2 a, Vec2 b) {
+// The parameters [t0, t1] (within [0, 1]) of the part of segment a + t (b - a) inside the
+// convex CCW polygon shrunk by `shrink` (Cyrus-Beck clipping); t0 > t1 when there is none.
+std::pair<double, double> clip_segment(std::span<const Vec2> poly, Vec2 a, Vec2 b, double shrink) {
   double t0 = 0.0, t1 = 1.0;
   const Vec2 d{b.x - a.x, b.y - a.y};
   const size_t n = poly.size();
@@ -67,18 +66,39 @@ bool segment_crosses(const std::vector<Vec2>& poly, Vec2 a, Vec2 b) {
     if (len <= 0.0) continue;
     // Outward unit normal of edge v->w of a CCW polygon.
     const Vec2 nrm{(w.y - v.y) / len, -(w.x - v.x) / len};
-    const double num = nrm.x * (a.x - v.x) + nrm.y * (a.y - v.y) + kInsideEps;
+    const double num = nrm.x * (a.x - v.x) + nrm.y * (a.y - v.y) + shrink;
     const double den = nrm.x * d.x + nrm.y * d.y;
     if (den == 0.0) {
-      if (num >= 0.0) return false;
+      if (num >= 0.0) return {1.0, 0.0};
       continue;
     }
     const double t = -num / den;
     if (den < 0.0) t0 = std::max(t0, t);
     else t1 = std::min(t1, t);
-    if (t0 >= t1) return false;
+    if (t0 >= t1) return {1.0, 0.0};
   }
+  return {t0, t1};
+}
+
+// Does the segment a-b run through the interior of the convex CCW polygon (clipping against
+// the polygon shrunk by kInsideEps)? Grazing an edge or a vertex is not a crossing.
+bool segment_crosses(std::span<const Vec2> poly, Vec2 a, Vec2 b) {
+  const auto [t0, t1] = clip_segment(poly, a, b, kInsideEps);
   return t1 - t0 > 1e-12;
+}
+
+// Removes the open interval (lo, hi) from a list of closed intervals.
+void subtract(std::vector<std::pair<double, double>>& pieces, double lo, double hi) {
+  std::vector<std::pair<double, double>> out;
+  for (const auto& [a, b] : pieces) {
+    if (hi <= a || lo >= b) {
+      out.push_back({a, b});
+      continue;
+    }
+    if (lo > a) out.push_back({a, lo});
+    if (hi < b) out.push_back({hi, b});
+  }
+  pieces = std::move(out);
 }
 
 }  // namespace
@@ -91,6 +111,12 @@ std::array<Vec2, 4> footprint_corners(const Obstacle& o) {
   for (int k = 0; k < 4; ++k)
     out[k] = {o.center[0] + c * lx[k] - s * ly[k], o.center[1] + s * lx[k] + c * ly[k]};
   return out;
+}
+
+bool line_clear_of_furniture(const Scene& scene, Vec2 a, Vec2 b) {
+  for (const Obstacle& o : scene.obstacles)
+    if (segment_crosses(footprint_corners(o), a, b)) return false;
+  return true;
 }
 
 double footprint_distance(const Obstacle& a, const Obstacle& b) {
@@ -140,10 +166,15 @@ double floor_coverage(const Scene& scene) {
       bx0 = std::min(bx0, v.x), bx1 = std::max(bx1, v.x);
       by0 = std::min(by0, v.y), by1 = std::max(by1, v.y);
     }
-    const int i0 = std::max(0, static_cast<int>(std::floor(bx0 / cx)));
-    const int i1 = std::min(nx - 1, static_cast<int>(std::floor(bx1 / cx)));
-    const int j0 = std::max(0, static_cast<int>(std::floor(by0 / cy)));
-    const int j1 = std::min(ny - 1, static_cast<int>(std::floor(by1 / cy)));
+    // Cell indices clamped in double first: a box far outside the room (x = 1e12) would
+    // overflow the int cast.
+    const auto cell = [](double v, double size, int n) {
+      return static_cast<int>(std::fmin(std::fmax(std::floor(v / size), -1.0), static_cast<double>(n)));
+    };
+    const int i0 = std::max(0, cell(bx0, cx, nx));
+    const int i1 = std::min(nx - 1, cell(bx1, cx, nx));
+    const int j0 = std::max(0, cell(by0, cy, ny));
+    const int j1 = std::min(ny - 1, cell(by1, cy, ny));
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i)
         if (obstacle_contains(o, {(i + 0.5) * cx, (j + 0.5) * cy}))
@@ -223,29 +254,47 @@ std::optional<Vec2> Oracle::nearest_free(Vec2 p) const {
   if (x0_ > x1_ || y0_ > y1_) return std::nullopt;
   const Vec2 clamped{std::clamp(p.x, x0_, x1_), std::clamp(p.y, y0_, y1_)};
   if (free(clamped)) return clamped;
+  // p is not free, so the nearest free point lies on the boundary of the free space: the pieces
+  // of the grown boxes' edges inside the room and outside every other grown box, and the pieces
+  // of the shrunk room's sides outside every grown box. On a piece the nearest point is p's
+  // projection or an end of the piece: a polygon vertex, a room corner, or where an edge meets
+  // another box's edge (two boxes in an L) or the room's side.
+  constexpr double kHalf = 0.5 * kInsideEps;  // a piece ends this far inside the box it meets:
+                                              // still free by free()'s tolerance
+  const std::array<Vec2, 4> room{{{x0_, y0_}, {x1_, y0_}, {x1_, y1_}, {x0_, y1_}}};
   std::optional<Vec2> best;
   double best_d = std::numeric_limits<double>::infinity();
-  auto consider = [&](Vec2 q) {
-    if (!free(q)) return;
-    const double d = distance(p, q);
-    if (d < best_d) best_d = d, best = q;
-  };
-  for (const auto& poly : polygons_) {
-    const size_t n = poly.size();
-    for (size_t i = 0; i < n; ++i) {
-      const Vec2 a = poly[i], b = poly[(i + 1) % n];
-      const double len = distance(a, b);
-      if (len <= 0.0) continue;
-      const Vec2 out{(b.y - a.y) / len, -(b.x - a.x) / len};
-      for (const Vec2 from : {p, clamped}) {
-        const Vec2 q = closest_on_segment(from, a, b);
-        const Vec2 pushed{q.x + 1e-6 * out.x, q.y + 1e-6 * out.y};
-        consider(pushed);
-        consider({std::clamp(pushed.x, x0_, x1_), std::clamp(pushed.y, y0_, y1_)});
-      }
+  std::vector<std::pair<double, double>> pieces;
+  // `own`: the polygon the edge a->b belongs to (polygons_.size() for a side of the room).
+  auto edge = [&](Vec2 a, Vec2 b, size_t own) {
+    if (distance(a, b) <= 0.0) return;
+    pieces.clear();
+    if (own < polygons_.size()) {
+      const auto [t0, t1] = clip_segment(room, a, b, -kHalf);
+      if (t0 > t1) return;
+      pieces.push_back({t0, t1});
+    } else {
+      pieces.push_back({0.0, 1.0});
     }
+    const double sx0 = std::min(a.x, b.x), sx1 = std::max(a.x, b.x);
+    const double sy0 = std::min(a.y, b.y), sy1 = std::max(a.y, b.y);
+    for (size_t k = 0; k < polygons_.size() && !pieces.empty(); ++k) {
+      const Box& bb = bounds_[k];
+      if (k == own || sx1 <= bb.x0 || sx0 >= bb.x1 || sy1 <= bb.y0 || sy0 >= bb.y1) continue;
+      const auto [s0, s1] = clip_segment(polygons_[k], a, b, kHalf);
+      if (s0 < s1) subtract(pieces, s0, s1);
+    }
+    for (const auto& [lo, hi] : pieces) {
+      const Vec2 q = at_parameter(a, b, nearest_parameter(p, a, b, lo, hi));
+      const double d = distance(p, q);
+      if (d < best_d && free(q)) best_d = d, best = q;
+    }
+  };
+  for (size_t k = 0; k < polygons_.size(); ++k) {
+    const auto& poly = polygons_[k];
+    for (size_t i = 0; i < poly.size(); ++i) edge(poly[i], poly[(i + 1) % poly.size()], k);
   }
-  for (const Node& v : vertices_) consider(v.p);
+  for (size_t i = 0; i < room.size(); ++i) edge(room[i], room[(i + 1) % room.size()], polygons_.size());
   return best;
 }
 
