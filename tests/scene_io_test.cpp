@@ -303,6 +303,15 @@ TEST(SceneIo, ValidateChecksGeometry) {
          s.obstacles[0].size = {0.0, 1.0};
        },
        "scene.yaml: obstacles[0].size: expected two positive numbers"},
+      {[](Scene& s) {
+         s.obstacles[1].center = {1e12, 2.0};
+       },
+       "scene.yaml: obstacles[1].center: (1e+12, 2) is far outside the 6 x 6 room (expected "
+       "within 6 m of it)"},
+      {[](Scene& s) {
+         s.obstacles[0].center = {3.0, -6.5};
+       },
+       "scene.yaml: obstacles[0].center: (3, -6.5) is far outside the 6 x 6 room"},
   };
   for (const auto& [change, expected] : cases) {
     Scene s;
@@ -317,6 +326,29 @@ TEST(SceneIo, ValidateChecksGeometry) {
   s.obstacles = {box};
   s.object = {2.0, 2.55};
   EXPECT_NO_THROW(validate_scene(s, Config{}, "scene.yaml"));
+}
+
+// The scenes of the review (tests/data/scenes): valid ones must pass, closed ones must not.
+std::string data_scene(const std::string& name) {
+  return std::string(AIF_SOURCE_DIR) + "/tests/data/scenes/" + name;
+}
+
+TEST(SceneIo, ObjectInTheInnerCornerOfTwoBoxesIsReachable) {
+  // The robot's centre gets to 0.14 m of the object, where the two grown edges cross.
+  const Scene s = load_scene_file(data_scene("L.yaml"));
+  EXPECT_NO_THROW(validate_scene(s, Config{}, "L.yaml"));
+}
+
+TEST(SceneIo, ObjectCagedInThinWallsIsUnreachable) {
+  // Four thin walls round the object: the robot comes within grasp range, but through a wall.
+  const Scene s = load_scene_file(data_scene("cage.yaml"));
+  const std::string message = error_of([&] { validate_scene(s, Config{}, "cage.yaml"); });
+  EXPECT_EQ(message.rfind("cage.yaml: object: (3, 3) cannot be reached from home", 0), 0u) << message;
+  // Without the left wall the robot can look in between the other two: reachable again.
+  Scene open = s;
+  ASSERT_EQ(open.obstacles.size(), 4u);
+  open.obstacles.pop_back();
+  EXPECT_NO_THROW(validate_scene(open, Config{}, "open cage"));
 }
 
 }  // namespace

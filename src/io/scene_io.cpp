@@ -182,6 +182,14 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
     const std::string key = "obstacles[" + std::to_string(i) + "]";
     if (!finite(o.center))
       fail(key + ".center", "expected two numbers [x, y], got " + point_text(o.center));
+    // Far outside the room a box can do nothing but overflow the geometry.
+    const double beyond = std::max(scene.width, scene.height);
+    if (o.center[0] < -beyond || o.center[0] > scene.width + beyond || o.center[1] < -beyond ||
+        o.center[1] > scene.height + beyond) {
+      fail(key + ".center", point_text(o.center) + " is far outside the " + format_short(scene.width) +
+                                " x " + format_short(scene.height) + " room (expected within " +
+                                format_short(beyond) + " m of it)");
+    }
     if (!positive(o.size[0]) || !positive(o.size[1])) {
       fail(key + ".size", "expected two positive numbers, got " + point_text(o.size));
     }
@@ -213,13 +221,14 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
   check_place("home", scene.home, radius, "robot.radius");
   check_place("object", scene.object, 0.5 * config.object.size, "half of object.size");
 
-  // The robot must be able to drive from home to within grasp range of the object.
+  // The robot must be able to drive from home to within grasp range of the object, and see it
+  // from there: no furniture between (the gripper does not reach through a wall).
   const Oracle oracle(scene, radius);
-  const OraclePath path = oracle.shortest_path({scene.home[0], scene.home[1]},
-                                               {scene.object[0], scene.object[1]});
+  const Vec2 object{scene.object[0], scene.object[1]};
+  const OraclePath path = oracle.shortest_path({scene.home[0], scene.home[1]}, object);
   const bool in_reach = path.reachable && !path.waypoints.empty() &&
-                        distance(path.waypoints.back(), {scene.object[0], scene.object[1]}) <
-                            config.grasp.range;
+                        distance(path.waypoints.back(), object) < config.grasp.range &&
+                        line_clear_of_furniture(scene, path.waypoints.back(), object);
   if (!in_reach) {
     fail("object", point_text(scene.object) + " cannot be reached from home " +
                        point_text(scene.home) + " by a robot of robot.radius (" +
