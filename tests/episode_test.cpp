@@ -91,6 +91,28 @@ TEST(Episode, NoStepEndsInsideAnObstacle) {
   }
 }
 
+// Home just outside a cage of four thin walls round the object, within grasp range of it: the
+// gripper must not pick the object up through the wall (scene validation refuses such a room;
+// the episode must be safe without it).
+TEST(Episode, NoGraspThroughAWall) {
+  Config cfg;
+  cfg.task.jitter = 0.0;
+  cfg.task.max_steps = 400;
+  Scene scene;
+  scene.home = {3.0, 2.59};  // 0.41 m from the object, the bottom wall between
+  scene.object = {3.0, 3.0};
+  scene.obstacles = {{{3.0, 3.175}, {0.4, 0.05}, 0.5, 0.0},
+                     {{3.0, 2.825}, {0.4, 0.05}, 0.5, 0.0},
+                     {{3.175, 3.0}, {0.05, 0.4}, 0.5, 0.0},
+                     {{2.825, 3.0}, {0.05, 0.4}, 0.5, 0.0}};
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    Episode e(cfg, scene, seed);
+    e.run();
+    EXPECT_EQ(e.summary().pickup_step, -1) << "seed " << seed;
+    EXPECT_FALSE(e.summary().success) << "seed " << seed;
+  }
+}
+
 TEST(Episode, PlaceAtHomeDropsTheObject) {
   Config cfg;
   cfg.task.place_at_home = true;

@@ -152,6 +152,21 @@ TEST(Grasp, PhasesRunReachCloseRetract) {
   EXPECT_NEAR(g.finger_gap, cfg.object.size, 1e-12);
 }
 
+TEST(Grasp, NothingIsCapturedThroughAnObstacle) {
+  Config cfg;
+  ArmGeometry arm;
+  GraspRoutine g = make_grasp_routine(cfg.grasp);
+  start_grasp(g);
+  const PlanarState s{1.0, 1.0, 0.0, 0.0, 0.0};
+  GraspEvent closing = GraspEvent::kNone;
+  while (g.active()) {
+    const GraspStepResult r = grasp_step(g, cfg, arm, s, cfg.model.initial, {1.36, 1.0}, false);
+    if (r.event == GraspEvent::kCaptured || r.event == GraspEvent::kMissed) closing = r.event;
+  }
+  EXPECT_EQ(closing, GraspEvent::kMissed);
+  EXPECT_EQ(g.cooldown, cfg.grasp.retry_cooldown);
+}
+
 TEST(MotionHelpers, BrakeAndTurnInvertTheModel) {
   const MotionParams m{0.82, 1.05, 0.76, 1.35, 0.18};
   // v_cmd = -0.82 * 0.5 / 1.05 makes v_hat = 0.

@@ -40,6 +40,10 @@ class World {
   void cast_rays(const Pose2& pose, std::span<const double> relative_angles, double range,
                  std::span<double> ranges_out) const;
 
+  // Does the horizontal segment from `from` to `to` at height z (m) meet no wall or furniture?
+  // The grasp asks it of the robot centre and the object: the gripper does not reach through.
+  bool line_of_sight(Vec2 from, Vec2 to, double z) const;
+
   // Is the straight motion of the robot from `from` to `to` (positions; headings ignored)
   // blocked by walls or furniture? plant.collision "sweep": a Bullet convex sweep of the
   // robot's footprint (a cylinder of robot.radius); contacts that the motion leaves are not a

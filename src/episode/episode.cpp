@@ -223,9 +223,14 @@ Command Episode::decide(StepRecord& rec, const External* external, bool routines
   };
   if (external && !routines) return outside();
 
+  // The object in reach and in sight: nothing between (the gripper does not reach through).
+  const auto in_sight = [&] {
+    return world_.line_of_sight({plant_.x, plant_.y}, goal(), world_.object_pose().z);
+  };
   const bool can_grasp = !has_object_ && !grasp_.active() && grasp_.cooldown == 0 &&
                          grasp_in_reach(config_.grasp, observation_.goal_distance,
-                                        observation_.goal_bearing);
+                                        observation_.goal_bearing) &&
+                         in_sight();
   if (can_grasp && !post_pickup_.active()) {
     start_grasp(grasp_);
     escape_ = EscapeRoutine{};  // the object is in reach: no more need to escape
@@ -234,7 +239,9 @@ Command Episode::decide(StepRecord& rec, const External* external, bool routines
   if (grasp_.active()) {
     rec.phase = "grasp";
     rec.policy = std::string("grasp:") + to_string(grasp_.stage);
-    const GraspStepResult r = grasp_step(grasp_, config_, world_.arm(), plant_, model_, goal());
+    const bool closing = grasp_.stage == GraspStage::kClose;
+    const GraspStepResult r =
+        grasp_step(grasp_, config_, world_.arm(), plant_, model_, goal(), !closing || in_sight());
     on_grasp_event(r.event);
     return r.command;
   }

@@ -46,7 +46,8 @@ double approach(double x, double target, int steps_left) {
 }  // namespace
 
 GraspStepResult grasp_step(GraspRoutine& g, const Config& cfg, const ArmGeometry& arm,
-                           const PlanarState& s, const MotionParams& model, Vec2 object) {
+                           const PlanarState& s, const MotionParams& model, Vec2 object,
+                           bool in_sight) {
   const GraspConfig& gc = cfg.grasp;
   const double dt = cfg.world.dt;
   GraspStepResult out;
@@ -71,8 +72,8 @@ GraspStepResult grasp_step(GraspRoutine& g, const Config& cfg, const ArmGeometry
       out.command.v = brake_v_command(model, s.v, out.command.omega, cfg.plant.drag_floor, cfg.plant.v_cmd_max);
       g.finger_gap = approach(g.finger_gap, cfg.object.size, gc.close_steps - g.step);
       if (++g.step >= gc.close_steps) {
-        g.captured = object_between_fingers(pose, object, cfg.object.size, g.arm_extension,
-                                            cfg.robot, arm, gc);
+        g.captured = in_sight && object_between_fingers(pose, object, cfg.object.size,
+                                                        g.arm_extension, cfg.robot, arm, gc);
         out.event = g.captured ? GraspEvent::kCaptured : GraspEvent::kMissed;
         if (!g.captured) g.finger_gap = gc.finger_open_gap;
         g.stage = GraspStage::kRetract;

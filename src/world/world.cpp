@@ -372,6 +372,10 @@ void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles
   }
 }
 
+bool World::line_of_sight(Vec2 from, Vec2 to, double z) const {
+  return impl_->ray_targets.ray_fraction(vec(from.x, from.y, z), vec(to.x, to.y, z)) >= btScalar(1);
+}
+
 bool World::motion_blocked(const Pose2& from, const Pose2& to) const {
   const double dx = to.x - from.x, dy = to.y - from.y;
   const double length = std::hypot(dx, dy);

@@ -3,7 +3,8 @@
 //   reach:   the arm extends toward the object while the robot brakes and turns to face it,
 //   close:   the fingers close (still braking),
 //   retract: the arm retracts, with the object if it was really between the fingers.
-// Whether the object is captured is decided from its true pose when the fingers have closed;
+// Whether the object is captured is decided from its true pose when the fingers have closed
+// (and only with nothing between the robot and the object);
 // a miss opens the fingers, retracts, and blocks new triggers for retry_cooldown steps.
 #pragma once
 
@@ -49,9 +50,12 @@ struct GraspStepResult {
 };
 
 // One step of the routine. `state` is the plant state at the start of the step, `model` the
-// learned model (used to brake and align), `object` the object's true position.
+// learned model (used to brake and align), `object` the object's true position, `in_sight`
+// whether nothing (a wall, a box) stands between the robot and the object: the fingers
+// capture nothing through an obstacle.
 GraspStepResult grasp_step(GraspRoutine& g, const Config& cfg, const ArmGeometry& arm,
-                           const PlanarState& state, const MotionParams& model, Vec2 object);
+                           const PlanarState& state, const MotionParams& model, Vec2 object,
+                           bool in_sight = true);
 
 // Counts the cooldown down; call once per step when not grasping.
 void tick_grasp_cooldown(GraspRoutine& g);
