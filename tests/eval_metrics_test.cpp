@@ -42,7 +42,39 @@ TEST(EvalMetrics, EpisodeMetricsFromASummary) {
   EXPECT_NEAR(m.model_error, 0.03, 1e-12);
   EXPECT_EQ(m.seed, 9u);
   EXPECT_EQ(m.blocked_steps, 3);
-  EXPECT_DOUBLE_EQ(episode_metrics(s, -1.0).spl, 0.0);  // no oracle path: no SPL credit
+  // No oracle path (a jittered start boxed in): SPL is undefined, not 0, even for a success,
+  // and its JSON line says null.
+  const EpisodeMetrics none = episode_metrics(s, -1.0);
+  EXPECT_TRUE(std::isnan(none.spl));
+  EXPECT_TRUE(metrics_to_json(none)["spl"].is_null());
+  const EpisodeMetrics back = metrics_from_json(nlohmann::json(metrics_to_json(none)), "x:1");
+  EXPECT_TRUE(std::isnan(back.spl));
+}
+
+TEST(EvalStats, EpisodesWithoutAnOraclePathAreLeftOutOfTheOracleAndSplMeans) {
+  std::vector<EpisodeMetrics> eps(3);
+  for (int i = 0; i < 3; ++i) {
+    eps[i].index = i;
+    eps[i].success = true;
+    eps[i].reason = "success";
+    eps[i].path_length_m = 10.0;
+  }
+  eps[0].oracle_length_m = 8.0, eps[0].spl = 0.8;
+  eps[1].oracle_length_m = 6.0, eps[1].spl = 0.6;
+  eps[2].oracle_length_m = -1.0, eps[2].spl = std::nan("");
+  const auto s = summarize(eps, {{"label", "x"}}, 3, 1.0);
+  EXPECT_EQ(s["oracle_unreachable"], 1);
+  EXPECT_DOUBLE_EQ(s["metrics"]["oracle_length_m"]["mean"].get<double>(), 7.0);
+  EXPECT_DOUBLE_EQ(s["metrics"]["spl"]["mean"].get<double>(), 0.7);
+  EXPECT_DOUBLE_EQ(s["metrics"]["path_length_m"]["mean"].get<double>(), 10.0);  // all three
+  EXPECT_DOUBLE_EQ(s["success_rate"]["value"].get<double>(), 1.0);
+  const std::string table = markdown_table({s});
+  EXPECT_NE(table.find("| 0.700 ± "), std::string::npos) << table;
+  EXPECT_NE(table.find("| 7.0 |"), std::string::npos) << table;
+  // None defined: the means are null and the table says n/a.
+  const auto none = summarize({eps[2]}, {{"label", "y"}}, 1, 1.0);
+  EXPECT_TRUE(none["metrics"]["spl"]["mean"].is_null());
+  EXPECT_NE(markdown_table({none}).find("| n/a |"), std::string::npos) << markdown_table({none});
 }
 
 TEST(EvalMetrics, JsonLineRoundTripsAndEndsWithWallTime) {

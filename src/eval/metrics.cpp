@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "aif/error.hpp"
 #include "aif/model.hpp"
@@ -25,7 +26,9 @@ EpisodeMetrics episode_metrics(const EpisodeSummary& s, double oracle_length_m) 
   m.home_step = s.home_step;
   m.path_length_m = s.path_length_m;
   m.oracle_length_m = oracle_length_m;
-  m.spl = oracle_length_m >= 0.0 ? spl(s.success, oracle_length_m, s.path_length_m) : 0.0;
+  // No oracle path (a jittered start the robot cannot leave): SPL is undefined, not 0.
+  m.spl = oracle_length_m >= 0.0 ? spl(s.success, oracle_length_m, s.path_length_m)
+                                 : std::numeric_limits<double>::quiet_NaN();
   m.blocked_steps = s.blocked_steps;
   m.escapes = s.escapes;
   m.grasp_attempts = s.grasp_attempts;
@@ -49,7 +52,8 @@ nlohmann::ordered_json metrics_to_json(const EpisodeMetrics& m) {
   j["home_step"] = m.home_step;
   j["path_length_m"] = m.path_length_m;
   j["oracle_length_m"] = m.oracle_length_m;
-  j["spl"] = m.spl;
+  if (std::isfinite(m.spl)) j["spl"] = m.spl;
+  else j["spl"] = nullptr;
   j["blocked_steps"] = m.blocked_steps;
   j["escapes"] = m.escapes;
   j["grasp_attempts"] = m.grasp_attempts;
@@ -111,7 +115,8 @@ EpisodeMetrics metrics_from_json(const nlohmann::json& j, const std::string& whe
   m.home_step = integer(j, "home_step", where);
   m.path_length_m = number(j, "path_length_m", where);
   m.oracle_length_m = number(j, "oracle_length_m", where);
-  m.spl = number(j, "spl", where);
+  m.spl = field(j, "spl", where).is_null() ? std::numeric_limits<double>::quiet_NaN()
+                                            : number(j, "spl", where);
   m.blocked_steps = integer(j, "blocked_steps", where);
   m.escapes = integer(j, "escapes", where);
   m.grasp_attempts = integer(j, "grasp_attempts", where);

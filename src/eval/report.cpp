@@ -187,7 +187,7 @@ void plot_against_clutter(const std::vector<RunGroup>& groups, const ReportOptio
       for (const EpisodeMetrics* m : bin.episodes) {
         mean_clutter += m->clutter;
         wins += m->success ? 1 : 0;
-        spls.push_back(m->spl);
+        if (std::isfinite(m->spl)) spls.push_back(m->spl);  // undefined without an oracle path
       }
       mean_clutter /= static_cast<double>(bin.episodes.size());
       const Proportion p = wilson(wins, static_cast<int>(bin.episodes.size()));
@@ -195,6 +195,7 @@ void plot_against_clutter(const std::vector<RunGroup>& groups, const ReportOptio
       s.y.push_back(p.rate);
       s.lo.push_back(p.lo);
       s.hi.push_back(p.hi);
+      if (spls.empty()) continue;
       const Estimate e = mean_ci(spls);
       q.x.push_back(mean_clutter);
       q.y.push_back(e.mean);
@@ -228,12 +229,15 @@ void plot_spl_distribution(const std::vector<RunGroup>& groups, const ReportOpti
     s.label = g.legend;
     for (int k = 0; k <= kBins; ++k) s.x.push_back(static_cast<double>(k) / kBins);
     s.y.assign(kBins, 0.0);
+    int defined = 0;
     for (const EpisodeMetrics& m : g.episodes) {
+      if (!std::isfinite(m.spl)) continue;  // no oracle path: no SPL
       const int k = std::clamp(static_cast<int>(m.spl * kBins), 0, kBins - 1);
       s.y[static_cast<size_t>(k)] += 1.0;
+      ++defined;
     }
-    if (!g.episodes.empty())
-      for (double& y : s.y) y /= static_cast<double>(g.episodes.size());
+    if (defined > 0)
+      for (double& y : s.y) y /= static_cast<double>(defined);
     for (double y : s.y) y_max = std::max(y_max, y);
     series.push_back(std::move(s));
   }

@@ -59,7 +59,8 @@ const std::vector<MetricColumn>& summary_metrics() {
       {"spl", [](const EpisodeMetrics& m) { return m.spl; }},
       {"steps", [](const EpisodeMetrics& m) { return static_cast<double>(m.steps); }},
       {"path_length_m", [](const EpisodeMetrics& m) { return m.path_length_m; }},
-      {"oracle_length_m", [](const EpisodeMetrics& m) { return m.oracle_length_m; }},
+      {"oracle_length_m",
+       [](const EpisodeMetrics& m) { return m.oracle_length_m >= 0.0 ? m.oracle_length_m : NAN; }},
       {"blocked_steps", [](const EpisodeMetrics& m) { return static_cast<double>(m.blocked_steps); }},
       {"escapes", [](const EpisodeMetrics& m) { return static_cast<double>(m.escapes); }},
       {"grasp_attempts", [](const EpisodeMetrics& m) { return static_cast<double>(m.grasp_attempts); }},
@@ -75,6 +76,11 @@ namespace {
 
 nlohmann::ordered_json estimate_json(const Estimate& e) {
   nlohmann::ordered_json j;
+  if (e.n == 0) {  // no episode defines the metric
+    j["mean"] = j["sd"] = nullptr;
+    j["ci95"] = {nullptr, nullptr};
+    return j;
+  }
   j["mean"] = e.mean;
   j["sd"] = e.sd;
   j["ci95"] = {e.lo, e.hi};
@@ -92,18 +98,24 @@ nlohmann::ordered_json summarize(const std::vector<EpisodeMetrics>& episodes,
   j["episodes"] = n;
   j["expected"] = expected;
   j["complete"] = n == expected;
-  int k = 0;
+  int k = 0, unreachable = 0;
   std::map<std::string, int> reasons;
   for (const EpisodeMetrics& m : episodes) {
     k += m.success ? 1 : 0;
+    unreachable += m.oracle_length_m < 0.0 ? 1 : 0;
     ++reasons[m.reason];
   }
   const Proportion p = wilson(k, n);
   j["success_rate"] = {{"value", p.rate}, {"successes", k}, {"ci95", {p.lo, p.hi}}};
+  // Episodes without an oracle path have no oracle length and no SPL: counted here, and left
+  // out of those two means (a metric's mean is over the episodes that define it).
+  j["oracle_unreachable"] = unreachable;
   nlohmann::ordered_json metrics;
-  std::vector<double> values(episodes.size());
+  std::vector<double> values;
   for (const MetricColumn& c : summary_metrics()) {
-    for (size_t i = 0; i < episodes.size(); ++i) values[i] = c.get(episodes[i]);
+    values.clear();
+    for (const EpisodeMetrics& m : episodes)
+      if (const double v = c.get(m); std::isfinite(v)) values.push_back(v);
     metrics[c.key] = estimate_json(mean_ci(values));
   }
   j["metrics"] = metrics;
@@ -139,11 +151,20 @@ double get(const nlohmann::ordered_json& j, std::initializer_list<const char*> p
 
 std::string mean_pm(const nlohmann::ordered_json& s, const char* key, const char* f) {
   const double mean = get(s, {"metrics", key, "mean"});
+  if (std::isnan(mean)) return "n/a";
   const auto& ci = s["metrics"][key]["ci95"];
-  const double half = 0.5 * (ci[1].get<double>() - ci[0].get<double>());
+  const double half = ci.is_array() && ci.size() == 2 && ci[0].is_number() && ci[1].is_number()
+                          ? 0.5 * (ci[1].get<double>() - ci[0].get<double>())
+                          : 0.0;
   std::string out = fmt(f, mean);
   if (half > 0.0) out += " ± " + fmt(f, half);
   return out;
+}
+
+// A mean alone ("n/a" when no episode defines the metric).
+std::string mean_of(const nlohmann::ordered_json& s, const char* key, const char* f) {
+  const double mean = get(s, {"metrics", key, "mean"});
+  return std::isnan(mean) ? "n/a" : fmt(f, mean);
 }
 
 }  // namespace
@@ -167,14 +188,11 @@ std::string markdown_table(const std::vector<nlohmann::ordered_json>& summaries)
     const double wall = get(s, {"timing", "episode_wall_time_s", "mean"});
     out += "| " + label + " | " + scenes + " | " + episodes + " | " + success + " | " +
            mean_pm(s, "spl", "%.3f") + " | " + mean_pm(s, "path_length_m", "%.1f") + " | " +
-           fmt("%.1f", get(s, {"metrics", "oracle_length_m", "mean"})) + " | " +
-           mean_pm(s, "steps", "%.0f") + " | " + fmt("%.1f", get(s, {"metrics", "blocked_steps", "mean"})) +
-           " | " + fmt("%.2f", get(s, {"metrics", "escapes", "mean"})) + " | " +
-           fmt("%.2f", get(s, {"metrics", "grasp_attempts", "mean"})) + " | " +
-           fmt("%.3f", get(s, {"metrics", "model_error", "mean"})) + " | " +
-           fmt("%.3f", get(s, {"metrics", "map_precision", "mean"})) + " | " +
-           fmt("%.3f", get(s, {"metrics", "map_recall", "mean"})) + " | " + fmt("%.3f", wall) +
-           " |\n";
+           mean_of(s, "oracle_length_m", "%.1f") + " | " + mean_pm(s, "steps", "%.0f") + " | " +
+           mean_of(s, "blocked_steps", "%.1f") + " | " + mean_of(s, "escapes", "%.2f") + " | " +
+           mean_of(s, "grasp_attempts", "%.2f") + " | " + mean_of(s, "model_error", "%.3f") +
+           " | " + mean_of(s, "map_precision", "%.3f") + " | " + mean_of(s, "map_recall", "%.3f") +
+           " | " + fmt("%.3f", wall) + " |\n";
   }
   return out;
 }

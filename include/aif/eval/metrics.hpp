@@ -29,7 +29,7 @@ struct EpisodeMetrics {
   int home_step = -1;
   double path_length_m = 0.0;
   double oracle_length_m = 0.0;  // shortest home -> object -> home for the robot (m); -1: none
-  double spl = 0.0;
+  double spl = 0.0;              // NaN (JSON null) when there is no oracle path
   int blocked_steps = 0;
   int escapes = 0;
   int grasp_attempts = 0;
@@ -39,7 +39,8 @@ struct EpisodeMetrics {
   double wall_time_s = 0.0;   // the only field that differs between identical runs
 };
 
-// Fills everything but index, scene, scene_seed, clutter and wall_time_s.
+// Fills everything but index, scene, scene_seed, clutter and wall_time_s. oracle_length_m < 0
+// (no oracle path: a jittered start the robot cannot leave) leaves SPL undefined (NaN).
 EpisodeMetrics episode_metrics(const EpisodeSummary& summary, double oracle_length_m);
 
 // One JSON object, keys in the order above (wall_time_s last).
