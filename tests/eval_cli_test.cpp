@@ -50,6 +50,7 @@ TEST_F(EvalCli, BadInputTable) {
   std::ofstream(dir_ / "bad_scene.yaml") << "room: {width: 6.0}\n";
   fs::create_directories(dir_ / "scenes");
   std::ofstream(dir_ / "scenes" / "a.yaml") << "room: {width: 6, height: 6}\nhome: [9, 9]\nobject: [3, 3]\n";
+  std::ofstream(dir_ / "afile") << "a file, not a folder\n";
   struct Case {
     std::string args, expect;
   };
@@ -71,6 +72,11 @@ TEST_F(EvalCli, BadInputTable) {
        "--min-separation 0.5", "no valid room"},
       {"eval --set voices.goal.weight=-1", "voices.goal.weight"},
       {"eval --jobs 0", "jobs"},
+      {"eval --jobs 100000", "--jobs 100000: expected 1 to 256"},
+      {"eval --scenes random --clutter 0.4 --obstacles 8 --min-gap 0.7 --episodes 20 --seed 1",
+       "--scenes random: episode "},
+      {"eval --out " + (dir_ / "afile" / "out").string(), "cannot create the output folder"},
+      {"eval --out /proc/self", "episodes.jsonl: cannot write"},
       {"eval --episodes -3", "episodes"},
       {"scene random --clutter 2", "clutter"},
       {"scene random --dead-ends 9", "dead_ends"},
@@ -78,7 +84,9 @@ TEST_F(EvalCli, BadInputTable) {
       {"report " + (dir_ / "nowhere").string(), "not a folder"},
   };
   for (const Case& c : cases) {
-    std::string args = c.args + " --out " + out;
+    // A case with its own --out (an unwritable one) keeps it; the check below is for the usual.
+    std::string args = c.args;
+    if (c.args.find("--out") == std::string::npos) args += " --out " + out;
     if (c.args.rfind("eval", 0) == 0 && c.args.find("--episodes") == std::string::npos) args += " --episodes 2";
     const CliResult r = run(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
@@ -87,6 +95,8 @@ TEST_F(EvalCli, BadInputTable) {
     EXPECT_TRUE(r.out.empty()) << args << "\n" << r.out;
     EXPECT_FALSE(fs::exists(out)) << args << ": wrote output despite bad input";
   }
+  EXPECT_FALSE(fs::exists(dir_ / "afile" / "out"));
+  EXPECT_FALSE(fs::exists("/proc/self/run.json"));
 }
 
 TEST_F(EvalCli, SceneRandomIsDeterministicAndValid) {
@@ -162,7 +172,11 @@ TEST_F(EvalCli, ScenesFromAFolderRunOneEpisodePerFile) {
   EXPECT_EQ(scenes, (std::set<std::string>{"a_default.yaml", "b_random.yml"}));
   const auto run_json = nlohmann::json::parse(slurp(dir_ / "out" / "run.json"));
   EXPECT_EQ(run_json["episodes"], 2);
-  EXPECT_EQ(run_json["scene_files"], nlohmann::json({"a_default.yaml", "b_random.yml"}));
+  EXPECT_EQ(run_json["scenes"], "rooms");
+  ASSERT_EQ(run_json["scene_files"].size(), 2u);
+  EXPECT_EQ(run_json["scene_files"][0]["name"], "a_default.yaml");
+  EXPECT_EQ(run_json["scene_files"][1]["name"], "b_random.yml");
+  EXPECT_EQ(run_json["scene_files"][1]["fnv1a64"].get<std::string>().size(), 16u);
 }
 
 TEST_F(EvalCli, AblationsAndControllersAreLabelledAndRecorded) {

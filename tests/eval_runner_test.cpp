@@ -18,6 +18,8 @@
 #include "aif/error.hpp"
 #include "aif/eval/report.hpp"
 #include "aif/eval/runner.hpp"
+#include "aif/files.hpp"
+#include "aif/scene_io.hpp"
 #include "cli_fixture.hpp"
 
 namespace aif::eval {
@@ -178,6 +180,121 @@ TEST_F(EvalRunner, OneWriterPerFolder) {
   ::close(fd);
   run("a", 2, {}, true);
   EXPECT_TRUE(fs::exists(dir_ / "a" / "summary.json"));
+}
+
+TEST_F(EvalRunner, EveryRoomOfTheShardIsDrawnBeforeAnythingIsWritten) {
+  // Knobs under which the first rooms can be drawn but a later one cannot.
+  spec_.scenes.random.clutter = 0.4;
+  spec_.scenes.random.obstacles = 8;
+  spec_.scenes.random.min_gap = 0.7;
+  spec_.episodes = 20;
+  spec_.seed = 1;
+  EXPECT_NO_THROW(validate_room_seeds(spec_, {0}));
+  for (int jobs : {1, 2}) {
+    std::string message;
+    try {
+      run("bad", jobs);
+    } catch (const InputError& e) {
+      message = e.what();
+    }
+    EXPECT_EQ(message.rfind("--scenes random: episode ", 0), 0u) << message;
+    EXPECT_NE(message.find(": random scene: seed "), std::string::npos) << message;
+    EXPECT_NE(message.find("no valid room"), std::string::npos) << message;
+    EXPECT_FALSE(fs::exists(dir_ / "bad")) << "wrote output before refusing (jobs " << jobs << ")";
+  }
+  // A shard without the bad episode runs.
+  const std::string message = [&] {
+    try {
+      validate_room_seeds(spec_, shard_episodes(spec_));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  const int bad = std::stoi(message.substr(std::string("--scenes random: episode ").size()));
+  EXPECT_GT(bad, 0);
+  spec_.episodes = bad;
+  EXPECT_NO_THROW(validate_room_seeds(spec_, shard_episodes(spec_)));
+}
+
+TEST_F(EvalRunner, ResumeTakesTheLockBeforeReadingTheEpisodes) {
+  run("a", 2);
+  // A corrupt line appended by a run still holding the lock: the lock is what is reported; the
+  // content is read only once this run holds the lock itself.
+  std::ofstream(dir_ / "a" / "episodes.jsonl", std::ios::app) << "{corrupt\n";
+  const int fd = ::open((dir_ / "a" / "episodes.jsonl").c_str(), O_WRONLY | O_APPEND);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  std::string message;
+  try {
+    run("a", 2, {}, true);
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("another aif eval is writing"), std::string::npos) << message;
+  ::close(fd);
+  EXPECT_THROW(run("a", 2, {}, true), InputError);  // now the corrupt line
+}
+
+TEST_F(EvalRunner, ALockThatCannotBeTakenIsAWarningNotSilence) {
+  std::vector<std::string> warnings;
+  EvalOptions o;
+  o.out = "x";
+  o.warn = [&](const std::string& w) { warnings.push_back(w); };
+  EXPECT_NO_THROW(lock_run_file(-1, "x/episodes.jsonl", o));  // flock fails (EBADF)
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("x/episodes.jsonl: cannot lock (", 0), 0u) << warnings[0];
+  EXPECT_EQ(warnings[0].find('\n'), std::string::npos);
+}
+
+TEST_F(EvalRunner, JobsAreCapped) {
+  EXPECT_THROW(run("j", 0), InputError);
+  EXPECT_THROW(run("j", 257), InputError);
+  EXPECT_FALSE(fs::exists(dir_ / "j"));
+}
+
+TEST_F(EvalRunner, SceneFilesAreKnownByTheirContentsNotTheirPath) {
+  const fs::path rooms = dir_ / "rooms";
+  fs::create_directories(rooms);
+  Scene two = default_scene();
+  two.obstacles.pop_back();
+  std::ofstream(rooms / "a.yaml") << scene_to_yaml(default_scene());
+  std::ofstream(rooms / "b.yaml") << scene_to_yaml(two);
+  spec_.episodes = 2;
+  spec_.config.task.max_steps = 200;
+  auto with_scenes = [&](const std::string& path) {
+    spec_.scenes = load_scene_set(path, RandomSceneParams{}, spec_.config);
+  };
+  with_scenes(rooms.string());
+  run("abs", 2);
+  const auto id = nlohmann::json::parse(slurp(dir_ / "abs" / "run.json"));
+  EXPECT_EQ(id["scenes"], "rooms");
+  EXPECT_EQ(id["paths"]["scenes"], rooms.string());
+  ASSERT_EQ(id["scene_files"].size(), 2u);
+  EXPECT_EQ(id["scene_files"][0]["name"], "a.yaml");
+  EXPECT_EQ(id["scene_files"][0]["fnv1a64"], fnv1a64_hex(slurp(rooms / "a.yaml")));
+  // The same files by another path: the same run (resumes, merges).
+  with_scenes(rooms.string() + "/");
+  EXPECT_NO_THROW(run("abs", 2, {}, true));
+  with_scenes(fs::relative(rooms).string());
+  run("rel", 2);
+  const auto groups = load_runs({(dir_ / "abs").string(), (dir_ / "rel").string()});
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_TRUE(groups[0].conflicts.empty());
+  // An edited file: another run, refused by --resume and kept apart by the report.
+  Scene edited = default_scene();
+  edited.obstacles[0].center[0] += 0.1;
+  std::ofstream(rooms / "a.yaml") << scene_to_yaml(edited);
+  with_scenes(rooms.string());
+  std::string message;
+  try {
+    run("abs", 2, {}, true);
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("scene_files differs"), std::string::npos) << message;
+  run("edited", 2);
+  EXPECT_EQ(load_runs({(dir_ / "abs").string(), (dir_ / "edited").string()}).size(), 2u);
 }
 
 TEST_F(EvalRunner, EpisodesReproduceFromTheirRecordedSeeds) {

@@ -14,6 +14,7 @@
 #include "aif/error.hpp"
 #include "aif/eval/runner.hpp"
 #include "aif/eval/summary.hpp"
+#include "aif/files.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 #include "random_scene_options.hpp"
@@ -120,7 +121,8 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   choices["calibrate"] = config.calibration.enabled;
   choices["max_steps"] = config.task.max_steps;
   choices["set"] = o.common.overrides;
-  choices["config_file"] = o.common.config_path;
+  // The config file by its contents (its path is in run.json's "paths", not compared).
+  choices["config_file_fnv1a64"] = o.common.config_path.empty() ? "" : fnv1a64_hex(read_file(o.common.config_path));
 
   spec.config = config;
   spec.scenes = eval::load_scene_set(o.scenes, resolve_random_scene(o.room), config);
@@ -131,10 +133,11 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   spec.shard = eval::parse_shard(o.shard);
   spec.label = o.label.empty() ? label : o.label;
   spec.choices = choices;
+  spec.config_path = o.common.config_path;
 
   eval::EvalOptions options;
   options.out = o.out;
-  options.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  options.jobs = o.jobs > 0 ? o.jobs : std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 256);
   options.resume = o.resume;
   const bool live = !o.quiet && ::isatty(STDERR_FILENO);
   if (live) {
@@ -159,7 +162,7 @@ Action register_eval(CLI::App& app) {
   cmd->add_option("--scenes", o->scenes, "default | random | a folder of scene files")->capture_default_str();
   cmd->add_option("--seed", o->seed, "run seed: episode i's seed and room come from it and i alone")
       ->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "worker threads (default: the number of cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", o->jobs, "worker threads, 1 to 256 (default: the number of cores)")->check(CLI::PositiveNumber);
   cmd->add_option("--controller", o->controller, "aif (the paper's agent) | reactive | random (default: the config's)");
   cmd->add_option("--out", o->out, "run folder")->capture_default_str();
   cmd->add_option("--shard", o->shard, "run only shard K of N: episodes i with i mod N = K - 1")

@@ -83,7 +83,7 @@ std::vector<RunGroup> load_runs(const std::vector<std::string>& paths) {
           !id.contains("label") || !id["label"].is_string())
         throw InputError((run / "run.json").string() + ": not an aif eval run.json (episodes, label)");
       id.erase("shard");
-      const std::string key = id.dump();
+      const std::string key = comparable_identity(id).dump();
       auto [it, fresh] = by_identity.try_emplace(key, groups.size());
       if (fresh) {
         RunGroup g;

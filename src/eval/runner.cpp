@@ -3,26 +3,29 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <chrono>
 #include <condition_variable>
 #include <cstring>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <set>
-#include <sstream>
+#include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include "aif/config_io.hpp"
 #include "aif/episode.hpp"
 #include "aif/error.hpp"
 #include "aif/eval/summary.hpp"
+#include "aif/files.hpp"
 #include "aif/oracle.hpp"
 #include "aif/outputs.hpp"
 #include "aif/rng.hpp"
@@ -34,8 +37,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr uint64_t kEpisodeStream = 0xE9150DE5EED00001ull;
-constexpr uint64_t kSceneStream = 0x5CE4E5EED0000002ull;
+constexpr uint64_t kEpisodeStream = 0xE9150DE5EED00001ull;   // episode i's seed from the run seed
+constexpr uint64_t kRoomSeedStream = 0x5CE4E5EED0000002ull;  // episode i's room seed from it
+constexpr int kMaxJobs = 256;
 
 nlohmann::ordered_json random_params_json(const RandomSceneParams& p) {
   nlohmann::ordered_json j;
@@ -54,26 +58,73 @@ nlohmann::ordered_json random_params_json(const RandomSceneParams& p) {
   return j;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 void put_atomic(const fs::path& p, const std::string& text) {
   AtomicFile f(p.string());
   f.write(text);
   f.commit();
 }
 
-// The first key whose value differs between two run identities ("" when equal).
+// The first key whose value differs between two run identities ("" when equal), the
+// informational "paths" aside.
 std::string first_difference(const nlohmann::json& a, const nlohmann::json& b) {
-  for (auto it = a.begin(); it != a.end(); ++it)
-    if (!b.contains(it.key()) || b[it.key()] != it.value()) return it.key();
-  for (auto it = b.begin(); it != b.end(); ++it)
-    if (!a.contains(it.key())) return it.key();
+  const nlohmann::json x = comparable_identity(a), y = comparable_identity(b);
+  for (auto it = x.begin(); it != x.end(); ++it)
+    if (!y.contains(it.key()) || y[it.key()] != it.value()) return it.key();
+  for (auto it = y.begin(); it != y.end(); ++it)
+    if (!x.contains(it.key())) return it.key();
   return "";
+}
+
+// The folder's own name however it was typed ("rooms", "./rooms/", "/abs/rooms": "rooms").
+std::string folder_name(const std::string& path) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(path, ec);
+  if (ec) p = fs::path(path).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
+// The complete lines of an episodes.jsonl and where the last one ends.
+struct EpisodeLines {
+  std::vector<EpisodeMetrics> episodes;
+  size_t complete = 0;  // bytes up to and including the last newline
+  size_t size = 0;
+};
+
+EpisodeLines parse_episode_lines(const std::string& text, const std::string& path) {
+  EpisodeLines out;
+  out.size = text.size();
+  out.complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+  size_t begin = 0;
+  int line = 0;
+  while (begin < out.complete) {
+    const size_t end = text.find('\n', begin);
+    ++line;
+    const std::string_view row(text.data() + begin, end - begin);
+    begin = end + 1;
+    if (row.empty()) continue;
+    const std::string where = path + ":" + std::to_string(line);
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(row);
+    } catch (const nlohmann::json::parse_error&) {
+      throw InputError(where + ": not a JSON object (the file is corrupt)");
+    }
+    out.episodes.push_back(metrics_from_json(j, where));
+  }
+  return out;
+}
+
+void cut_partial_line(const std::string& path, const EpisodeLines& lines) {
+  if (lines.complete == lines.size) return;
+  // A run killed in the middle of a line: drop the fragment so appending starts clean.
+  if (::truncate(path.c_str(), static_cast<off_t>(lines.complete)) != 0)
+    throw InputError(path + ": cannot cut off the partial last line: " + std::strerror(errno));
+}
+
+void warn(const EvalOptions& options, const std::string& message) {
+  if (options.warn) options.warn(message);
+  else std::fprintf(stderr, "aif eval: warning: %s\n", message.c_str());
 }
 
 }  // namespace
@@ -89,7 +140,7 @@ uint64_t episode_seed(uint64_t run_seed, int index) {
 }
 
 uint64_t scene_seed(uint64_t run_seed, int index) {
-  return derive_seed(run_seed, static_cast<uint64_t>(index), kSceneStream);
+  return derive_seed(run_seed, static_cast<uint64_t>(index), kRoomSeedStream);
 }
 
 SceneSet load_scene_set(const std::string& spec, const RandomSceneParams& random, const Config& config) {
@@ -113,17 +164,18 @@ SceneSet load_scene_set(const std::string& spec, const RandomSceneParams& random
   if (!fs::is_directory(spec, ec))
     throw InputError("--scenes " + spec + ": expected default, random or a folder of scene files");
   std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(spec, ec)) {
+  for (const fs::directory_entry& entry : list_folder(spec)) {
     const std::string ext = entry.path().extension().string();
-    if (entry.is_regular_file() && (ext == ".yaml" || ext == ".yml")) files.push_back(entry.path());
+    if (entry.is_regular_file(ec) && (ext == ".yaml" || ext == ".yml")) files.push_back(entry.path());
   }
-  if (ec) throw InputError("--scenes " + spec + ": cannot list the folder: " + ec.message());
-  std::sort(files.begin(), files.end());
   if (files.empty()) throw InputError("--scenes " + spec + ": no *.yaml or *.yml scene files in the folder");
   for (const fs::path& f : files) {
-    Scene s = load_scene_file(f.string());
+    // Parsed from the bytes digested, so the run's identity is of exactly what runs.
+    const std::string text = read_file(f.string());
+    Scene s = parse_scene_yaml(text, f.string());
     validate_scene(s, config, f.string());
     set.names.push_back(f.filename().string());
+    set.digests.push_back(fnv1a64_hex(text));
     set.coverage.push_back(floor_coverage(s));
     set.scenes.push_back(std::move(s));
   }
@@ -152,26 +204,61 @@ Shard parse_shard(const std::string& text) {
 
 std::string config_digest(const Config& config) {
   // FNV-1a 64 of the complete effective config as printed by `aif config`.
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : config_to_yaml(config)) h = (h ^ c) * 0x100000001b3ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return fnv1a64_hex(config_to_yaml(config));
 }
 
 nlohmann::ordered_json run_identity(const EvalSpec& spec) {
+  const SceneSet& set = spec.scenes;
   nlohmann::ordered_json j;
-  j["format"] = 1;
+  j["format"] = 2;
   j["label"] = spec.label;
   j["choices"] = spec.choices.is_null() ? nlohmann::ordered_json::object() : spec.choices;
-  j["scenes"] = spec.scenes.spec;
-  if (spec.scenes.kind == SceneSet::Kind::kRandom) j["random_scene"] = random_params_json(spec.scenes.random);
-  if (spec.scenes.kind == SceneSet::Kind::kFiles) j["scene_files"] = spec.scenes.names;
+  j["scenes"] = set.kind == SceneSet::Kind::kFiles ? folder_name(set.spec) : set.spec;
+  if (set.kind == SceneSet::Kind::kRandom) j["random_scene"] = random_params_json(set.random);
+  if (set.kind == SceneSet::Kind::kFiles) {
+    nlohmann::ordered_json files = nlohmann::ordered_json::array();
+    for (size_t k = 0; k < set.names.size(); ++k)
+      files.push_back({{"name", set.names[k]}, {"fnv1a64", k < set.digests.size() ? set.digests[k] : ""}});
+    j["scene_files"] = files;
+  }
   j["seed"] = spec.seed;
   j["episodes"] = spec.episodes;
   j["shard"] = std::to_string(spec.shard.index) + "/" + std::to_string(spec.shard.count);
   j["config_digest"] = config_digest(spec.config);
+  // As typed, for the reader only: the same files reached another way are the same run.
+  nlohmann::ordered_json paths = nlohmann::ordered_json::object();
+  if (set.kind == SceneSet::Kind::kFiles) paths["scenes"] = set.spec;
+  if (!spec.config_path.empty()) paths["config_file"] = spec.config_path;
+  j["paths"] = paths;
   return j;
+}
+
+nlohmann::json comparable_identity(nlohmann::json identity) {
+  if (identity.is_object()) identity.erase("paths");
+  return identity;
+}
+
+void validate_room_seeds(const EvalSpec& spec, const std::vector<int>& episodes) {
+  if (spec.scenes.kind != SceneSet::Kind::kRandom) return;
+  for (int i : episodes) {
+    try {
+      random_scene(spec.scenes.random, spec.config, scene_seed(spec.seed, i));
+    } catch (const InputError& e) {
+      throw InputError("--scenes random: episode " + std::to_string(i) + ": " + e.what());
+    }
+  }
+}
+
+void lock_run_file(int fd, const std::string& path, const EvalOptions& options) {
+  for (;;) {
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return;
+    if (errno == EINTR) continue;
+    if (errno == EWOULDBLOCK)
+      throw InputError("--out " + options.out + ": another aif eval is writing to this folder");
+    warn(options, path + ": cannot lock (" + std::strerror(errno) +
+                      "); make sure no other aif eval writes to this folder");
+    return;
+  }
 }
 
 std::vector<int> shard_episodes(const EvalSpec& spec) {
@@ -222,49 +309,47 @@ EpisodeMetrics run_episode(const EvalSpec& spec, int index) {
 }
 
 std::vector<EpisodeMetrics> read_episodes(const std::string& path, bool truncate_partial) {
-  std::vector<EpisodeMetrics> out;
   std::error_code ec;
-  if (!fs::exists(path, ec)) return out;
-  const std::string text = slurp(path);
-  const size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-  size_t begin = 0;
-  int line = 0;
-  while (begin < complete) {
-    const size_t end = text.find('\n', begin);
-    ++line;
-    const std::string_view row(text.data() + begin, end - begin);
-    begin = end + 1;
-    if (row.empty()) continue;
-    const std::string where = path + ":" + std::to_string(line);
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(row);
-    } catch (const nlohmann::json::parse_error&) {
-      throw InputError(where + ": not a JSON object (the file is corrupt)");
-    }
-    out.push_back(metrics_from_json(j, where));
-  }
-  if (truncate_partial && complete < text.size()) {
-    // A run killed in the middle of a line: drop the fragment so appending starts clean.
-    if (::truncate(path.c_str(), static_cast<off_t>(complete)) != 0)
-      throw InputError(path + ": cannot cut off the partial last line: " + std::strerror(errno));
-  }
-  return out;
+  if (!fs::exists(path, ec)) return {};
+  EpisodeLines lines = parse_episode_lines(read_file(path), path);
+  if (truncate_partial) cut_partial_line(path, lines);
+  return std::move(lines.episodes);
 }
 
 nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (options.jobs < 1) throw InputError("--jobs: expected at least 1");
+  if (options.jobs < 1 || options.jobs > kMaxJobs)
+    throw InputError("--jobs " + std::to_string(options.jobs) + ": expected 1 to " +
+                     std::to_string(kMaxJobs) + " worker threads");
   if (spec.episodes < 0) throw InputError("--episodes: expected a non-negative number");
   const fs::path dir(options.out);
   const fs::path run_path = dir / "run.json", episodes_path = dir / "episodes.jsonl";
+  const std::string episodes_file = episodes_path.string();
   const nlohmann::ordered_json identity = run_identity(spec);
 
   // Everything that can be refused is checked before anything is written.
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError("--out " + options.out + ": exists and is not a folder");
-  const bool has_episodes = fs::exists(episodes_path, ec) && fs::file_size(episodes_path, ec) > 0;
+
+  // One writer per folder (a second `aif eval --resume` on it would run episodes twice). An
+  // existing episodes.jsonl is locked before it is read, so that no other run can append
+  // between the read and this run's first line. Opening it so writes nothing.
+  int fd = -1;
+  struct CloseOnExit {
+    int& fd;
+    ~CloseOnExit() {
+      if (fd >= 0) ::close(fd);
+    }
+  } close_on_exit{fd};
+  if (fs::exists(episodes_path, ec)) {
+    fd = ::open(episodes_path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+    if (fd < 0) throw InputError(episodes_file + ": cannot write: " + std::strerror(errno));
+    lock_run_file(fd, episodes_file, options);
+  }
+  const EpisodeLines found = fd >= 0 ? parse_episode_lines(read_file(episodes_file), episodes_file)
+                                     : EpisodeLines{};
+  const bool has_episodes = found.size > 0;
   const bool has_run = fs::exists(run_path, ec);
   if (has_episodes && !options.resume) {
     throw InputError("--out " + options.out +
@@ -273,10 +358,11 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
   if (has_run && options.resume) {
     nlohmann::json before;
     try {
-      before = nlohmann::json::parse(slurp(run_path));
+      before = nlohmann::json::parse(read_file(run_path.string()));
     } catch (const nlohmann::json::parse_error&) {
       throw InputError(run_path.string() + ": not JSON (the folder is not an aif eval run)");
     }
+    if (!before.is_object()) throw InputError(run_path.string() + ": not an aif eval run.json (not an object)");
     const std::string key = first_difference(nlohmann::json(identity), before);
     if (!key.empty()) {
       throw InputError("--resume " + options.out + ": " + key +
@@ -286,16 +372,15 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
     throw InputError("--resume " + options.out + ": episodes.jsonl without run.json; not an aif eval run");
   }
   const std::vector<int> mine = shard_episodes(spec);
-  std::vector<EpisodeMetrics> results;
-  if (has_episodes) {
-    results = read_episodes(episodes_path.string(), false);
+  std::vector<EpisodeMetrics> results = found.episodes;
+  {
     std::set<int> seen;
     for (const EpisodeMetrics& m : results) {
       if (m.index >= spec.episodes || !spec.shard.contains(m.index))
-        throw InputError(episodes_path.string() + ": episode " + std::to_string(m.index) +
+        throw InputError(episodes_file + ": episode " + std::to_string(m.index) +
                          " does not belong to this run's shard");
       if (!seen.insert(m.index).second)
-        throw InputError(episodes_path.string() + ": episode " + std::to_string(m.index) + " appears twice");
+        throw InputError(episodes_file + ": episode " + std::to_string(m.index) + " appears twice");
     }
   }
   std::vector<int> todo;
@@ -305,25 +390,24 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
     for (int i : mine)
       if (!done.count(i)) todo.push_back(i);
   }
-  // A knob combination that cannot give a room fails here, not halfway through the run.
-  if (!todo.empty() && spec.scenes.kind == SceneSet::Kind::kRandom)
-    random_scene(spec.scenes.random, spec.config, scene_seed(spec.seed, todo.front()));
+  // A knob combination that cannot give some episode's room fails here, not halfway through
+  // the run (drawing a room costs a fraction of a millisecond).
+  validate_room_seeds(spec, todo);
 
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
     throw InputError("--out " + options.out + ": cannot create the output folder" +
                      (ec ? ": " + ec.message() : std::string()));
-  const int fd = ::open(episodes_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(episodes_path.string() + ": cannot write: " + std::strerror(errno));
-  struct CloseOnExit {
-    int fd;
-    ~CloseOnExit() { ::close(fd); }
-  } close_on_exit{fd};
-  // One writer per folder (a second `aif eval --resume` on it would run episodes twice).
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
-    throw InputError("--out " + options.out + ": another aif eval is writing to this folder");
+  if (fd < 0) {
+    fd = ::open(episodes_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd < 0) throw InputError(episodes_file + ": cannot write: " + std::strerror(errno));
+    lock_run_file(fd, episodes_file, options);
+    // Another run may have created it since the check above and finished.
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && st.st_size > 0)
+      throw InputError("--out " + options.out + ": another aif eval wrote to this folder meanwhile");
   }
-  if (has_episodes) read_episodes(episodes_path.string(), true);  // cut a partial last line
+  cut_partial_line(episodes_file, found);
   if (!has_run || !options.resume) {
     put_atomic(run_path, identity.dump(2) + "\n");
     put_atomic(dir / "config.yaml", config_to_yaml(spec.config));
@@ -355,7 +439,7 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
         while (written < line.size()) {
           const ssize_t w = ::write(fd, line.data() + written, line.size() - written);
           if (w < 0 && errno == EINTR) continue;
-          if (w <= 0) throw InputError(episodes_path.string() + ": write failed: " + std::strerror(errno));
+          if (w <= 0) throw InputError(episodes_file + ": write failed: " + std::strerror(errno));
           written += static_cast<size_t>(w);
         }
         results.push_back(m);
@@ -372,7 +456,29 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
     finished.notify_all();
   };
   std::vector<std::thread> threads;
-  for (int t = 0; t < running; ++t) threads.emplace_back(worker);
+  {
+    // Fewer threads than asked (the system refuses more) still give the same results.
+    const int wanted = running;
+    std::string refused;
+    for (int t = 0; t < wanted; ++t) {
+      try {
+        threads.emplace_back(worker);
+      } catch (const std::system_error& e) {
+        refused = e.what();
+        break;
+      }
+    }
+    const int started = static_cast<int>(threads.size());
+    if (started < wanted) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        running -= wanted - started;
+      }
+      if (started == 0) throw std::runtime_error("cannot start a worker thread: " + refused);
+      warn(options, "started " + std::to_string(started) + " of " + std::to_string(wanted) +
+                        " worker threads: " + refused);
+    }
+  }
   {
     std::unique_lock<std::mutex> lock(mutex);
     for (;;) {

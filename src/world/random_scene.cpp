@@ -20,7 +20,7 @@ namespace aif {
 namespace {
 
 constexpr double kFlushTol = 1e-9;       // a box this close to a wall is flush against it (m)
-constexpr uint64_t kSceneStream = 0x5CE7E5CE7E5CE7E5ull;  // keeps scene draws apart from episodes
+constexpr uint64_t kRoomDrawStream = 0x5CE7E5CE7E5CE7E5ull;  // the draws of a room from its seed
 constexpr int kMaxAttempts = 2000;
 constexpr int kPlacementTries = 60;
 constexpr int kShrinkRounds = 3;
@@ -280,7 +280,7 @@ void validate_random_scene_params(const RandomSceneParams& p, const Config& conf
 
 RandomSceneResult random_scene(const RandomSceneParams& p, const Config& config, uint64_t seed) {
   validate_random_scene_params(p, config);
-  Rng rng(seed ^ kSceneStream);
+  Rng rng(seed ^ kRoomDrawStream);
   RandomSceneResult out;
   out.clutter = p.clutter_max > p.clutter ? rng.uniform(p.clutter, p.clutter_max) : p.clutter;
   for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {

@@ -32,6 +32,7 @@ struct SceneSet {
   std::string spec = "default";    // "default", "random" or the folder as given
   RandomSceneParams random;        // kRandom
   std::vector<std::string> names;  // kFiles: file names, sorted
+  std::vector<std::string> digests;  // kFiles: FNV-1a 64 of each file's bytes (hex)
   std::vector<Scene> scenes;       // kFiles: loaded and validated; episode i runs i mod size
   std::vector<double> coverage;    // kFiles / kDefault: floor_coverage per scene
 };
@@ -56,13 +57,24 @@ struct EvalSpec {
   Shard shard;
   std::string label;               // how tables name the run ("aif", "aif -epistemic", ...)
   nlohmann::ordered_json choices;  // the command-line choices, recorded in run.json
+  std::string config_path;         // --config as typed ("" without), for run.json's "paths"
 };
 
-// What run.json holds: label, choices, scenes (and the generator's knobs), seed, episodes,
-// shard and a digest of the whole effective config. Two folders with equal identities but for
-// the shard are shards of one run.
+// What run.json holds: label, choices, scenes ("default", "random" or the folder's own name;
+// for a folder also every file's name and FNV-1a 64 digest of its bytes, and for random rooms
+// the generator's knobs), seed, episodes, shard and a digest of the whole effective config.
+// Last, "paths": the scene folder and config file as typed, for the reader only (see
+// comparable_identity). Two folders with equal identities but for the shard are shards of one
+// run; edited scene files make another run, the same files reached by another path do not.
 nlohmann::ordered_json run_identity(const EvalSpec& spec);
+// The identity as compared (for --resume and by aif report): without "paths".
+nlohmann::json comparable_identity(nlohmann::json identity);
 std::string config_digest(const Config& config);
+
+// Draws the room of each of these episodes (random scenes; nothing to do otherwise). Throws
+// InputError "--scenes random: episode I: random scene: seed S: no valid room ..." for the first
+// episode whose knobs give no room, so a run fails before it writes anything.
+void validate_room_seeds(const EvalSpec& spec, const std::vector<int>& episodes);
 
 // Episodes of the spec's shard, ascending.
 std::vector<int> shard_episodes(const EvalSpec& spec);
@@ -83,15 +95,23 @@ struct Progress {
 
 struct EvalOptions {
   std::string out;
-  int jobs = 1;
+  int jobs = 1;  // 1 to 256 worker threads
   bool resume = false;
   std::function<void(const Progress&)> progress;  // called ~5 times a second and at the end
+  // One-line warnings (the folder cannot be locked, fewer threads than asked); default: stderr.
+  std::function<void(const std::string&)> warn;
 };
+
+// Takes the folder's writer lock on the open episodes.jsonl `fd`: InputError when another aif
+// eval holds it; a warning through options.warn, and on without the lock, when the lock itself
+// fails (a filesystem without flock).
+void lock_run_file(int fd, const std::string& path, const EvalOptions& options);
 
 // Runs the spec's shard into options.out and returns its summary (also in summary.json).
 // episodes.jsonl gets one line per episode as it finishes, each written whole and flushed, so
 // a killed run leaves complete lines only; --resume keeps them (cutting off a trailing partial
-// line) and runs the rest. Throws InputError on bad input, before writing anything.
+// line) and runs the rest. Throws InputError on bad input (an episode's room that cannot be
+// drawn included), before writing anything.
 nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options);
 
 // The complete lines of an episodes.jsonl (a missing file has none); `truncate_partial` also
