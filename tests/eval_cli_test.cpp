@@ -51,6 +51,12 @@ TEST_F(EvalCli, BadInputTable) {
   fs::create_directories(dir_ / "scenes");
   std::ofstream(dir_ / "scenes" / "a.yaml") << "room: {width: 6, height: 6}\nhome: [9, 9]\nobject: [3, 3]\n";
   std::ofstream(dir_ / "afile") << "a file, not a folder\n";
+  fs::create_directories(dir_ / "badrun1");
+  std::ofstream(dir_ / "badrun1" / "run.json") << "{\"label\": \"x\", \"episodes\": 2, \"scenes\": 5}\n";
+  fs::create_directories(dir_ / "badrun2");
+  std::ofstream(dir_ / "badrun2" / "run.json") << "[1, 2]\n";
+  fs::create_directories(dir_ / "badrun3");
+  std::ofstream(dir_ / "badrun3" / "run.json") << "{\"label\": \"x\", \"episodes\": -4}\n";
   struct Case {
     std::string args, expect;
   };
@@ -82,6 +88,9 @@ TEST_F(EvalCli, BadInputTable) {
       {"scene random --dead-ends 9", "dead_ends"},
       {"report " + (dir_ / "empty").string(), "no aif eval run"},
       {"report " + (dir_ / "nowhere").string(), "not a folder"},
+      {"report " + (dir_ / "badrun1").string(), "badrun1/run.json: not an aif eval run.json (scenes"},
+      {"report " + (dir_ / "badrun2").string(), "badrun2/run.json: not an aif eval run.json (not an object"},
+      {"report " + (dir_ / "badrun3").string(), "badrun3/run.json: not an aif eval run.json (episodes"},
   };
   for (const Case& c : cases) {
     // A case with its own --out (an unwritable one) keeps it; the check below is for the usual.
@@ -97,6 +106,51 @@ TEST_F(EvalCli, BadInputTable) {
   }
   EXPECT_FALSE(fs::exists(dir_ / "afile" / "out"));
   EXPECT_FALSE(fs::exists("/proc/self/run.json"));
+}
+
+TEST_F(EvalCli, ReportRefusesToWriteIntoAnInputFolder) {
+  const fs::path runs = dir_ / "runs", one = runs / "one";
+  ASSERT_EQ(run("eval --quiet --episodes 2 --max-steps 200 --out " + one.string()).status, 0);
+  const std::string summary = slurp(one / "summary.json");
+  for (const std::string& args : {"report " + one.string() + " --out " + one.string(),
+                                  "report " + one.string() + " --out " + one.string() + "/",
+                                  "report " + runs.string() + " --out " + one.string(),
+                                  "report " + runs.string() + " --out " + runs.string()}) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find("is the input folder"), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(slurp(one / "summary.json"), summary) << args;
+    EXPECT_FALSE(fs::exists(one / "report.md")) << args;
+    EXPECT_FALSE(fs::exists(runs / "report.md")) << args;
+  }
+  EXPECT_EQ(run("report " + runs.string() + " --no-plots --out " + (runs / "report").string()).status, 0);
+}
+
+// Failures that are not bad input (the system refuses threads) end with one line and status 1,
+// not an abort; fewer threads than asked still run every episode.
+TEST_F(EvalCli, RuntimeFailuresEndWithOneLineAndStatusOne) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "the sanitizers' shadow memory does not fit the address-space limit used here";
+#endif
+  // Thread stacks as large as the stack limit (glibc's default), in a capped address space: a
+  // few threads fit, or none.
+  auto limited = [&](const std::string& stack_kib, const std::string& space_kib, const fs::path& out) {
+    const std::string cmd = "ulimit -s " + stack_kib + " && ulimit -v " + space_kib + " && " +
+                            AIF_CLI_PATH + " eval --quiet --episodes 256 --max-steps 1 --jobs 256 --out " +
+                            out.string() + " >" + (dir_ / "o").string() + " 2>" + (dir_ / "e").string();
+    const int raw = std::system(("sh -c '" + cmd + "'").c_str());
+    return std::make_pair(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir_ / "e"));
+  };
+  const auto some = limited("1000000", "4500000", dir_ / "some");
+  EXPECT_EQ(some.first, 0) << some.second;
+  EXPECT_EQ(some.second.rfind("aif eval: warning: started ", 0), 0u) << some.second;
+  EXPECT_EQ(std::count(some.second.begin(), some.second.end(), '\n'), 1) << some.second;
+  EXPECT_EQ(outcome_lines(dir_ / "some" / "episodes.jsonl").size(), 256u);
+  const auto none = limited("4000000", "3000000", dir_ / "none");
+  EXPECT_EQ(none.first, 1) << none.second;
+  EXPECT_EQ(none.second.rfind("aif: cannot start a worker thread: ", 0), 0u) << none.second;
+  EXPECT_EQ(std::count(none.second.begin(), none.second.end(), '\n'), 1) << none.second;
 }
 
 TEST_F(EvalCli, SceneRandomIsDeterministicAndValid) {

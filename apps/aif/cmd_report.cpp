@@ -23,6 +23,7 @@ int run(const ReportCliOptions& o) {
   const std::vector<eval::RunGroup> groups = eval::load_runs(o.dirs);
   eval::ReportOptions options;
   options.out = o.out;
+  options.inputs = o.dirs;
   options.plots = !o.no_plots;
   options.clutter_bin = o.clutter_bin;
   const std::string md = eval::write_report(groups, options);

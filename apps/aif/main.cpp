@@ -1,7 +1,9 @@
 // aif: the hybrid active-inference collect-and-return robot on Bullet.
-// Bad input of any kind ends with one line on stderr and exit status 2.
+// Bad input of any kind ends with one line on stderr and exit status 2; any other failure with
+// one line and exit status 1.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 #include <map>
 #include <string>
 
@@ -45,6 +47,10 @@ int main(int argc, char** argv) {
   } catch (const aif::InputError& e) {
     std::fprintf(stderr, "aif: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {
+    // Anything else is a failure of the run, not of the input: one line, status 1.
+    std::fprintf(stderr, "aif: %s\n", e.what());
+    return 1;
   }
   return 0;
 }

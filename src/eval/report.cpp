@@ -3,17 +3,18 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "aif/error.hpp"
 #include "aif/eval/plots.hpp"
 #include "aif/eval/runner.hpp"
 #include "aif/eval/summary.hpp"
+#include "aif/files.hpp"
 #include "aif/outputs.hpp"
 
 namespace aif::eval {
@@ -21,13 +22,6 @@ namespace aif::eval {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 void find_runs(const fs::path& p, int depth, std::vector<fs::path>& out) {
   std::error_code ec;
@@ -37,10 +31,38 @@ void find_runs(const fs::path& p, int depth, std::vector<fs::path>& out) {
   }
   if (depth == 0) return;
   std::vector<fs::path> children;
-  for (const auto& e : fs::directory_iterator(p, ec))
+  for (const fs::directory_entry& e : list_folder(p.string()))  // sorted
     if (e.is_directory(ec)) children.push_back(e.path());
-  std::sort(children.begin(), children.end());
   for (const fs::path& c : children) find_runs(c, depth - 1, out);
+}
+
+// run.json as aif report uses it: an object with a label, an episode count and the scenes.
+nlohmann::ordered_json read_run_json(const fs::path& path) {
+  const std::string where = path.string();
+  nlohmann::ordered_json id;
+  try {
+    id = nlohmann::ordered_json::parse(read_file(where));
+  } catch (const nlohmann::json::parse_error&) {
+    throw InputError(where + ": not JSON");
+  }
+  const auto bad = [&](const std::string& what) {
+    throw InputError(where + ": not an aif eval run.json (" + what + ")");
+  };
+  if (!id.is_object()) bad("not an object");
+  if (!id.contains("label") || !id["label"].is_string()) bad("label: expected a string");
+  if (!id.contains("episodes") || !id["episodes"].is_number_integer() ||
+      id["episodes"].get<int64_t>() < 0 || id["episodes"].get<int64_t>() > INT32_MAX)
+    bad("episodes: expected a non-negative integer");
+  if (id.contains("scenes") && !id["scenes"].is_string()) bad("scenes: expected a string");
+  return id;
+}
+
+// The same folder, however it is written?
+bool same_folder(const std::string& a, const std::string& b) {
+  std::error_code ea, eb;
+  const fs::path x = fs::weakly_canonical(a, ea), y = fs::weakly_canonical(b, eb);
+  if (ea || eb) return fs::path(a).lexically_normal() == fs::path(b).lexically_normal();
+  return x == y;
 }
 
 std::string slug_of(const std::string& label) {
@@ -73,15 +95,7 @@ std::vector<RunGroup> load_runs(const std::vector<std::string>& paths) {
     find_runs(path, 3, runs);
     if (runs.empty()) throw InputError(path + ": no aif eval run (run.json) in or below this folder");
     for (const fs::path& run : runs) {
-      nlohmann::ordered_json id;
-      try {
-        id = nlohmann::ordered_json::parse(slurp(run / "run.json"));
-      } catch (const nlohmann::json::parse_error&) {
-        throw InputError((run / "run.json").string() + ": not JSON");
-      }
-      if (!id.is_object() || !id.contains("episodes") || !id["episodes"].is_number_integer() ||
-          !id.contains("label") || !id["label"].is_string())
-        throw InputError((run / "run.json").string() + ": not an aif eval run.json (episodes, label)");
+      nlohmann::ordered_json id = read_run_json(run / "run.json");
       id.erase("shard");
       const std::string key = comparable_identity(id).dump();
       auto [it, fresh] = by_identity.try_emplace(key, groups.size());
@@ -271,6 +285,13 @@ std::string write_report(const std::vector<RunGroup>& groups, const ReportOption
   }
   if (!notes.empty()) md += "\n" + notes;
   if (o.out.empty()) return md;
+  // The report's summary.json (and the rest) must not land on a run's own files.
+  std::vector<std::string> inputs = o.inputs;
+  for (const RunGroup& g : groups) inputs.insert(inputs.end(), g.folders.begin(), g.folders.end());
+  for (const std::string& in : inputs)
+    if (same_folder(o.out, in))
+      throw InputError("--out " + o.out + ": is the input folder " + in +
+                       " (the report would overwrite its summary.json); choose another folder");
 
   std::error_code ec;
   fs::create_directories(o.out, ec);

@@ -24,14 +24,18 @@ struct RunGroup {
 };
 
 // Every folder holding a run.json at or below each path (three levels deep at most), grouped
-// by identity, in the order first seen. Throws InputError when a path holds no run.
+// by identity (comparable_identity, shard aside), in the order first seen. Throws InputError
+// naming the file when a path holds no run, a folder cannot be listed, or a run.json is
+// malformed (not an object, no string label, no non-negative integer episodes).
 std::vector<RunGroup> load_runs(const std::vector<std::string>& paths);
 
 // summary.json of a merged group (as `aif eval` writes for one folder).
 nlohmann::ordered_json group_summary(const RunGroup& group);
 
 struct ReportOptions {
-  std::string out;            // folder for report.md, summary.json, episodes/, plots ("": none)
+  std::string out;            // folder for report.md, summary.json, episodes/, plots ("": none);
+                              // refused when it is one of `inputs` or of the run folders
+  std::vector<std::string> inputs;  // the folders given to aif report
   bool plots = true;
   double clutter_bin = 0.04;  // width of the clutter bins of the plots (-)
   int min_bin_episodes = 10;  // bins with fewer episodes are left out
