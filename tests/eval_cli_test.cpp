@@ -26,14 +26,24 @@ namespace fs = std::filesystem;
 using aif::testing::CliResult;
 using aif::testing::slurp;
 
-// Lines of an episodes.jsonl without wall_time_s, sorted.
-std::vector<std::string> outcome_lines(const fs::path& p) {
+// Lines of an episodes.jsonl without wall_time_s, sorted. A trailing partial line (a run killed
+// while writing it) is left out when `partial_ok`, and a test failure otherwise; so is a complete
+// line that is not JSON.
+std::vector<std::string> outcome_lines(const fs::path& p, bool partial_ok = false) {
   std::vector<std::string> out;
-  std::stringstream ss(slurp(p));
+  const std::string text = slurp(p);
+  const size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+  if (complete < text.size() && !partial_ok)
+    ADD_FAILURE() << p << " ends in a partial line: " << text.substr(complete);
+  std::stringstream ss(text.substr(0, complete));
   for (std::string l; std::getline(ss, l);) {
-    auto j = nlohmann::ordered_json::parse(l);
-    j.erase("wall_time_s");
-    out.push_back(j.dump());
+    try {
+      auto j = nlohmann::ordered_json::parse(l);
+      j.erase("wall_time_s");
+      out.push_back(j.dump());
+    } catch (const nlohmann::json::exception& e) {
+      ADD_FAILURE() << p << ": not a JSON line: " << l << " (" << e.what() << ")";
+    }
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -297,7 +307,7 @@ TEST_F(EvalCli, SigkillThenResumeEqualsAnUninterruptedRun) {
   }
   const int status = wait_for(victim);
   ASSERT_TRUE(killed && WIFSIGNALED(status)) << "the sweep finished before it could be killed";
-  EXPECT_LT(outcome_lines(lines).size(), 120u);
+  EXPECT_LT(outcome_lines(lines, true).size(), 120u);  // a kill may leave a partial line
 
   std::vector<std::string> resume = args(cut);
   resume.push_back("--resume");
