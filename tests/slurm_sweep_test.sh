@@ -2,7 +2,8 @@
 # A one-node Slurm cluster on this machine (munged, slurmctld and slurmd on 127.0.0.1 only, a
 # generated slurm.conf, everything in a temporary folder): submits a 4-task array sweep with
 # scripts/slurm/sweep.sh, waits for it and its merge step, and checks that the merged result
-# equals the same sweep run unsharded. Exits 77 (CTest: skipped) with a message when Slurm or
+# equals the same sweep run unsharded; then resubmits task 3 alone, which must resume shard 3/4
+# with nothing to do (and refuse to guess the shard count without AIF_SHARDS). Exits 77 (CTest: skipped) with a message when Slurm or
 # munge is not installed or the daemons cannot start here; 1 when the sweep itself fails.
 #
 #   tests/slurm_sweep_test.sh build/aif
@@ -128,4 +129,32 @@ table() { grep '^| aif ' "$1" | sed -E 's/\| [^|]* \|$//'; }
 diff <(table "$tmp/full-table.md") <(table "$tmp/sweep/report/report.md") >&2 ||
   fail "the merged table differs from the unsharded run"
 grep '^| aif ' "$tmp/sweep/report/report.md"
-echo "PASS: 4 Slurm array tasks + merge == the unsharded run (12 episodes)"
+
+# Resubmitting one finished task on its own (--array=3, as after a lost node) resumes shard 3/4:
+# nothing left to run, no line changed.
+before=$(cat "$tmp/sweep/shard-3/episodes.jsonl")
+again=$(sbatch --parsable --cpus-per-task=1 --array=3 --output="$tmp/sweep/slurm-again-%A_%a.out" \
+  --export=ALL,AIF="$aif",AIF_OUT="$tmp/sweep",AIF_SHARDS=4 "$root/scripts/slurm/eval-array.sbatch" \
+  "${sweep[@]}") || { logs; fail "sbatch refused the resubmitted task"; }
+again=${again%%;*}
+for _ in $(seq 300); do
+  [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break
+  sleep 0.2
+done
+[ -z "$(squeue -h -o %i)" ] || { squeue >&2; logs; fail "the resubmitted task did not finish within 60 s"; }
+[ -s "$tmp/sweep/shard-3/summary.json" ] || { cat "$tmp"/sweep/slurm-again-*.out >&2; fail "the resubmitted task wrote no summary"; }
+grep -q '"shard": "3/4"' "$tmp/sweep/shard-3/run.json" || fail "the resubmitted task changed the shard"
+[ "$(cat "$tmp/sweep/shard-3/episodes.jsonl")" = "$before" ] ||
+  { cat "$tmp"/sweep/slurm-again-*.out >&2; fail "resuming the finished shard changed its episodes"; }
+# Without AIF_SHARDS the task refuses to guess N (the array's own count, 1, would make it 3/1).
+lone=$(env -u AIF_SHARDS sbatch --parsable --cpus-per-task=1 --array=3 --output="$tmp/sweep/slurm-lone-%A_%a.out" \
+  --export=ALL,AIF="$aif",AIF_OUT="$tmp/sweep" "$root/scripts/slurm/eval-array.sbatch" "${sweep[@]}") ||
+  { logs; fail "sbatch refused the task without AIF_SHARDS"; }
+for _ in $(seq 300); do
+  [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break
+  sleep 0.2
+done
+grep -q "AIF_SHARDS" "$tmp"/sweep/slurm-lone-*.out ||
+  { cat "$tmp"/sweep/slurm-lone-*.out >&2; fail "a task without AIF_SHARDS did not ask for it"; }
+[ "$(cat "$tmp/sweep/shard-3/episodes.jsonl")" = "$before" ] || fail "the task without AIF_SHARDS changed shard 3"
+echo "PASS: 4 Slurm array tasks + merge == the unsharded run (12 episodes); task 3 resubmitted alone resumes with nothing to do"
