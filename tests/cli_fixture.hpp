@@ -1,5 +1,6 @@
-// What the CLI tests share: running build/aif with its output captured, reading files (slurp:
-// the one file reader of the tests; a missing file reads as ""), and a scratch folder per test.
+// What the tests share: running build/aif with its output captured, reading files (slurp: the
+// one file reader of the tests; a missing file reads as ""), the message of an InputError, and
+// a scratch folder per test.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -10,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "aif/error.hpp"
 
 namespace aif::testing {
 
@@ -25,6 +28,17 @@ inline std::string slurp(const fs::path& p) {
   std::stringstream ss;
   ss << f.rdbuf();
   return ss.str();
+}
+
+// The message of the InputError that `f` throws ("" if it throws none).
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 // A fresh folder <tmp>/<prefix><test name> for each test, removed afterwards.

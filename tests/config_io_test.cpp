@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "aif/error.hpp"
+#include "cli_fixture.hpp"
 
 namespace aif {
 namespace {
@@ -25,16 +26,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return path;
 }
 
-// The message of the InputError that `f` throws ("" if it throws none).
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using aif::testing::error_of;
 
 // A config that differs from the defaults in every kind of field, including values whose
 // decimal form is long (1/3, 0.1 + 0.2), tiny (exponent form) and negative zero.

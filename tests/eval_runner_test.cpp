@@ -27,6 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using aif::testing::error_of;
 using aif::testing::slurp;
 
 // Episode lines without wall time, sorted by index.
@@ -191,26 +192,14 @@ TEST_F(EvalRunner, EveryRoomOfTheShardIsDrawnBeforeAnythingIsWritten) {
   spec_.seed = 1;
   EXPECT_NO_THROW(validate_room_seeds(spec_, {0}));
   for (int jobs : {1, 2}) {
-    std::string message;
-    try {
-      run("bad", jobs);
-    } catch (const InputError& e) {
-      message = e.what();
-    }
+    const std::string message = error_of([&] { run("bad", jobs); });
     EXPECT_EQ(message.rfind("--scenes random: episode ", 0), 0u) << message;
     EXPECT_NE(message.find(": random scene: seed "), std::string::npos) << message;
     EXPECT_NE(message.find("no valid room"), std::string::npos) << message;
     EXPECT_FALSE(fs::exists(dir_ / "bad")) << "wrote output before refusing (jobs " << jobs << ")";
   }
   // A shard without the bad episode runs.
-  const std::string message = [&] {
-    try {
-      validate_room_seeds(spec_, shard_episodes(spec_));
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  }();
+  const std::string message = error_of([&] { validate_room_seeds(spec_, shard_episodes(spec_)); });
   const int bad = std::stoi(message.substr(std::string("--scenes random: episode ").size()));
   EXPECT_GT(bad, 0);
   spec_.episodes = bad;
@@ -225,12 +214,7 @@ TEST_F(EvalRunner, ResumeTakesTheLockBeforeReadingTheEpisodes) {
   const int fd = ::open((dir_ / "a" / "episodes.jsonl").c_str(), O_WRONLY | O_APPEND);
   ASSERT_GE(fd, 0);
   ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
-  std::string message;
-  try {
-    run("a", 2, {}, true);
-  } catch (const InputError& e) {
-    message = e.what();
-  }
+  const std::string message = error_of([&] { run("a", 2, {}, true); });
   EXPECT_NE(message.find("another aif eval is writing"), std::string::npos) << message;
   ::close(fd);
   EXPECT_THROW(run("a", 2, {}, true), InputError);  // now the corrupt line
@@ -286,12 +270,7 @@ TEST_F(EvalRunner, SceneFilesAreKnownByTheirContentsNotTheirPath) {
   edited.obstacles[0].center[0] += 0.1;
   std::ofstream(rooms / "a.yaml") << scene_to_yaml(edited);
   with_scenes(rooms.string());
-  std::string message;
-  try {
-    run("abs", 2, {}, true);
-  } catch (const InputError& e) {
-    message = e.what();
-  }
+  const std::string message = error_of([&] { run("abs", 2, {}, true); });
   EXPECT_NE(message.find("scene_files differs"), std::string::npos) << message;
   run("edited", 2);
   EXPECT_EQ(load_runs({(dir_ / "abs").string(), (dir_ / "edited").string()}).size(), 2u);

@@ -7,21 +7,14 @@
 
 #include "aif/error.hpp"
 #include "aif/files.hpp"
+#include "cli_fixture.hpp"
 
 namespace aif {
 namespace {
 
 namespace fs = std::filesystem;
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using aif::testing::error_of;
 
 TEST(Files, ReadListAndDigest) {
   const fs::path dir = fs::temp_directory_path() / "aif_files_test";

@@ -137,18 +137,22 @@ void expect_nearest(const Oracle& oracle, Vec2 p, const std::string& what) {
       }
 }
 
+// nearest_free(p) is `expected` (1e-6), and no free point is nearer.
+void expect_snap(const Oracle& oracle, Vec2 p, Vec2 expected, const std::string& what) {
+  const auto q = oracle.nearest_free(p);
+  ASSERT_TRUE(q) << what;
+  EXPECT_NEAR(q->x, expected.x, 1e-6) << what;
+  EXPECT_NEAR(q->y, expected.y, 1e-6) << what;
+  expect_nearest(oracle, p, what);
+}
+
 // An object in the inner corner of an L of two boxes: the nearest free point is where the two
 // grown edges cross, not a projection onto either edge (tests/data/scenes/L.yaml).
 TEST(Oracle, NearestFreeInTheInnerCornerOfTwoBoxes) {
   Scene s = empty_room();
   s.obstacles = {{{3.0, 2.5}, {2.0, 1.0}, 0.5, 0.0}, {{2.5, 3.5}, {1.0, 1.0}, 0.5, 0.0}};
   const Oracle oracle(s, 0.2);
-  const auto q = oracle.nearest_free({3.1, 3.1});
-  ASSERT_TRUE(q);
-  EXPECT_NEAR(q->x, 3.2, 1e-6);
-  EXPECT_NEAR(q->y, 3.2, 1e-6);
-  EXPECT_NEAR(distance({3.1, 3.1}, *q), std::sqrt(0.02), 1e-6);
-  expect_nearest(oracle, {3.1, 3.1}, "L corner");
+  expect_snap(oracle, {3.1, 3.1}, {3.2, 3.2}, "L corner");  // 0.14 m away, not 0.95
   expect_nearest(oracle, {3.15, 3.05}, "L corner, off the diagonal");
 }
 
@@ -157,22 +161,13 @@ TEST(Oracle, NearestFreeWithTouchingAndOverlappingBoxes) {
   Scene row = empty_room();
   row.obstacles = {{{2.5, 2.5}, {1.0, 1.0}, 0.5, 0.0}, {{3.5, 2.5}, {1.0, 1.0}, 0.5, 0.0}};
   const Oracle touching(row, 0.2);
-  const auto q = touching.nearest_free({3.0, 3.1});
-  ASSERT_TRUE(q);
-  EXPECT_NEAR(q->x, 3.0, 1e-6);
-  EXPECT_NEAR(q->y, 3.2, 1e-6);
-  expect_nearest(touching, {3.0, 3.1}, "touching");
+  expect_snap(touching, {3.0, 3.1}, {3.0, 3.2}, "touching");
   expect_nearest(touching, {3.0, 2.5}, "touching, at the seam");
   // A box against the left wall: the nearest free points are where its grown edges meet the
   // room's side x = 0.2.
   Scene wall = empty_room();
   wall.obstacles = {{{0.5, 1.0}, {1.0, 1.0}, 0.5, 0.0}};
-  const Oracle flush(wall, 0.2);
-  const auto w = flush.nearest_free({0.1, 1.1});
-  ASSERT_TRUE(w);
-  EXPECT_NEAR(w->x, 0.2, 1e-6);
-  EXPECT_NEAR(w->y, 1.7, 1e-6);
-  expect_nearest(flush, {0.1, 1.1}, "against the wall");
+  expect_snap(Oracle(wall, 0.2), {0.1, 1.1}, {0.2, 1.7}, "against the wall");
   // Random clusters of overlapping, touching and turned boxes, points inside them.
   Rng rng(7);
   for (int t = 0; t < 40; ++t) {

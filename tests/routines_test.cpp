@@ -128,43 +128,37 @@ TEST(Grasp, CaptureNeedsObjectBetweenFingers) {
   EXPECT_FALSE(object_between_fingers(pose, {1.0, 1.0 + tip + 0.03 + 0.08}, 0.08, ext, robot, arm, cfg));
 }
 
-TEST(Grasp, PhasesRunReachCloseRetract) {
-  Config cfg;
+// A whole grasp of an object straight ahead at 0.36 m from a robot at rest: the event of the
+// close stage; `extension_after_reach` gets the arm's extension when the reach stage ends.
+GraspEvent whole_grasp(const Config& cfg, GraspRoutine& g, bool in_sight, int& steps,
+                       double& extension_after_reach) {
   ArmGeometry arm;
-  GraspRoutine g = make_grasp_routine(cfg.grasp);
   start_grasp(g);
   const PlanarState s{1.0, 1.0, 0.0, 0.0, 0.0};
-  const Vec2 object{1.0 + 0.36, 1.0};  // straight ahead
-  int steps = 0;
   GraspEvent closing = GraspEvent::kNone;
+  steps = 0;
   while (g.active()) {
-    const GraspStepResult r = grasp_step(g, cfg, arm, s, cfg.model.initial, object);
+    const GraspStepResult r = grasp_step(g, cfg, arm, s, cfg.model.initial, {1.36, 1.0}, in_sight);
     if (r.event == GraspEvent::kCaptured || r.event == GraspEvent::kMissed) closing = r.event;
-    ++steps;
-    if (steps == cfg.grasp.reach_steps) {
-      // Extended so that the object sits tip_offset ahead of the tip: 0.36 - 0.24 - 0.03.
-      EXPECT_NEAR(g.arm_extension, 0.09, 1e-12);
-    }
+    if (++steps == cfg.grasp.reach_steps) extension_after_reach = g.arm_extension;
   }
-  EXPECT_EQ(steps, cfg.grasp.reach_steps + cfg.grasp.close_steps + cfg.grasp.retract_steps);
-  EXPECT_EQ(closing, GraspEvent::kCaptured);
-  EXPECT_NEAR(g.arm_extension, 0.0, 1e-12);
-  EXPECT_NEAR(g.finger_gap, cfg.object.size, 1e-12);
+  return closing;
 }
 
-TEST(Grasp, NothingIsCapturedThroughAnObstacle) {
+TEST(Grasp, PhasesRunReachCloseRetract) {
   Config cfg;
-  ArmGeometry arm;
-  GraspRoutine g = make_grasp_routine(cfg.grasp);
-  start_grasp(g);
-  const PlanarState s{1.0, 1.0, 0.0, 0.0, 0.0};
-  GraspEvent closing = GraspEvent::kNone;
-  while (g.active()) {
-    const GraspStepResult r = grasp_step(g, cfg, arm, s, cfg.model.initial, {1.36, 1.0}, false);
-    if (r.event == GraspEvent::kCaptured || r.event == GraspEvent::kMissed) closing = r.event;
-  }
-  EXPECT_EQ(closing, GraspEvent::kMissed);
-  EXPECT_EQ(g.cooldown, cfg.grasp.retry_cooldown);
+  GraspRoutine g = make_grasp_routine(cfg.grasp), blocked = g;
+  int steps = 0;
+  double reached = 0.0;
+  EXPECT_EQ(whole_grasp(cfg, g, true, steps, reached), GraspEvent::kCaptured);
+  // Extended so that the object sits tip_offset ahead of the tip: 0.36 - 0.24 - 0.03.
+  EXPECT_NEAR(reached, 0.09, 1e-12);
+  EXPECT_EQ(steps, cfg.grasp.reach_steps + cfg.grasp.close_steps + cfg.grasp.retract_steps);
+  EXPECT_NEAR(g.arm_extension, 0.0, 1e-12);
+  EXPECT_NEAR(g.finger_gap, cfg.object.size, 1e-12);
+  // The same object with a wall between: nothing is captured through it.
+  EXPECT_EQ(whole_grasp(cfg, blocked, false, steps, reached), GraspEvent::kMissed);
+  EXPECT_EQ(blocked.cooldown, cfg.grasp.retry_cooldown);
 }
 
 TEST(MotionHelpers, BrakeAndTurnInvertTheModel) {

@@ -15,21 +15,14 @@
 #include "aif/error.hpp"
 #include "aif/math.hpp"
 #include "aif/scene.hpp"
+#include "cli_fixture.hpp"
 
 namespace aif {
 namespace {
 
 using P = std::array<double, 2>;
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using aif::testing::error_of;
 
 // Exact distance from p to the box footprint (0 inside).
 double distance_to(const Obstacle& o, P p) {
