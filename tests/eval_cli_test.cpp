@@ -26,14 +26,24 @@ namespace fs = std::filesystem;
 using aif::testing::CliResult;
 using aif::testing::slurp;
 
-// Lines of an episodes.jsonl without wall_time_s, sorted.
-std::vector<std::string> outcome_lines(const fs::path& p) {
+// Lines of an episodes.jsonl without wall_time_s, sorted. A trailing partial line (a run killed
+// while writing it) is left out when `partial_ok`, and a test failure otherwise; so is a complete
+// line that is not JSON.
+std::vector<std::string> outcome_lines(const fs::path& p, bool partial_ok = false) {
   std::vector<std::string> out;
-  std::stringstream ss(slurp(p));
+  const std::string text = slurp(p);
+  const size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+  if (complete < text.size() && !partial_ok)
+    ADD_FAILURE() << p << " ends in a partial line: " << text.substr(complete);
+  std::stringstream ss(text.substr(0, complete));
   for (std::string l; std::getline(ss, l);) {
-    auto j = nlohmann::ordered_json::parse(l);
-    j.erase("wall_time_s");
-    out.push_back(j.dump());
+    try {
+      auto j = nlohmann::ordered_json::parse(l);
+      j.erase("wall_time_s");
+      out.push_back(j.dump());
+    } catch (const nlohmann::json::exception& e) {
+      ADD_FAILURE() << p << ": not a JSON line: " << l << " (" << e.what() << ")";
+    }
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -50,6 +60,13 @@ TEST_F(EvalCli, BadInputTable) {
   std::ofstream(dir_ / "bad_scene.yaml") << "room: {width: 6.0}\n";
   fs::create_directories(dir_ / "scenes");
   std::ofstream(dir_ / "scenes" / "a.yaml") << "room: {width: 6, height: 6}\nhome: [9, 9]\nobject: [3, 3]\n";
+  std::ofstream(dir_ / "afile") << "a file, not a folder\n";
+  fs::create_directories(dir_ / "badrun1");
+  std::ofstream(dir_ / "badrun1" / "run.json") << "{\"label\": \"x\", \"episodes\": 2, \"scenes\": 5}\n";
+  fs::create_directories(dir_ / "badrun2");
+  std::ofstream(dir_ / "badrun2" / "run.json") << "[1, 2]\n";
+  fs::create_directories(dir_ / "badrun3");
+  std::ofstream(dir_ / "badrun3" / "run.json") << "{\"label\": \"x\", \"episodes\": -4}\n";
   struct Case {
     std::string args, expect;
   };
@@ -71,14 +88,24 @@ TEST_F(EvalCli, BadInputTable) {
        "--min-separation 0.5", "no valid room"},
       {"eval --set voices.goal.weight=-1", "voices.goal.weight"},
       {"eval --jobs 0", "jobs"},
+      {"eval --jobs 100000", "--jobs 100000: expected 1 to 256"},
+      {"eval --scenes random --clutter 0.4 --obstacles 8 --min-gap 0.7 --episodes 20 --seed 1",
+       "--scenes random: episode "},
+      {"eval --out " + (dir_ / "afile" / "out").string(), "cannot create the output folder"},
+      {"eval --out /proc/self", "episodes.jsonl: cannot write"},
       {"eval --episodes -3", "episodes"},
       {"scene random --clutter 2", "clutter"},
       {"scene random --dead-ends 9", "dead_ends"},
       {"report " + (dir_ / "empty").string(), "no aif eval run"},
       {"report " + (dir_ / "nowhere").string(), "not a folder"},
+      {"report " + (dir_ / "badrun1").string(), "badrun1/run.json: not an aif eval run.json (scenes"},
+      {"report " + (dir_ / "badrun2").string(), "badrun2/run.json: not an aif eval run.json (not an object"},
+      {"report " + (dir_ / "badrun3").string(), "badrun3/run.json: not an aif eval run.json (episodes"},
   };
   for (const Case& c : cases) {
-    std::string args = c.args + " --out " + out;
+    // A case with its own --out (an unwritable one) keeps it; the check below is for the usual.
+    std::string args = c.args;
+    if (c.args.find("--out") == std::string::npos) args += " --out " + out;
     if (c.args.rfind("eval", 0) == 0 && c.args.find("--episodes") == std::string::npos) args += " --episodes 2";
     const CliResult r = run(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
@@ -87,6 +114,53 @@ TEST_F(EvalCli, BadInputTable) {
     EXPECT_TRUE(r.out.empty()) << args << "\n" << r.out;
     EXPECT_FALSE(fs::exists(out)) << args << ": wrote output despite bad input";
   }
+  EXPECT_FALSE(fs::exists(dir_ / "afile" / "out"));
+  EXPECT_FALSE(fs::exists("/proc/self/run.json"));
+}
+
+TEST_F(EvalCli, ReportRefusesToWriteIntoAnInputFolder) {
+  const fs::path runs = dir_ / "runs", one = runs / "one";
+  ASSERT_EQ(run("eval --quiet --episodes 2 --max-steps 200 --out " + one.string()).status, 0);
+  const std::string summary = slurp(one / "summary.json");
+  for (const std::string& args : {"report " + one.string() + " --out " + one.string(),
+                                  "report " + one.string() + " --out " + one.string() + "/",
+                                  "report " + runs.string() + " --out " + one.string(),
+                                  "report " + runs.string() + " --out " + runs.string()}) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find("is the input folder"), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(slurp(one / "summary.json"), summary) << args;
+    EXPECT_FALSE(fs::exists(one / "report.md")) << args;
+    EXPECT_FALSE(fs::exists(runs / "report.md")) << args;
+  }
+  EXPECT_EQ(run("report " + runs.string() + " --no-plots --out " + (runs / "report").string()).status, 0);
+}
+
+// Failures that are not bad input (the system refuses threads) end with one line and status 1,
+// not an abort; fewer threads than asked still run every episode.
+TEST_F(EvalCli, RuntimeFailuresEndWithOneLineAndStatusOne) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "the sanitizers' shadow memory does not fit the address-space limit used here";
+#endif
+  // Thread stacks as large as the stack limit (glibc's default), in a capped address space: a
+  // few threads fit, or none.
+  auto limited = [&](const std::string& stack_kib, const std::string& space_kib, const fs::path& out) {
+    const std::string cmd = "ulimit -s " + stack_kib + " && ulimit -v " + space_kib + " && " +
+                            AIF_CLI_PATH + " eval --quiet --episodes 256 --max-steps 1 --jobs 256 --out " +
+                            out.string() + " >" + (dir_ / "o").string() + " 2>" + (dir_ / "e").string();
+    const int raw = std::system(("sh -c '" + cmd + "'").c_str());
+    return std::make_pair(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir_ / "e"));
+  };
+  const auto some = limited("1000000", "4500000", dir_ / "some");
+  EXPECT_EQ(some.first, 0) << some.second;
+  EXPECT_EQ(some.second.rfind("aif eval: warning: started ", 0), 0u) << some.second;
+  EXPECT_EQ(std::count(some.second.begin(), some.second.end(), '\n'), 1) << some.second;
+  EXPECT_EQ(outcome_lines(dir_ / "some" / "episodes.jsonl").size(), 256u);
+  const auto none = limited("4000000", "3000000", dir_ / "none");
+  EXPECT_EQ(none.first, 1) << none.second;
+  EXPECT_EQ(none.second.rfind("aif: cannot start a worker thread: ", 0), 0u) << none.second;
+  EXPECT_EQ(std::count(none.second.begin(), none.second.end(), '\n'), 1) << none.second;
 }
 
 TEST_F(EvalCli, SceneRandomIsDeterministicAndValid) {
@@ -162,7 +236,11 @@ TEST_F(EvalCli, ScenesFromAFolderRunOneEpisodePerFile) {
   EXPECT_EQ(scenes, (std::set<std::string>{"a_default.yaml", "b_random.yml"}));
   const auto run_json = nlohmann::json::parse(slurp(dir_ / "out" / "run.json"));
   EXPECT_EQ(run_json["episodes"], 2);
-  EXPECT_EQ(run_json["scene_files"], nlohmann::json({"a_default.yaml", "b_random.yml"}));
+  EXPECT_EQ(run_json["scenes"], "rooms");
+  ASSERT_EQ(run_json["scene_files"].size(), 2u);
+  EXPECT_EQ(run_json["scene_files"][0]["name"], "a_default.yaml");
+  EXPECT_EQ(run_json["scene_files"][1]["name"], "b_random.yml");
+  EXPECT_EQ(run_json["scene_files"][1]["fnv1a64"].get<std::string>().size(), 16u);
 }
 
 TEST_F(EvalCli, AblationsAndControllersAreLabelledAndRecorded) {
@@ -229,7 +307,7 @@ TEST_F(EvalCli, SigkillThenResumeEqualsAnUninterruptedRun) {
   }
   const int status = wait_for(victim);
   ASSERT_TRUE(killed && WIFSIGNALED(status)) << "the sweep finished before it could be killed";
-  EXPECT_LT(outcome_lines(lines).size(), 120u);
+  EXPECT_LT(outcome_lines(lines, true).size(), 120u);  // a kill may leave a partial line
 
   std::vector<std::string> resume = args(cut);
   resume.push_back("--resume");

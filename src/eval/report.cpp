@@ -3,17 +3,18 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "aif/error.hpp"
 #include "aif/eval/plots.hpp"
 #include "aif/eval/runner.hpp"
 #include "aif/eval/summary.hpp"
+#include "aif/files.hpp"
 #include "aif/outputs.hpp"
 
 namespace aif::eval {
@@ -21,13 +22,6 @@ namespace aif::eval {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 void find_runs(const fs::path& p, int depth, std::vector<fs::path>& out) {
   std::error_code ec;
@@ -37,10 +31,38 @@ void find_runs(const fs::path& p, int depth, std::vector<fs::path>& out) {
   }
   if (depth == 0) return;
   std::vector<fs::path> children;
-  for (const auto& e : fs::directory_iterator(p, ec))
+  for (const fs::directory_entry& e : list_folder(p.string()))  // sorted
     if (e.is_directory(ec)) children.push_back(e.path());
-  std::sort(children.begin(), children.end());
   for (const fs::path& c : children) find_runs(c, depth - 1, out);
+}
+
+// run.json as aif report uses it: an object with a label, an episode count and the scenes.
+nlohmann::ordered_json read_run_json(const fs::path& path) {
+  const std::string where = path.string();
+  nlohmann::ordered_json id;
+  try {
+    id = nlohmann::ordered_json::parse(read_file(where));
+  } catch (const nlohmann::json::parse_error&) {
+    throw InputError(where + ": not JSON");
+  }
+  const auto bad = [&](const std::string& what) {
+    throw InputError(where + ": not an aif eval run.json (" + what + ")");
+  };
+  if (!id.is_object()) bad("not an object");
+  if (!id.contains("label") || !id["label"].is_string()) bad("label: expected a string");
+  if (!id.contains("episodes") || !id["episodes"].is_number_integer() ||
+      id["episodes"].get<int64_t>() < 0 || id["episodes"].get<int64_t>() > INT32_MAX)
+    bad("episodes: expected a non-negative integer");
+  if (id.contains("scenes") && !id["scenes"].is_string()) bad("scenes: expected a string");
+  return id;
+}
+
+// The same folder, however it is written?
+bool same_folder(const std::string& a, const std::string& b) {
+  std::error_code ea, eb;
+  const fs::path x = fs::weakly_canonical(a, ea), y = fs::weakly_canonical(b, eb);
+  if (ea || eb) return fs::path(a).lexically_normal() == fs::path(b).lexically_normal();
+  return x == y;
 }
 
 std::string slug_of(const std::string& label) {
@@ -73,17 +95,9 @@ std::vector<RunGroup> load_runs(const std::vector<std::string>& paths) {
     find_runs(path, 3, runs);
     if (runs.empty()) throw InputError(path + ": no aif eval run (run.json) in or below this folder");
     for (const fs::path& run : runs) {
-      nlohmann::ordered_json id;
-      try {
-        id = nlohmann::ordered_json::parse(slurp(run / "run.json"));
-      } catch (const nlohmann::json::parse_error&) {
-        throw InputError((run / "run.json").string() + ": not JSON");
-      }
-      if (!id.is_object() || !id.contains("episodes") || !id["episodes"].is_number_integer() ||
-          !id.contains("label") || !id["label"].is_string())
-        throw InputError((run / "run.json").string() + ": not an aif eval run.json (episodes, label)");
+      nlohmann::ordered_json id = read_run_json(run / "run.json");
       id.erase("shard");
-      const std::string key = id.dump();
+      const std::string key = comparable_identity(id).dump();
       auto [it, fresh] = by_identity.try_emplace(key, groups.size());
       if (fresh) {
         RunGroup g;
@@ -187,7 +201,7 @@ void plot_against_clutter(const std::vector<RunGroup>& groups, const ReportOptio
       for (const EpisodeMetrics* m : bin.episodes) {
         mean_clutter += m->clutter;
         wins += m->success ? 1 : 0;
-        spls.push_back(m->spl);
+        if (std::isfinite(m->spl)) spls.push_back(m->spl);  // undefined without an oracle path
       }
       mean_clutter /= static_cast<double>(bin.episodes.size());
       const Proportion p = wilson(wins, static_cast<int>(bin.episodes.size()));
@@ -195,6 +209,7 @@ void plot_against_clutter(const std::vector<RunGroup>& groups, const ReportOptio
       s.y.push_back(p.rate);
       s.lo.push_back(p.lo);
       s.hi.push_back(p.hi);
+      if (spls.empty()) continue;
       const Estimate e = mean_ci(spls);
       q.x.push_back(mean_clutter);
       q.y.push_back(e.mean);
@@ -228,12 +243,15 @@ void plot_spl_distribution(const std::vector<RunGroup>& groups, const ReportOpti
     s.label = g.legend;
     for (int k = 0; k <= kBins; ++k) s.x.push_back(static_cast<double>(k) / kBins);
     s.y.assign(kBins, 0.0);
+    int defined = 0;
     for (const EpisodeMetrics& m : g.episodes) {
+      if (!std::isfinite(m.spl)) continue;  // no oracle path: no SPL
       const int k = std::clamp(static_cast<int>(m.spl * kBins), 0, kBins - 1);
       s.y[static_cast<size_t>(k)] += 1.0;
+      ++defined;
     }
-    if (!g.episodes.empty())
-      for (double& y : s.y) y /= static_cast<double>(g.episodes.size());
+    if (defined > 0)
+      for (double& y : s.y) y /= static_cast<double>(defined);
     for (double y : s.y) y_max = std::max(y_max, y);
     series.push_back(std::move(s));
   }
@@ -267,6 +285,13 @@ std::string write_report(const std::vector<RunGroup>& groups, const ReportOption
   }
   if (!notes.empty()) md += "\n" + notes;
   if (o.out.empty()) return md;
+  // The report's summary.json (and the rest) must not land on a run's own files.
+  std::vector<std::string> inputs = o.inputs;
+  for (const RunGroup& g : groups) inputs.insert(inputs.end(), g.folders.begin(), g.folders.end());
+  for (const std::string& in : inputs)
+    if (same_folder(o.out, in))
+      throw InputError("--out " + o.out + ": is the input folder " + in +
+                       " (the report would overwrite its summary.json); choose another folder");
 
   std::error_code ec;
   fs::create_directories(o.out, ec);
