@@ -11,13 +11,14 @@
 #include "aif/belief.hpp"
 #include "aif/config.hpp"
 #include "aif/episode.hpp"
+#include "aif/phase.hpp"
 #include "aif/scene.hpp"
 
 namespace aif {
 
 struct TopdownPoint {
   Vec2 position;       // plant position at the start of the step
-  int phase = 0;       // 0 seek, 1 return, 2 grasp, 3 post_pickup, 4 escape
+  Phase phase = Phase::kSeek;
   bool blocked = false;
 };
 

@@ -19,12 +19,7 @@ namespace palette = render::palette;
 void TopdownPath::add(const StepRecord& r) {
   TopdownPoint p;
   p.position = {r.state.x, r.state.y};
-  const char* ph = r.phase ? r.phase : "seek";
-  p.phase = std::strcmp(ph, "return") == 0        ? 1
-            : std::strcmp(ph, "grasp") == 0       ? 2
-            : std::strcmp(ph, "post_pickup") == 0 ? 3
-            : std::strcmp(ph, "escape") == 0      ? 4
-                                                  : 0;
+  p.phase = parse_phase(r.phase);
   p.blocked = r.blocked;
   // The first step that starts holding the object: the robot is where it captured it.
   if (!pickup && r.has_object) pickup = p.position;
@@ -244,7 +239,7 @@ void draw_legend(const Canvas& c) {
     cairo_move_to(cr, x0, y);
     cairo_line_to(cr, x0 + 22, y);
     cairo_stroke(cr);
-    text(std::string(palette::kPhaseNames[k]).c_str());
+    text(kPhaseNames[k]);
   }
   y += 6;
   cairo_set_line_width(cr, 1.6);

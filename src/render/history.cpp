@@ -1,28 +1,9 @@
 #include "aif/render/history.hpp"
 
-#include <cstring>
+#include <algorithm>
+#include <cstddef>
 
 namespace aif::render {
-
-Phase parse_phase(const char* name) {
-  if (!name) return Phase::kSeek;
-  if (std::strcmp(name, "return") == 0) return Phase::kReturn;
-  if (std::strcmp(name, "grasp") == 0) return Phase::kGrasp;
-  if (std::strcmp(name, "post_pickup") == 0) return Phase::kPostPickup;
-  if (std::strcmp(name, "escape") == 0) return Phase::kEscape;
-  return Phase::kSeek;
-}
-
-const char* to_string(Phase p) {
-  switch (p) {
-    case Phase::kSeek: return "seek";
-    case Phase::kReturn: return "return";
-    case Phase::kGrasp: return "grasp";
-    case Phase::kPostPickup: return "post_pickup";
-    case Phase::kEscape: return "escape";
-  }
-  return "seek";
-}
 
 BodyState capture_bodies(const Episode& e) {
   BodyState b;
@@ -51,10 +32,14 @@ BodyState interpolate(const BodyState& a, const BodyState& b, double f) {
 
 void History::reset(const Episode& episode) {
   steps_.clear();
-  steps_.reserve(static_cast<size_t>(episode.config().task.max_steps) + 1);
+  // A typical episode's worth up front; a huge task.max_steps must not allocate it all before
+  // the first step (the vector grows as the episode really runs).
+  constexpr size_t kReserveSteps = 4096;
+  steps_.reserve(std::min(static_cast<size_t>(std::max(episode.config().task.max_steps, 0)) + 1,
+                          kReserveSteps));
   last_.reset();
-  pickup_.reset();
   initial_model_ = episode.config().model.initial;  // before calibration
+  initial_plant_ = episode.plant_params();
   current_ = {episode.plant_state().x, episode.plant_state().y};
 }
 
@@ -64,10 +49,10 @@ void History::record(const StepRecord& r, const Episode& episode) {
   h.phase = parse_phase(r.phase);
   h.blocked = r.blocked;
   h.model = r.model;
+  h.plant = episode.plant_params();
   steps_.push_back(h);
   last_ = r;
   current_ = {episode.plant_state().x, episode.plant_state().y};
-  if (!pickup_ && episode.has_object()) pickup_ = current_;
 }
 
 }  // namespace aif::render

@@ -29,6 +29,9 @@ std::string speed_label(int index) {
   return buf;
 }
 
+int slower_speed(int index) { return std::clamp(index - 1, 0, kSpeedCount - 1); }
+int faster_speed(int index) { return std::clamp(index + 1, 0, kSpeedCount - 1); }
+
 namespace {
 
 ImU32 color(const palette::Rgb& c, float a = 1.0f) {
@@ -121,44 +124,51 @@ void voice_chart(const Episode& e, const StepRecord* last) {
   }
 }
 
-// One learned parameter over the steps so far against the plant's value (dashed).
-void param_plot(const char* name, const History& h, double MotionParams::*field, double plant,
-                double initial) {
+// One learned parameter over the steps so far against the true plant's (dashed), both as
+// series: a faults.plant_change moves the plant mid-episode, and the plot shows the model
+// following it.
+void param_plot(const char* name, const History& h, double MotionParams::*field) {
   const auto& steps = h.steps();
-  const double now = steps.empty() ? initial : steps.back().model.*field;
-  ImGui::Text("%-6s %.3f", name, now);
+  // Index 0 is the start (before any step), i > 0 the state after step i - 1.
+  const size_t n = steps.size() + 1;
+  auto model = [&](size_t i) { return i == 0 ? h.initial_model().*field : steps[i - 1].model.*field; };
+  auto plant = [&](size_t i) { return i == 0 ? h.initial_plant().*field : steps[i - 1].plant.*field; };
+  ImGui::Text("%-6s %.3f", name, model(n - 1));
   ImGui::SameLine();
-  ImGui::TextDisabled("plant %.3f", plant);
+  ImGui::TextDisabled("plant %.3f", plant(n - 1));
   const float width = ImGui::GetContentRegionAvail().x, height = 22.0f;
   const ImVec2 o = ImGui::GetCursorScreenPos();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(o, ImVec2(o.x + width, o.y + height), ImGui::GetColorU32(ImVec4(0.1f, 0.1f, 0.12f, 1)));
-  double lo = std::min(plant, initial), hi = std::max(plant, initial);
+  double lo = std::min(model(0), plant(0)), hi = std::max(model(0), plant(0));
   for (const HistoryStep& s : steps) {
-    lo = std::min(lo, s.model.*field);
-    hi = std::max(hi, s.model.*field);
+    lo = std::min({lo, s.model.*field, s.plant.*field});
+    hi = std::max({hi, s.model.*field, s.plant.*field});
   }
   // At least +/-5 % of the plant's value, so learning noise does not fill the plot.
-  const double span = std::max({hi - lo, 0.1 * std::fabs(plant), 1e-6}) * 1.15;
+  const double span = std::max({hi - lo, 0.1 * std::fabs(plant(n - 1)), 1e-6}) * 1.15;
   const double mid = 0.5 * (lo + hi);
   auto y_of = [&](double v) {
     return o.y + height * static_cast<float>(0.5 - (v - mid) / span);
   };
-  // Plant value, dashed.
-  const float py = y_of(plant);
-  for (float x = o.x; x < o.x + width; x += 8.0f)
+  const float last_index = std::max(1.0f, static_cast<float>(n - 1));
+  auto x_of = [&](size_t i) { return o.x + width * static_cast<float>(i) / last_index; };
+  auto index_at = [&](float x) {
+    return std::min(n - 1, static_cast<size_t>(std::max(0.0f, (x - o.x) / width * last_index)));
+  };
+  // Plant, dashed: 4 px dashes at the plant's value where each dash starts.
+  for (float x = o.x; x < o.x + width; x += 8.0f) {
+    const float py = y_of(plant(index_at(x)));
     dl->AddLine(ImVec2(x, py), ImVec2(std::min(x + 4.0f, o.x + width), py),
                 ImGui::GetColorU32(ImVec4(0.9f, 0.9f, 0.9f, 0.8f)));
+  }
   // Model: the initial value, then one point per step, at most one per pixel column.
-  const size_t n = steps.size() + 1;
-  auto value = [&](size_t i) { return i == 0 ? initial : steps[i - 1].model.*field; };
   const size_t columns = std::max<size_t>(2, static_cast<size_t>(width));
-  ImVec2 prev(o.x, y_of(initial));
+  ImVec2 prev(o.x, y_of(model(0)));
   const size_t stride = std::max<size_t>(1, n / columns);
-  const float max_steps = std::max(1.0f, static_cast<float>(n - 1));
   for (size_t i = stride; i < n + stride; i += stride) {
     const size_t j = std::min(i, n - 1);
-    const ImVec2 p(o.x + width * static_cast<float>(j) / max_steps, y_of(value(j)));
+    const ImVec2 p(x_of(j), y_of(model(j)));
     dl->AddLine(prev, p, ImGui::GetColorU32(ImVec4(0.35f, 0.8f, 1.0f, 1.0f)), 1.5f);
     prev = p;
     if (j == n - 1) break;
@@ -235,9 +245,10 @@ void draw_panel(const PanelInput& in, int width, int height, PanelControls* cont
     const std::string label = speed_label(controls->speed);
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
     ImGui::SliderInt("speed (-/+)", &controls->speed, 0, kSpeedCount - 1, label.c_str());
-    int seed = static_cast<int>(controls->next_seed);
+    // Seeds are 64-bit (--seed takes any uint64): an int field would truncate them.
+    const uint64_t one = 1, hundred = 100;
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-    if (ImGui::InputInt("next seed", &seed)) controls->next_seed = static_cast<uint64_t>(std::max(seed, 0));
+    ImGui::InputScalar("next seed", ImGuiDataType_U64, &controls->next_seed, &one, &hundred, "%llu");
     if (controls->camera) {
       int m = static_cast<int>(*controls->camera);
       ImGui::TextUnformatted("camera");
@@ -275,13 +286,11 @@ void draw_panel(const PanelInput& in, int width, int height, PanelControls* cont
   voice_chart(e, last);
 
   section("learned model vs plant");
-  const MotionParams& plant = e.config().plant.params;
-  const MotionParams& m0 = h.initial_model();
-  param_plot("a_v", h, &MotionParams::a_v, plant.a_v, m0.a_v);
-  param_plot("b_v", h, &MotionParams::b_v, plant.b_v, m0.b_v);
-  param_plot("a_w", h, &MotionParams::a_w, plant.a_w, m0.a_w);
-  param_plot("b_w", h, &MotionParams::b_w, plant.b_w, m0.b_w);
-  param_plot("d_turn", h, &MotionParams::d_turn, plant.d_turn, m0.d_turn);
+  param_plot("a_v", h, &MotionParams::a_v);
+  param_plot("b_v", h, &MotionParams::b_v);
+  param_plot("a_w", h, &MotionParams::a_w);
+  param_plot("b_w", h, &MotionParams::b_w);
+  param_plot("d_turn", h, &MotionParams::d_turn);
   ImGui::End();
 }
 

@@ -8,13 +8,9 @@
 #include <vector>
 
 #include "aif/episode.hpp"
+#include "aif/phase.hpp"
 
 namespace aif::render {
-
-// Phases of the loop, in steps.csv's names.
-enum class Phase { kSeek, kReturn, kGrasp, kPostPickup, kEscape };
-Phase parse_phase(const char* name);
-const char* to_string(Phase p);
 
 // The moving bodies at one instant.
 struct BodyState {
@@ -34,11 +30,12 @@ struct HistoryStep {
   Phase phase = Phase::kSeek;
   bool blocked = false;
   MotionParams model;  // learned model after the step
+  MotionParams plant;  // the true plant after the step (faults.plant_change alters it)
 };
 
 class History {
  public:
-  // Clears it and records the episode's initial model (before any step).
+  // Clears it and records the episode's initial model and plant (before any step).
   void reset(const Episode& episode);
   // After each Episode::step(): the step's record, and the episode as it is after the step.
   void record(const StepRecord& r, const Episode& episode);
@@ -47,15 +44,14 @@ class History {
   const std::optional<StepRecord>& last() const { return last_; }
   // The model the agent starts from (config model.initial, before any calibration).
   const MotionParams& initial_model() const { return initial_model_; }
-  // Plant position where the object was captured (the first step that ends holding it).
-  const std::optional<Vec2>& pickup() const { return pickup_; }
+  // The plant at the start (config plant.params until a faults.plant_change).
+  const MotionParams& initial_plant() const { return initial_plant_; }
   Vec2 current_position() const { return current_; }
 
  private:
   std::vector<HistoryStep> steps_;
   std::optional<StepRecord> last_;
-  MotionParams initial_model_;
-  std::optional<Vec2> pickup_;
+  MotionParams initial_model_, initial_plant_;
   Vec2 current_;
 };
 

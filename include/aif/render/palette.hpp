@@ -3,7 +3,8 @@
 #pragma once
 
 #include <array>
-#include <string_view>
+
+#include "aif/phase.hpp"
 
 namespace aif::render::palette {
 
@@ -24,15 +25,13 @@ inline constexpr Rgb kRay{1.00f, 0.30f, 0.25f};
 inline constexpr Rgb kChosen{1.00f, 0.86f, 0.10f};      // chosen rollout
 
 // Trail / path colour of a phase, in the order seek, return, grasp, post_pickup, escape.
-inline constexpr std::array<Rgb, 5> kPhase{{
+inline constexpr std::array<Rgb, kPhaseCount> kPhase{{
     {0.13f, 0.55f, 0.90f},  // seek: sky blue
     {0.10f, 0.62f, 0.30f},  // return: green
     {0.80f, 0.20f, 0.72f},  // grasp: magenta
     {0.55f, 0.36f, 0.85f},  // post_pickup: violet
     {0.90f, 0.16f, 0.12f},  // escape: red
 }};
-inline constexpr std::array<std::string_view, 5> kPhaseNames{
-    "seek", "return", "grasp", "post_pickup", "escape"};
 
 // The five voices, in the planner's order goal, safety, epistemic, efficiency, memory; more
 // voices cycle.

@@ -25,6 +25,10 @@ inline constexpr double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 0.0};
 inline constexpr int kSpeedCount = 7;
 inline constexpr int kSpeedRealTime = 2;
 std::string speed_label(int index);
+// The next slower / faster entry of kSpeeds ('-' and '+'): one step at a time, so '-' from
+// "as fast as possible" gives the fastest finite speed, 8x.
+int slower_speed(int index);
+int faster_speed(int index);
 
 // What the live viewer lets the user change from the panel (the video has none).
 struct PanelControls {
