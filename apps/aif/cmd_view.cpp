@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -69,9 +68,9 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
     case GLFW_KEY_PERIOD: c.step_once = true; break;
     case GLFW_KEY_R: c.restart = true; break;
     case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT: c.speed = std::max(0, std::min(c.speed, render::kSpeedCount - 2) - 1); break;
+    case GLFW_KEY_KP_SUBTRACT: c.speed = render::slower_speed(c.speed); break;
     case GLFW_KEY_EQUAL:
-    case GLFW_KEY_KP_ADD: c.speed = std::min(render::kSpeedCount - 1, c.speed + 1); break;
+    case GLFW_KEY_KP_ADD: c.speed = render::faster_speed(c.speed); break;
     case GLFW_KEY_F:
       if (c.speed == render::kSpeedCount - 1) {
         c.speed = s->last_speed;
@@ -130,13 +129,7 @@ int view(const ViewOptions& o) {
   if (o.no_calibrate) config.calibration.enabled = false;
   const Scene scene = resolve_scene(o.common, config);
   const bool shot = !o.screenshot.empty();
-  if (shot) {
-    const auto parent = std::filesystem::path(o.screenshot).parent_path();
-    std::error_code ec;
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-    if (!parent.empty() && !std::filesystem::is_directory(parent))
-      throw InputError("--screenshot " + o.screenshot + ": cannot create the folder");
-  }
+  if (shot) ensure_parent_folder(o.screenshot, "--screenshot");
 
   try {
     GlfwSession glfw;
@@ -179,7 +172,8 @@ int view(const ViewOptions& o) {
       }
     } imgui_closer;
 
-    auto renderer = std::make_unique<render::Renderer>(config, scene);
+    // Declared after the window and ImGui, so it is destroyed first, while the context is current.
+    render::Renderer renderer(config, scene);
     render::Playback play(config, scene, o.common.seed);
     render::CameraRig rig(scene.width, scene.height);
     state.rig = &rig;
@@ -191,6 +185,16 @@ int view(const ViewOptions& o) {
     int frame = 0;
     while (!glfwWindowShouldClose(window)) {
       glfwPollEvents();
+      int win_w = 0, win_h = 0, fb_w = 0, fb_h = 0;
+      glfwGetWindowSize(window, &win_w, &win_h);
+      glfwGetFramebufferSize(window, &fb_w, &fb_h);
+      if (fb_w <= 0 || fb_h <= 0 || win_w <= 0) {
+        // Minimised: nothing to draw, so sleep until the window changes instead of spinning
+        // (the episode waits too), and do not count the time away as one long frame.
+        glfwWaitEvents();
+        last = glfwGetTime();
+        continue;
+      }
       const double now = glfwGetTime();
       const double wall_dt = std::clamp(now - last, 0.0, 0.25);
       last = now;
@@ -251,14 +255,10 @@ int view(const ViewOptions& o) {
       const render::BodyState bodies = play.bodies(f);
       rig.update(bodies.robot, shot ? dt : wall_dt);
 
-      int win_w = 0, win_h = 0, fb_w = 0, fb_h = 0;
-      glfwGetWindowSize(window, &win_w, &win_h);
-      glfwGetFramebufferSize(window, &fb_w, &fb_h);
-      if (fb_w <= 0 || fb_h <= 0 || win_w <= 0) continue;  // minimised
       const render::Viewport panel_vp = render::scene_viewport(win_w, win_h, true);
       const double scale = static_cast<double>(fb_w) / win_w;
       const render::Viewport vp{0, 0, static_cast<int>(panel_vp.width * scale), fb_h};
-      renderer->draw(render::FrameInput{play.episode(), play.history(), bodies}, state.overlays,
+      renderer.draw(render::FrameInput{play.episode(), play.history(), bodies}, state.overlays,
                      rig.matrices(vp), vp);
 
       ImGui_ImplOpenGL3_NewFrame();
@@ -273,9 +273,7 @@ int view(const ViewOptions& o) {
         std::vector<uint8_t> rgba;
         render::read_pixels_rgba(fb_w, fb_h, rgba);
         render::Image img{fb_w, fb_h, 3, {}};
-        img.pixels.resize(static_cast<size_t>(fb_w) * static_cast<size_t>(fb_h) * 3);
-        for (size_t i = 0, n = static_cast<size_t>(fb_w) * static_cast<size_t>(fb_h); i < n; ++i)
-          for (size_t ch = 0; ch < 3; ++ch) img.pixels[3 * i + ch] = rgba[4 * i + ch];
+        render::rgba_to_rgb(rgba, img.pixels);
         render::write_png_atomic(o.screenshot, img);
         std::printf("wrote %s (%dx%d, %d frames, step %d)\n", o.screenshot.c_str(), fb_w, fb_h, frame,
                     play.episode().steps_taken());
@@ -283,7 +281,6 @@ int view(const ViewOptions& o) {
       }
       glfwSwapBuffers(window);
     }
-    renderer.reset();  // while the context is current
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

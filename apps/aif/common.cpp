@@ -1,6 +1,9 @@
 #include "common.hpp"
 
+#include <filesystem>
+
 #include "aif/config_io.hpp"
+#include "aif/run_log.hpp"
 #include "aif/scene_io.hpp"
 
 namespace aif::cli {
@@ -14,6 +17,11 @@ void add_config_options(CLI::App& cmd, CommonOptions& o) {
 void add_scene_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--scene", o.scene_path, "scene YAML file (default: the built-in room)");
   cmd.add_option("--seed", o.seed, "episode seed (jitter of home/object, start heading)");
+}
+
+void ensure_parent_folder(const std::string& file, const std::string& what) {
+  const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+  ensure_output_dir(parent.empty() ? "." : parent.string(), what + " " + file + ": folder");
 }
 
 Config resolve_config(const CommonOptions& o) {

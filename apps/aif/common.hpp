@@ -22,6 +22,10 @@ struct CommonOptions {
 void add_config_options(CLI::App& cmd, CommonOptions& o);  // --config, --set
 void add_scene_options(CLI::App& cmd, CommonOptions& o);   // --scene, --seed
 
+// The folder an output file `file` goes into (given as `what`, e.g. "--out") exists, made if
+// missing, and is writable; else InputError. aif::ensure_output_dir does the checking.
+void ensure_parent_folder(const std::string& file, const std::string& what);
+
 // Defaults <- --config file <- each --set, then cross-checks. Throws InputError.
 Config resolve_config(const CommonOptions& o);
 // default_scene() or --scene file, validated against the config. Throws InputError.

@@ -18,6 +18,19 @@ using File = std::unique_ptr<std::FILE, FileCloser>;
 
 }  // namespace
 
+void rgba_to_rgb(const uint8_t* rgba, size_t pixels, uint8_t* rgb) {
+  for (size_t i = 0; i < pixels; ++i) {
+    rgb[3 * i] = rgba[4 * i];
+    rgb[3 * i + 1] = rgba[4 * i + 1];
+    rgb[3 * i + 2] = rgba[4 * i + 2];
+  }
+}
+
+void rgba_to_rgb(const std::vector<uint8_t>& rgba, std::vector<uint8_t>& rgb) {
+  rgb.resize(rgba.size() / 4 * 3);
+  rgba_to_rgb(rgba.data(), rgba.size() / 4, rgb.data());
+}
+
 void write_png(const std::string& path, const Image& img, int compression) {
   if (img.channels != 3 && img.channels != 4) throw std::runtime_error("write_png: 3 or 4 channels");
   File f(std::fopen(path.c_str(), "wb"));

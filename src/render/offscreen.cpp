@@ -6,6 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "aif/render/image_io.hpp"
 #include "render/gl.hpp"
 
 namespace aif::render {
@@ -201,15 +202,8 @@ void Framebuffer::read_rgb(std::vector<uint8_t>& out) {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
   out.resize(w * h * 3);
-  for (size_t y = 0; y < h; ++y) {
-    const uint8_t* src = &scratch_[(h - 1 - y) * w * 4];
-    uint8_t* dst = &out[y * w * 3];
-    for (size_t x = 0; x < w; ++x) {
-      dst[3 * x] = src[4 * x];
-      dst[3 * x + 1] = src[4 * x + 1];
-      dst[3 * x + 2] = src[4 * x + 2];
-    }
-  }
+  // Flip (GL's rows are bottom first) and drop alpha in one pass, row by row.
+  for (size_t y = 0; y < h; ++y) rgba_to_rgb(&scratch_[(h - 1 - y) * w * 4], w, &out[y * w * 3]);
   bind();
 }
 

@@ -1,6 +1,7 @@
 // 8-bit RGB/RGBA images, top row first, and their PNG files (libpng).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,6 +17,11 @@ struct Image {
                    static_cast<size_t>(channels)];
   }
 };
+
+// Drops the alpha channel: `rgb` becomes rgba.size() / 4 pixels of 3 bytes (same order).
+void rgba_to_rgb(const std::vector<uint8_t>& rgba, std::vector<uint8_t>& rgb);
+// The same for `pixels` pixels at raw pointers (rows of a larger buffer, say).
+void rgba_to_rgb(const uint8_t* rgba, size_t pixels, uint8_t* rgb);
 
 // Writes `path` directly (`compression` 0-9; frames use a fast 1). Throws std::runtime_error.
 void write_png(const std::string& path, const Image& image, int compression = 6);
