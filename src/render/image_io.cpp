@@ -77,38 +77,30 @@ void write_png_atomic(const std::string& path, const Image& image, int compressi
   }
 }
 
+// libpng's simplified API: its errors come back as a return value and a message, never as a
+// longjmp through this function's C++ objects (which would skip their destructors).
 Image read_png(const std::string& path) {
-  File f(std::fopen(path.c_str(), "rb"));
-  if (!f) throw std::runtime_error(path + ": cannot open");
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    throw std::runtime_error("read_png: out of memory");
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    throw std::runtime_error(path + ": not a readable PNG");
-  }
-  png_init_io(png, f.get());
-  png_read_info(png, info);
-  png_set_expand(png);
-  png_set_strip_16(png);
-  png_set_gray_to_rgb(png);
-  png_read_update_info(png, info);
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str()))
+    throw std::runtime_error(path + ": not a readable PNG (" + png.message + ")");
+  const bool alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
+  png.format = alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB;  // palette and grey expanded, 8 bit
   Image img;
-  img.width = static_cast<int>(png_get_image_width(png, info));
-  img.height = static_cast<int>(png_get_image_height(png, info));
-  img.channels = png_get_channels(png, info);
-  img.pixels.resize(static_cast<size_t>(img.width) * static_cast<size_t>(img.height) *
-                    static_cast<size_t>(img.channels));
-  std::vector<png_bytep> rows(static_cast<size_t>(img.height));
-  for (int y = 0; y < img.height; ++y)
-    rows[static_cast<size_t>(y)] =
-        &img.pixels[static_cast<size_t>(y) * static_cast<size_t>(img.width) * static_cast<size_t>(img.channels)];
-  png_read_image(png, rows.data());
-  png_read_end(png, nullptr);
-  png_destroy_read_struct(&png, &info, nullptr);
+  img.width = static_cast<int>(png.width);
+  img.height = static_cast<int>(png.height);
+  img.channels = alpha ? 4 : 3;
+  try {
+    img.pixels.resize(PNG_IMAGE_SIZE(png));
+  } catch (...) {
+    png_image_free(&png);
+    throw;
+  }
+  if (!png_image_finish_read(&png, nullptr, img.pixels.data(), 0, nullptr)) {
+    const std::string why = png.message;
+    png_image_free(&png);
+    throw std::runtime_error(path + ": not a readable PNG (" + why + ")");
+  }
   return img;
 }
 
