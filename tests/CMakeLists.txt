@@ -4,11 +4,12 @@ include(GoogleTest)
 # One test binary: every tests/*_test.cpp, beside the concept it tests.
 file(GLOB AIF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(NOT AIF_BUILD_RENDER)
-  list(FILTER AIF_TEST_SOURCES EXCLUDE REGEX "/(render_[a-z_]*|topdown)_test\\.cpp$")
+  list(FILTER AIF_TEST_SOURCES EXCLUDE REGEX "/render_[a-z_]*_test\\.cpp$")
 endif()
 add_executable(aif_tests ${AIF_TEST_SOURCES})
-target_link_libraries(aif_tests PRIVATE aiflib GTest::gtest GTest::gtest_main)
-# render_*_test.cpp and topdown_test.cpp: the renderer, EGL and PNG reading.
+# cairo: topdown_test.cpp reads the figures back with it (aif run draws them in every build).
+target_link_libraries(aif_tests PRIVATE aiflib GTest::gtest GTest::gtest_main PkgConfig::CAIRO)
+# render_*_test.cpp: the renderer, EGL and PNG reading (libpng).
 if(AIF_BUILD_RENDER)
   target_link_libraries(aif_tests PRIVATE aifrender)
 endif()

@@ -1,7 +1,10 @@
 // aif: the hybrid active-inference collect-and-return robot on Bullet.
-// Bad input of any kind ends with one line on stderr and exit status 2.
+// Bad input of any kind ends with one line on stderr and exit status 2; any other failure
+// (a figure cairo cannot draw, a full disk) with one line and exit status 1, never an uncaught
+// exception (which would abort with a core dump and no clear message).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 #include <map>
 #include <string>
 
@@ -45,6 +48,9 @@ int main(int argc, char** argv) {
   } catch (const aif::InputError& e) {
     std::fprintf(stderr, "aif: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aif: %s\n", e.what());
+    return 1;
   }
   return 0;
 }

@@ -41,11 +41,15 @@ struct TopdownFigure {
   std::string caption;  // e.g. "seed 3: success in 340 steps"
 };
 
-// Pixel size of the PNG for a scene (the SVG has the same size in points).
+// Pixel size of the PNG for a scene (the SVG has the same size in points): the room at up to
+// 120 px/m (less for rooms longer than about 17 m, so no side passes 2000 px), the legend column
+// to its right, and at least the legend's and the caption's height for short rooms.
 struct TopdownSize {
   int width = 0, height = 0;
   double pixels_per_metre = 0.0;
-  double margin = 0.0;  // left/top/bottom margin around the room (px)
+  double margin = 0.0;       // left/top/bottom margin around the room (px)
+  double legend_x = 0.0;     // left edge of the legend column (px)
+  double caption_top = 0.0;  // the caption's area starts here, below the whole legend (px)
 };
 TopdownSize topdown_size(const Scene& scene);
 

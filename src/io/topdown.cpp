@@ -3,11 +3,15 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "aif/outputs.hpp"
 #include "aif/render/palette.hpp"
@@ -33,9 +37,42 @@ void TopdownPath::finish(const Episode& episode) {
 
 namespace {
 
-constexpr double kPixelsPerMetre = 120.0;
+constexpr double kPixelsPerMetre = 120.0;  // for rooms up to kMaxRoomPixels / 120 m (16.7 m)
+// The room's longest side in pixels at most: a 300 m room at 120 px/m would pass cairo's
+// 32767 px limit and allocate hundreds of MB; a smaller scale keeps the figure readable.
+constexpr double kMaxRoomPixels = 2000.0;
 constexpr double kMargin = 24.0;
 constexpr double kLegendWidth = 180.0;
+constexpr double kLegendGap = 22.0;  // room edge to legend column
+
+// The legend's layout (px): draw_legend steps through these, and topdown_size reserves their
+// sum, so a short room still has a figure tall enough for the whole key and the caption.
+constexpr double kLegendTop = 8.0;    // below the margin
+constexpr double kHeadingStep = 22.0; // a bold section heading
+constexpr double kRowStep = 21.0;     // one key row
+constexpr double kGroupGap = 6.0;     // phases | markers
+constexpr double kSectionGap = 8.0;   // path key | map key
+constexpr double kScaleGap = 12.0;    // map key | scale bar
+constexpr double kScaleTick = 6.0;    // half height of the scale bar's end ticks
+constexpr int kMarkerRows = 7;        // blocked, start, end, pickup, object, home, obstacle
+constexpr int kMapRows = 3;           // free, occupied, never observed
+constexpr double kLegendHeight = kLegendTop + kHeadingStep + kPhaseCount * kRowStep + kGroupGap +
+                                 kMarkerRows * kRowStep + kSectionGap + kHeadingStep +
+                                 kMapRows * kRowStep + kScaleGap + kScaleTick;
+// The caption below the legend: up to kCaptionLines lines, wrapped to the column's width.
+constexpr double kCaptionGap = 18.0;
+constexpr double kCaptionFont = 12.0;
+constexpr double kCaptionLineStep = 15.0;
+constexpr int kCaptionLines = 3;
+constexpr double kCaptionWidth = kLegendWidth - kLegendGap - 8.0;
+
+// The scale bar's (and the grid's) step: the smallest of 1, 2, 5, 10, 20, ... m that is at
+// least 40 px long, so a large room drawn at a small scale still has a legible bar.
+double scale_step_metres(double pixels_per_metre) {
+  for (double decade = 1.0;; decade *= 10.0)
+    for (const double m : {1.0, 2.0, 5.0})
+      if (m * decade * pixels_per_metre >= 40.0 || decade > 1e6) return m * decade;
+}
 
 struct Canvas {
   cairo_t* cr;
@@ -86,11 +123,12 @@ void draw_grid_and_room(const Canvas& c) {
   cairo_t* cr = c.cr;
   cairo_set_line_width(cr, 1.0);
   cairo_set_source_rgba(cr, 0.35, 0.45, 0.6, 0.25);
-  for (int x = 1; x < c.f.scene.width; ++x) {
+  const double step = scale_step_metres(c.size.pixels_per_metre);  // the scale bar's length
+  for (double x = step; x < c.f.scene.width; x += step) {
     cairo_move_to(cr, c.px(x), c.py(0));
     cairo_line_to(cr, c.px(x), c.py(c.f.scene.height));
   }
-  for (int y = 1; y < c.f.scene.height; ++y) {
+  for (double y = step; y < c.f.scene.height; y += step) {
     cairo_move_to(cr, c.px(0), c.py(y));
     cairo_line_to(cr, c.px(c.f.scene.width), c.py(y));
   }
@@ -214,16 +252,65 @@ void draw_task(const Canvas& c) {
   }
 }
 
+// Words of `text` in lines no wider than `width` at the current font (a word wider than that
+// gets a line of its own); at most `max_lines`, the rest joined onto the last.
+std::vector<std::string> wrap(cairo_t* cr, const std::string& text, double width, int max_lines) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  auto fits = [&](const std::string& t) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, t.c_str(), &e);
+    return e.x_advance <= width;
+  };
+  std::istringstream words(text);
+  while (words >> word) {
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (line.empty() || fits(longer) || static_cast<int>(lines.size()) + 1 >= max_lines) {
+      line = longer;
+    } else {
+      lines.push_back(line);
+      line = word;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+// The caption below the legend, wrapped to the legend column, the font shrunk where one line
+// (a 20-digit seed, say) would still be wider than the column.
+void draw_caption(const Canvas& c) {
+  if (c.f.caption.empty()) return;
+  cairo_t* cr = c.cr;
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, kCaptionFont);
+  const std::vector<std::string> lines = wrap(cr, c.f.caption, kCaptionWidth, kCaptionLines);
+  double widest = 0.0;
+  for (const std::string& l : lines) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, l.c_str(), &e);
+    widest = std::max(widest, e.x_advance);
+  }
+  if (widest > kCaptionWidth) cairo_set_font_size(cr, kCaptionFont * kCaptionWidth / widest);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  double y = c.size.caption_top + kCaptionFont;
+  for (const std::string& l : lines) {
+    cairo_move_to(cr, c.size.legend_x, y);
+    cairo_show_text(cr, l.c_str());
+    y += kCaptionLineStep;
+  }
+  cairo_new_path(cr);
+}
+
 void draw_legend(const Canvas& c) {
   cairo_t* cr = c.cr;
-  const double x0 = c.px(c.f.scene.width) + 22;
-  double y = c.size.margin + 8;
+  const double x0 = c.size.legend_x;
+  double y = c.size.margin + kLegendTop;
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
   cairo_set_font_size(cr, 14.0);
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
   cairo_move_to(cr, x0, y + 4);
   cairo_show_text(cr, "path by phase");
-  y += 22;
+  y += kHeadingStep;
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, 13.0);
   auto text = [&](const char* s) {
@@ -231,7 +318,7 @@ void draw_legend(const Canvas& c) {
     cairo_move_to(cr, x0 + 30, y + 4);
     cairo_show_text(cr, s);
     cairo_new_path(cr);  // no current point: the next arc starts fresh
-    y += 21;
+    y += kRowStep;
   };
   for (size_t k = 0; k < palette::kPhase.size(); ++k) {
     cairo_set_line_width(cr, 4.0);
@@ -241,7 +328,7 @@ void draw_legend(const Canvas& c) {
     cairo_stroke(cr);
     text(kPhaseNames[k]);
   }
-  y += 6;
+  y += kGroupGap;
   cairo_set_line_width(cr, 1.6);
   cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
   cross(cr, x0 + 11, y, 3.5);
@@ -282,19 +369,19 @@ void draw_legend(const Canvas& c) {
   cairo_rectangle(cr, x0 + 2, y - 6, 18, 12);
   cairo_stroke(cr);
   text("true obstacle");
-  y += 8;
+  y += kSectionGap;
   // Map key.
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
   cairo_set_font_size(cr, 14.0);
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
   cairo_move_to(cr, x0, y + 4);
   cairo_show_text(cr, "occupancy map");
-  y += 22;
+  y += kHeadingStep;
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, 13.0);
-  const double swatches[3][3] = {{1, 1, 1}, {0, 0, 0}, {214 / 255.0, 219 / 255.0, 228 / 255.0}};
-  const char* names[3] = {"free (P = 0)", "occupied (P = 1)", "never observed"};
-  for (int k = 0; k < 3; ++k) {
+  const double swatches[kMapRows][3] = {{1, 1, 1}, {0, 0, 0}, {214 / 255.0, 219 / 255.0, 228 / 255.0}};
+  const char* names[kMapRows] = {"free (P = 0)", "occupied (P = 1)", "never observed"};
+  for (int k = 0; k < kMapRows; ++k) {
     cairo_rectangle(cr, x0 + 4, y - 7, 14, 14);
     cairo_set_source_rgb(cr, swatches[k][0], swatches[k][1], swatches[k][2]);
     cairo_fill_preserve(cr);
@@ -303,26 +390,24 @@ void draw_legend(const Canvas& c) {
     cairo_stroke(cr);
     text(names[k]);
   }
-  // Scale bar: one metre.
-  y += 12;
-  const double ppm = c.size.pixels_per_metre;
+  // Scale bar: the grid's step.
+  y += kScaleGap;
+  const double metres = scale_step_metres(c.size.pixels_per_metre);
+  const double bar = metres * c.size.pixels_per_metre;
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
   cairo_set_line_width(cr, 3.0);
   cairo_move_to(cr, x0, y);
-  cairo_line_to(cr, x0 + ppm, y);
-  cairo_move_to(cr, x0, y - 6);
-  cairo_line_to(cr, x0, y + 6);
-  cairo_move_to(cr, x0 + ppm, y - 6);
-  cairo_line_to(cr, x0 + ppm, y + 6);
+  cairo_line_to(cr, x0 + bar, y);
+  cairo_move_to(cr, x0, y - kScaleTick);
+  cairo_line_to(cr, x0, y + kScaleTick);
+  cairo_move_to(cr, x0 + bar, y - kScaleTick);
+  cairo_line_to(cr, x0 + bar, y + kScaleTick);
   cairo_stroke(cr);
-  cairo_move_to(cr, x0 + 0.5 * ppm - 10, y - 10);
-  cairo_show_text(cr, "1 m");
-  // Caption at the bottom of the legend column.
-  if (!c.f.caption.empty()) {
-    cairo_set_font_size(cr, 12.0);
-    cairo_move_to(cr, x0, c.size.height - c.size.margin);
-    cairo_show_text(cr, c.f.caption.c_str());
-  }
+  char scale[32];
+  std::snprintf(scale, sizeof scale, "%g m", metres);
+  cairo_move_to(cr, x0 + 0.5 * bar - 10, y - 10);
+  cairo_show_text(cr, scale);
+  draw_caption(c);
 }
 
 void draw(cairo_t* cr, const TopdownFigure& f) {
@@ -344,10 +429,15 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
 
 TopdownSize topdown_size(const Scene& scene) {
   TopdownSize s;
-  s.pixels_per_metre = kPixelsPerMetre;
+  const double longest = std::max(scene.width, scene.height);
+  s.pixels_per_metre = std::min(kPixelsPerMetre, kMaxRoomPixels / longest);
   s.margin = kMargin;
-  s.width = static_cast<int>(std::lround(scene.width * kPixelsPerMetre + 2 * kMargin + kLegendWidth));
-  s.height = static_cast<int>(std::lround(scene.height * kPixelsPerMetre + 2 * kMargin));
+  const double room_w = scene.width * s.pixels_per_metre, room_h = scene.height * s.pixels_per_metre;
+  s.legend_x = kMargin + room_w + kLegendGap;
+  s.caption_top = kMargin + kLegendHeight + kCaptionGap;
+  const double legend_h = s.caption_top + kCaptionLines * kCaptionLineStep + kMargin;
+  s.width = static_cast<int>(std::lround(room_w + 2 * kMargin + kLegendWidth));
+  s.height = static_cast<int>(std::ceil(std::max(room_h + 2 * kMargin, legend_h)));
   return s;
 }
 
@@ -356,11 +446,14 @@ std::string topdown_png(const TopdownFigure& f) {
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, s.width, s.height);
   cairo_t* cr = cairo_create(surface);
   draw(cr, f);
+  cairo_status_t st = cairo_status(cr);
   cairo_destroy(cr);
   std::string out;
-  const cairo_status_t st = cairo_surface_write_to_png_stream(surface, append, &out);
+  if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png_stream(surface, append, &out);
   cairo_surface_destroy(surface);
-  if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error("topdown.png: cairo failed");
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error("topdown.png (" + std::to_string(s.width) + " x " + std::to_string(s.height) +
+                             " px): cairo: " + cairo_status_to_string(st));
   return out;
 }
 
@@ -370,11 +463,13 @@ std::string topdown_svg(const TopdownFigure& f) {
   cairo_surface_t* surface = cairo_svg_surface_create_for_stream(append, &out, s.width, s.height);
   cairo_t* cr = cairo_create(surface);
   draw(cr, f);
+  cairo_status_t st = cairo_status(cr);
   cairo_destroy(cr);
   cairo_surface_finish(surface);
-  const cairo_status_t st = cairo_surface_status(surface);
+  if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
-  if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error("topdown.svg: cairo failed");
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(std::string("topdown.svg: cairo: ") + cairo_status_to_string(st));
   return out;
 }
 
