@@ -10,16 +10,15 @@ namespace {
 
 constexpr float kTau = 6.28318530717958647692f;
 
-GLuint compile(GLenum type, const char* source) {
-  const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
+Shader compile(GLenum type, const char* source) {
+  Shader s(glCreateShader(type));
+  glShaderSource(s.get(), 1, &source, nullptr);
+  glCompileShader(s.get());
   GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  glGetShaderiv(s.get(), GL_COMPILE_STATUS, &ok);
   if (!ok) {
     char log[2048] = {};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
+    glGetShaderInfoLog(s.get(), sizeof log, nullptr, log);
     throw std::runtime_error(std::string("shader compile: ") + log);
   }
   return s;
@@ -27,36 +26,26 @@ GLuint compile(GLenum type, const char* source) {
 
 }  // namespace
 
-GLuint make_program(const char* vertex_source, const char* fragment_source) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source);
-  const GLuint p = glCreateProgram();
-  glAttachShader(p, vs);
-  glAttachShader(p, fs);
-  glLinkProgram(p);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
+Program make_program(const char* vertex_source, const char* fragment_source) {
+  const Shader vs = compile(GL_VERTEX_SHADER, vertex_source);
+  const Shader fs = compile(GL_FRAGMENT_SHADER, fragment_source);
+  Program p(glCreateProgram());
+  glAttachShader(p.get(), vs.get());
+  glAttachShader(p.get(), fs.get());
+  glLinkProgram(p.get());
   GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  glGetProgramiv(p.get(), GL_LINK_STATUS, &ok);
   if (!ok) {
     char log[2048] = {};
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    glDeleteProgram(p);
+    glGetProgramInfoLog(p.get(), sizeof log, nullptr, log);
     throw std::runtime_error(std::string("shader link: ") + log);
   }
-  return p;
+  return p;  // the shaders go with vs and fs: a linked program keeps what it needs
 }
 
 void Mesh::draw() const {
-  glBindVertexArray(vao);
+  glBindVertexArray(vao.get());
   glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
-}
-
-void Mesh::destroy() {
-  if (ebo) glDeleteBuffers(1, &ebo);
-  if (vbo) glDeleteBuffers(1, &vbo);
-  if (vao) glDeleteVertexArrays(1, &vao);
-  vao = vbo = ebo = 0;
 }
 
 void MeshData::add_vertex(Vec3f p, Vec3f n) {
@@ -65,14 +54,14 @@ void MeshData::add_vertex(Vec3f p, Vec3f n) {
 
 Mesh upload(const MeshData& d) {
   Mesh m;
-  glGenVertexArrays(1, &m.vao);
-  glGenBuffers(1, &m.vbo);
-  glGenBuffers(1, &m.ebo);
-  glBindVertexArray(m.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+  m.vao = VertexArray::generate();
+  m.vbo = Buffer::generate();
+  m.ebo = Buffer::generate();
+  glBindVertexArray(m.vao.get());
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo.get());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.vertices.size() * sizeof(float)),
                d.vertices.data(), GL_STATIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo.get());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.indices.size() * sizeof(uint32_t)),
                d.indices.data(), GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
@@ -183,22 +172,16 @@ MeshData ring_mesh(int segments, float inner) {
 }
 
 void ColorBatch::create() {
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &vbo_);
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  vao_ = VertexArray::generate();
+  vbo_ = Buffer::generate();
+  glBindVertexArray(vao_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_.get());
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
                         reinterpret_cast<void*>(3 * sizeof(float)));
   glBindVertexArray(0);
-}
-
-void ColorBatch::destroy() {
-  if (vbo_) glDeleteBuffers(1, &vbo_);
-  if (vao_) glDeleteVertexArrays(1, &vao_);
-  vao_ = vbo_ = 0;
 }
 
 void ColorBatch::vertex(Vec3f p, Rgba c) {
@@ -231,7 +214,7 @@ void ColorBatch::disc(Vec3f p, float radius, Rgba color, int segments) {
 
 void ColorBatch::upload() {
   if (data_.empty()) return;
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_.get());
   const size_t bytes = data_.size() * sizeof(float);
   if (bytes > capacity_) capacity_ = bytes * 2;
   // Orphan the old storage: no wait for last frame's draws.
@@ -241,7 +224,7 @@ void ColorBatch::upload() {
 
 void ColorBatch::draw(GLint first, GLint end) {
   if (end <= first) return;
-  glBindVertexArray(vao_);
+  glBindVertexArray(vao_.get());
   glDrawArrays(GL_TRIANGLES, first, end - first);
   glBindVertexArray(0);
 }

@@ -1,5 +1,6 @@
-// Small RAII-free GL helpers of the renderer: shader programs, static meshes (position +
-// normal, indexed) and a per-frame batch of coloured triangles for the overlays.
+// Small GL helpers of the renderer: shader programs, static meshes (position + normal,
+// indexed) and a per-frame batch of coloured triangles for the overlays. Each owns its GL names
+// (gl::Name), so they are freed however the owner goes away.
 #pragma once
 
 #include <cstdint>
@@ -7,17 +8,18 @@
 
 #include "aif/render/math3d.hpp"
 #include "render/gl.hpp"
+#include "render/gl_name.hpp"
 
 namespace aif::render::gl {
 
 // Compiles and links; throws std::runtime_error with the driver's log on failure.
-GLuint make_program(const char* vertex_source, const char* fragment_source);
+Program make_program(const char* vertex_source, const char* fragment_source);
 
 struct Mesh {
-  GLuint vao = 0, vbo = 0, ebo = 0;
+  VertexArray vao;
+  Buffer vbo, ebo;
   GLsizei count = 0;
   void draw() const;
-  void destroy();
 };
 
 // Interleaved x y z nx ny nz per vertex.
@@ -40,8 +42,7 @@ MeshData ring_mesh(int segments, float inner);
 // Coloured triangles rebuilt every frame (x y z r g b a per vertex, non-indexed).
 class ColorBatch {
  public:
-  void create();
-  void destroy();
+  void create();  // makes the GL names (in the current context)
   void clear() { data_.clear(); }
   bool empty() const { return data_.empty(); }
   void vertex(Vec3f p, Rgba c);
@@ -60,7 +61,8 @@ class ColorBatch {
   void draw(GLint first, GLint end);
 
  private:
-  GLuint vao_ = 0, vbo_ = 0;
+  VertexArray vao_;
+  Buffer vbo_;
   size_t capacity_ = 0;
   std::vector<float> data_;
 };

@@ -5,9 +5,11 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include "aif/render/image_io.hpp"
 #include "render/gl.hpp"
+#include "render/gl_name.hpp"
 
 namespace aif::render {
 
@@ -125,57 +127,70 @@ EglContext::~EglContext() {
   eglTerminate(impl_->display);
 }
 
-Framebuffer::Framebuffer(int width, int height, int samples)
-    : width_(width), height_(height), samples_(samples > 1 ? samples : 0) {
-  auto make = [&](unsigned& fbo, unsigned& color, unsigned* depth, int s) {
-    glGenFramebuffers(1, &fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glGenRenderbuffers(1, &color);
-    glBindRenderbuffer(GL_RENDERBUFFER, color);
-    if (s > 0)
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_RGBA8, width, height);
+// One framebuffer object with a colour and (optionally) a depth renderbuffer.
+struct Target {
+  gl::FramebufferName fbo;
+  gl::Renderbuffer color, depth;
+};
+
+struct Framebuffer::Targets {
+  Target draw;     // multisampled when samples > 0
+  Target resolve;  // single-sampled copy to read from (only when multisampled)
+};
+
+namespace {
+
+void make_target(Target& t, int width, int height, int samples, bool with_depth) {
+  auto storage = [&](GLenum format) {
+    if (samples > 0)
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
     else
-      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-    if (depth) {
-      glGenRenderbuffers(1, depth);
-      glBindRenderbuffer(GL_RENDERBUFFER, *depth);
-      if (s > 0)
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH_COMPONENT24, width, height);
-      else
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, *depth);
-    }
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("OpenGL: incomplete framebuffer");
+      glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
   };
-  make(fbo_, color_, &depth_, samples_);
-  if (samples_ > 0) make(resolve_fbo_, resolve_color_, nullptr, 0);
+  t.fbo = gl::FramebufferName::generate();
+  glBindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
+  t.color = gl::Renderbuffer::generate();
+  glBindRenderbuffer(GL_RENDERBUFFER, t.color.get());
+  storage(GL_RGBA8);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color.get());
+  if (with_depth) {
+    t.depth = gl::Renderbuffer::generate();
+    glBindRenderbuffer(GL_RENDERBUFFER, t.depth.get());
+    storage(GL_DEPTH_COMPONENT24);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth.get());
+  }
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    throw std::runtime_error("OpenGL: incomplete " + std::to_string(width) + "x" + std::to_string(height) +
+                             " framebuffer");
+  }
+}
+
+}  // namespace
+
+Framebuffer::Framebuffer(int width, int height, int samples)
+    : width_(width), height_(height), samples_(samples > 1 ? samples : 0),
+      gl_(std::make_unique<Targets>()) {
+  make_target(gl_->draw, width, height, samples_, true);
+  if (samples_ > 0) make_target(gl_->resolve, width, height, 0, false);
   bind();
 }
 
-Framebuffer::~Framebuffer() {
-  const unsigned fbos[] = {fbo_, resolve_fbo_};
-  const unsigned rbs[] = {color_, depth_, resolve_color_};
-  for (unsigned f : fbos)
-    if (f) glDeleteFramebuffers(1, &f);
-  for (unsigned r : rbs)
-    if (r) glDeleteRenderbuffers(1, &r);
-}
+Framebuffer::~Framebuffer() = default;
 
 void Framebuffer::bind() {
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->draw.fbo.get());
   glViewport(0, 0, width_, height_);
 }
 
 void Framebuffer::resolve_and_bind_for_read() {
   if (samples_ > 0) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->draw.fbo.get());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve.fbo.get());
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolve.fbo.get());
   } else {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->draw.fbo.get());
   }
 }
 

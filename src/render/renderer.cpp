@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -78,17 +77,19 @@ struct Renderer::Impl {
   Scene scene;
   ArmGeometry arm;
 
+  // GL names are members that free themselves (gl::Name), so a constructor that throws part
+  // way (a shader that does not compile) leaks none of those made before it.
   struct FloorProgram {
-    GLuint id = 0;
+    gl::Program id;
     GLint vp = -1, room = -1, color = -1, map = -1;
   };
-  GLuint lit = 0, flat = 0;
+  gl::Program lit, flat;
   FloorProgram floor_plain, floor_map;  // without / with a belief map
   GLint lit_model = -1, lit_vp = -1, lit_color = -1, lit_light = -1, lit_eye = -1, lit_unlit = -1;
   GLint flat_vp = -1;
   gl::Mesh cube, cylinder, sphere, disc, ring, floor_quad;
   gl::ColorBatch batch;
-  GLuint map_texture = 0;
+  gl::Texture map_texture;
   std::vector<uint8_t> map_pixels;
   std::vector<Box> statics;  // walls and furniture
 
@@ -99,19 +100,19 @@ struct Renderer::Impl {
                                    (with_map ? "1" : "0") + "\n" + shaders::kFloorFragment;
       FloorProgram& f = with_map ? floor_map : floor_plain;
       f.id = gl::make_program(shaders::kFloorVertex, fragment.c_str());
-      f.vp = glGetUniformLocation(f.id, "u_vp");
-      f.room = glGetUniformLocation(f.id, "u_room");
-      f.color = glGetUniformLocation(f.id, "u_floor");
-      f.map = glGetUniformLocation(f.id, "u_map");
+      f.vp = glGetUniformLocation(f.id.get(), "u_vp");
+      f.room = glGetUniformLocation(f.id.get(), "u_room");
+      f.color = glGetUniformLocation(f.id.get(), "u_floor");
+      f.map = glGetUniformLocation(f.id.get(), "u_map");
     }
     flat = gl::make_program(shaders::kFlatVertex, shaders::kFlatFragment);
-    lit_model = glGetUniformLocation(lit, "u_model");
-    lit_vp = glGetUniformLocation(lit, "u_vp");
-    lit_color = glGetUniformLocation(lit, "u_color");
-    lit_light = glGetUniformLocation(lit, "u_light_dir");
-    lit_eye = glGetUniformLocation(lit, "u_eye");
-    lit_unlit = glGetUniformLocation(lit, "u_unlit");
-    flat_vp = glGetUniformLocation(flat, "u_vp");
+    lit_model = glGetUniformLocation(lit.get(), "u_model");
+    lit_vp = glGetUniformLocation(lit.get(), "u_vp");
+    lit_color = glGetUniformLocation(lit.get(), "u_color");
+    lit_light = glGetUniformLocation(lit.get(), "u_light_dir");
+    lit_eye = glGetUniformLocation(lit.get(), "u_eye");
+    lit_unlit = glGetUniformLocation(lit.get(), "u_unlit");
+    flat_vp = glGetUniformLocation(flat.get(), "u_vp");
 
     cube = gl::upload(gl::cube_mesh());
     cylinder = gl::upload(gl::cylinder_mesh(40));
@@ -128,8 +129,8 @@ struct Renderer::Impl {
     }
     batch.create();
 
-    glGenTextures(1, &map_texture);
-    glBindTexture(GL_TEXTURE_2D, map_texture);
+    map_texture = gl::Texture::generate();
+    glBindTexture(GL_TEXTURE_2D, map_texture.get());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -145,14 +146,6 @@ struct Renderer::Impl {
       statics.push_back({v3(o.center[0], o.center[1], 0.5 * o.height),
                          v3(o.size[0], o.size[1], o.height),
                          static_cast<float>(deg_to_rad(o.yaw_deg)), palette::kFurniture});
-  }
-
-  ~Impl() {
-    for (gl::Mesh* m : {&cube, &cylinder, &sphere, &disc, &ring, &floor_quad}) m->destroy();
-    batch.destroy();
-    if (map_texture) glDeleteTextures(1, &map_texture);
-    for (GLuint p : {lit, flat, floor_plain.id, floor_map.id})
-      if (p) glDeleteProgram(p);
   }
 
   void solid(const gl::Mesh& mesh, const Mat4& model, Rgba color, bool unlit = false) {
@@ -255,7 +248,7 @@ struct Renderer::Impl {
       px[2] = static_cast<uint8_t>(255.0f * bb);
       px[3] = static_cast<uint8_t>(255.0f * a);
     }
-    glBindTexture(GL_TEXTURE_2D, map_texture);
+    glBindTexture(GL_TEXTURE_2D, map_texture.get());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     // Row j of the grid is y; texture t = y / H: the grid's row-major order is the texture's.
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, g.nx, g.ny, 0, GL_RGBA, GL_UNSIGNED_BYTE,
@@ -368,14 +361,14 @@ void Renderer::draw(const FrameInput& frame, const Overlays& overlays, const Cam
   // Floor (with the belief map).
   const bool map_on = overlays.map != FloorMap::kNone;
   const Impl::FloorProgram& fp = map_on ? d.floor_map : d.floor_plain;
-  glUseProgram(fp.id);
+  glUseProgram(fp.id.get());
   glUniformMatrix4fv(fp.vp, 1, GL_FALSE, cam.view_projection.data());
   glUniform2f(fp.room, static_cast<float>(d.scene.width), static_cast<float>(d.scene.height));
   glUniform3f(fp.color, palette::kFloor[0], palette::kFloor[1], palette::kFloor[2]);
   if (map_on) {
     d.update_map_texture(e.belief(), overlays.map);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, d.map_texture);
+    glBindTexture(GL_TEXTURE_2D, d.map_texture.get());
     glUniform1i(fp.map, 0);
   }
   // Pull the floor back in depth so coplanar overlays drawn just above it always win.
@@ -385,13 +378,13 @@ void Renderer::draw(const FrameInput& frame, const Overlays& overlays, const Cam
   glDisable(GL_POLYGON_OFFSET_FILL);
 
   // Opaque solids.
-  glUseProgram(d.lit);
+  glUseProgram(d.lit.get());
   glUniformMatrix4fv(d.lit_vp, 1, GL_FALSE, cam.view_projection.data());
   const Vec3f light = normalize({0.35f, 0.25f, 1.0f});
   glUniform3f(d.lit_light, light.x, light.y, light.z);
   glUniform3f(d.lit_eye, cam.eye.x, cam.eye.y, cam.eye.z);
-  // Furniture or walls between the camera and the robot are drawn ghosted, after the opaque
-  // pass, so the robot stays in view.
+  // Furniture or walls between the camera and the robot are drawn ghosted, after everything
+  // else, so the robot and the overlays stay in view.
   const Vec3f robot_top = v3(frame.bodies.robot.x, frame.bodies.robot.y, d.config.robot.height);
   const Vec3f eye = cam.orthographic ? robot_top - cam.forward * 30.0f : cam.eye;
   std::vector<const Box*> ghosts;
@@ -405,7 +398,8 @@ void Renderer::draw(const FrameInput& frame, const Overlays& overlays, const Cam
   d.draw_object(frame.bodies);
   if (overlays.rays && last) d.draw_ray_hits(e, *last);
 
-  // Transparent floor decals: blob shadows, the home zone, the trail; then the ray fan.
+  // Transparent floor decals (the home zone, the blob shadow), then the overlays: the trail,
+  // the ray fan and the rollouts, one batch in one draw.
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
@@ -422,7 +416,8 @@ void Renderer::draw(const FrameInput& frame, const Overlays& overlays, const Cam
           {0, 0, 0, 0.28f}, true);
 
   if (!ghosts.empty()) {
-    // Depth first, then colour where the depth matches: one translucent layer per pixel.
+    glUseProgram(d.lit.get());
+    // Depth first, then colour where the depth matches.
     glDepthMask(GL_TRUE);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     for (const Box* b : ghosts) d.box(Mat4::identity(), b->center, b->size, rgba(b->color), b->yaw);
@@ -432,17 +427,15 @@ void Renderer::draw(const FrameInput& frame, const Overlays& overlays, const Cam
     for (const Box* b : ghosts) d.box(Mat4::identity(), b->center, b->size, rgba(b->color, 0.22f), b->yaw);
     glDepthFunc(GL_LEQUAL);
   }
-
-  glUseProgram(d.flat);
+  glUseProgram(d.flat.get());
   glUniformMatrix4fv(d.flat_vp, 1, GL_FALSE, cam.view_projection.data());
   d.batch.clear();
   if (overlays.trail) d.build_trail(frame.history, frame.history.current_position());
   if (overlays.rays && last) d.build_rays(e, *last);
-  const GLint decals_end = d.batch.size();
   if (overlays.rollouts && last && last->planned) d.build_rollouts(e, *last);
   d.batch.upload();
-  d.batch.draw(0, decals_end);
-  d.batch.draw(decals_end, d.batch.size());
+  d.batch.draw(0, d.batch.size());
+
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glBindVertexArray(0);

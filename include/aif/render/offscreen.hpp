@@ -32,6 +32,7 @@ class EglContext {
 // A colour + depth render target of a fixed size in the current context.
 class Framebuffer {
  public:
+  // Throws std::runtime_error when the driver cannot complete it (nothing leaks then).
   Framebuffer(int width, int height, int samples);
   ~Framebuffer();
   Framebuffer(const Framebuffer&) = delete;
@@ -47,8 +48,8 @@ class Framebuffer {
  private:
   void resolve_and_bind_for_read();
   int width_, height_, samples_;
-  unsigned fbo_ = 0, color_ = 0, depth_ = 0;
-  unsigned resolve_fbo_ = 0, resolve_color_ = 0;
+  struct Targets;  // the GL names, each freeing itself (also when the constructor throws)
+  std::unique_ptr<Targets> gl_;
   std::vector<uint8_t> scratch_;
 };
 
