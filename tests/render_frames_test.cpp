@@ -1,6 +1,7 @@
 // The renderer headless (EGL, Mesa's llvmpipe here): 30 frames of an episode, one control step
 // each, are not blank, and the robot's and the object's colours appear where their positions
-// project, and (almost) nowhere else.
+// project, and (almost) nowhere else; each overlay and the panel draw something of their own,
+// also behind ghosted furniture.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -141,45 +142,164 @@ TEST_F(RenderFrames, ThirtyFramesShowRobotAndObjectWhereTheyProject) {
   }
 }
 
-TEST_F(RenderFrames, OverlaysMapsAndPanelDraw) {
+// Bytes (of the 3D viewport, or of the columns right of it) that differ by more than `tol`.
+size_t changed(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b, int x0, int x1, int tol = 0) {
+  size_t n = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const Rgb8 p = pixel(a, x, y), q = pixel(b, x, y);
+      n += std::abs(p.r - q.r) > tol || std::abs(p.g - q.g) > tol || std::abs(p.b - q.b) > tol;
+    }
+  return n;
+}
+
+// Pixels of the viewport within `tol` of a palette colour.
+int count_colour(const std::vector<uint8_t>& img, int x1, const palette::Rgb& c, int tol) {
+  int n = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < x1; ++x) {
+      const Rgb8 p = pixel(img, x, y);
+      n += std::abs(p.r - static_cast<int>(std::lround(255 * c[0]))) <= tol &&
+           std::abs(p.g - static_cast<int>(std::lround(255 * c[1]))) <= tol &&
+           std::abs(p.b - static_cast<int>(std::lround(255 * c[2]))) <= tol;
+    }
+  return n;
+}
+
+// An episode some way in, just after a planned step (so there are rollouts to draw).
+void advance_to_planned_step(Playback& play, int at_least) {
+  for (int k = 0; k < at_least; ++k) ASSERT_TRUE(play.step());
+  for (int k = 0; k < 200 && !(play.history().last() && play.history().last()->planned); ++k)
+    ASSERT_TRUE(play.step());
+  ASSERT_TRUE(play.history().last()->planned) << "no planned step";
+}
+
+// Each overlay alone against none, the camera and everything else the same, so each one has
+// to draw something of its own; then the panel against no panel.
+TEST_F(RenderFrames, EachOverlayAndThePanelDraw) {
   Config config;
   const Scene scene = default_scene();
   Framebuffer fb(kW, kH, 0);
   Renderer renderer(config, scene);
   OffscreenImGui imgui;
   Playback play(config, scene, 5);
-  for (int k = 0; k < 40; ++k) play.step();
+  advance_to_planned_step(play, 40);
   CameraRig rig(scene.width, scene.height);
   rig.mode = CameraMode::kOrbit;
   const Viewport vp = scene_viewport(kW, kH, true);
   ASSERT_LT(vp.width, kW);
-  std::vector<uint8_t> without, with;
+  auto frame = [&](const Overlays& ov, bool panel) {
+    std::vector<uint8_t> img;
+    fb.bind();
+    renderer.draw(play.frame(), ov, rig.matrices(vp), vp);
+    if (panel) {
+      imgui.new_frame(kW, kH, 1.0 / 30.0);
+      draw_panel({play.episode(), play.history(), play.seed()}, kW, kH, nullptr);
+      imgui.render();
+    }
+    fb.read_rgb(img);
+    return img;
+  };
   Overlays none;
   none.rays = none.rollouts = none.trail = false;
+  const std::vector<uint8_t> base = frame(none, false);
+
+  struct Case {
+    const char* name;
+    Overlays overlays;
+    size_t min_changed;  // viewport pixels that must change
+  };
+  std::vector<Case> cases;
   for (const FloorMap m : {FloorMap::kOccupancy, FloorMap::kUncertainty, FloorMap::kVisits}) {
-    Overlays all;
-    all.map = m;
+    Overlays o = none;
+    o.map = m;
+    cases.push_back({to_string(m), o, m == FloorMap::kVisits ? 300u : 5000u});
+  }
+  Overlays rays = none, rollouts = none, trail = none;
+  rays.rays = true;
+  rollouts.rollouts = true;
+  trail.trail = true;
+  cases.push_back({"rays", rays, 300});
+  cases.push_back({"rollouts", rollouts, 30});
+  cases.push_back({"trail", trail, 200});
+  for (const Case& c : cases) {
+    const std::vector<uint8_t> img = frame(c.overlays, false);
+    const size_t n = changed(base, img, 0, vp.width);
+    EXPECT_GT(n, c.min_changed) << c.name << " changes " << n << " pixels; frame saved as " << save(img, 100);
+  }
+  // Their own colours: the hit points (unlit, opaque) and the chosen rollout (opaque yellow).
+  EXPECT_GT(count_colour(frame(rays, false), vp.width, palette::kRayHit, 6), 20) << "no ray hit points";
+  EXPECT_EQ(count_colour(base, vp.width, palette::kRayHit, 6), 0);
+  EXPECT_GT(count_colour(frame(rollouts, false), vp.width, palette::kChosen, 6), 10) << "no chosen rollout";
+  EXPECT_EQ(count_colour(base, vp.width, palette::kChosen, 6), 0);
+
+  // The panel (right of the 3D viewport) is drawn, with text and charts.
+  const std::vector<uint8_t> with_panel = frame(none, true);
+  EXPECT_GT(changed(base, with_panel, vp.width, kW), static_cast<size_t>(kH * (kW - vp.width) / 4))
+      << "panel missing";
+  std::set<uint32_t> panel_colours;
+  for (int y = 0; y < kH; ++y)
+    for (int x = vp.width; x < kW; ++x) {
+      const Rgb8 p = pixel(with_panel, x, y);
+      panel_colours.insert((uint32_t(p.r) << 16) | (uint32_t(p.g) << 8) | uint32_t(p.b));
+    }
+  EXPECT_GT(panel_colours.size(), 10u) << "panel looks empty";
+}
+
+// A tall box between the camera and the robot is drawn see-through (ghosted); the overlays
+// behind it must still show through it, as much as with no box there at all.
+TEST_F(RenderFrames, OverlaysShowThroughGhostedFurniture) {
+  Config config;
+  const Scene scene = default_scene();
+  Framebuffer fb(kW, kH, 0);
+  Playback play(config, scene, 5);
+  advance_to_planned_step(play, 40);
+  const Pose2 robot = play.episode().plant_state().pose();
+  CameraRig rig(scene.width, scene.height);
+  rig.mode = CameraMode::kOrbit;
+  rig.orbit_target = {static_cast<float>(robot.x), static_cast<float>(robot.y), 0.0f};
+  rig.orbit_pitch = 0.6;
+  rig.orbit_distance = 4.0;
+  // Look from the room's centre side, so the box stands inside the room's walls.
+  rig.orbit_yaw = std::atan2(0.5 * scene.height - robot.y, 0.5 * scene.width - robot.x);
+  // The renderer's scene alone gets the box (the episode's world has none), 1 m from the robot
+  // towards the camera, across the line of sight: wide and tall enough to cover the overlays.
+  Scene boxed = scene;
+  Obstacle wall;
+  wall.center = {robot.x + 1.0 * std::cos(rig.orbit_yaw), robot.y + 1.0 * std::sin(rig.orbit_yaw)};
+  wall.size = {0.2, 4.0};
+  wall.height = 2.5;
+  wall.yaw_deg = rad_to_deg(rig.orbit_yaw);
+  boxed.obstacles = {wall};
+  const Viewport vp{0, 0, kW, kH};
+  Overlays none, all;
+  none.rays = none.rollouts = none.trail = false;
+  auto overlay_pixels = [&](const Scene& s) {
+    Renderer renderer(config, s);
+    std::vector<uint8_t> a, b;
     fb.bind();
     renderer.draw(play.frame(), none, rig.matrices(vp), vp);
-    fb.read_rgb(without);
+    fb.read_rgb(a);
     fb.bind();
     renderer.draw(play.frame(), all, rig.matrices(vp), vp);
-    imgui.new_frame(kW, kH, 1.0 / 30.0);
-    draw_panel({play.episode(), play.history(), play.seed()}, kW, kH, nullptr);
-    imgui.render();
-    fb.read_rgb(with);
-    size_t changed = 0;
-    for (size_t i = 0; i < with.size(); ++i) changed += with[i] != without[i];
-    EXPECT_GT(changed, with.size() / 400) << "map " << to_string(m) << " and overlays change little";
-    // The panel (right of the 3D viewport) is drawn, with text and charts.
-    std::set<uint32_t> panel_colours;
-    for (int y = 0; y < kH; ++y)
-      for (int x = vp.width; x < kW; ++x) {
-        const size_t i = (static_cast<size_t>(y) * kW + static_cast<size_t>(x)) * 3;
-        panel_colours.insert((uint32_t{with[i]} << 16) | (uint32_t{with[i + 1]} << 8) | with[i + 2]);
-      }
-    EXPECT_GT(panel_colours.size(), 10u) << "panel looks empty";
-  }
+    fb.read_rgb(b);
+    return std::pair{changed(a, b, 0, kW, 8), b};
+  };
+  const auto [open, open_img] = overlay_pixels(scene);
+  const auto [behind, behind_img] = overlay_pixels(boxed);
+  ASSERT_GT(open, 1000u) << "overlays barely visible even without the box; saved as " << save(open_img, 200);
+  EXPECT_GT(behind, 0.7 * open) << "overlays hidden behind the ghosted box (" << behind << " vs " << open
+                                << " pixels); frame saved as " << save(behind_img, 201);
+}
+
+// A framebuffer the driver cannot make throws (its GL names freed on the way out) and the
+// context stays usable.
+TEST_F(RenderFrames, ImpossibleFramebufferThrows) {
+  EXPECT_THROW(Framebuffer(1 << 20, 8, 0), std::runtime_error);
+  Framebuffer ok(64, 64, 0);
+  std::vector<uint8_t> rgb;
+  ok.read_rgb(rgb);
+  EXPECT_EQ(rgb.size(), 64u * 64u * 3u);
 }
 
 }  // namespace

@@ -415,6 +415,18 @@ void Renderer::draw(const FrameInput& frame, const Overlays& overlays, const Cam
               Mat4::scale({shadow_r, shadow_r, 1}),
           {0, 0, 0, 0.28f}, true);
 
+  glUseProgram(d.flat.get());
+  glUniformMatrix4fv(d.flat_vp, 1, GL_FALSE, cam.view_projection.data());
+  d.batch.clear();
+  if (overlays.trail) d.build_trail(frame.history, frame.history.current_position());
+  if (overlays.rays && last) d.build_rays(e, *last);
+  if (overlays.rollouts && last && last->planned) d.build_rollouts(e, *last);
+  d.batch.upload();
+  d.batch.draw(0, d.batch.size());
+
+  // The ghosts last: they write depth (one translucent layer per pixel), and overlays drawn
+  // after them would fail the depth test wherever a ghost covers them, which is exactly where
+  // the ghost was meant to let them show through.
   if (!ghosts.empty()) {
     glUseProgram(d.lit.get());
     // Depth first, then colour where the depth matches.
@@ -427,15 +439,6 @@ void Renderer::draw(const FrameInput& frame, const Overlays& overlays, const Cam
     for (const Box* b : ghosts) d.box(Mat4::identity(), b->center, b->size, rgba(b->color, 0.22f), b->yaw);
     glDepthFunc(GL_LEQUAL);
   }
-  glUseProgram(d.flat.get());
-  glUniformMatrix4fv(d.flat_vp, 1, GL_FALSE, cam.view_projection.data());
-  d.batch.clear();
-  if (overlays.trail) d.build_trail(frame.history, frame.history.current_position());
-  if (overlays.rays && last) d.build_rays(e, *last);
-  if (overlays.rollouts && last && last->planned) d.build_rollouts(e, *last);
-  d.batch.upload();
-  d.batch.draw(0, d.batch.size());
-
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glBindVertexArray(0);
