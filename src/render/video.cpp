@@ -9,8 +9,12 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
 
 extern char** environ;
 
@@ -43,8 +47,40 @@ bool ffmpeg_has_x264(const std::string& ffmpeg) {
   return found;
 }
 
+namespace {
+
+// Moves `fd` to a number above stdin/stdout/stderr, close-on-exec. A pipe made while fd 0 was
+// closed gets fd 0 for its read end: dup2(0, 0) in the child would then be a no-op that leaves
+// close-on-exec set, and ffmpeg would start without its input.
+int above_stdio(int fd) {
+  if (fd > STDERR_FILENO) return fd;
+  const int moved = ::fcntl(fd, F_DUPFD_CLOEXEC, STDERR_FILENO + 1);
+  const int saved = errno;
+  ::close(fd);
+  errno = saved;
+  return moved;
+}
+
+// The last non-empty line of a (small) text file, or "".
+std::string last_line(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  if (!f) return "";
+  std::string last;
+  char buf[1024];
+  while (std::fgets(buf, sizeof buf, f)) {
+    std::string line(buf);
+    while (!line.empty() && (line.back() == '\n' || line.back() == '\r' || line.back() == ' '))
+      line.pop_back();
+    if (!line.empty()) last = line;
+  }
+  std::fclose(f);
+  return last;
+}
+
+}  // namespace
+
 VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int fps)
-    : path_(path), tmp_(path + ".tmp"), width_(width), height_(height) {
+    : path_(path), tmp_(path + ".tmp"), log_(path + ".tmp.log"), width_(width), height_(height) {
   if (width % 2 || height % 2) throw std::runtime_error("video size must be even");
   const std::string ffmpeg = find_ffmpeg();
   if (ffmpeg.empty()) throw std::runtime_error("ffmpeg not found on PATH (Debian package ffmpeg)");
@@ -61,26 +97,43 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int f
     args.insert(args.end(), {"-c:v", "mpeg4", "-q:v", "4"});
   args.insert(args.end(), {"-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_});
 
+  // Both ends close-on-exec, so no other child inherits the pipe (ffmpeg gets the read end as
+  // its stdin through dup2, which clears the flag on the copy).
   int fds[2];
-  if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
-  ::fcntl(fds[1], F_SETFD, FD_CLOEXEC);
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  const int read_end = above_stdio(fds[0]);
+  const int write_end = above_stdio(fds[1]);
+  if (read_end < 0 || write_end < 0) {
+    if (read_end >= 0) ::close(read_end);
+    if (write_end >= 0) ::close(write_end);
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
-  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  posix_spawn_file_actions_adddup2(&actions, read_end, STDIN_FILENO);
+  // ffmpeg's messages go to a log beside the .tmp, so a failure can say why in one line.
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   const int rc = ::posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[0]);
+  ::close(read_end);
   if (rc != 0) {
-    ::close(fds[1]);
-    throw std::runtime_error("cannot start ffmpeg");
+    pid_ = -1;
+    ::close(write_end);
+    std::error_code ec;
+    std::filesystem::remove(log_, ec);
+    throw std::runtime_error("cannot start " + ffmpeg + ": " + std::strerror(rc));
   }
-  fd_ = fds[1];
-  // A dead ffmpeg must show up as a write error here, not kill us.
-  ::signal(SIGPIPE, SIG_IGN);
+  fd_ = write_end;
+  // A dead ffmpeg must show up as a write error (EPIPE) here, not kill us; only while this
+  // encoder lives: the destructor puts the previous disposition back.
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigpipe_saved_ = ::sigaction(SIGPIPE, &ignore, &old_sigpipe_) == 0;
   writer_ = std::thread([this] { writer_loop(); });
 }
 
@@ -136,8 +189,29 @@ VideoEncoder::~VideoEncoder() {
     int status = 0;
     ::waitpid(pid_, &status, 0);
   }
+  if (sigpipe_saved_) ::sigaction(SIGPIPE, &old_sigpipe_, nullptr);
   std::error_code ec;
   std::filesystem::remove(tmp_, ec);
+  std::filesystem::remove(log_, ec);
+}
+
+int VideoEncoder::close_and_wait() {
+  stop_writer();
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  int status = 0;
+  if (pid_ > 0) ::waitpid(pid_, &status, 0);
+  pid_ = -1;
+  return status;
+}
+
+void VideoEncoder::fail(const std::string& what, int status) const {
+  std::string msg = what;
+  if (WIFEXITED(status)) msg += " (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
+  if (WIFSIGNALED(status)) msg += " (killed by signal " + std::to_string(WTERMSIG(status)) + ")";
+  const std::string said = last_line(log_);
+  if (!said.empty()) msg += ": " + said;
+  throw std::runtime_error(msg);
 }
 
 void VideoEncoder::write_frame(const std::vector<uint8_t>& rgb) {
@@ -145,7 +219,11 @@ void VideoEncoder::write_frame(const std::vector<uint8_t>& rgb) {
   if (rgb.size() != n) throw std::runtime_error("video frame of the wrong size");
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return failed_ || queue_.size() < kQueueDepth; });
-  if (failed_) throw std::runtime_error("ffmpeg stopped accepting frames");
+  if (failed_) {
+    lock.unlock();
+    // ffmpeg has gone: let it finish writing its messages, then say what it said.
+    fail("ffmpeg stopped accepting frames for " + path_, close_and_wait());
+  }
   std::vector<uint8_t> frame;
   if (!spare_.empty()) {
     frame = std::move(spare_.back());
@@ -159,17 +237,14 @@ void VideoEncoder::write_frame(const std::vector<uint8_t>& rgb) {
 
 void VideoEncoder::finish() {
   stop_writer();
-  if (failed_) throw std::runtime_error("ffmpeg stopped accepting frames");
-  ::close(fd_);
-  fd_ = -1;
-  int status = 0;
-  ::waitpid(pid_, &status, 0);
-  pid_ = -1;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("ffmpeg failed to encode " + path_);
+  const bool write_failed = failed_;  // the writer has stopped: no lock needed
+  const int status = close_and_wait();
+  if (write_failed) fail("ffmpeg stopped accepting frames for " + path_, status);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) fail("ffmpeg failed to encode " + path_, status);
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
-  if (ec) throw std::runtime_error(path_ + ": cannot rename the finished video into place");
+  if (ec) throw std::runtime_error(path_ + ": cannot rename the finished video into place: " + ec.message());
+  std::filesystem::remove(log_, ec);
 }
 
 }  // namespace aif::render

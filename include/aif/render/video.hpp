@@ -2,8 +2,11 @@
 // libx264 (or MPEG-4 part 2 when this ffmpeg has no x264) into an .mp4 written under a
 // temporary name and renamed when ffmpeg has finished it. Frames are handed to a writer thread
 // (a few frames deep), so rendering the next frame overlaps with ffmpeg encoding this one.
+// ffmpeg's own messages go to FILE.tmp.log, whose last line ends the error when it fails;
+// SIGPIPE is ignored only while an encoder lives.
 #pragma once
 
+#include <signal.h>
 #include <sys/types.h>
 
 #include <condition_variable>
@@ -32,19 +35,26 @@ class VideoEncoder {
   // One frame, width * height * 3 bytes, top row first (copied; waits only while the queue is
   // full). Throws when ffmpeg has gone away.
   void write_frame(const std::vector<uint8_t>& rgb);
-  // Closes the pipe, waits for ffmpeg, renames the file into place. Throws on failure.
+  // Closes the pipe, waits for ffmpeg, renames the file into place. Throws on failure, with
+  // the last line ffmpeg wrote.
   void finish();
 
   const std::string& codec() const { return codec_; }
 
  private:
-  std::string path_, tmp_, codec_;
+  std::string path_, tmp_, log_, codec_;
   int width_, height_;
   int fd_ = -1;
   pid_t pid_ = -1;
+  struct sigaction old_sigpipe_ {};
+  bool sigpipe_saved_ = false;
 
   void writer_loop();
   void stop_writer();
+  // Stops the writer, closes the pipe and waits for ffmpeg; its wait status.
+  int close_and_wait();
+  // Throws `what`, ffmpeg's exit status and the last line of its log.
+  [[noreturn]] void fail(const std::string& what, int status) const;
   static constexpr size_t kQueueDepth = 3;
   std::thread writer_;
   std::mutex mutex_;
