@@ -39,11 +39,12 @@ class CliFixture : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // Runs `aif <args>`; stdout and stderr captured.
-  CliResult run(const std::string& args) {
+  // Runs `aif <args>`; stdout and stderr captured. `env` (e.g. "PATH=/x") goes before the
+  // command, for the shell.
+  CliResult run(const std::string& args, const std::string& env = "") {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = std::string(AIF_CLI_PATH) + " " + args + " >" + out.string() +
-                            " 2>" + err.string();
+    const std::string cmd = (env.empty() ? "" : env + " ") + std::string(AIF_CLI_PATH) + " " + args +
+                            " >" + out.string() + " 2>" + err.string();
     const int raw = std::system(cmd.c_str());
     CliResult r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

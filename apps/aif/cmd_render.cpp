@@ -1,5 +1,7 @@
 // aif render: one episode rendered offscreen (EGL, no display), one frame per control step at
 // 30 fps, with the viewer's renderer and panel, encoded by ffmpeg or written as PNG frames.
+// Everything the command line can get wrong (sizes, names, ffmpeg missing, an output folder
+// that cannot be made or written) is checked before the EGL context and the calibration.
 #include <unistd.h>
 
 #include <chrono>
@@ -11,6 +13,7 @@
 
 #include "aif/error.hpp"
 #include "aif/render/camera.hpp"
+#include "aif/render/frame_folder.hpp"
 #include "aif/render/image_io.hpp"
 #include "aif/render/offscreen.hpp"
 #include "aif/render/panel.hpp"
@@ -34,8 +37,10 @@ struct RenderOptions {
   int height = 540;
   std::string camera = "follow";
   std::string map = "none";
+  std::string overlays = render::kDefaultOverlays;
   int max_steps = -1;
-  int max_frames = -1;
+  int max_frames = -1;  // with frames_given: at least 1
+  bool frames_given = false;
   double hold_s = 1.0;
   int samples = 0;
   bool no_panel = false;
@@ -43,14 +48,18 @@ struct RenderOptions {
   bool quiet = false;
 };
 
-void ensure_parent_dir(const std::string& file, const char* option) {
+// --frames-dir DIR: its parent can hold DIR and DIR's temporary sibling; DIR, if there, is a
+// writable folder (DIR itself is made only when the frames are complete).
+void check_frames_dir(const std::string& dir) {
   namespace fs = std::filesystem;
-  const fs::path parent = fs::path(file).parent_path();
-  if (parent.empty()) return;
+  std::string bare = dir;
+  while (bare.size() > 1 && bare.back() == '/') bare.pop_back();
+  ensure_parent_folder(bare, "--frames-dir");
   std::error_code ec;
-  fs::create_directories(parent, ec);
-  if (ec || !fs::is_directory(parent))
-    throw InputError(std::string(option) + " " + file + ": cannot create the folder " + parent.string());
+  if (fs::exists(bare, ec) && !fs::is_directory(bare, ec))
+    throw InputError("--frames-dir " + dir + ": exists and is not a folder");
+  if (fs::is_directory(bare, ec) && ::access(bare.c_str(), W_OK) != 0)
+    throw InputError("--frames-dir " + dir + ": the folder is not writable");
 }
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
@@ -58,13 +67,20 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 int render_episode(const RenderOptions& o) {
   if (o.out.empty() && o.frames_dir.empty())
     throw InputError("render: give --out FILE.mp4 and/or --frames-dir DIR");
+  const std::string size = "--width " + std::to_string(o.width) + " --height " + std::to_string(o.height);
   if (o.width < 64 || o.height < 64 || o.width > 7680 || o.height > 4320)
-    throw InputError("--width/--height: expected 64..7680 x 64..4320 pixels");
+    throw InputError(size + ": expected 64..7680 x 64..4320 pixels");
   if (!o.out.empty() && (o.width % 2 || o.height % 2))
-    throw InputError("--width/--height: the video needs even sizes");
+    throw InputError(size + ": the video (--out) needs even sizes");
+  if (o.frames_given && o.max_frames < 1)
+    throw InputError("--frames " + std::to_string(o.max_frames) + ": expected at least 1 frame");
   const auto camera_mode = render::parse_camera_mode(o.camera);
   if (!camera_mode) throw InputError("--camera " + o.camera + ": expected follow, orbit or top");
-  render::Overlays overlays;
+  const auto parsed_overlays = render::parse_overlays(o.overlays);
+  if (!parsed_overlays)
+    throw InputError("--overlays " + o.overlays +
+                     ": expected a comma-separated list of rays, rollouts and trail, or none");
+  render::Overlays overlays = *parsed_overlays;
   const auto map = render::parse_floor_map(o.map);
   if (!map) throw InputError("--map " + o.map + ": expected none, occupancy, uncertainty or visits");
   overlays.map = *map;
@@ -73,17 +89,18 @@ int render_episode(const RenderOptions& o) {
   if (o.max_steps >= 0) config.task.max_steps = o.max_steps;
   if (o.no_calibrate) config.calibration.enabled = false;
   const Scene scene = resolve_scene(o.common, config);
-  if (!o.out.empty()) ensure_parent_dir(o.out, "--out");
-  if (!o.frames_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.frames_dir, ec);
-    if (ec || !std::filesystem::is_directory(o.frames_dir))
-      throw InputError("--frames-dir " + o.frames_dir + ": cannot create the folder");
+  if (!o.out.empty()) {
+    if (render::find_ffmpeg().empty())
+      throw InputError("--out " + o.out + ": ffmpeg is missing, it encodes the video (Debian package ffmpeg)");
+    if (std::filesystem::is_directory(o.out)) throw InputError("--out " + o.out + ": is a folder, not a file");
+    ensure_parent_folder(o.out, "--out");
   }
+  if (!o.frames_dir.empty()) check_frames_dir(o.frames_dir);
 
   try {
     render::EglContext egl;
-    if (!o.quiet) std::fprintf(stderr, "aif render: %s\n", egl.description().c_str());
+    std::unique_ptr<render::FrameFolder> frame_folder;
+    if (!o.frames_dir.empty()) frame_folder = std::make_unique<render::FrameFolder>(o.frames_dir);
     render::Framebuffer fb(o.width, o.height, o.samples);
     render::Renderer renderer(config, scene);
     std::unique_ptr<render::OffscreenImGui> imgui;
@@ -107,7 +124,7 @@ int render_episode(const RenderOptions& o) {
     const bool live = !o.quiet && ::isatty(STDERR_FILENO);
     const auto t0 = Clock::now();
     for (;;) {
-      if (o.max_frames >= 0 && frames >= o.max_frames) break;
+      if (o.frames_given && frames >= o.max_frames) break;
       // Frame k shows the world after k control steps; then the final state is held.
       auto a = Clock::now();
       if (frames > 0 && !play.step()) {
@@ -130,14 +147,12 @@ int render_episode(const RenderOptions& o) {
       b = Clock::now();
       t_read += b - a;
       if (video) video->write_frame(rgb);
-      if (!o.frames_dir.empty()) {
+      if (frame_folder) {
         png.width = o.width;
         png.height = o.height;
         png.channels = 3;
         png.pixels = rgb;
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%05d.png", frames);
-        render::write_png_atomic((std::filesystem::path(o.frames_dir) / name).string(), png, 1);
+        frame_folder->write(frames, png);
       }
       t_out += Clock::now() - b;
       ++frames;
@@ -149,6 +164,7 @@ int render_episode(const RenderOptions& o) {
     }
     const std::string codec = video ? video->codec() : "";
     if (video) video->finish();
+    if (frame_folder) frame_folder->commit();  // after the video: a failed one leaves no frames
     const double wall = seconds(Clock::now() - t0);
     if (live) std::fprintf(stderr, "\n");
     if (!o.quiet) {
@@ -158,6 +174,7 @@ int render_episode(const RenderOptions& o) {
                   s.success ? "success" : s.reason.c_str(), s.steps, frames, o.width, o.height,
                   video ? codec.c_str() : "png", wall, wall > 0 ? frames / wall : 0.0,
                   wall > 0 ? frames / wall / kFps : 0.0);
+      std::printf("  %s\n", egl.description().c_str());
       std::printf("  per frame: step %.2f ms, draw %.2f ms, read %.2f ms, %s %.2f ms\n", ms(t_step),
                   ms(t_draw), ms(t_read), video ? "encode pipe" : "png", ms(t_out));
       if (video) std::printf("  wrote %s\n", o.out.c_str());
@@ -187,9 +204,12 @@ Action register_render(CLI::App& app) {
   cmd->add_option("--camera", o->camera, "follow | orbit | top")->capture_default_str();
   cmd->add_option("--map", o->map, "belief map on the floor: none | occupancy | uncertainty | visits")
       ->capture_default_str();
+  cmd->add_option("--overlays", o->overlays,
+                  "comma-separated: rays (with hit points), rollouts (the candidates), trail; or none")
+      ->capture_default_str();
   cmd->add_option("--max-steps", o->max_steps, "step cap (overrides task.max_steps)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--frames", o->max_frames, "stop after this many frames")->check(CLI::NonNegativeNumber);
+  CLI::Option* frames = cmd->add_option("--frames", o->max_frames, "stop after this many frames (at least 1)");
   cmd->add_option("--hold", o->hold_s, "seconds the final state is held at the end")
       ->check(CLI::Range(0.0, 60.0))
       ->capture_default_str();
@@ -199,7 +219,10 @@ Action register_render(CLI::App& app) {
   cmd->add_flag("--no-panel", o->no_panel, "the 3D view only, without the side panel");
   cmd->add_flag("--no-calibrate", o->no_calibrate, "skip the calibration phase (sec 7.2)");
   cmd->add_flag("--quiet", o->quiet, "no progress and no summary");
-  return [o] { return render_episode(*o); };
+  return [o, frames] {
+    o->frames_given = frames->count() > 0;
+    return render_episode(*o);
+  };
 }
 
 }  // namespace aif::cli

@@ -28,6 +28,28 @@ std::optional<FloorMap> parse_floor_map(const std::string& s) {
   return std::nullopt;
 }
 
+std::optional<Overlays> parse_overlays(const std::string& list) {
+  Overlays o;
+  o.rays = o.rollouts = o.trail = false;
+  if (list == "none") return o;
+  if (list.empty()) return std::nullopt;
+  size_t start = 0;
+  for (;;) {
+    const size_t end = list.find(',', start);
+    const std::string item = list.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (item == "rays")
+      o.rays = true;
+    else if (item == "rollouts")
+      o.rollouts = true;
+    else if (item == "trail")
+      o.trail = true;
+    else
+      return std::nullopt;
+    if (end == std::string::npos) return o;
+    start = end + 1;
+  }
+}
+
 namespace {
 
 Rgba rgba(const palette::Rgb& c, float a = 1.0f) { return {c[0], c[1], c[2], a}; }

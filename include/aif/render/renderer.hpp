@@ -28,6 +28,12 @@ struct Overlays {
   FloorMap map = FloorMap::kNone;
 };
 
+// "rays,rollouts,trail" (any of them, comma-separated, in any order) or "none": the three
+// line overlays of `aif render --overlays`; the floor map is chosen apart (--map). Nothing for
+// an empty list or an unknown name.
+std::optional<Overlays> parse_overlays(const std::string& list);
+inline constexpr const char* kDefaultOverlays = "rays,rollouts,trail";
+
 // Everything one frame shows. `bodies` may be interpolated between two control steps; the
 // overlays come from the episode and its history as they are after the last step.
 struct FrameInput {

@@ -1,0 +1,166 @@
+// `aif render` end to end: a short mp4 (also with stdin closed, when the pipe to ffmpeg gets
+// fd 0), --frames-dir with exactly the frames of the last run, an ffmpeg that fails (its last
+// line in the one error line, no output left), and bad input (exit 2, one line, no output).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "aif/render/frame_folder.hpp"
+#include "cli_fixture.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using aif::render::FrameFolder;
+using aif::testing::CliResult;
+
+// Short and small: no calibration, 320x180 (kSmall; the size cases give their own), quiet
+// where the summary is not looked at.
+const std::string kFast = "render --seed 3 --no-calibrate ";
+const std::string kSmall = "--width 320 --height 180 ";
+const std::string kQuiet = kFast + kSmall + "--quiet ";
+
+bool have_ffmpeg() {
+  for (const char* d : {"/usr/bin/ffmpeg", "/usr/local/bin/ffmpeg", "/bin/ffmpeg"})
+    if (::access(d, X_OK) == 0) return true;
+  return false;
+}
+
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+class RenderCli : public aif::testing::CliFixture {
+ protected:
+  RenderCli() : CliFixture("aif_render_cli_") {}
+
+  // Everything in the scratch folder except the captured stdout and stderr.
+  std::vector<std::string> outputs() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      const std::string n = e.path().filename().string();
+      if (n != "stdout" && n != "stderr") names.push_back(n);
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  std::vector<std::string> frames_in(const fs::path& d) const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  void expect_egl(const CliResult& r) {
+    if (r.status == 1 && r.err.find("EGL") != std::string::npos)
+      GTEST_SKIP() << "no offscreen OpenGL here: " << r.err;
+  }
+};
+
+TEST_F(RenderCli, ShortVideo) {
+  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg not installed (Debian ffmpeg)";
+  const fs::path mp4 = dir_ / "sub" / "v.mp4";
+  const CliResult r = run(kFast + kSmall + "--frames 10 --out " + mp4.string());
+  expect_egl(r);
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_TRUE(fs::exists(mp4));
+  EXPECT_GT(fs::file_size(mp4), 1000u);
+  EXPECT_EQ(frames_in(dir_ / "sub"), std::vector<std::string>{"v.mp4"}) << "a .tmp or log left behind";
+  EXPECT_NE(r.out.find("10 frames at 320x180"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err, "") << "no progress line without a terminal";
+}
+
+// With stdin closed the pipe's read end is fd 0; ffmpeg must still get it as its input.
+TEST_F(RenderCli, ShortVideoWithStdinClosed) {
+  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg not installed (Debian ffmpeg)";
+  const fs::path mp4 = dir_ / "v.mp4";
+  const CliResult r = run(kQuiet + "--frames 5 --out " + mp4.string() + " 0<&-");
+  expect_egl(r);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GT(fs::file_size(mp4), 1000u);
+}
+
+TEST_F(RenderCli, FramesDirHoldsExactlyTheLastRunsFrames) {
+  const fs::path frames = dir_ / "frames";
+  CliResult r = run(kQuiet + "--frames 12 --frames-dir " + frames.string());
+  expect_egl(r);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(frames_in(frames).size(), 12u);
+  std::ofstream(frames / "notes.txt") << "not a frame: kept";
+  // A shorter run replaces the longer one's frames (none of frame_00005 ... frame_00011 stay).
+  r = run(kQuiet + "--frames 5 --frames-dir " + frames.string() + "/");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::vector<std::string> expect;
+  for (int k = 0; k < 5; ++k) expect.push_back(FrameFolder::frame_name(k));
+  expect.push_back("notes.txt");
+  EXPECT_EQ(frames_in(frames), expect);
+  EXPECT_EQ(outputs(), std::vector<std::string>{"frames"}) << "the temporary frames folder was left";
+}
+
+// An ffmpeg that fails: the error line ends with what it said last; no video, no frames,
+// nothing temporary left.
+TEST_F(RenderCli, FailingFfmpegIsReportedWithItsLastLine) {
+  const fs::path bin = dir_ / "bin";
+  fs::create_directories(bin);
+  std::ofstream(bin / "ffmpeg") << "#!/bin/sh\necho 'some notice' >&2\necho 'fake: broken encoder' >&2\nexit 1\n";
+  fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+  const CliResult r = run(kQuiet + "--frames 30 --out " + (dir_ / "v.mp4").string() + " --frames-dir " +
+                              (dir_ / "frames").string(),
+                          "PATH=" + bin.string() + ":/usr/bin:/bin");
+  expect_egl(r);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("v.mp4"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fake: broken encoder"), std::string::npos) << r.err;
+  EXPECT_EQ(outputs(), std::vector<std::string>{"bin"});
+}
+
+TEST_F(RenderCli, BadInputExitsTwoWithOneLineAndNoOutput) {
+  const std::string mp4 = (dir_ / "v.mp4").string(), frames = (dir_ / "frames").string();
+  std::ofstream(dir_ / "file") << "a file, not a folder";
+  struct Case {
+    std::string args, env, expect;
+  };
+  const Case cases[] = {
+      {"--frames 0 --out " + mp4, "", "--frames 0"},
+      {"--frames -3 --frames-dir " + frames, "", "--frames -3"},
+      {"--out /proc/x/y.mp4", "", "--out /proc/x/y.mp4"},
+      {"--frames-dir /proc/x/frames", "", "--frames-dir /proc/x/frames"},
+      {"--frames-dir " + (dir_ / "file").string(), "", "not a folder"},
+      {"--out " + mp4 + " --camera side", "", "--camera side"},
+      {"--out " + mp4 + " --width 321", "", "even"},
+      {"--out " + mp4 + " --width 10", "", "--width 10"},
+      {"--out " + mp4 + " --overlays rays,lasers", "", "--overlays rays,lasers"},
+      {"--out " + mp4 + " --overlays ''", "", "--overlays"},
+      {"--out " + mp4 + " --map heat", "", "--map heat"},
+      {"--out " + mp4, "PATH=/nonexistent", "ffmpeg"},
+      {"--out " + dir_.string(), "", "is a folder"},
+      {"", "", "--out"},
+  };
+  for (const Case& c : cases) {
+    const bool sized = c.args.find("--width") != std::string::npos;
+    const CliResult r = run(kFast + (sized ? "--height 180 " : kSmall) + c.args, c.env);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << c.args;
+    EXPECT_EQ(outputs(), std::vector<std::string>{"file"}) << c.args << ": output left";
+  }
+}
+
+TEST_F(RenderCli, OverlaySwitchesParse) {
+  // Every overlay can be switched off, and the default is all three (the help says so).
+  const CliResult help = run("render --help");
+  ASSERT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--overlays"), std::string::npos);
+  EXPECT_NE(help.out.find("rays,rollouts,trail"), std::string::npos) << help.out;
+  const CliResult r = run(kQuiet + "--frames 2 --overlays trail,rays --frames-dir " + (dir_ / "f").string());
+  expect_egl(r);
+  EXPECT_EQ(r.status, 0) << r.err;
+  const CliResult none = run(kQuiet + "--frames 2 --overlays none --no-panel --frames-dir " + (dir_ / "g").string());
+  EXPECT_EQ(none.status, 0) << none.err;
+}
+
+}  // namespace
