@@ -1,15 +1,17 @@
-// What the CLI tests share: running build/aif with its output captured, reading files, and a
-// scratch folder per test.
+// What the CLI tests (and others that write files) share: a scratch folder per test, reading
+// files, and running build/aif with its output captured.
 #pragma once
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace aif::testing {
 
@@ -27,10 +29,18 @@ inline std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
+// The names of the entries of `dir`, sorted.
+inline std::vector<std::string> file_names(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 // A fresh folder <tmp>/<prefix><test name> for each test, removed afterwards.
-class CliFixture : public ::testing::Test {
+class ScratchFixture : public ::testing::Test {
  protected:
-  explicit CliFixture(std::string prefix) : prefix_(std::move(prefix)) {}
+  explicit ScratchFixture(std::string prefix) : prefix_(std::move(prefix)) {}
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
            (prefix_ + ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -38,6 +48,17 @@ class CliFixture : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path dir_;
+
+ private:
+  std::string prefix_;
+};
+
+// The scratch folder, and the CLI run in it.
+class CliFixture : public ScratchFixture {
+ protected:
+  explicit CliFixture(std::string prefix) : ScratchFixture(std::move(prefix)) {}
 
   // Runs `aif <args>`; stdout and stderr captured. `env` (e.g. "PATH=/x") goes before the
   // command, for the shell.
@@ -52,11 +73,6 @@ class CliFixture : public ::testing::Test {
     r.err = slurp(err);
     return r;
   }
-
-  fs::path dir_;
-
- private:
-  std::string prefix_;
 };
 
 }  // namespace aif::testing

@@ -39,20 +39,11 @@ class RenderCli : public aif::testing::CliFixture {
 
   // Everything in the scratch folder except the captured stdout and stderr.
   std::vector<std::string> outputs() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) {
-      const std::string n = e.path().filename().string();
-      if (n != "stdout" && n != "stderr") names.push_back(n);
-    }
-    std::sort(names.begin(), names.end());
+    std::vector<std::string> names = aif::testing::file_names(dir_);
+    std::erase_if(names, [](const std::string& n) { return n == "stdout" || n == "stderr"; });
     return names;
   }
-  std::vector<std::string> frames_in(const fs::path& d) const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
+  static std::vector<std::string> frames_in(const fs::path& d) { return aif::testing::file_names(d); }
   void expect_egl(const CliResult& r) {
     if (r.status == 1 && r.err.find("EGL") != std::string::npos)
       GTEST_SKIP() << "no offscreen OpenGL here: " << r.err;

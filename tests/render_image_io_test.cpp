@@ -1,7 +1,6 @@
 // PNG files round trip; broken ones (not a PNG, cut short mid-image) throw instead of crashing
 // (libpng's errors must not longjmp past C++ objects); RGBA -> RGB keeps the colour bytes.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,20 +8,16 @@
 #include <string>
 
 #include "aif/render/image_io.hpp"
+#include "cli_fixture.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace aif::render;
 
-class ImageIo : public ::testing::Test {
+class ImageIo : public aif::testing::ScratchFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("aif_image_io_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  ImageIo() : ScratchFixture("aif_image_io_") {}
 };
 
 Image gradient(int w, int h, int channels) {

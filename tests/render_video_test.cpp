@@ -3,7 +3,6 @@
 // committed leaves no trace, and a committed one replaces the old frames only.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -13,28 +12,19 @@
 
 #include "aif/render/frame_folder.hpp"
 #include "aif/render/video.hpp"
+#include "cli_fixture.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace aif::render;
 
-class RenderOutputs : public ::testing::Test {
+class RenderOutputs : public aif::testing::ScratchFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("aif_render_outputs_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::vector<std::string> names(const fs::path& d) const {
-    std::vector<std::string> n;
-    for (const auto& e : fs::directory_iterator(d)) n.push_back(e.path().filename().string());
-    std::sort(n.begin(), n.end());
-    return n;
-  }
-  fs::path dir_;
+  RenderOutputs() : ScratchFixture("aif_render_outputs_") {}
 };
+
+using aif::testing::file_names;
 
 void on_sigpipe(int) {}
 
@@ -57,7 +47,7 @@ TEST_F(RenderOutputs, EncoderIgnoresSigpipeOnlyWhileItLives) {
   }  // dropped without finish(): ffmpeg killed, partial files removed
   EXPECT_EQ(sigpipe_handler(), &on_sigpipe) << "SIGPIPE disposition not restored";
   sigaction(SIGPIPE, &before, nullptr);
-  EXPECT_TRUE(names(dir_).empty()) << "left behind: " << names(dir_).front();
+  EXPECT_TRUE(file_names(dir_).empty()) << "left behind: " << file_names(dir_).front();
 }
 
 TEST_F(RenderOutputs, FinishedVideoIsRenamedIntoPlace) {
@@ -65,7 +55,7 @@ TEST_F(RenderOutputs, FinishedVideoIsRenamedIntoPlace) {
   VideoEncoder video((dir_ / "v.mp4").string(), 64, 64, 30);
   for (int k = 0; k < 5; ++k) video.write_frame(std::vector<uint8_t>(64 * 64 * 3, static_cast<uint8_t>(40 * k)));
   video.finish();
-  EXPECT_EQ(names(dir_), std::vector<std::string>{"v.mp4"});
+  EXPECT_EQ(file_names(dir_), std::vector<std::string>{"v.mp4"});
 }
 
 TEST_F(RenderOutputs, UncommittedFramesLeaveNoTrace) {
@@ -75,7 +65,7 @@ TEST_F(RenderOutputs, UncommittedFramesLeaveNoTrace) {
     EXPECT_TRUE(fs::is_directory(f.staging()));
     f.write(0, Image{8, 8, 3, std::vector<uint8_t>(8 * 8 * 3, 9)});
   }  // a failed render: never committed
-  EXPECT_TRUE(names(dir_).empty());
+  EXPECT_TRUE(file_names(dir_).empty());
 }
 
 TEST_F(RenderOutputs, CommitReplacesOnlyOldFrames) {
@@ -86,9 +76,9 @@ TEST_F(RenderOutputs, CommitReplacesOnlyOldFrames) {
   FrameFolder f(frames.string());
   f.write(0, Image{8, 8, 3, std::vector<uint8_t>(8 * 8 * 3, 9)});
   f.commit();
-  EXPECT_EQ(names(frames), (std::vector<std::string>{"frame_00000.png", "frame_x.png", "keep.txt"}));
+  EXPECT_EQ(file_names(frames), (std::vector<std::string>{"frame_00000.png", "frame_x.png", "keep.txt"}));
   EXPECT_GT(fs::file_size(frames / "frame_00000.png"), 3u) << "the old frame 0 was kept";
-  EXPECT_EQ(names(dir_), std::vector<std::string>{"frames"});
+  EXPECT_EQ(file_names(dir_), std::vector<std::string>{"frames"});
   EXPECT_TRUE(FrameFolder::is_frame_name("frame_00012.png"));
   EXPECT_FALSE(FrameFolder::is_frame_name("frame_.png"));
   EXPECT_FALSE(FrameFolder::is_frame_name("frame_1a.png"));

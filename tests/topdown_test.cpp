@@ -87,6 +87,14 @@ Scene room(double width, double height) {
   return s;
 }
 
+// A fresh (never observed) map of a scene's room.
+Belief blank_belief(const Scene& scene, const Config& config) {
+  GridGeometry g;
+  g.width = scene.width;
+  g.height = scene.height;
+  return make_belief(g, config.map);
+}
+
 TEST(Topdown, SizeFollowsTheScene) {
   const TopdownSize s = topdown_size(default_scene());
   EXPECT_EQ(s.width, 948);   // 6 m at 120 px/m, 24 px margins, 180 px legend
@@ -102,11 +110,8 @@ TEST(Topdown, HugeRoomsAreDrawnAtASmallerScale) {
   // And it draws: no cairo error (a 36000 px wide surface is one).
   const Scene scene = room(300.0, 40.0);
   const Config config;
-  GridGeometry g;
-  g.width = scene.width;
-  g.height = scene.height;
-  const Belief belief = make_belief(g, config.map);
-  TopdownPath path;
+  const Belief belief = blank_belief(scene, config);
+  const TopdownPath path;
   const TopdownFigure f{scene, config, belief, {1, 1}, {290, 30}, path, "seed 1: step_cap, 5 steps"};
   const Pixels img = decode_png(topdown_png(f));
   EXPECT_EQ(img.width, s.width);
@@ -119,11 +124,8 @@ TEST(Topdown, HugeRoomsAreDrawnAtASmallerScale) {
 TEST(Topdown, ShortRoomKeepsTheLegendAndTheCaptionBelowIt) {
   const Scene scene = room(2.0, 1.5);
   const Config config;
-  GridGeometry g;
-  g.width = scene.width;
-  g.height = scene.height;
-  const Belief belief = make_belief(g, config.map);
-  TopdownPath path;
+  const Belief belief = blank_belief(scene, config);
+  const TopdownPath path;
   const std::string caption = "seed 18446744073709551615: step_cap, 1000000 steps";
   const TopdownFigure with{scene, config, belief, {0.5, 0.5}, {1.5, 1.0}, path, caption};
   const TopdownFigure without{scene, config, belief, {0.5, 0.5}, {1.5, 1.0}, path, ""};
