@@ -1,8 +1,8 @@
 // `aif render --frames-dir DIR`: PNG frames frame_00000.png, ... written into a sibling
 // temporary folder DIR.partial-<pid>, and moved into DIR only when the whole render has
-// succeeded, replacing the frame_*.png an earlier (maybe longer) run left there. A failed or
-// interrupted render leaves DIR as it was and removes the temporary folder, so DIR never holds
-// a half-written set or a mix of two runs.
+// succeeded, replacing the frame_*.png an earlier (maybe longer) run left there. A failed
+// render leaves DIR as it was and removes the temporary folder, so DIR never holds a
+// half-written set or a mix of two runs (a killed process can leave only the temporary folder).
 #pragma once
 
 #include <string>
