@@ -1,16 +1,18 @@
 // What the tests share: running build/aif with its output captured, reading files (slurp: the
-// one file reader of the tests; a missing file reads as ""), the message of an InputError, and
-// a scratch folder per test.
+// one file reader of the tests; a missing file reads as ""), listing a folder, the message of an
+// InputError, and a scratch folder per test.
 #pragma once
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "aif/error.hpp"
 
@@ -41,10 +43,18 @@ std::string error_of(F f) {
   return "";
 }
 
+// The names of the entries of `dir`, sorted.
+inline std::vector<std::string> file_names(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 // A fresh folder <tmp>/<prefix><test name> for each test, removed afterwards.
-class CliFixture : public ::testing::Test {
+class ScratchFixture : public ::testing::Test {
  protected:
-  explicit CliFixture(std::string prefix) : prefix_(std::move(prefix)) {}
+  explicit ScratchFixture(std::string prefix) : prefix_(std::move(prefix)) {}
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
            (prefix_ + ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -53,11 +63,23 @@ class CliFixture : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // Runs `aif <args>`; stdout and stderr captured.
-  CliResult run(const std::string& args) {
+  fs::path dir_;
+
+ private:
+  std::string prefix_;
+};
+
+// The scratch folder, and the CLI run in it.
+class CliFixture : public ScratchFixture {
+ protected:
+  explicit CliFixture(std::string prefix) : ScratchFixture(std::move(prefix)) {}
+
+  // Runs `aif <args>`; stdout and stderr captured. `env` (e.g. "PATH=/x") goes before the
+  // command, for the shell.
+  CliResult run(const std::string& args, const std::string& env = "") {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = std::string(AIF_CLI_PATH) + " " + args + " >" + out.string() +
-                            " 2>" + err.string();
+    const std::string cmd = (env.empty() ? "" : env + " ") + std::string(AIF_CLI_PATH) + " " + args +
+                            " >" + out.string() + " 2>" + err.string();
     const int raw = std::system(cmd.c_str());
     CliResult r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -65,11 +87,6 @@ class CliFixture : public ::testing::Test {
     r.err = slurp(err);
     return r;
   }
-
-  fs::path dir_;
-
- private:
-  std::string prefix_;
 };
 
 }  // namespace aif::testing
