@@ -1,4 +1,8 @@
 file(GLOB AIF_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+# render_bench.cpp needs aifrender, which AIF_BUILD_RENDER=OFF does not build.
+if(NOT AIF_BUILD_RENDER)
+  list(FILTER AIF_BENCH_SOURCES EXCLUDE REGEX "/render_bench\\.cpp$")
+endif()
 if(AIF_BENCH_SOURCES)
   add_executable(aif_bench ${AIF_BENCH_SOURCES})
   target_link_libraries(aif_bench PRIVATE aiflib benchmark::benchmark benchmark::benchmark_main)
