@@ -17,7 +17,8 @@ namespace aif {
 // Scores of one planning step, candidates x voices, row-major (one contiguous block each, so
 // the viewer and the Python bindings can show them without copying).
 // raw(k, m) = J_m(pi_k); weighted(k, m) = w_m J_m(pi_k) (0 for a disabled voice);
-// total[k] = sum_m weighted(k, m).
+// total[k] = sum_m weighted(k, m), or +inf when that sum is not finite (a NaN or inf from a
+// voice must never win the argmin nor be kept by commitment).
 struct Evaluation {
   size_t candidates = 0;
   size_t voices = 0;

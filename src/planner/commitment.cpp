@@ -12,8 +12,9 @@ CommitmentDecision commit(CommitmentState& st, const Evaluation& e, const Commit
   };
   if (st.current < 0 || st.remaining <= 0) return choose(CommitmentReason::kNew);
   const auto cur = static_cast<size_t>(st.current);
+  // Written as "not safe" so that a NaN safety score counts as unsafe too.
   const bool unsafe =
-      safety_index >= 0 && e.raw(cur, static_cast<size_t>(safety_index)) > cfg.unsafe_safety;
+      safety_index >= 0 && !(e.raw(cur, static_cast<size_t>(safety_index)) <= cfg.unsafe_safety);
   if (unsafe && best != st.current) return choose(CommitmentReason::kUnsafe);
   if (e.total[static_cast<size_t>(best)] < e.total[cur] - cfg.margin)
     return choose(CommitmentReason::kBetter);

@@ -1,5 +1,8 @@
 #include "aif/planner.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include "aif/voices/efficiency.hpp"
 #include "aif/voices/epistemic.hpp"
 #include "aif/voices/goal.hpp"
@@ -56,6 +59,9 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
       e.weighted_scores[k * nm + m] = v.weight() * raw;
       e.total[k] += v.weight() * raw;
     }
+    // A NaN compares false with everything, so it would win the argmin at k = 0 and never be
+    // displaced by commitment; -inf would always win. Such a candidate is simply not chosen.
+    if (!std::isfinite(e.total[k])) e.total[k] = std::numeric_limits<double>::infinity();
   }
   e.best = 0;
   for (size_t k = 1; k < nk; ++k)

@@ -1,0 +1,93 @@
+// A voice that returns NaN or inf must not decide the choice: argmin with `<` would let a NaN
+// at candidate 0 win (every comparison with NaN is false), and commitment would keep it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "aif/belief.hpp"
+#include "aif/commitment.hpp"
+#include "aif/planner.hpp"
+
+namespace aif {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Scores each candidate with the value the test set for its primitive index.
+class FixedVoice final : public Voice {
+ public:
+  explicit FixedVoice(const std::vector<double>* scores) : Voice("fixed", 1.0, true), scores_(scores) {}
+  double score(const Rollout& r, const PlanningContext&) const override {
+    return (*scores_)[static_cast<size_t>(r.primitive)];
+  }
+
+ private:
+  const std::vector<double>* scores_;
+};
+
+struct ScoredPlanner {
+  Config cfg;
+  Planner planner{cfg, make_primitives(cfg.primitives)};
+  Belief belief = make_belief(GridGeometry{72, 72, 6.0, 6.0});
+  Observation obs;
+  std::vector<double> scores;
+  ScoredPlanner() {
+    belief.mu = {1.0, 1.0, 0.0, 0.0, 0.0};
+    obs.min_range = 4.0;
+    // Only the fixed voice counts, so its scores alone decide.
+    for (const auto& v : planner.voices()) v->set_enabled(false);
+    planner.add_voice(std::make_unique<FixedVoice>(&scores));
+  }
+  const Evaluation& evaluate(std::vector<double> s) {
+    scores = std::move(s);
+    return planner.evaluate(PlanningContext{belief, obs, {5.0, 1.0}}, cfg.model.initial);
+  }
+};
+
+TEST(PlannerNonFinite, NaNAtCandidateZeroDoesNotWin) {
+  ScoredPlanner s;
+  const Evaluation& e = s.evaluate({kNaN, 3, 2, 1, 4, 5, 6, 7, 8});
+  EXPECT_EQ(e.best, 3);
+  EXPECT_EQ(e.total[0], kInf);  // not NaN: every later comparison behaves
+  EXPECT_TRUE(std::isnan(e.raw(0, e.voices - 1)));  // the raw score is logged as it came
+}
+
+TEST(PlannerNonFinite, MinusInfinityDoesNotWin) {
+  ScoredPlanner s;
+  const Evaluation& e = s.evaluate({5, 3, -kInf, 1, 4, 5, 6, 7, 8});
+  EXPECT_EQ(e.best, 3);
+  EXPECT_EQ(e.total[2], kInf);
+}
+
+TEST(PlannerNonFinite, CommitmentLeavesANonFiniteCandidate) {
+  ScoredPlanner s;
+  CommitmentConfig cfg;
+  CommitmentState st;
+  commit(st, s.evaluate({0, 1, 2, 3, 4, 5, 6, 7, 8}), cfg, -1);
+  ASSERT_EQ(st.current, 0);
+  // The committed candidate turns NaN: a finite one is better than +inf by any margin.
+  const CommitmentDecision d = commit(st, s.evaluate({kNaN, 1, 2, 3, 4, 5, 6, 7, 8}), cfg, -1);
+  EXPECT_EQ(d.primitive, 1);
+  EXPECT_EQ(d.reason, CommitmentReason::kBetter);
+}
+
+TEST(PlannerNonFinite, NaNSafetyCountsAsUnsafe) {
+  ScoredPlanner s;
+  CommitmentConfig cfg;
+  cfg.margin = 1e9;  // only the safety check may switch
+  CommitmentState st;
+  commit(st, s.evaluate({0, 1, 2, 3, 4, 5, 6, 7, 8}), cfg, -1);
+  ASSERT_EQ(st.current, 0);
+  // Read the fixed voice as the safety voice: NaN at the committed candidate is not safe.
+  const Evaluation& e = s.evaluate({kNaN, 1, 2, 3, 4, 5, 6, 7, 8});
+  const CommitmentDecision d = commit(st, e, cfg, static_cast<int>(e.voices - 1));
+  EXPECT_EQ(d.reason, CommitmentReason::kUnsafe);
+  EXPECT_EQ(d.primitive, 1);
+}
+
+}  // namespace
+}  // namespace aif
