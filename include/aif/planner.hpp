@@ -49,6 +49,10 @@ class Planner {
   // memory.
   static std::vector<std::unique_ptr<Voice>> default_voices(const VoicesConfig& cfg);
 
+  // Adding a voice changes the evaluation's shape. The last evaluation's buffers are kept
+  // (frozen) for the planner's lifetime rather than reallocated, so views of them handed out
+  // earlier (NumPy, the viewer) never point at freed memory; last_evaluation() is empty
+  // (0 candidates) until the next evaluate().
   void add_voice(std::unique_ptr<Voice> voice);
   Voice* find_voice(const std::string& name);
   const std::vector<std::unique_ptr<Voice>>& voices() const { return voices_; }
@@ -65,6 +69,7 @@ class Planner {
   std::vector<std::unique_ptr<Voice>> voices_;
   std::vector<Rollout> rollouts_;
   Evaluation evaluation_;
+  std::vector<Evaluation> retired_;  // evaluations from before an add_voice, see there
   int horizon_;
   double dt_;
   double drag_floor_;

@@ -187,8 +187,10 @@ One term of the polyphonic objective J = sum_m w_m J_m (sec 9). Owned by the pla
   py::class_<Evaluation>(m, "Evaluation", R"doc(
 Scores of the last planning step, candidates x voices (9 x 5 with the built-in voices):
 raw[k, m] = J_m(pi_k), weighted[k, m] = w_m J_m(pi_k) (0 for a disabled voice),
-total[k] = sum_m weighted[k, m]. Read-only views of the planner's memory (no copy), updated in
-place at every planning step; re-read them after adding a voice.)doc")
+total[k] = sum_m weighted[k, m] (+inf where that is not finite). Read-only views of the
+planner's memory (no copy), updated in place at every planning step. Adding a voice changes
+the shape: views taken before keep the old scores, frozen (never freed memory), and the
+evaluation is empty (0 x 0) until the next planning step; re-read the views then.)doc")
       .def_readonly("candidates", &Evaluation::candidates)
       .def_readonly("voices", &Evaluation::voices)
       .def_readonly("best", &Evaluation::best, "argmin total (commitment may keep another one).")

@@ -34,7 +34,12 @@ std::vector<std::unique_ptr<Voice>> Planner::default_voices(const VoicesConfig& 
   return v;
 }
 
-void Planner::add_voice(std::unique_ptr<Voice> voice) { voices_.push_back(std::move(voice)); }
+void Planner::add_voice(std::unique_ptr<Voice> voice) {
+  // Moving a vector keeps its buffer, so whoever views the old scores still reads live memory.
+  retired_.push_back(std::move(evaluation_));
+  evaluation_ = Evaluation{};
+  voices_.push_back(std::move(voice));
+}
 
 Voice* Planner::find_voice(const std::string& name) {
   for (auto& v : voices_)
