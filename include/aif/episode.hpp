@@ -63,7 +63,7 @@ struct FaultEvent {
 
 struct EpisodeSummary {
   bool success = false;
-  std::string reason;           // "success" | "step_cap" | "running"
+  std::string reason;           // "success" | "step_cap" | "running" | "error: <message>"
   int steps = 0;
   double sim_time_s = 0.0;
   int pickup_step = -1;
@@ -100,7 +100,14 @@ class Episode {
   // each observed transition used to adapt the model. The robot ends where it started.
   void calibrate();
 
-  // One control step of the loop; returns its record (valid until the next step).
+  // One control step of the loop; returns its record (valid until the next step). Once done()
+  // a step does nothing and returns the last record.
+  //
+  // If a step throws (a Python voice raising, a bad score), the episode ends there: done()
+  // becomes true, reason() "error: <first line of the message>", and the exception propagates.
+  // The failed step is not counted (steps_taken() is unchanged) and, since later steps do
+  // nothing, what it had already applied to the belief is never applied twice. The same holds
+  // for step_with and step_primitive.
   const StepRecord& step();
 
   // One step where an outside controller decides instead of config.controller: the command
@@ -145,7 +152,9 @@ class Episode {
     Command command;
     std::string policy;
   };
-  const StepRecord& advance(const External* external, bool routines);
+  const StepRecord& advance(const External* external, bool routines);  // the error policy
+  const StepRecord& advance_once(const External* external, bool routines);
+  void end_with_error(const std::string& message);
   Command decide(StepRecord& rec, const External* external, bool routines);
   Command plan(StepRecord& rec);
   Command plan_random(StepRecord& rec);

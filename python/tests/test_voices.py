@@ -144,3 +144,14 @@ def test_voice_errors():
     ep.planner.add_voice("broken", 1.0, broken)
     with pytest.raises(RuntimeError, match="boom"):
         first_planned(ep)
+    # The failed step had already fed the belief without counting itself: the episode ends
+    # there, and stepping on does nothing rather than apply that step a second time.
+    assert ep.done and not ep.success
+    assert ep.reason == "error: RuntimeError: boom"
+    assert ep.summary()["reason"] == "error: RuntimeError: boom"
+    steps, visits, uncertainty = ep.steps, ep.visits.copy(), ep.uncertainty.copy()
+    ep.planner.voice("broken").enabled = False  # even once the voice would work
+    ep.step()
+    ep.step_with(0.5, 0.0)
+    assert ep.steps == steps
+    assert np.array_equal(ep.visits, visits) and np.array_equal(ep.uncertainty, uncertainty)

@@ -136,8 +136,30 @@ const StepRecord& Episode::step_primitive(const std::string& name, bool routines
 }
 
 const StepRecord& Episode::advance(const External* external, bool routines) {
+  if (done_) return record_;
+  // A step that throws part-way (a Python voice raising, say) has already integrated the scan,
+  // decayed the visits and fed the progress monitor, but not counted itself: stepping again
+  // would apply them twice. So it ends the episode; the caller sees the exception once.
+  try {
+    return advance_once(external, routines);
+  } catch (const std::exception& e) {
+    end_with_error(e.what());
+    throw;
+  } catch (...) {
+    end_with_error("unknown exception");
+    throw;
+  }
+}
+
+void Episode::end_with_error(const std::string& message) {
+  done_ = true;
+  summary_.success = false;
+  // One line, as every other reason (a Python message may carry a traceback after it).
+  summary_.reason = "error: " + message.substr(0, message.find('\n'));
+}
+
+const StepRecord& Episode::advance_once(const External* external, bool routines) {
   StepRecord& rec = record_;
-  if (done_) return rec;
   const double dt = config_.world.dt;
   rec.step = step_;
   rec.t = step_ * dt;
