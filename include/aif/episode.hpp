@@ -66,6 +66,8 @@ struct EpisodeSummary {
   std::string reason;           // "success" | "step_cap" | "running" | "error: <message>"
   int steps = 0;
   double sim_time_s = 0.0;
+  // The `step` (steps.csv row) of the step in which the object was captured / home was
+  // reached, -1 if never; home_step is the last row, steps - 1.
   int pickup_step = -1;
   int home_step = -1;
   double path_length_m = 0.0;

@@ -227,7 +227,7 @@ const StepRecord& Episode::advance_once(const External* external, bool routines)
     done_ = true;
     summary_.success = true;
     summary_.reason = "success";
-    summary_.home_step = step_;
+    summary_.home_step = rec.step;  // this step's row, like pickup_step (not step_, the next)
     if (config_.task.place_at_home) place_object();
   } else if (step_ >= config_.task.max_steps) {
     done_ = true;
@@ -327,7 +327,7 @@ void Episode::on_grasp_event(GraspEvent event) {
     case GraspEvent::kCaptured:
       world_.hold_object();
       has_object_ = true;  // the goal switches to home (sec 13)
-      summary_.pickup_step = step_;
+      summary_.pickup_step = step_;  // the row of the step being decided (not yet counted)
       reset_progress(progress_);
       commitment_ = CommitmentState{};
       break;
