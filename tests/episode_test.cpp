@@ -86,6 +86,8 @@ TEST(Episode, NoStepEndsInsideAnObstacle) {
             << "seed " << seed << " step " << e.steps_taken();
       ASSERT_GT(p.x, cfg.robot.radius - 1e-3);
       ASSERT_LT(p.x, scene.width - cfg.robot.radius + 1e-3);
+      ASSERT_GT(p.y, cfg.robot.radius - 1e-3);
+      ASSERT_LT(p.y, scene.height - cfg.robot.radius + 1e-3);
     }
   }
 }
