@@ -303,6 +303,11 @@ TEST(SceneIo, ValidateChecksGeometry) {
          s.obstacles[0].size = {0.0, 1.0};
        },
        "scene.yaml: obstacles[0].size: expected two positive numbers"},
+      {[](Scene& s) {
+         s.obstacles[1].height = 0.1;  // = robot.sensor_height: the rays pass over it
+       },
+       "scene.yaml: obstacles[1].height: 0.1 is not above robot.sensor_height (0.1): the rays "
+       "would not see it"},
   };
   for (const auto& [change, expected] : cases) {
     Scene s;

@@ -186,6 +186,11 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
     }
     if (!positive(o.height))
       fail(key + ".height", "expected a positive number, got " + format_short(o.height));
+    // A box no taller than the ray fan blocks the footprint sweep but no ray sees it.
+    if (o.height <= config.robot.sensor_height) {
+      fail(key + ".height", format_short(o.height) + " is not above robot.sensor_height (" +
+                                format_short(config.robot.sensor_height) + "): the rays would not see it");
+    }
     if (!std::isfinite(o.yaw_deg))
       fail(key + ".yaw_deg", "expected a number, got " + format_short(o.yaw_deg));
   }
