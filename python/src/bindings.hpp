@@ -45,6 +45,33 @@ py::array readonly_vector(const double* data, size_t n, py::handle base);
 // A read-only (rows, cols) view of a row-major block.
 py::array readonly_matrix(const double* data, size_t rows, size_t cols, py::handle base);
 
+// While an aif.Episode steps (or calibrates), its planner is marked as stepping, on the thread
+// that steps it, with the Episode's Python object as its owner. Episode.run() releases the
+// GIL, so without this another Python thread could step the same episode, add a voice or read
+// its summary mid-step; and a Python voice could step its own episode from inside the step.
+// Every access to the registry happens with the GIL held.
+class Stepping {
+ public:
+  // RuntimeError naming `what` ("Episode.step", ...) if `planner` is stepping already.
+  Stepping(const Planner& planner, py::handle owner, const char* what);
+  ~Stepping();
+  Stepping(const Stepping&) = delete;
+  Stepping& operator=(const Stepping&) = delete;
+
+  // What a call may do while the episode steps: a change (step, add a voice) never; a read
+  // only from the stepping thread itself, that is from inside one of its Python voices, where
+  // the C++ step is paused at a known point.
+  enum class Access { kRead, kChange };
+  // RuntimeError naming `what` unless `access` is allowed now.
+  static void check(const Planner& planner, Access access, const char* what);
+  // The stepping episode's Python object (what views handed to its voices keep alive), or an
+  // empty handle when `planner` is not stepping.
+  static py::handle owner(const Planner& planner);
+
+ private:
+  const Planner* planner_;
+};
+
 // JSON (summary.json's document) as plain Python objects, key order kept.
 py::object json_to_python(const nlohmann::ordered_json& j);
 

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "aif/config_io.hpp"
 #include "aif/episode.hpp"
@@ -43,8 +45,13 @@ class EpisodeHandle {
 
   const StepRecord& after_step(const StepRecord& r) {
     if (logging()) log_.record(r, episode_->planner());
-    if (episode_->done() && !wall_) wall_ = seconds_since_start();
+    note_end();
     return r;
+  }
+
+  // Fixes the wall time once the episode is done.
+  void note_end() {
+    if (episode_->done() && !wall_) wall_ = seconds_since_start();
   }
 
   void run() {
@@ -96,6 +103,28 @@ class EpisodeHandle {
 
 const Episode& ep(const py::object& self) { return self.cast<const EpisodeHandle&>().episode(); }
 
+// The handle of `self`, for a call that reads the episode (summary, reason, ...): refused
+// while another thread steps it (see Stepping).
+const EpisodeHandle& reading(const py::object& self, const char* what) {
+  const auto& h = self.cast<const EpisodeHandle&>();
+  Stepping::check(h.episode().planner(), Stepping::Access::kRead, what);
+  return h;
+}
+
+// Runs f(handle) as a step (or calibration) of the episode `self`: refused while it steps
+// already, and with `self` as the owner that a Python voice's belief keeps alive.
+template <class F>
+decltype(auto) stepping(const py::object& self, const char* what, F&& f) {
+  auto& h = self.cast<EpisodeHandle&>();
+  const Stepping guard(h.episode().planner(), self, what);
+  try {
+    return f(h);
+  } catch (...) {
+    h.note_end();  // a step that raised ended the episode (Episode::step): stop its clock
+    throw;
+  }
+}
+
 py::array grid_view(const py::object& self, std::vector<double> Belief::*map) {
   const Belief& b = ep(self).belief();
   return readonly_matrix((b.*map).data(), static_cast<size_t>(b.grid.ny),
@@ -120,50 +149,93 @@ calibrate() first to match `aif run`.
 occupancy, uncertainty, visits, logodds, rays, plant_state and model are read-only NumPy
 views of the C++ memory (no copy) that change in place as the episode steps; they keep the
 episode alive. With log=True / log_candidates=True the steps.csv / candidates.csv rows are
-kept and write_outputs(dir) writes what `aif run --out dir` would.)doc")
+kept and write_outputs(dir) writes what `aif run --out dir` would.
+
+A step that raises ends the episode with reason "error: <message>" (see step). One episode is
+driven by one thread at a time: see run.)doc")
       .def(py::init([](const ConfigHandle* config, const SceneHandle* scene, uint64_t seed,
                        bool log, bool log_candidates) {
              return std::make_unique<EpisodeHandle>(config, scene, seed, log, log_candidates);
            }),
            py::arg("config") = nullptr, py::arg("scene") = nullptr, py::arg("seed") = 0,
            py::arg("log") = false, py::arg("log_candidates") = false)
-      .def("calibrate", [](EpisodeHandle& h) { h.episode().calibrate(); },
+      .def("calibrate",
+           [](py::object self) {
+             stepping(self, "Episode.calibrate", [](EpisodeHandle& h) { h.episode().calibrate(); });
+           },
            "Sec 7.2: adapts the model on short imagined rollouts checked against the world.")
-      .def("step", [](EpisodeHandle& h) { return h.after_step(h.episode().step()); },
-           py::return_value_policy::copy, "One control step decided by the agent; its StepRecord.")
+      .def("step",
+           [](py::object self) -> const StepRecord& {
+             return stepping(self, "Episode.step", [](EpisodeHandle& h) -> const StepRecord& {
+               return h.after_step(h.episode().step());
+             });
+           },
+           py::return_value_policy::copy, R"doc(
+One control step decided by the agent; its StepRecord. Once done, does nothing. A step that
+raises (a Python voice's exception, a non-finite score) ends the episode: done becomes True,
+reason "error: <message>" (in summary() too), and the exception propagates; later steps do
+nothing, so the half-done step is never applied twice.)doc")
       .def(
           "step_with",
-          [](EpisodeHandle& h, double v, double omega, bool routines) {
-            return h.after_step(h.episode().step_with(Command{v, omega}, routines));
+          [](py::object self, double v, double omega, bool routines) -> const StepRecord& {
+            return stepping(self, "Episode.step_with", [&](EpisodeHandle& h) -> const StepRecord& {
+              return h.after_step(h.episode().step_with(Command{v, omega}, routines));
+            });
           },
           py::arg("v"), py::arg("omega"), py::arg("routines") = true, py::return_value_policy::copy,
           "One step with your command (clipped to plant.v_cmd_max / omega_cmd_max) through the same "
           "plant, Bullet world, sensing and belief.")
       .def(
           "step_primitive",
-          [](EpisodeHandle& h, const std::string& name, bool routines) {
-            return h.after_step(h.episode().step_primitive(name, routines));
+          [](py::object self, const std::string& name, bool routines) -> const StepRecord& {
+            return stepping(self, "Episode.step_primitive", [&](EpisodeHandle& h) -> const StepRecord& {
+              return h.after_step(h.episode().step_primitive(name, routines));
+            });
           },
           py::arg("name"), py::arg("routines") = true, py::return_value_policy::copy,
           "One step with the named primitive; ValueError for an unknown name.")
-      .def("run", [](EpisodeHandle& h) {
-             py::gil_scoped_release nogil;  // Python voices take the GIL back when called
-             h.run();
-           }, "Calibrates (if calibration.enabled) and steps until done.")
-      .def("summary", [](const EpisodeHandle& h) {
+      .def("run", [](py::object self) {
+             stepping(self, "Episode.run", [](EpisodeHandle& h) {
+               // Other threads may run Python (other episodes) meanwhile; Python voices take
+               // the GIL back when called. The guard is released after the GIL is retaken.
+               py::gil_scoped_release nogil;
+               h.run();
+             });
+           }, R"doc(
+Calibrates (if calibration.enabled) and steps until done. Releases the GIL while it runs, so
+episodes can run on several threads; the same episode cannot: while it steps, calling its
+step*/run/calibrate, planner.add_voice, or (from another thread) summary(), reason, ... raises
+RuntimeError. Views read from another thread meanwhile see values mid-update.)doc")
+      .def("summary", [](py::object self) {
+             const EpisodeHandle& h = reading(self, "Episode.summary");
              return json_to_python(summary_to_json(h.episode().summary(), h.wall_time()));
            }, "The dict of summary.json (wall_time_s from construction to the end).")
-      .def("write_outputs", &EpisodeHandle::write_outputs, py::arg("out"),
+      .def("write_outputs",
+           [](py::object self, const std::string& dir) {
+             reading(self, "Episode.write_outputs").write_outputs(dir);
+           },
+           py::arg("out"),
            "Writes what `aif run --out` writes (steps.csv / candidates.csv only when logged).")
-      .def("current_rays", &EpisodeHandle::current_rays,
+      .def("current_rays",
+           [](py::object self) { return reading(self, "Episode.current_rays").current_rays(); },
            "Fresh ranges from the current pose (copy); the belief is not touched.")
-      .def_property_readonly("done", [](const EpisodeHandle& h) { return h.episode().done(); })
-      .def_property_readonly("success", [](const EpisodeHandle& h) { return h.episode().success(); })
-      .def_property_readonly("reason", &EpisodeHandle::reason, "running | success | step_cap")
-      .def_property_readonly("steps", [](const EpisodeHandle& h) { return h.episode().steps_taken(); })
-      .def_property_readonly("has_object", [](const EpisodeHandle& h) { return h.episode().has_object(); })
-      .def_property_readonly("goal", [](const EpisodeHandle& h) {
-        const Vec2 g = h.episode().goal();
+      .def_property_readonly("done", [](py::object self) {
+        return reading(self, "Episode.done").episode().done();
+      })
+      .def_property_readonly("success", [](py::object self) {
+        return reading(self, "Episode.success").episode().success();
+      })
+      .def_property_readonly("reason", [](py::object self) {
+        return reading(self, "Episode.reason").reason();
+      }, "running | success | step_cap | error: <message> (a step raised)")
+      .def_property_readonly("steps", [](py::object self) {
+        return reading(self, "Episode.steps").episode().steps_taken();
+      })
+      .def_property_readonly("has_object", [](py::object self) {
+        return reading(self, "Episode.has_object").episode().has_object();
+      })
+      .def_property_readonly("goal", [](py::object self) {
+        const Vec2 g = reading(self, "Episode.goal").episode().goal();
         return py::make_tuple(g.x, g.y);
       }, "The object while seeking, home once it is held (sec 13).")
       .def_property_readonly("home", [](const EpisodeHandle& h) {
@@ -177,8 +249,8 @@ kept and write_outputs(dir) writes what `aif run --out dir` would.)doc")
       .def_property_readonly("model", [](py::object self) {
         return readonly_vector(&ep(self).model().a_v, 5, self);
       }, "The learned model [a_v, b_v, a_w, b_w, d_turn] (view; aif.MODEL_FIELDS).")
-      .def_property_readonly("plant_params", [](const EpisodeHandle& h) {
-        return h.episode().config().plant.params;
+      .def_property_readonly("plant_params", [](py::object self) {
+        return reading(self, "Episode.plant_params").episode().config().plant.params;
       }, "The true plant's parameters (a copy).")
       .def_property_readonly("occupancy", [](py::object self) { return grid_view(self, &Belief::occupancy); },
                              "(ny, nx) view: P(i,j) at [j, i].")
@@ -221,7 +293,13 @@ kept and write_outputs(dir) writes what `aif run --out dir` would.)doc")
             throw py::key_error(what);
           },
           py::arg("what"), "Address of a C++ buffer (for zero-copy checks).")
-      .def("__repr__", [](const EpisodeHandle& h) {
+      .def("__repr__", [](py::object self) {
+        const auto& h = self.cast<const EpisodeHandle&>();
+        try {
+          Stepping::check(h.episode().planner(), Stepping::Access::kRead, "Episode.__repr__");
+        } catch (const std::runtime_error&) {
+          return std::string("<aif.Episode stepping on another thread>");  // repr must not raise
+        }
         return "<aif.Episode step " + std::to_string(h.episode().steps_taken()) + " " + h.reason() + ">";
       });
 }

@@ -213,6 +213,8 @@ by every voice. Reach it as episode.planner.)doc")
       .def(
           "add_voice",
           [](Planner& p, const std::string& name, double weight, py::object fn, bool enabled) -> Voice& {
+            // Adding while the planner iterates its voices would invalidate that iteration.
+            Stepping::check(p, Stepping::Access::kChange, "Planner.add_voice");
             if (name.empty() || name.find_first_of(",\n\r\" ") != std::string::npos)
               throw py::value_error("add_voice: name \"" + name +
                                     "\": expected a non-empty name without spaces, commas or quotes");
@@ -231,7 +233,8 @@ Adds a voice written in Python: fn(rollout, belief) -> float (lower is better) i
 every candidate at every planning step and enters J with `weight`, like the built-in voices.
 fn may take a third argument, the PlanningContext (goal, rays, ...); an object with a
 prepare(belief, context) method has it called once per planning step first. Add voices before
-the first step when the episode logs steps or candidates (the CSV columns follow the voices).)doc")
+the first step when the episode logs steps or candidates (the CSV columns follow the voices),
+and between steps (RuntimeError while the episode steps).)doc")
       .def(
           "voice",
           [](Planner& p, const std::string& name) -> Voice& {
