@@ -5,6 +5,9 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "aif/planner.hpp"
 #include "bindings.hpp"
@@ -13,16 +16,31 @@ namespace aif::py_bindings {
 
 namespace {
 
-// One candidate as a Python voice sees it. Valid during the call only: the planner reuses the
-// memory at its next planning step.
+// One candidate as a Python voice sees it: a copy (five states and a command), so a voice may
+// keep it; the planner reuses its own rollouts at the next planning step.
 struct RolloutView {
-  const Rollout* rollout = nullptr;
-  const Primitive* primitive = nullptr;
+  std::vector<PlanarState> states;
+  Command command;
+  int primitive = -1;
+  std::string name;  // empty if the index is outside the library (not done by the planner)
 };
 
-// The rest of the planning context, for callables that take a third argument.
+// The rest of the planning context, for callables that take a third argument: copies of the
+// few values it has (the PlanningContext itself is a local of the planning step).
 struct ContextView {
-  const PlanningContext* context = nullptr;
+  Vec2 goal;
+  std::vector<double> rays;
+  double min_ray = 0.0;
+  bool touch = false;
+  double goal_distance = 0.0;
+  double goal_bearing = 0.0;
+  int blocked_direction = 0;
+
+  static ContextView of(const PlanningContext& c) {
+    const Observation& o = c.observation;
+    return {c.goal, o.ranges, o.min_range, o.touch, o.goal_distance, o.goal_bearing,
+            c.blocked_direction};
+  }
 };
 
 // How many positional arguments `fn` accepts (3 or more: it also gets the context).
@@ -58,14 +76,12 @@ class PyVoice final : public Voice {
     if (!Py_IsInitialized()) {  // interpreter gone: nothing left to release
       fn_.release();
       prepare_.release();
-      belief_.release();
       context_.release();
       return;
     }
     py::gil_scoped_acquire gil;
     fn_ = py::object();
     prepare_ = py::object();
-    belief_ = py::object();
     context_ = py::object();
   }
 
@@ -73,38 +89,44 @@ class PyVoice final : public Voice {
 
   void prepare(const PlanningContext& ctx) override {
     py::gil_scoped_acquire gil;
-    belief_ = py::cast(&ctx.belief, py::return_value_policy::reference);
-    context_ = py::cast(ContextView{&ctx});
-    if (prepare_) prepare_(belief_, context_);
+    context_ = py::cast(ContextView::of(ctx));
+    if (prepare_) prepare_(belief(ctx), context_);
   }
 
   double score(const Rollout& r, const PlanningContext& ctx) const override {
     py::gil_scoped_acquire gil;
-    if (!belief_) {  // score without prepare (not done by the planner, but be safe)
-      belief_ = py::cast(&ctx.belief, py::return_value_policy::reference);
-      context_ = py::cast(ContextView{&ctx});
-    }
+    if (!context_) context_ = py::cast(ContextView::of(ctx));  // score without prepare
     const auto k = static_cast<size_t>(r.primitive);
-    const Primitive* p = k < planner_->primitives().size() ? &planner_->primitives()[k] : nullptr;
-    py::object view = py::cast(RolloutView{&r, p});
-    py::object result = with_context_ ? fn_(view, belief_, context_) : fn_(view, belief_);
+    const std::string name = k < planner_->primitives().size() ? planner_->primitives()[k].name : "";
+    py::object view = py::cast(RolloutView{r.states, r.command, r.primitive, name});
+    py::object result = with_context_ ? fn_(view, belief(ctx), context_) : fn_(view, belief(ctx));
     return result.cast<double>();
   }
 
  private:
+  // The episode's belief, tied to the aif.Episode that steps (keep_alive): a voice that keeps
+  // it, or a view of its maps, keeps the episode alive instead of reading freed memory. Not
+  // cached here: the voice lives inside the episode, so holding it would be a cycle through
+  // C++ that Python's garbage collector cannot see.
+  py::object belief(const PlanningContext& ctx) const {
+    const py::handle owner = Stepping::owner(*planner_);
+    if (!owner) throw std::runtime_error("voice \"" + this->name() + "\": called outside a step of its aif.Episode");
+    return py::cast(&ctx.belief, py::return_value_policy::reference_internal, owner);
+  }
+
   py::object fn_, prepare_;
   const Planner* planner_;
   bool with_context_ = false;
-  mutable py::object belief_, context_;
+  mutable py::object context_;  // this planning step's ContextView (copies only)
 };
 
-py::array rollout_states(const Rollout& r, py::handle base) {
-  return readonly_matrix(&r.states.data()->x, r.states.size(), 5, base);
+py::array states_view(const std::vector<PlanarState>& states, py::handle base) {
+  return readonly_matrix(&states.data()->x, states.size(), 5, base);
 }
 
-py::array rollout_poses(const Rollout& r, py::handle base) {
+py::array poses_view(const std::vector<PlanarState>& states, py::handle base) {
   const auto d = static_cast<py::ssize_t>(sizeof(double));
-  return readonly_view(&r.states.data()->x, {static_cast<py::ssize_t>(r.states.size()), 3},
+  return readonly_view(&states.data()->x, {static_cast<py::ssize_t>(states.size()), 3},
                        {5 * d, d}, base);
 }
 
@@ -126,48 +148,45 @@ void bind_planner(py::module_& m) {
   py::class_<RolloutView>(m, "Rollout", R"doc(
 One candidate's imagined future under the learned model (sec 8), as a Python voice receives it.
 states: (H, 5) [x, y, theta, v, omega] for h = 1..H; poses: (H, 3) [x, y, theta] (same memory);
-command: (v_cmd, omega_cmd), held over the horizon. The arrays are read-only views valid during
-the call only (the planner reuses them); copy them to keep.)doc")
+command: (v_cmd, omega_cmd), held over the horizon. A copy of the planner's rollout (a few
+numbers), so it stays valid after the call; the arrays are read-only views of that copy.)doc")
       .def_property_readonly("states", [](py::object self) {
-        return rollout_states(*self.cast<const RolloutView&>().rollout, self);
+        return states_view(self.cast<const RolloutView&>().states, self);
       })
       .def_property_readonly("poses", [](py::object self) {
-        return rollout_poses(*self.cast<const RolloutView&>().rollout, self);
+        return poses_view(self.cast<const RolloutView&>().states, self);
       })
       .def_property_readonly("command", [](const RolloutView& r) {
         py::array_t<double> a(2);
-        a.mutable_at(0) = r.rollout->command.v;
-        a.mutable_at(1) = r.rollout->command.omega;
+        a.mutable_at(0) = r.command.v;
+        a.mutable_at(1) = r.command.omega;
         return a;
       })
-      .def_property_readonly("v_cmd", [](const RolloutView& r) { return r.rollout->command.v; })
-      .def_property_readonly("omega_cmd", [](const RolloutView& r) { return r.rollout->command.omega; })
-      .def_property_readonly("primitive", [](const RolloutView& r) { return r.rollout->primitive; },
+      .def_property_readonly("v_cmd", [](const RolloutView& r) { return r.command.v; })
+      .def_property_readonly("omega_cmd", [](const RolloutView& r) { return r.command.omega; })
+      .def_property_readonly("primitive", [](const RolloutView& r) { return r.primitive; },
                              "Index of the candidate in the policy library.")
-      .def_property_readonly("name", [](const RolloutView& r) {
-        return r.primitive ? r.primitive->name : std::string();
-      }, "The primitive's name (forward, slow_forward, ..., reverse).")
-      .def_property_readonly("horizon", [](const RolloutView& r) { return r.rollout->states.size(); })
+      .def_property_readonly("name", [](const RolloutView& r) { return r.name; },
+                             "The primitive's name (forward, slow_forward, ..., reverse).")
+      .def_property_readonly("horizon", [](const RolloutView& r) { return r.states.size(); })
       .def("__repr__", [](const RolloutView& r) {
-        return "<aif.Rollout " + (r.primitive ? r.primitive->name : std::string("?")) + ">";
+        return "<aif.Rollout " + (r.name.empty() ? std::string("?") : r.name) + ">";
       });
 
   py::class_<ContextView>(m, "PlanningContext", R"doc(
 The rest of what a voice may read at one planning step (passed as the third argument to a
-callable that takes three). Valid during the call only.)doc")
-      .def_property_readonly("goal", [](const ContextView& c) {
-        return py::make_tuple(c.context->goal.x, c.context->goal.y);
-      })
+callable that takes three, and to prepare()). Copies of that step's values, safe to keep.)doc")
+      .def_property_readonly("goal", [](const ContextView& c) { return py::make_tuple(c.goal.x, c.goal.y); })
       .def_property_readonly("rays", [](py::object self) {
-        const Observation& o = self.cast<const ContextView&>().context->observation;
-        return readonly_vector(o.ranges.data(), o.ranges.size(), self);
+        const std::vector<double>& r = self.cast<const ContextView&>().rays;
+        return readonly_vector(r.data(), r.size(), self);
       })
-      .def_property_readonly("min_ray", [](const ContextView& c) { return c.context->observation.min_range; })
-      .def_property_readonly("touch", [](const ContextView& c) { return c.context->observation.touch; })
-      .def_property_readonly("goal_distance", [](const ContextView& c) { return c.context->observation.goal_distance; })
-      .def_property_readonly("goal_bearing", [](const ContextView& c) { return c.context->observation.goal_bearing; })
-      .def_property_readonly("blocked_direction", [](const ContextView& c) { return c.context->blocked_direction; },
-                             "+1 / -1 when the plant blocked the last step driving forward / back, else 0.");
+      .def_readonly("min_ray", &ContextView::min_ray)
+      .def_readonly("touch", &ContextView::touch)
+      .def_readonly("goal_distance", &ContextView::goal_distance)
+      .def_readonly("goal_bearing", &ContextView::goal_bearing)
+      .def_readonly("blocked_direction", &ContextView::blocked_direction,
+                    "+1 / -1 when the plant blocked the last step driving forward / back, else 0.");
 
   py::class_<Voice, std::unique_ptr<Voice, py::nodelete>>(m, "Voice", R"doc(
 One term of the polyphonic objective J = sum_m w_m J_m (sec 9). Owned by the planner.)doc")
@@ -234,7 +253,13 @@ every candidate at every planning step and enters J with `weight`, like the buil
 fn may take a third argument, the PlanningContext (goal, rays, ...); an object with a
 prepare(belief, context) method has it called once per planning step first. Add voices before
 the first step when the episode logs steps or candidates (the CSV columns follow the voices),
-and between steps (RuntimeError while the episode steps).)doc")
+and between steps (RuntimeError while the episode steps).
+
+The rollout and context are copies, safe to keep. The belief is the episode's live one: it
+and views of its maps keep the episode alive. A voice that keeps them in its own state makes
+a reference cycle through C++ that the garbage collector cannot break (the episode then lives
+as long as the voice): copy what you keep. An exception from fn ends the episode (reason
+"error: ...", see Episode.step).)doc")
       .def(
           "voice",
           [](Planner& p, const std::string& name) -> Voice& {
@@ -279,7 +304,7 @@ and between steps (RuntimeError while the episode steps).)doc")
           "rollouts",
           [](py::object self) {
             py::list l;
-            for (const Rollout& r : self.cast<const Planner&>().rollouts()) l.append(rollout_states(r, self));
+            for (const Rollout& r : self.cast<const Planner&>().rollouts()) l.append(states_view(r.states, self));
             return l;
           },
           "Last planning step's predicted states per candidate, each an (H, 5) view.");
