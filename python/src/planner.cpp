@@ -4,6 +4,7 @@
 // its scores land in Evaluation and from there in candidates.csv and the viewer.
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -100,7 +101,7 @@ class PyVoice final : public Voice {
     const std::string name = k < planner_->primitives().size() ? planner_->primitives()[k].name : "";
     py::object view = py::cast(RolloutView{r.states, r.command, r.primitive, name});
     py::object result = with_context_ ? fn_(view, belief(ctx), context_) : fn_(view, belief(ctx));
-    return result.cast<double>();
+    return checked_score(result, name);
   }
 
  private:
@@ -112,6 +113,22 @@ class PyVoice final : public Voice {
     const py::handle owner = Stepping::owner(*planner_);
     if (!owner) throw std::runtime_error("voice \"" + this->name() + "\": called outside a step of its aif.Episode");
     return py::cast(&ctx.belief, py::return_value_policy::reference_internal, owner);
+  }
+
+  // A score the planner can sum: a finite float. None, a string or a NaN would otherwise
+  // surface as an anonymous cast error or silently decide the argmin.
+  double checked_score(const py::object& result, const std::string& primitive) const {
+    const std::string where = "voice \"" + this->name() + "\" returned " +
+                              py::repr(result).cast<std::string>() + " for primitive \"" +
+                              primitive + "\"";
+    double s = 0.0;
+    try {
+      s = result.cast<double>();
+    } catch (const py::cast_error&) {
+      throw py::type_error(where + "; expected a float");
+    }
+    if (!std::isfinite(s)) throw py::value_error(where + "; expected a finite float");
+    return s;
   }
 
   py::object fn_, prepare_;
@@ -258,8 +275,9 @@ and between steps (RuntimeError while the episode steps).
 The rollout and context are copies, safe to keep. The belief is the episode's live one: it
 and views of its maps keep the episode alive. A voice that keeps them in its own state makes
 a reference cycle through C++ that the garbage collector cannot break (the episode then lives
-as long as the voice): copy what you keep. An exception from fn ends the episode (reason
-"error: ...", see Episode.step).)doc")
+as long as the voice): copy what you keep. fn must return a finite float: NaN or inf raises
+ValueError, a non-number TypeError, both naming the voice and the primitive; like any
+exception from fn they end the episode (reason "error: ...", see Episode.step).)doc")
       .def(
           "voice",
           [](Planner& p, const std::string& name) -> Voice& {
