@@ -250,8 +250,8 @@ RuntimeError. Views read from another thread meanwhile see values mid-update.)do
         return readonly_vector(&ep(self).model().a_v, 5, self);
       }, "The learned model [a_v, b_v, a_w, b_w, d_turn] (view; aif.MODEL_FIELDS).")
       .def_property_readonly("plant_params", [](py::object self) {
-        return reading(self, "Episode.plant_params").episode().config().plant.params;
-      }, "The true plant's parameters (a copy).")
+        return reading(self, "Episode.plant_params").episode().plant_params();
+      }, "The true plant's parameters now (a copy): config plant.params until a faults.plant_change.")
       .def_property_readonly("occupancy", [](py::object self) { return grid_view(self, &Belief::occupancy); },
                              "(ny, nx) view: P(i,j) at [j, i].")
       .def_property_readonly("uncertainty", [](py::object self) { return grid_view(self, &Belief::uncertainty); },
