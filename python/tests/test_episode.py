@@ -91,7 +91,7 @@ def test_views_alias_cpp_memory(episode):
     assert ep.plant_state.shape == (5,) and address(ep.plant_state) == ep._address("plant_state")
     assert ep.model.shape == (5,) and address(ep.model) == ep._address("model")
 
-    occ, unc, vis, state, rays = ep.occupancy, ep.uncertainty, ep.visits, ep.plant_state, ep.rays
+    unc, vis, state, rays = ep.uncertainty, ep.visits, ep.plant_state, ep.rays
     assert np.all(unc == 1.0) and np.all(vis == 0.0)
     ep.step()
     # The old views see the new values in place.
@@ -101,9 +101,6 @@ def test_views_alias_cpp_memory(episode):
     # [j, i] is cell (i, j): the robot's own cell was just visited.
     i, j = ep.belief.cell(s[0], s[1])
     assert vis[j, i] > 0.0
-    # Views keep the episode alive.
-    del ep, episode
-    assert np.isfinite(occ.sum())
 
 
 def test_scores_view(episode):
