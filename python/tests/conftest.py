@@ -25,3 +25,17 @@ def episode():
     ep = aif.Episode(aif.Config(), aif.Scene.default(), 3)
     ep.calibrate()
     return ep
+
+
+def _planned_step(ep, limit=200):
+    for _ in range(limit):
+        rec = ep.step()
+        if rec.planned:
+            return rec
+    raise AssertionError("no planned step")
+
+
+@pytest.fixture
+def planned_step():
+    """planned_step(ep): steps ep until the planner decides a step (not a routine); its record."""
+    return _planned_step

@@ -6,14 +6,7 @@ import numpy as np
 import aif
 
 
-def planned_step(ep, limit=200):
-    for _ in range(limit):
-        if ep.step().planned:
-            return
-    raise AssertionError("no planned step")
-
-
-def test_old_score_views_stay_valid_after_add_voice():
+def test_old_score_views_stay_valid_after_add_voice(planned_step):
     ep = aif.Episode(aif.Config(), aif.Scene.default(), 3)
     ep.calibrate()
     planned_step(ep)

@@ -10,14 +10,7 @@ import numpy as np
 import aif
 
 
-def planned_step(ep, limit=200):
-    for _ in range(limit):
-        if ep.step().planned:
-            return
-    raise AssertionError("no planned step")
-
-
-def test_kept_rollout_and_context_are_copies():
+def test_kept_rollout_and_context_are_copies(planned_step):
     ep = aif.Episode(aif.Config(), aif.Scene.default(), 3)
     ep.calibrate()
     kept = []
@@ -54,7 +47,7 @@ def test_kept_rollout_and_context_are_copies():
     assert (context.goal_distance, context.goal_bearing) == (distance, bearing)
 
 
-def test_kept_belief_keeps_the_episode_alive():
+def test_kept_belief_keeps_the_episode_alive(planned_step):
     ep = aif.Episode(aif.Config(), aif.Scene.default(), 3)
     ep.calibrate()
     kept = []

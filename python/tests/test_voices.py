@@ -10,14 +10,6 @@ import pytest
 import aif
 
 
-def first_planned(ep, limit=200):
-    for _ in range(limit):
-        rec = ep.step()
-        if rec.planned:
-            return rec
-    raise AssertionError("no planned step")
-
-
 def make_episode(seed=3, **config):
     c = aif.Config()
     for k, v in config.items():
@@ -27,8 +19,8 @@ def make_episode(seed=3, **config):
     return ep
 
 
-def test_huge_weight_voice_decides_the_primitive():
-    baseline = first_planned(make_episode()).policy
+def test_huge_weight_voice_decides_the_primitive(planned_step):
+    baseline = planned_step(make_episode()).policy
     target = "pivot_left" if baseline != "pivot_left" else "pivot_right"
 
     ep = make_episode()
@@ -41,7 +33,7 @@ def test_huge_weight_voice_decides_the_primitive():
     voice = ep.planner.add_voice("prefer_target", 1e6, prefer_target)
     assert voice.is_python and voice.weight == 1e6 and voice.fn is prefer_target
     assert ep.planner.voice_names[-1] == "prefer_target"
-    rec = first_planned(ep)
+    rec = planned_step(ep)
     assert rec.policy == target != baseline
     assert calls[:9] == ep.planner.primitive_names  # once per candidate, in library order
     raw = ep.planner.raw_scores
@@ -56,11 +48,11 @@ def test_huge_weight_voice_decides_the_primitive():
 
     # Switched off, it no longer counts.
     ep.planner.voice("prefer_target").enabled = False
-    first_planned(ep)
+    planned_step(ep)
     assert np.all(ep.planner.raw_scores[:, 5] == 0.0)
 
 
-def test_python_voice_sees_rollouts_and_belief():
+def test_python_voice_sees_rollouts_and_belief(planned_step):
     ep = make_episode()
     seen = {}
     commands = {name: (v, w) for name, v, w in ep.planner.primitives}
@@ -75,13 +67,13 @@ def test_python_voice_sees_rollouts_and_belief():
         return 0.0
 
     ep.planner.add_voice("probe", 1.0, probe)
-    first_planned(ep)
+    planned_step(ep)
     assert sorted(seen) == sorted(commands)
     for k, name in enumerate(ep.planner.primitive_names):
         assert np.array_equal(seen[name], ep.planner.rollouts[k])
 
 
-def test_voice_object_with_prepare():
+def test_voice_object_with_prepare(planned_step):
     ep = make_episode()
 
     class Counting:
@@ -97,7 +89,7 @@ def test_voice_object_with_prepare():
 
     v = Counting()
     ep.planner.add_voice("counting", 1.0, v)
-    first_planned(ep)
+    planned_step(ep)
     assert v.prepared >= 1 and v.scored == 9 * v.prepared
 
 
@@ -127,7 +119,7 @@ def test_python_voice_in_candidate_log(tmp_path):
     assert steps[0].endswith(",J_wall")
 
 
-def test_voice_errors():
+def test_voice_errors(planned_step):
     ep = make_episode()
     with pytest.raises(ValueError, match="exists"):
         ep.planner.add_voice("goal", 1.0, lambda r, b: 0.0)
@@ -143,7 +135,7 @@ def test_voice_errors():
 
     ep.planner.add_voice("broken", 1.0, broken)
     with pytest.raises(RuntimeError, match="boom"):
-        first_planned(ep)
+        planned_step(ep)
     # The failed step had already fed the belief without counting itself: the episode ends
     # there, and stepping on does nothing rather than apply that step a second time.
     assert ep.done and not ep.success
