@@ -305,6 +305,11 @@ TEST(SceneIo, ValidateChecksGeometry) {
          s.obstacles[0].center = {3.0, -6.5};
        },
        "scene.yaml: obstacles[0].center: (3, -6.5) is far outside the 6 x 6 room"},
+      {[](Scene& s) {
+         s.obstacles[1].height = 0.1;  // = robot.sensor_height: the rays pass over it
+       },
+       "scene.yaml: obstacles[1].height: 0.1 is not above robot.sensor_height (0.1): the rays "
+       "would not see it"},
   };
   for (const auto& [change, expected] : cases) {
     Scene s;
