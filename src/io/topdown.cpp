@@ -305,14 +305,18 @@ void draw_legend(const Canvas& c) {
   cairo_t* cr = c.cr;
   const double x0 = c.size.legend_x;
   double y = c.size.margin + kLegendTop;
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  cairo_set_font_size(cr, 14.0);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  cairo_move_to(cr, x0, y + 4);
-  cairo_show_text(cr, "path by phase");
-  y += kHeadingStep;
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, 13.0);
+  // A section heading in bold, then the entries' font.
+  auto heading = [&](const char* s) {
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    cairo_set_font_size(cr, 14.0);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    cairo_move_to(cr, x0, y + 4);
+    cairo_show_text(cr, s);
+    y += kHeadingStep;
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 13.0);
+  };
+  heading("path by phase");
   auto text = [&](const char* s) {
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
     cairo_move_to(cr, x0 + 30, y + 4);
@@ -371,14 +375,7 @@ void draw_legend(const Canvas& c) {
   text("true obstacle");
   y += kSectionGap;
   // Map key.
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  cairo_set_font_size(cr, 14.0);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  cairo_move_to(cr, x0, y + 4);
-  cairo_show_text(cr, "occupancy map");
-  y += kHeadingStep;
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, 13.0);
+  heading("occupancy map");
   const double swatches[kMapRows][3] = {{1, 1, 1}, {0, 0, 0}, {214 / 255.0, 219 / 255.0, 228 / 255.0}};
   const char* names[kMapRows] = {"free (P = 0)", "occupied (P = 1)", "never observed"};
   for (int k = 0; k < kMapRows; ++k) {

@@ -351,7 +351,8 @@ void World::Impl::place_held_object(const RobotPlacement& p) {
 }
 
 void World::Impl::contain_object() {
-  if (held) return;
+  // A sleeping object has not moved since it was last checked.
+  if (held || !object->isActive()) return;
   btTransform t = object->getWorldTransform();
   const btVector3 at = t.getOrigin();
   const Vec2 p{at.x(), at.y()};
