@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Digests of what the agent does, with the wall-clock fields removed, for proving that a change
+# meant to keep behaviour (a refactor, a speed-up) keeps it: run it before and after, and diff.
+#
+#   scripts/behaviour-digest.sh [AIF_BINARY] > before.txt    # default: build/aif
+#
+# It runs a 600-episode evaluation on random rooms (--seed 1), a 100-seed evaluation of the
+# default room, and `aif run` with candidates.csv for seeds 0-4 of the default room, and prints
+# one sha256 per output file. Left out: the wall-clock fields (wall_time_s, steps_per_second,
+# summary.json's timing) and run.json (it carries a digest of the whole effective config, which
+# changes whenever a config key is added). Set AIF_DIGEST_KEEP=DIR to keep the outputs there.
+set -euo pipefail
+aif="${1:-build/aif}"
+aif="$(cd "$(dirname "$aif")" && pwd)/$(basename "$aif")"
+work="${AIF_DIGEST_KEEP:-$(mktemp -d)}"
+mkdir -p "$work"
+[ -n "${AIF_DIGEST_KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
+
+digest() { printf '%s  %s\n' "$(sha256sum | cut -d' ' -f1)" "$1"; }
+
+eval_digest() {  # name, aif eval arguments...
+  local name="$1"
+  shift
+  rm -rf "$work/$name"
+  "$aif" eval --quiet --jobs 2 --out "$work/$name" "$@" >/dev/null
+  jq -c 'del(.wall_time_s)' "$work/$name/episodes.jsonl" | jq -s -c 'sort_by(.index)[]' |
+    digest "$name/episodes.jsonl"
+  jq -S 'del(.timing)' "$work/$name/summary.json" | digest "$name/summary.json"
+}
+
+eval_digest random600 --episodes 600 --scenes random --seed 1
+eval_digest default100 --episodes 100 --scenes default --seed 0
+
+for seed in 0 1 2 3 4; do
+  out="$work/run$seed"
+  rm -rf "$out"
+  "$aif" run --quiet --seed "$seed" --log-candidates --out "$out"
+  for f in steps.csv candidates.csv map.pgm map.yaml uncertainty.pgm visits.pgm topdown.svg; do
+    digest "run$seed/$f" < "$out/$f"
+  done
+  jq -S 'del(.wall_time_s, .steps_per_second)' "$out/summary.json" | digest "run$seed/summary.json"
+done
