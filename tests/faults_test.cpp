@@ -54,7 +54,7 @@ TEST_P(Faults, NinetyOfHundredSeedsStillSucceed) {
     }
     const EpisodeSummary s = e.summary();
     successes += s.success ? 1 : 0;
-    for (const FaultEvent& ev : s.faults) fired += fc.event && ev.kind == fc.event ? 1 : 0;
+    for (const FaultEvent& ev : s.faults) fired += fc.event && std::string(to_string(ev.kind)) == fc.event ? 1 : 0;
     if (fc.event && std::string(fc.event) == "slip") EXPECT_LE(s.faults.size(), 1u);
   }
   EXPECT_GE(successes, 90) << fc.name;

@@ -49,7 +49,7 @@ int run(const RunOptions& o) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_print > std::chrono::milliseconds(100) || episode.done()) {
         last_print = now;
-        std::fprintf(stderr, "\r  %-11s step %5d  goal %5.2f m  %-22s", r.phase, r.step + 1,
+        std::fprintf(stderr, "\r  %-11s step %5d  goal %5.2f m  %-22s", to_string(r.phase), r.step + 1,
                      r.goal_distance, r.policy.c_str());
       }
     }

@@ -2,6 +2,7 @@
 // better than it by more than `margin`, or it has become unsafe.
 #pragma once
 
+#include "aif/commitment_reason.hpp"
 #include "aif/config.hpp"
 #include "aif/planner.hpp"
 
@@ -12,8 +13,6 @@ struct CommitmentState {
   int remaining = 0;   // steps left in the commitment after this one
 };
 
-// Why the returned primitive was chosen (for logs and the viewer).
-enum class CommitmentReason { kNew, kKept, kBetter, kUnsafe };
 
 struct CommitmentDecision {
   int primitive = 0;
@@ -24,7 +23,5 @@ struct CommitmentDecision {
 // current primitive is unsafe when its raw safety exceeds cfg.unsafe_safety.
 CommitmentDecision commit(CommitmentState& state, const Evaluation& evaluation,
                           const CommitmentConfig& cfg, int safety_index);
-
-const char* to_string(CommitmentReason r);
 
 }  // namespace aif

@@ -1,98 +1,21 @@
 // One collect-and-return episode: the only place that knows the whole order of the loop of
-// sec 14 (observe, infer, decide, act, adapt, switch goal, stop). Everything it drives is a
-// stage with its own file; the Episode owns the per-episode state (MuJoCo's mjData idea) and
-// reads the constant Config and Scene.
+// sec 14. A step is a short sequence of named stages (src/episode/stages.hpp), each in its own
+// file, over the episode's constant setup and its mutable state (episode_state.hpp).
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "aif/belief.hpp"
-#include "aif/commitment.hpp"
 #include "aif/config.hpp"
-#include "aif/map_metrics.hpp"
-#include "aif/observation.hpp"
+#include "aif/episode_state.hpp"
+#include "aif/episode_summary.hpp"
 #include "aif/planner.hpp"
-#include "aif/plant.hpp"
-#include "aif/rng.hpp"
-#include "aif/routines/escape.hpp"
-#include "aif/routines/grasp.hpp"
-#include "aif/routines/post_pickup.hpp"
-#include "aif/routines/progress_monitor.hpp"
 #include "aif/scene.hpp"
+#include "aif/step_record.hpp"
 #include "aif/world.hpp"
 
 namespace aif {
-
-// What happened in one control step (one row of steps.csv).
-struct StepRecord {
-  int step = 0;
-  double t = 0.0;                 // sim time at the start of the step (s)
-  const char* phase = "seek";     // seek | return | grasp | post_pickup | escape
-  PlanarState state;              // plant state at the start of the step
-  Command command;                // clipped command applied
-  bool blocked = false;
-  std::string policy;             // primitive name, or "<routine>:<stage>"
-  bool has_object = false;        // at the start of the step
-  Vec2 goal;
-  double goal_distance = 0.0;
-  double goal_bearing = 0.0;
-  double min_ray = 0.0;
-  bool touch = false;
-  bool planned = false;           // the planner chose this step's command
-  int primitive = -1;             // chosen primitive when planned
-  const char* commitment = "";    // new | kept | better | unsafe when planned
-  std::vector<double> voice_terms;  // weighted terms of the chosen primitive, per voice
-  double total = 0.0;             // J of the chosen primitive
-  MotionParams model;             // learned model after this step
-};
-
-struct CalibrationReport {
-  int transitions = 0;          // adaptation steps taken
-  int blocked = 0;              // rollout steps that hit geometry (not used)
-};
-
-// A one-off fault that happened (faults.* in the config).
-struct FaultEvent {
-  int step = 0;
-  std::string kind;  // plant_change | object_move | kidnap | slip
-  Vec2 where;        // new object / robot position (object_move, kidnap, slip)
-};
-
-struct EpisodeSummary {
-  bool success = false;
-  std::string reason;           // "success" | "step_cap" | "running" | "error: <message>"
-  int steps = 0;
-  double sim_time_s = 0.0;
-  // The `step` (steps.csv row) of the step in which the object was captured / home was
-  // reached, -1 if never; home_step is the last row, steps - 1.
-  int pickup_step = -1;
-  int home_step = -1;
-  double path_length_m = 0.0;
-  int blocked_steps = 0;
-  int escapes = 0;
-  int grasp_attempts = 0;
-  uint64_t seed = 0;
-  Vec2 home, object_start;
-  double start_heading = 0.0;
-  MotionParams plant, model_initial, model_calibrated, model_final;
-  MotionParams plant_final;         // differs from plant after a faults.plant_change
-  std::vector<FaultEvent> faults;
-  bool calibrated = false;
-  CalibrationReport calibration;
-  MapScore map;
-  std::optional<ObjectPose> placed_object;  // where a placed object came to rest
-};
-
-// Home and object positions for a seed: the scene's nominal ones jittered by +/- task.jitter,
-// redrawn (deterministically) while they would not be valid; and a uniform start heading.
-struct EpisodeStart {
-  Vec2 home, object;
-  double heading = 0.0;
-};
-EpisodeStart draw_episode_start(const Config& config, const Scene& scene, uint64_t seed);
 
 class Episode {
  public:
@@ -122,84 +45,49 @@ class Episode {
   // Calibrates (if config.calibration.enabled) and steps until done.
   void run();
 
-  bool done() const { return done_; }
-  bool success() const { return summary_.success; }
+  bool done() const { return state_.task.done; }
+  bool success() const { return state_.summary.success; }
   EpisodeSummary summary() const;  // with the final model and map scores filled in
 
-  const Config& config() const { return config_; }
-  const Scene& scene() const { return scene_; }
-  const PlanarState& plant_state() const { return plant_; }
-  const Belief& belief() const { return belief_; }
-  const Observation& observation() const { return observation_; }
-  const std::vector<double>& ray_angles() const { return ray_fan_.angles; }
-  const MotionParams& model() const { return model_; }
+  const EpisodeSetup& setup() const { return setup_; }
+  const EpisodeState& state() const { return state_; }
+  const Config& config() const { return setup_.config; }
+  const Scene& scene() const { return setup_.scene; }
+  const PlanarState& plant_state() const { return state_.plant; }
+  const Belief& belief() const { return state_.belief; }
+  const Observation& observation() const { return state_.observation; }
+  const std::vector<double>& ray_angles() const { return setup_.ray_fan.angles; }
+  const MotionParams& model() const { return state_.model; }
   Planner& planner() { return planner_; }
   const Planner& planner() const { return planner_; }
   const World& world() const { return world_; }
-  const GraspRoutine& grasp() const { return grasp_; }
-  const EscapeRoutine& escape() const { return escape_; }
-  const CommitmentState& commitment() const { return commitment_; }
-  const PostPickupRoutine& post_pickup() const { return post_pickup_; }
+  const GraspRoutine& grasp() const { return state_.grasp; }
+  const EscapeRoutine& escape() const { return state_.escape; }
+  const CommitmentState& commitment() const { return state_.commitment; }
+  const PostPickupRoutine& post_pickup() const { return state_.post_pickup; }
   // The true plant now (config.plant.params until a faults.plant_change).
-  const MotionParams& plant_params() const { return plant_params_; }
-  const std::string& reason() const { return summary_.reason; }
-  bool has_object() const { return has_object_; }
-  Vec2 home() const { return start_.home; }
+  const MotionParams& plant_params() const { return state_.plant_params; }
+  const std::string& reason() const { return state_.summary.reason; }
+  bool has_object() const { return state_.task.has_object; }
+  Vec2 home() const { return setup_.start.home; }
   Vec2 goal() const;
-  int steps_taken() const { return step_; }
+  int steps_taken() const { return state_.task.step; }
 
  private:
-  // What decides this step when no routine acts.
+  // What decides this step when no routine acts: an outside controller's command.
   struct External {
     Command command;
-    std::string policy;
+    int primitive = -1;  // step_primitive's choice, else -1
   };
   const StepRecord& advance(const External* external, bool routines);  // the error policy
   const StepRecord& advance_once(const External* external, bool routines);
   void end_with_error(const std::string& message);
-  Command decide(StepRecord& rec, const External* external, bool routines);
-  Command plan(StepRecord& rec);
-  Command plan_random(StepRecord& rec);
-  void on_grasp_event(GraspEvent event);
-  void place_object();
-  void apply_scheduled_faults();
-  void perturb_ranges();
-  Command perturb_command(Command u);
-  // A position `distance` away from `from` in a random direction, clear of walls and boxes by
-  // `clearance`; nullopt if 64 directions fail.
-  std::optional<Vec2> random_free_position(Vec2 from, double distance, double clearance);
 
-  Config config_;
-  Scene scene_;
-  uint64_t seed_;
-  EpisodeStart start_;  // drawn once from the seed; the world is built around it
-
-  World world_;
-  PlanarState plant_;
-  Belief belief_;
-  Observation observation_;
-  RayFan ray_fan_;
-  MotionParams model_;
-  Planner planner_;
-  enum class ControllerKind { kActiveInference, kReactive, kRandom } controller_;
-  Rng decision_rng_;  // the random baseline's own stream
-  Rng fault_rng_;     // fault injection's own stream (faults never perturb other draws)
-  MotionParams plant_params_;  // the true plant now (faults.plant_change alters it)
-  int safety_index_ = -1;
-  CommitmentState commitment_;
-  ProgressMonitor progress_;
-  EscapeRoutine escape_;
-  GraspRoutine grasp_;
-  PostPickupRoutine post_pickup_;
-  std::vector<uint8_t> true_map_;
-
-  int blocked_direction_ = 0;  // sign of v_cmd of the last step if it was blocked, else 0
-  bool has_object_ = false;
-  bool done_ = false;
-  int step_ = 0;
+  EpisodeSetup setup_;  // constant once built
+  World world_;         // the Bullet world (changes with the state)
+  Planner planner_;     // primitives, voices and their scores (a workspace of the decide stage)
+  EpisodeState state_;
   StepRecord record_;
-  EpisodeSummary summary_;
 };
-
 
 }  // namespace aif

@@ -1,6 +1,6 @@
-// The phases of the loop under steps.csv's names (seek, return, grasp, post_pickup, escape),
-// as one enum for everything that colours or counts by phase: the renderer's trail, the
-// panel and the top-down figure all read them from StepRecord::phase through parse_phase.
+// The phases of the loop (StepRecord::phase) under steps.csv's names (seek, return, grasp,
+// post_pickup, escape): the renderer's trail, the panel and the top-down figure colour and
+// count by them.
 #pragma once
 
 #include <array>
@@ -15,7 +15,7 @@ inline constexpr size_t kPhaseCount = 5;
 inline constexpr std::array<const char*, kPhaseCount> kPhaseNames{"seek", "return", "grasp",
                                                                    "post_pickup", "escape"};
 
-// A StepRecord::phase name; null or an unknown name is seek (the loop's default phase).
+// A phase name read back (steps.csv); null or an unknown name is seek (the loop's default).
 Phase parse_phase(const char* name);
 const char* to_string(Phase p);
 

@@ -32,4 +32,7 @@ Scene default_scene();
 // True when point p lies inside the obstacle's footprint grown by `margin` (m).
 bool obstacle_contains(const Obstacle& o, std::array<double, 2> p, double margin = 0.0);
 
+// True when point p keeps `clearance` (m) from the walls and from every box.
+bool position_clear(const Scene& scene, std::array<double, 2> p, double clearance);
+
 }  // namespace aif

@@ -85,7 +85,7 @@ state is the plant state at the start of the step, command the clipped command a
 policy the chosen primitive or "<routine>:<stage>" (or "external" for step_with).)doc")
       .def_readonly("step", &StepRecord::step)
       .def_readonly("t", &StepRecord::t)
-      .def_property_readonly("phase", [](const StepRecord& r) { return std::string(r.phase); })
+      .def_property_readonly("phase", [](const StepRecord& r) { return std::string(to_string(r.phase)); })
       .def_readonly("state", &StepRecord::state)
       .def_readonly("command", &StepRecord::command)
       .def_readonly("blocked", &StepRecord::blocked)
@@ -98,13 +98,13 @@ policy the chosen primitive or "<routine>:<stage>" (or "external" for step_with)
       .def_readonly("touch", &StepRecord::touch)
       .def_readonly("planned", &StepRecord::planned)
       .def_readonly("primitive", &StepRecord::primitive)
-      .def_property_readonly("commitment", [](const StepRecord& r) { return std::string(r.commitment); })
+      .def_property_readonly("commitment", [](const StepRecord& r) { return std::string(to_string(r.commitment)); })
       .def_readonly("voice_terms", &StepRecord::voice_terms,
                     "Weighted terms of the chosen primitive, one per voice (empty for a routine).")
       .def_readonly("total", &StepRecord::total)
       .def_readonly("model", &StepRecord::model, "The learned model after this step.")
       .def("__repr__", [](const StepRecord& r) {
-        return "<aif.StepRecord step " + std::to_string(r.step) + " " + r.phase + " " + r.policy +
+        return "<aif.StepRecord step " + std::to_string(r.step) + " " + to_string(r.phase) + " " + r.policy +
                (r.blocked ? " blocked>" : ">");
       });
 

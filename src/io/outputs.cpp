@@ -79,7 +79,7 @@ std::string steps_csv_header(const Planner& planner) {
 void append_steps_csv_row(std::string& o, const StepRecord& r, const Planner& planner) {
   append_int(o, r.step); o += ',';
   append_double(o, r.t); o += ',';
-  o += r.phase; o += ',';
+  o += to_string(r.phase); o += ',';
   for (double x : {r.state.x, r.state.y, r.state.theta, r.state.v, r.state.omega,
                    r.command.v, r.command.omega}) {
     append_double(o, x);
@@ -107,7 +107,7 @@ void append_steps_csv_row(std::string& o, const StepRecord& r, const Planner& pl
     append_double(o, x);
   }
   o += ',';
-  o += r.commitment;
+  o += to_string(r.commitment);
   for (size_t m = kBuiltinVoices; m < nv; ++m) term(m);
   o += '\n';
 }
@@ -171,7 +171,7 @@ nlohmann::ordered_json summary_to_json(const EpisodeSummary& s, double wall_time
     j["plant_final"] = params_to_json(s.plant_final);
     nlohmann::ordered_json events = nlohmann::ordered_json::array();
     for (const FaultEvent& f : s.faults)
-      events.push_back({{"step", f.step}, {"kind", f.kind}, {"x", f.where.x}, {"y", f.where.y}});
+      events.push_back({{"step", f.step}, {"kind", to_string(f.kind)}, {"x", f.where.x}, {"y", f.where.y}});
     j["faults"] = events;
   }
   j["calibration"] = {{"enabled", s.calibrated},

@@ -23,7 +23,7 @@ namespace palette = render::palette;
 void TopdownPath::add(const StepRecord& r) {
   TopdownPoint p;
   p.position = {r.state.x, r.state.y};
-  p.phase = parse_phase(r.phase);
+  p.phase = r.phase;
   p.blocked = r.blocked;
   // The first step that starts holding the object: the robot is where it captured it.
   if (!pickup && r.has_object) pickup = p.position;

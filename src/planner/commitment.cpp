@@ -24,6 +24,7 @@ CommitmentDecision commit(CommitmentState& st, const Evaluation& e, const Commit
 
 const char* to_string(CommitmentReason r) {
   switch (r) {
+    case CommitmentReason::kNone: return "";
     case CommitmentReason::kNew: return "new";
     case CommitmentReason::kKept: return "kept";
     case CommitmentReason::kBetter: return "better";

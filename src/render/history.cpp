@@ -46,7 +46,7 @@ void History::reset(const Episode& episode) {
 void History::record(const StepRecord& r, const Episode& episode) {
   HistoryStep h;
   h.position = {r.state.x, r.state.y};
-  h.phase = parse_phase(r.phase);
+  h.phase = r.phase;
   h.blocked = r.blocked;
   h.model = r.model;
   h.plant = episode.plant_params();

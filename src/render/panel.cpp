@@ -202,7 +202,7 @@ void draw_panel(const PanelInput& in, int width, int height, PanelControls* cont
 
   // Status.
   const double t = e.steps_taken() * e.config().world.dt;
-  const Phase phase = last ? parse_phase(last->phase) : Phase::kSeek;
+  const Phase phase = last ? last->phase : Phase::kSeek;
   ImGui::Text("seed %llu  step %d  t %.2f s", static_cast<unsigned long long>(in.seed), e.steps_taken(), t);
   ImGui::TextColored(color4(palette::kPhase[static_cast<size_t>(phase)]), "phase %s", to_string(phase));
   ImGui::SameLine();
@@ -216,7 +216,7 @@ void draw_panel(const PanelInput& in, int width, int height, PanelControls* cont
                 last->goal_distance, rad_to_deg(last->goal_bearing));
     ImGui::Text("policy %s", last->policy.c_str());
     if (last->planned)
-      ImGui::Text("commitment %s, %d left", last->commitment, e.commitment().remaining);
+      ImGui::Text("commitment %s, %d left", to_string(last->commitment), e.commitment().remaining);
     else
       ImGui::TextDisabled("commitment -, %d left", e.commitment().remaining);
     ImGui::Text("v %.2f m/s  w %+.2f rad/s  min ray %.2f m", last->state.v, last->state.omega, last->min_ray);

@@ -38,4 +38,13 @@ bool obstacle_contains(const Obstacle& o, std::array<double, 2> p, double margin
   return std::abs(x) <= 0.5 * o.size[0] + margin && std::abs(y) <= 0.5 * o.size[1] + margin;
 }
 
+bool position_clear(const Scene& scene, std::array<double, 2> p, double clearance) {
+  if (p[0] < clearance || p[1] < clearance || p[0] > scene.width - clearance ||
+      p[1] > scene.height - clearance)
+    return false;
+  for (const Obstacle& o : scene.obstacles)
+    if (obstacle_contains(o, p, clearance)) return false;
+  return true;
+}
+
 }  // namespace aif

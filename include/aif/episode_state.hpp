@@ -1,0 +1,72 @@
+// The two halves of an episode, after MuJoCo's mjModel / mjData split:
+//   EpisodeSetup  what is fixed for the episode: config, scene, seed, the drawn start, the ray
+//                 fan and the true occupancy the map is scored against;
+//   EpisodeState  everything the step changes: plant, belief, learned model, the routines and
+//                 the commitment, the task (sec 13), the counters of the summary, the random
+//                 streams.
+// The stages of the step (src/episode/stages.hpp) take (const EpisodeSetup&, EpisodeState&) and
+// the Bullet world, so what each may change shows in its signature.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "aif/belief.hpp"
+#include "aif/commitment.hpp"
+#include "aif/config.hpp"
+#include "aif/episode_summary.hpp"
+#include "aif/observation.hpp"
+#include "aif/plant.hpp"
+#include "aif/rng.hpp"
+#include "aif/routines/escape.hpp"
+#include "aif/routines/grasp.hpp"
+#include "aif/routines/post_pickup.hpp"
+#include "aif/routines/progress_monitor.hpp"
+#include "aif/scene.hpp"
+
+namespace aif {
+
+// Home and object positions for a seed: the scene's nominal ones jittered by +/- task.jitter,
+// redrawn (deterministically) while they would not be valid; and a uniform start heading.
+struct EpisodeStart {
+  Vec2 home, object;
+  double heading = 0.0;
+};
+EpisodeStart draw_episode_start(const Config& config, const Scene& scene, uint64_t seed);
+
+struct EpisodeSetup {
+  Config config;
+  Scene scene;
+  uint64_t seed = 0;
+  EpisodeStart start;               // drawn once from the seed; the world is built around it
+  RayFan ray_fan;                   // sec 5
+  std::vector<uint8_t> true_map;    // true occupancy on the belief's grid (map scores)
+};
+
+// The task of sec 13 and the loop's own bookkeeping.
+struct TaskState {
+  bool has_object = false;     // the goal is home (sec 13)
+  bool done = false;
+  int step = 0;                // steps taken
+  int blocked_direction = 0;   // sign of v_cmd of the last step if the plant blocked it, else 0
+  bool slipped = false;        // faults.slip_step has fired (it fires once)
+};
+
+struct EpisodeState {
+  PlanarState plant;
+  MotionParams plant_params;   // the true plant now (faults.plant_change alters it)
+  Belief belief;
+  Observation observation;
+  MotionParams model;          // the learned transition model (sec 7)
+  CommitmentState commitment;  // sec 10
+  ProgressMonitor progress;    // sec 11
+  EscapeRoutine escape;        // sec 11
+  GraspRoutine grasp;          // sec 12
+  PostPickupRoutine post_pickup;  // sec 12
+  TaskState task;
+  EpisodeSummary summary;      // counters and events so far
+  Rng decision_rng;            // the random baseline's own stream
+  Rng fault_rng;               // fault injection's own stream (faults never perturb other draws)
+};
+
+}  // namespace aif

@@ -1,0 +1,59 @@
+// What an episode reports when it ends (summary.json, episodes.jsonl): outcome, counters, the
+// plant and the learned model at each milestone, the faults that fired, the map's quality.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aif/config.hpp"
+#include "aif/map_metrics.hpp"
+#include "aif/math.hpp"
+#include "aif/world.hpp"
+
+namespace aif {
+
+struct CalibrationReport {
+  int transitions = 0;          // adaptation steps taken
+  int blocked = 0;              // rollout steps that hit geometry (not used)
+};
+
+// The one-off faults of faults.* in the config.
+enum class FaultKind { kPlantChange, kObjectMove, kKidnap, kSlip };
+const char* to_string(FaultKind k);  // plant_change | object_move | kidnap | slip
+
+// A one-off fault that happened.
+struct FaultEvent {
+  int step = 0;
+  FaultKind kind = FaultKind::kPlantChange;
+  Vec2 where;        // new object / robot position (object_move, kidnap, slip); the robot
+                     // for plant_change
+};
+
+struct EpisodeSummary {
+  bool success = false;
+  std::string reason;           // "success" | "step_cap" | "running" | "error: <message>"
+  int steps = 0;
+  double sim_time_s = 0.0;
+  // The `step` (steps.csv row) of the step in which the object was captured / home was
+  // reached, -1 if never; home_step is the last row, steps - 1.
+  int pickup_step = -1;
+  int home_step = -1;
+  double path_length_m = 0.0;
+  int blocked_steps = 0;
+  int escapes = 0;
+  int grasp_attempts = 0;
+  uint64_t seed = 0;
+  Vec2 home, object_start;
+  double start_heading = 0.0;
+  MotionParams plant, model_initial, model_calibrated, model_final;
+  MotionParams plant_final;         // differs from plant after a faults.plant_change
+  std::vector<FaultEvent> faults;
+  bool calibrated = false;
+  CalibrationReport calibration;
+  MapScore map;
+  std::optional<ObjectPose> placed_object;  // where a placed object came to rest
+};
+
+}  // namespace aif

@@ -1,0 +1,37 @@
+// What happened in one control step: one row of steps.csv. The loop fills it in one place
+// (src/episode/episode.cpp, record_step) from what its stages returned.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "aif/commitment_reason.hpp"
+#include "aif/math.hpp"
+#include "aif/phase.hpp"
+#include "aif/plant.hpp"
+
+namespace aif {
+
+struct StepRecord {
+  int step = 0;
+  double t = 0.0;                 // sim time at the start of the step (s)
+  Phase phase = Phase::kSeek;
+  PlanarState state;              // plant state at the start of the step
+  Command command;                // clipped command applied
+  bool blocked = false;
+  std::string policy;             // primitive name, or "<routine>:<stage>", "reactive", "external"
+  bool has_object = false;        // at the start of the step
+  Vec2 goal;
+  double goal_distance = 0.0;
+  double goal_bearing = 0.0;
+  double min_ray = 0.0;
+  bool touch = false;
+  bool planned = false;           // the planner chose this step's command
+  int primitive = -1;             // chosen primitive when planned (or random / step_primitive)
+  CommitmentReason commitment = CommitmentReason::kNone;  // set when planned
+  std::vector<double> voice_terms;  // weighted terms of the chosen primitive, per voice
+  double total = 0.0;             // J of the chosen primitive
+  MotionParams model;             // learned model after this step
+};
+
+}  // namespace aif

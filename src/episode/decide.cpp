@@ -1,0 +1,165 @@
+// Steps 4-6 of sec 14: who acts this step. A scripted routine when one is running or
+// triggers (grasp, sec 12; post-pickup, sec 12; escape, sec 11), otherwise the controller:
+// the active-inference planner (sec 8-10) or a baseline, or an outside controller's choice.
+#include <array>
+#include <string>
+
+#include "aif/controllers/reactive.hpp"
+#include "stages.hpp"
+
+namespace aif::stages {
+
+namespace {
+
+// "<routine>:<stage>", the policy label of a routine's step in steps.csv, built once per
+// routine from the stage names (every routine has four stages, idle included).
+template <class Stage>
+std::string_view routine_label(const char* routine, Stage stage) {
+  static const std::array<std::string, 4> labels = [routine] {
+    std::array<std::string, 4> out;
+    for (size_t k = 0; k < out.size(); ++k)
+      out[k] = std::string(routine) + ":" + to_string(static_cast<Stage>(k));
+    return out;
+  }();
+  return labels[static_cast<size_t>(stage)];
+}
+
+enum class ControllerKind { kActiveInference, kReactive, kRandom };
+
+ControllerKind controller_kind(const ControllerConfig& c) {
+  return c.kind == "reactive" ? ControllerKind::kReactive
+         : c.kind == "random" ? ControllerKind::kRandom
+                              : ControllerKind::kActiveInference;
+}
+
+// The object in reach and in sight: nothing between (the gripper does not reach through).
+bool object_in_sight(const EpisodeState& s, const World& world, Vec2 goal) {
+  return world.line_of_sight({s.plant.x, s.plant.y}, goal, world.object_pose().z);
+}
+
+// Sec 12: the grasp triggers with the object within range and the bearing window, in sight,
+// once any earlier miss has cooled down, and not while disengaging after a pickup.
+bool grasp_triggers(const EpisodeSetup& setup, const EpisodeState& s, const World& world,
+                    Vec2 goal) {
+  return !s.task.has_object && !s.grasp.active() && s.grasp.cooldown == 0 &&
+         grasp_in_reach(setup.config.grasp, s.observation.goal_distance,
+                        s.observation.goal_bearing) &&
+         object_in_sight(s, world, goal) && !s.post_pickup.active();
+}
+
+Decision grasp(const EpisodeSetup& setup, EpisodeState& s, const World& world, Vec2 goal) {
+  Decision d;
+  d.phase = Phase::kGrasp;
+  d.policy = routine_label("grasp", s.grasp.stage);
+  // Closing, the fingers capture nothing through an obstacle.
+  const bool closing = s.grasp.stage == GraspStage::kClose;
+  const GraspStepResult r = grasp_step(s.grasp, setup.config, world.arm(), s.plant, s.model,
+                                       goal, !closing || object_in_sight(s, world, goal));
+  d.command = r.command;
+  d.grasp_event = r.event;
+  return d;
+}
+
+Decision post_pickup(const EpisodeSetup& setup, EpisodeState& s) {
+  Decision d;
+  d.phase = Phase::kPostPickup;
+  d.policy = routine_label("post_pickup", s.post_pickup.stage);
+  d.command = post_pickup_step(s.post_pickup, setup.config, s.plant, s.model,
+                               bearing_to(s.plant.pose(), setup.start.home));
+  if (!s.post_pickup.active()) reset_progress(s.progress);
+  return d;
+}
+
+Decision escape(const EpisodeSetup& setup, EpisodeState& s) {
+  Decision d;
+  d.phase = Phase::kEscape;
+  d.policy = routine_label("escape", s.escape.stage);
+  d.command = escape_step(s.escape, setup.config.escape, setup.ray_fan.angles,
+                          s.observation.ranges);
+  if (!s.escape.active()) {  // out of the trap: start afresh
+    reset_progress(s.progress);
+    s.commitment = CommitmentState{};
+  }
+  return d;
+}
+
+// Sec 9-10: every primitive rolled out and scored by the voices; commitment keeps the current
+// choice unless a new best is clearly better or the current one has become unsafe.
+Decision plan(const EpisodeSetup& setup, EpisodeState& s, Planner& planner, Vec2 goal,
+              Decision d) {
+  const PlanningContext ctx{s.belief, s.observation, goal, s.task.blocked_direction};
+  const Evaluation& e = planner.evaluate(ctx, s.model);
+  int safety_index = -1;
+  for (size_t m = 0; m < planner.voices().size(); ++m)
+    if (planner.voices()[m]->name() == "safety") safety_index = static_cast<int>(m);
+  const CommitmentDecision c = commit(s.commitment, e, setup.config.commitment, safety_index);
+  const Primitive& p = planner.primitives()[static_cast<size_t>(c.primitive)];
+  d.planned = true;
+  d.primitive = c.primitive;
+  d.policy = p.name;
+  d.commitment = c.reason;
+  d.command = p.command;
+  return d;
+}
+
+// The random baseline: a uniformly random primitive, held for commitment.steps steps like
+// the planner's choices.
+Decision plan_random(const EpisodeSetup& setup, EpisodeState& s, const Planner& planner,
+                     Decision d) {
+  CommitmentState& c = s.commitment;
+  if (c.current < 0 || c.remaining <= 0) {
+    c.current = static_cast<int>(s.decision_rng.next_u64() % planner.primitives().size());
+    c.remaining = setup.config.commitment.steps;
+  }
+  --c.remaining;
+  const Primitive& p = planner.primitives()[static_cast<size_t>(c.current)];
+  d.primitive = c.current;
+  d.policy = p.name;
+  d.command = p.command;
+  return d;
+}
+
+}  // namespace
+
+Decision decide(const EpisodeSetup& setup, EpisodeState& s, const World& world,
+                Planner& planner, const ExternalChoice* external, bool routines) {
+  Decision d;
+  d.phase = s.task.has_object ? Phase::kReturn : Phase::kSeek;
+  if (!s.grasp.active()) tick_grasp_cooldown(s.grasp);
+  const auto outside = [&] {
+    d.policy = external->policy;
+    d.command = external->command;
+    return d;
+  };
+  if (external && !routines) return outside();
+
+  const Vec2 goal = current_goal(setup, s, world);
+  if (grasp_triggers(setup, s, world, goal)) {
+    start_grasp(s.grasp);
+    s.escape = EscapeRoutine{};  // the object is in reach: no more need to escape
+    ++s.summary.grasp_attempts;
+  }
+  if (s.grasp.active()) return grasp(setup, s, world, goal);
+  if (s.post_pickup.active()) return post_pickup(setup, s);
+  if (!s.escape.active() && escape_triggered(s.progress, setup.config.escape,
+                                             s.observation.min_range,
+                                             s.task.blocked_direction != 0)) {
+    start_escape(s.escape);
+    ++s.summary.escapes;
+  }
+  if (s.escape.active()) return escape(setup, s);
+
+  if (external) return outside();
+  const ControllerConfig& c = setup.config.controller;
+  switch (controller_kind(c)) {
+    case ControllerKind::kActiveInference: return plan(setup, s, planner, goal, d);
+    case ControllerKind::kRandom: return plan_random(setup, s, planner, d);
+    case ControllerKind::kReactive:
+      d.policy = "reactive";
+      d.command = reactive_command(c, setup.config.sensing, setup.ray_fan, s.observation);
+      return d;
+  }
+  return d;
+}
+
+}  // namespace aif::stages

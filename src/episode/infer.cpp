@@ -1,0 +1,18 @@
+// Step 3 of sec 14: the belief takes in the observation. Pose is observed and velocity
+// low-pass filtered (sec 6.1), the scan updates occupancy and uncertainty (6.2-6.3), the
+// current cell is visited (6.4); the progress monitor of sec 11 sees the new goal distance.
+#include "stages.hpp"
+
+namespace aif::stages {
+
+void infer(const EpisodeSetup& setup, EpisodeState& s) {
+  const Config& cfg = setup.config;
+  update_state_belief(s.belief, s.plant, cfg.belief.velocity_keep);
+  integrate_scan(s.belief, cfg.map, s.plant.pose(), setup.ray_fan, s.observation.ranges,
+                 cfg.sensing.range);
+  update_visits(s.belief, cfg.map, {s.plant.x, s.plant.y});
+  update_progress(s.progress, cfg.escape, s.observation.goal_distance, s.observation.touch,
+                  s.task.blocked_direction != 0);
+}
+
+}  // namespace aif::stages
