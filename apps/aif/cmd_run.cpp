@@ -11,7 +11,7 @@
 #include "aif/error.hpp"
 #include "aif/model.hpp"
 #include "aif/outputs.hpp"
-#include "aif/run_log.hpp"
+#include "aif/recorded_episode.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 
@@ -36,28 +36,22 @@ int run(const RunOptions& o) {
   ensure_output_dir(o.out);
 
   const bool live = !o.quiet && ::isatty(STDERR_FILENO);
-  const auto t0 = std::chrono::steady_clock::now();
-  Episode episode(config, scene, o.common.seed);
-  if (config.calibration.enabled) episode.calibrate();
-
-  RunLog log(RunLog::Options{true, o.log_candidates, true});
-  auto last_print = t0;
-  while (!episode.done()) {
-    const StepRecord& r = episode.step();
-    log.record(r, episode.planner());
-    if (live) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_print > std::chrono::milliseconds(100) || episode.done()) {
-        last_print = now;
-        std::fprintf(stderr, "\r  %-11s step %5d  goal %5.2f m  %-22s", to_string(r.phase), r.step + 1,
-                     r.goal_distance, r.policy.c_str());
-      }
+  RecordedEpisode run(config, config_source(o.common), scene, scene_source(o.common),
+                      o.common.seed, RecordedEpisode::Options{true, o.log_candidates});
+  auto last_print = std::chrono::steady_clock::now();
+  run.run([&](const StepRecord& r) {
+    if (!live) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_print > std::chrono::milliseconds(100) || run.episode().done()) {
+      last_print = now;
+      std::fprintf(stderr, "\r  %-11s step %5d  goal %5.2f m  %-22s", to_string(r.phase),
+                   r.step + 1, r.goal_distance, r.policy.c_str());
     }
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  });
   if (live) std::fprintf(stderr, "\n");
-  log.write(o.out, episode, wall);
-  const EpisodeSummary s = episode.summary();
+  run.write(o.out);
+  const double wall = run.wall_time();
+  const EpisodeSummary s = run.episode().summary();
 
   if (!o.quiet) {
     std::printf("%s after %d steps (%.1f s simulated, %.2f s wall, %.0f steps/s)\n",

@@ -28,14 +28,22 @@ Config resolve_config(const CommonOptions& o) {
   Config c;
   if (!o.config_path.empty()) load_config_file(o.config_path, c);
   for (const std::string& a : o.overrides) apply_config_override(a, c);
-  validate_config(c, o.config_path.empty() ? "config" : o.config_path);
+  validate_config(c, config_source(o));
   return c;
+}
+
+std::string config_source(const CommonOptions& o) {
+  return o.config_path.empty() ? "config" : o.config_path;
+}
+
+std::string scene_source(const CommonOptions& o) {
+  return o.scene_path.empty() ? "default scene" : o.scene_path;
 }
 
 Scene resolve_scene(const CommonOptions& o, const Config& config) {
   if (o.scene_path.empty()) {
     Scene s = default_scene();
-    validate_scene(s, config, "default scene");
+    validate_scene(s, config, scene_source(o));
     return s;
   }
   Scene s = load_scene_file(o.scene_path);

@@ -31,4 +31,8 @@ Config resolve_config(const CommonOptions& o);
 // default_scene() or --scene file, validated against the config. Throws InputError.
 Scene resolve_scene(const CommonOptions& o, const Config& config);
 
+// How messages name the config and the scene: the file, or "config" / "default scene".
+std::string config_source(const CommonOptions& o);
+std::string scene_source(const CommonOptions& o);
+
 }  // namespace aif::cli

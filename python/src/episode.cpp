@@ -1,10 +1,8 @@
-// aif.Episode: one collect-and-return episode driven from Python. The loop, the logs and the
-// summary are the library's (Episode, outputs.hpp); this file only mirrors what `aif run`
-// (apps/aif/cmd_run.cpp) does around them, so the same config and seed give the same
-// summary.json from either side.
+// aif.Episode: one collect-and-return episode driven from Python. The loop, the checks, the logs
+// and the outputs are the library's RecordedEpisode, the same as `aif run`'s, so the same config
+// and seed give the same files from either side.
 #include <pybind11/stl.h>
 
-#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -15,7 +13,7 @@
 #include "aif/episode.hpp"
 #include "aif/error.hpp"
 #include "aif/outputs.hpp"
-#include "aif/run_log.hpp"
+#include "aif/recorded_episode.hpp"
 #include "aif/scene_io.hpp"
 #include "bindings.hpp"
 
@@ -23,82 +21,37 @@ namespace aif::py_bindings {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
+// An aif.Episode: the library's RecordedEpisode (what `aif run` is), plus what only Python asks.
 class EpisodeHandle {
  public:
   EpisodeHandle(const ConfigHandle* config, const SceneHandle* scene, uint64_t seed,
                 bool log_steps, bool log_candidates)
-      // The figures are drawn from the recorded path, so they come with the step log.
-      : log_(RunLog::Options{log_steps, log_candidates, log_steps}) {
-    // As resolve_config / resolve_scene: cross-entry checks, then the scene against the robot.
-    const ConfigHandle c = config ? *config : ConfigHandle{};
-    validate_config(c.config, c.source);
-    const SceneHandle s = scene ? *scene : SceneHandle{};
-    validate_scene(s.scene, c.config, s.source);
-    t0_ = Clock::now();
-    episode_ = std::make_unique<Episode>(c.config, s.scene, seed);
-  }
+      : EpisodeHandle(config ? *config : ConfigHandle{}, scene ? *scene : SceneHandle{}, seed,
+                      RecordedEpisode::Options{log_steps, log_candidates}) {}
+  EpisodeHandle(const ConfigHandle& c, const SceneHandle& s, uint64_t seed,
+                RecordedEpisode::Options options)
+      : run_(c.config, c.source, s.scene, s.source, seed, options) {}
 
-  Episode& episode() { return *episode_; }
-  const Episode& episode() const { return *episode_; }
+  Episode& episode() { return run_.episode(); }
+  const Episode& episode() const { return run_.episode(); }
+  RecordedEpisode& recorded() { return run_; }
+  const RecordedEpisode& recorded() const { return run_; }
 
-  const StepRecord& after_step(const StepRecord& r) {
-    if (logging()) log_.record(r, episode_->planner());
-    note_end();
-    return r;
-  }
-
-  // Fixes the wall time once the episode is done.
-  void note_end() {
-    if (episode_->done() && !wall_) wall_ = seconds_since_start();
-  }
-
-  void run() {
-    if (episode_->config().calibration.enabled) episode_->calibrate();
-    if (!logging()) {
-      episode_->run();
-    } else {
-      while (!episode_->done()) log_.record(episode_->step(), episode_->planner());
-    }
-    if (!wall_) wall_ = seconds_since_start();
-  }
-
-  // Wall time from construction to the end of the episode (or to now while it runs), like the
-  // `wall_time_s` of `aif run`.
-  double wall_time() const { return wall_ ? *wall_ : seconds_since_start(); }
-
-  std::string reason() const { return episode_->reason(); }
-
-  // What `aif run --out DIR` writes (the same RunLog): steps.csv and the figures when logging
-  // steps, candidates.csv when logging candidates, the maps and summary.json always.
-  void write_outputs(const std::string& dir) const {
-    ensure_output_dir(dir, "write_outputs");
-    log_.write(dir, *episode_, wall_time());
-  }
+  std::string reason() const { return run_.episode().reason(); }
 
   // The ranges the rays read from the current pose (a fresh Bullet ray test that leaves the
   // belief alone: what the next step will sense first).
   py::array current_rays() const {
-    const std::vector<double>& angles = episode_->ray_angles();
+    const Episode& e = run_.episode();
+    const std::vector<double>& angles = e.ray_angles();
     py::array_t<double> out(static_cast<py::ssize_t>(angles.size()));
-    episode_->world().cast_rays(episode_->plant_state().pose(), angles,
-                                episode_->config().sensing.range,
-                                std::span<double>(out.mutable_data(), angles.size()));
+    e.world().cast_rays(e.plant_state().pose(), angles, e.config().sensing.range,
+                        std::span<double>(out.mutable_data(), angles.size()));
     return out;
   }
 
  private:
-  double seconds_since_start() const {
-    return std::chrono::duration<double>(Clock::now() - t0_).count();
-  }
-
-  bool logging() const { return log_.options().steps || log_.options().candidates; }
-
-  std::unique_ptr<Episode> episode_;
-  RunLog log_;
-  Clock::time_point t0_;
-  std::optional<double> wall_;
+  RecordedEpisode run_;
 };
 
 const Episode& ep(const py::object& self) { return self.cast<const EpisodeHandle&>().episode(); }
@@ -117,12 +70,7 @@ template <class F>
 decltype(auto) stepping(const py::object& self, const char* what, F&& f) {
   auto& h = self.cast<EpisodeHandle&>();
   const Stepping guard(h.episode().planner(), self, what);
-  try {
-    return f(h);
-  } catch (...) {
-    h.note_end();  // a step that raised ended the episode (Episode::step): stop its clock
-    throw;
-  }
+  return f(h);
 }
 
 py::array grid_view(const py::object& self, std::vector<double> Belief::*map) {
@@ -167,7 +115,7 @@ driven by one thread at a time: see run.)doc")
       .def("step",
            [](py::object self) -> const StepRecord& {
              return stepping(self, "Episode.step", [](EpisodeHandle& h) -> const StepRecord& {
-               return h.after_step(h.episode().step());
+               return h.recorded().step();
              });
            },
            py::return_value_policy::copy, R"doc(
@@ -179,7 +127,7 @@ nothing, so the half-done step is never applied twice.)doc")
           "step_with",
           [](py::object self, double v, double omega, bool routines) -> const StepRecord& {
             return stepping(self, "Episode.step_with", [&](EpisodeHandle& h) -> const StepRecord& {
-              return h.after_step(h.episode().step_with(Command{v, omega}, routines));
+              return h.recorded().step_with(Command{v, omega}, routines);
             });
           },
           py::arg("v"), py::arg("omega"), py::arg("routines") = true, py::return_value_policy::copy,
@@ -189,7 +137,7 @@ nothing, so the half-done step is never applied twice.)doc")
           "step_primitive",
           [](py::object self, const std::string& name, bool routines) -> const StepRecord& {
             return stepping(self, "Episode.step_primitive", [&](EpisodeHandle& h) -> const StepRecord& {
-              return h.after_step(h.episode().step_primitive(name, routines));
+              return h.recorded().step_primitive(name, routines);
             });
           },
           py::arg("name"), py::arg("routines") = true, py::return_value_policy::copy,
@@ -199,7 +147,7 @@ nothing, so the half-done step is never applied twice.)doc")
                // Other threads may run Python (other episodes) meanwhile; Python voices take
                // the GIL back when called. The guard is released after the GIL is retaken.
                py::gil_scoped_release nogil;
-               h.run();
+               h.recorded().run();
              });
            }, R"doc(
 Calibrates (if calibration.enabled) and steps until done. Releases the GIL while it runs, so
@@ -208,11 +156,11 @@ step*/run/calibrate, planner.add_voice, or (from another thread) summary(), reas
 RuntimeError. Views read from another thread meanwhile see values mid-update.)doc")
       .def("summary", [](py::object self) {
              const EpisodeHandle& h = reading(self, "Episode.summary");
-             return json_to_python(summary_to_json(h.episode().summary(), h.wall_time()));
+             return json_to_python(summary_to_json(h.episode().summary(), h.recorded().wall_time()));
            }, "The dict of summary.json (wall_time_s from construction to the end).")
       .def("write_outputs",
            [](py::object self, const std::string& dir) {
-             reading(self, "Episode.write_outputs").write_outputs(dir);
+             reading(self, "Episode.write_outputs").recorded().write(dir, "write_outputs");
            },
            py::arg("out"),
            "Writes what `aif run --out` writes (steps.csv / candidates.csv only when logged).")

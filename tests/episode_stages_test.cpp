@@ -1,0 +1,124 @@
+// The stages of the step (src/episode/stages.hpp) one at a time, on a copy of a fresh
+// episode's setup and state: what each changes, with values worked out by hand.
+#include <gtest/gtest.h>
+
+#include "aif/episode.hpp"
+#include "episode/stages.hpp"
+
+namespace aif {
+namespace {
+
+struct Fixture {
+  Config config;
+  Episode episode{config, default_scene(), 1};
+  EpisodeSetup setup = episode.setup();
+  EpisodeState state = episode.state();
+  World world{setup.scene, setup.config, setup.start.object};
+};
+
+TEST(EpisodeStages, CaptureSwitchesTheGoalToHome) {
+  Fixture f;
+  f.state.commitment = CommitmentState{3, 2};
+  update_progress(f.state.progress, f.setup.config.escape, 2.0, false);
+  ASSERT_TRUE(f.state.progress.has_last);
+  stages::switch_goal(f.state, GraspEvent::kCaptured, 7);
+  EXPECT_TRUE(f.state.task.has_object);
+  EXPECT_EQ(f.state.summary.pickup_step, 7);
+  EXPECT_EQ(f.state.commitment.current, -1);
+  EXPECT_FALSE(f.state.progress.has_last);
+  EXPECT_FALSE(f.state.post_pickup.active());
+  // The task wrapper's goal is home now (sec 13).
+  const Vec2 g = stages::current_goal(f.setup, f.state, f.world);
+  EXPECT_EQ(g.x, f.setup.start.home.x);
+  EXPECT_EQ(g.y, f.setup.start.home.y);
+}
+
+TEST(EpisodeStages, FinishedGraspStartsPostPickupOnlyWithTheObject) {
+  Fixture f;
+  stages::switch_goal(f.state, GraspEvent::kFinished, 3);
+  EXPECT_FALSE(f.state.post_pickup.active());  // a miss: back to seeking
+  f.state.task.has_object = true;
+  stages::switch_goal(f.state, GraspEvent::kFinished, 4);
+  EXPECT_TRUE(f.state.post_pickup.active());
+  EXPECT_EQ(f.state.summary.pickup_step, -1);  // set by the capture only
+}
+
+TEST(EpisodeStages, DoneAtHomeWithTheObjectOrAtTheStepCap) {
+  Fixture f;
+  // At home (the start position) without the object: not done.
+  f.state.task.step = 10;
+  stages::check_done(f.setup, f.state, f.world, 9);
+  EXPECT_FALSE(f.state.task.done);
+  // With it, 0.39 m from home (radius 0.40): success, this step's row is home_step.
+  f.state.task.has_object = true;
+  f.state.plant.x = f.setup.start.home.x + 0.39;
+  f.state.plant.y = f.setup.start.home.y;
+  stages::check_done(f.setup, f.state, f.world, 9);
+  EXPECT_TRUE(f.state.task.done);
+  EXPECT_TRUE(f.state.summary.success);
+  EXPECT_EQ(f.state.summary.reason, "success");
+  EXPECT_EQ(f.state.summary.home_step, 9);
+
+  Fixture g;
+  g.state.task.step = g.setup.config.task.max_steps;
+  stages::check_done(g.setup, g.state, g.world, g.state.task.step - 1);
+  EXPECT_TRUE(g.state.task.done);
+  EXPECT_FALSE(g.state.summary.success);
+  EXPECT_EQ(g.state.summary.reason, "step_cap");
+}
+
+TEST(EpisodeStages, PlantChangeFaultScalesThePlantAtItsStep) {
+  Fixture f;
+  f.setup.config.faults.plant_change_step = 5;
+  f.setup.config.faults.plant_change_a_v = 0.5;
+  f.setup.config.faults.plant_change_b_v = 0.25;
+  f.state.task.step = 4;
+  stages::inject_faults(f.setup, f.state, f.world);
+  EXPECT_TRUE(f.state.summary.faults.empty());
+  f.state.task.step = 5;
+  stages::inject_faults(f.setup, f.state, f.world);
+  ASSERT_EQ(f.state.summary.faults.size(), 1u);
+  EXPECT_EQ(f.state.summary.faults[0].kind, FaultKind::kPlantChange);
+  EXPECT_STREQ(to_string(f.state.summary.faults[0].kind), "plant_change");
+  EXPECT_DOUBLE_EQ(f.state.plant_params.a_v, 0.86 * 0.5);
+  EXPECT_DOUBLE_EQ(f.state.plant_params.b_v, 1.10 * 0.25);
+  EXPECT_DOUBLE_EQ(f.state.summary.plant_final.a_v, 0.43);
+}
+
+TEST(EpisodeStages, BlockedStepStaysPutAndDampsTheVelocities) {
+  Fixture f;
+  // Face a wall 0.05 m away: drive into it.
+  f.state.plant = PlanarState{0.26, 3.0, kPi, 1.0, 0.4};
+  f.world.set_robot(f.state.plant.pose(), 0.0, f.state.grasp.finger_gap);
+  const stages::Transition t = stages::act(f.setup, f.state, f.world, Command{1.0, 0.0},
+                                           GraspEvent::kNone);
+  EXPECT_TRUE(t.blocked);
+  EXPECT_EQ(f.state.plant.x, 0.26);  // eqs (7)-(8)
+  // eq (2): v = 0.86 * 1.0 + 1.10 * 1.0 * drag(0) = 1.96; eq (9): -0.25 * 1.96.
+  EXPECT_DOUBLE_EQ(f.state.plant.v, -0.25 * 1.96);
+  // eq (3): omega = 0.82 * 0.4 = 0.328; eq (10): 0.75 * 0.328.
+  EXPECT_DOUBLE_EQ(f.state.plant.omega, 0.75 * 0.328);
+  EXPECT_EQ(f.state.task.blocked_direction, 1);
+  EXPECT_EQ(f.state.summary.blocked_steps, 1);
+  EXPECT_EQ(f.state.task.step, 1);
+}
+
+TEST(EpisodeStages, RecordShowsPhaseAndCommitmentAsEnums) {
+  Config config;
+  Episode e(config, default_scene(), 2);
+  const StepRecord& r = e.step();
+  EXPECT_EQ(r.phase, Phase::kSeek);
+  EXPECT_TRUE(r.planned);
+  EXPECT_EQ(r.commitment, CommitmentReason::kNew);
+  EXPECT_STREQ(to_string(r.commitment), "new");
+  EXPECT_EQ(r.voice_terms.size(), e.planner().voices().size());
+  const StepRecord& r2 = e.step_with(Command{0.1, 0.0});
+  EXPECT_FALSE(r2.planned);
+  EXPECT_EQ(r2.commitment, CommitmentReason::kNone);
+  EXPECT_STREQ(to_string(r2.commitment), "");
+  EXPECT_EQ(r2.policy, "external");
+  EXPECT_TRUE(r2.voice_terms.empty());
+}
+
+}  // namespace
+}  // namespace aif
