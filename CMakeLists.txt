@@ -20,22 +20,49 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-file(GLOB_RECURSE AIF_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-list(FILTER AIF_LIB_SOURCES EXCLUDE REGEX "/src/render/")  # its own target, below
-add_library(aiflib STATIC ${AIF_LIB_SOURCES})
-set_target_properties(aiflib PROPERTIES OUTPUT_NAME aif POSITION_INDEPENDENT_CODE ON)
-target_include_directories(aiflib PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_include_directories(aiflib SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
-target_link_libraries(aiflib PUBLIC ${BULLET_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
-target_compile_options(aiflib PRIVATE -Wall -Wextra -Wpedantic)
+# The library in layers, each linking only what it needs (docs/architecture.md):
+#   aif_core  world (Bullet), agent, planner, voices, routines, controllers, episode: Bullet only;
+#   aif_io    config and scene YAML, logs, maps, figures, RecordedEpisode: + yaml-cpp, JSON, cairo;
+#   aif_eval  evaluation runner, summaries, reports, plots: + threads and file locking;
+#   aifrender (below) the OpenGL renderer, viewer panel and video.
+# `aiflib` is all three, for the tools and tests that use everything.
+set(AIF_CORE_DIRS world agent planner voices routines controllers episode)
+set(AIF_CORE_SOURCES)
+foreach(dir ${AIF_CORE_DIRS})
+  file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${dir}/*.cpp)
+  list(APPEND AIF_CORE_SOURCES ${dir_sources})
+endforeach()
+file(GLOB AIF_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
+file(GLOB AIF_EVAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/eval/*.cpp)
 
-# Figures (topdown.png/svg of `aif run`) are drawn with cairo (libcairo2-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-target_link_libraries(aiflib PRIVATE PkgConfig::CAIRO)
-# `aif eval` runs episodes on worker threads (src/eval/runner.cpp); its plots use cairo too.
 find_package(Threads REQUIRED)
-target_link_libraries(aiflib PUBLIC Threads::Threads)
+
+add_library(aif_core STATIC ${AIF_CORE_SOURCES})
+target_include_directories(aif_core PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR}/src)
+# Bullet stays behind World's pimpl: its headers are not part of the public interface.
+target_include_directories(aif_core SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(aif_core PRIVATE ${BULLET_LIBRARIES})
+
+add_library(aif_io STATIC ${AIF_IO_SOURCES})
+target_include_directories(aif_io PRIVATE ${CMAKE_SOURCE_DIR}/src)
+# outputs.hpp hands out nlohmann::json; yaml-cpp and cairo stay inside.
+target_link_libraries(aif_io PUBLIC aif_core nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp PkgConfig::CAIRO)
+
+add_library(aif_eval STATIC ${AIF_EVAL_SOURCES})
+target_include_directories(aif_eval PRIVATE ${CMAKE_SOURCE_DIR}/src)
+# `aif eval` runs episodes on worker threads and locks its run folder; its plots use cairo.
+target_link_libraries(aif_eval PUBLIC aif_io Threads::Threads PRIVATE PkgConfig::CAIRO)
+
+foreach(layer aif_core aif_io aif_eval)
+  set_target_properties(${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${layer} PRIVATE -Wall -Wextra -Wpedantic)
+endforeach()
+
+add_library(aiflib INTERFACE)
+target_link_libraries(aiflib INTERFACE aif_core aif_io aif_eval)
 
 if(AIF_BUILD_RENDER)
 # The renderer of `aif view` and `aif render`: OpenGL 3.3 core through GLVND (libopengl-dev),
@@ -45,12 +72,11 @@ set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(glfw3 3.3 REQUIRED)
 find_package(PNG REQUIRED)
-find_package(Threads REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 file(GLOB AIF_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/*.cpp)
 add_library(aifrender STATIC ${AIF_RENDER_SOURCES})
 target_include_directories(aifrender PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(aifrender PUBLIC aiflib OpenGL::OpenGL OpenGL::EGL PkgConfig::IMGUI PNG::PNG
+target_link_libraries(aifrender PUBLIC aif_io OpenGL::OpenGL OpenGL::EGL PkgConfig::IMGUI PNG::PNG
                       Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(aifrender PRIVATE -Wall -Wextra)
 endif()
@@ -61,7 +87,7 @@ if(NOT AIF_BUILD_RENDER)
        ${CMAKE_SOURCE_DIR}/apps/aif/cmd_render.cpp)
 endif()
 add_executable(aif ${AIF_APP_SOURCES})
-target_link_libraries(aif PRIVATE aiflib CLI11::CLI11)
+target_link_libraries(aif PRIVATE aif_eval CLI11::CLI11)
 if(AIF_BUILD_RENDER)
   target_link_libraries(aif PRIVATE aifrender glfw)
   target_compile_definitions(aif PRIVATE AIF_WITH_RENDER=1)

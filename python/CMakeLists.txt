@@ -17,7 +17,7 @@ message(STATUS "aif: Python module for ${Python_EXECUTABLE} (${Python_VERSION})"
 
 file(GLOB AIF_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(aif_python MODULE ${AIF_PY_SOURCES})
-target_link_libraries(aif_python PRIVATE aiflib)
+target_link_libraries(aif_python PRIVATE aif_io)
 target_compile_options(aif_python PRIVATE -Wall -Wextra)
 set(AIF_PY_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/aif)
 set_target_properties(aif_python PROPERTIES

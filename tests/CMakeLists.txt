@@ -28,3 +28,8 @@ gtest_discover_tests(aif_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
 # equal the unsharded run (skipped, exit 77, where Slurm or munge cannot start).
 add_test(NAME slurm_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:aif>)
 set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The layers the build enforces: an episode linked against aif_core alone (no io, eval, render).
+add_executable(aif_core_only ${CMAKE_CURRENT_SOURCE_DIR}/layers/core_episode.cpp)
+target_link_libraries(aif_core_only PRIVATE aif_core)
+add_test(NAME Layers.CoreRunsAnEpisodeAlone COMMAND aif_core_only)
