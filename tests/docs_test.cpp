@@ -1,4 +1,4 @@
-// README.md's config reference is exactly what `aif config` prints for the defaults.
+// docs/config.md's config reference is exactly what `aif config` prints for the defaults.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -10,9 +10,9 @@
 namespace aif {
 namespace {
 
-TEST(Docs, ReadmeConfigReferenceIsCurrent) {
-  std::ifstream f(std::string(AIF_SOURCE_DIR) + "/README.md");
-  ASSERT_TRUE(f) << "README.md not found";
+TEST(Docs, ConfigReferenceIsCurrent) {
+  std::ifstream f(std::string(AIF_SOURCE_DIR) + "/docs/config.md");
+  ASSERT_TRUE(f) << "docs/config.md not found";
   std::stringstream ss;
   ss << f.rdbuf();
   const std::string readme = ss.str();
@@ -30,7 +30,7 @@ TEST(Docs, ReadmeConfigReferenceIsCurrent) {
     std::string la, lb;
     int line = 0;
     while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
-    ADD_FAILURE() << "README.md config reference is stale at line " << line + 1 << ":\n  README: "
+    ADD_FAILURE() << "docs/config.md config reference is stale at line " << line + 1 << ":\n  docs: "
                   << la << "\n  aif config: " << lb << "\nrun scripts/update-readme.sh";
   }
 }
