@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The evaluation benchmarks of README "Evaluation": throughput (1,000 random rooms, --jobs 2),
-# quality on 500 random rooms of default difficulty and on 100 seeds of the default room for the
-# paper's agent, the baselines and every single-voice ablation, and a clutter sweep for the
-# plots. Writes out/bench/ (one run folder per variant) and out/bench/report*/ (aif report).
+# The evaluation benchmarks of docs/evaluation.md, "Results (measured)": throughput (1,000 random
+# rooms, --jobs 2), quality on 500 random rooms of default difficulty and on 100 seeds of the
+# default room for the paper's agent, the baselines and every single-voice ablation, and a clutter
+# sweep for the plots. Writes out/bench/ (one run folder per variant) and out/bench/report*/
+# (aif report).
 #
 #   scripts/eval-benchmarks.sh            # needs build/aif (scripts/build.sh)
 set -euo pipefail
