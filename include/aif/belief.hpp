@@ -45,7 +45,21 @@ struct Belief {
   std::vector<int> visited_cells;
   std::vector<uint8_t> visited_flag;
   bool has_velocity = false;       // the filter starts from the first measurement
+
+  // The change journal, for consumers that keep something derived from the map up to date
+  // (the navigator's distance field): with journal_enabled, every cell whose CellClass changes
+  // is appended to class_changes (possibly more than once); the consumer empties it.
+  bool journal_enabled = false;
+  std::vector<int> class_changes;
 };
+
+// What a cell is to a planner: never observed (uncertainty still 1, the prior), believed
+// occupied (L > 0, P > 0.5), or observed and believed free.
+enum class CellClass : uint8_t { kUnknown, kFree, kOccupied };
+inline CellClass cell_class(const Belief& b, size_t k) {
+  if (b.uncertainty[k] >= 1.0) return CellClass::kUnknown;
+  return b.logodds_steps[k] > 0 ? CellClass::kOccupied : CellClass::kFree;
+}
 
 Belief make_belief(const GridGeometry& grid, const MapConfig& map = MapConfig{});
 

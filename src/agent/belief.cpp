@@ -80,6 +80,7 @@ namespace {
 // case near the robot, change nothing but their uncertainty.
 inline void add_evidence(Belief& b, const MapConfig& cfg, int k, int32_t delta) {
   const auto i = static_cast<size_t>(k);
+  const CellClass before = b.journal_enabled ? cell_class(b, i) : CellClass::kUnknown;
   int32_t& q = b.logodds_steps[i];
   const int32_t updated = std::clamp(q + delta, b.lattice.min, b.lattice.max);
   if (updated != q) {
@@ -89,6 +90,7 @@ inline void add_evidence(Belief& b, const MapConfig& cfg, int k, int32_t delta) 
   }
   double& u = b.uncertainty[i];
   if (u > 0.0) u = std::max(0.0, u - cfg.uncertainty_decrement);
+  if (b.journal_enabled && cell_class(b, i) != before) b.class_changes.push_back(k);
 }
 }  // namespace
 

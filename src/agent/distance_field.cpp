@@ -1,0 +1,296 @@
+#include "aif/distance_field.hpp"
+
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <utility>
+
+namespace aif {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams& params)
+    : grid_(grid), params_(params) {
+  const double cw = grid.cell_w(), ch = grid.cell_h();
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di)
+      if (di != 0 || dj != 0) neighbours_.push_back({di, dj, std::hypot(std::abs(di) * cw, std::abs(dj) * ch)});
+  // Offsets whose centres lie within the inflation radius of a cell's centre.
+  const int ri = static_cast<int>(std::ceil(params.inflation / cw));
+  const int rj = static_cast<int>(std::ceil(params.inflation / ch));
+  for (int dj = -rj; dj <= rj; ++dj)
+    for (int di = -ri; di <= ri; ++di)
+      if (std::hypot(di * cw, dj * ch) <= params.inflation) stencil_.emplace_back(di, dj);
+  const auto n = static_cast<size_t>(grid.size());
+  edge_blocked_.assign(n, 0);
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < grid.nx; ++i) {
+      const double x = grid.center_x(i), y = grid.center_y(j), r = params.inflation;
+      edge_blocked_[static_cast<size_t>(grid.index(i, j))] =
+          x < r || y < r || x > grid.width - r || y > grid.height - r;
+    }
+  near_occupied_.assign(n, 0);
+  class_.assign(n, CellClass::kUnknown);
+  cost_.assign(n, kInf);
+  d_.assign(n, kInf);
+  parent_.assign(n, -1);
+  mark_.assign(n, 0);
+}
+
+double DistanceField::cell_cost(const Belief&, int k) const {
+  const auto i = static_cast<size_t>(k);
+  if (edge_blocked_[i] || near_occupied_[i] > 0) return kInf;
+  return class_[i] == CellClass::kUnknown ? params_.unknown_cost : 1.0;
+}
+
+bool DistanceField::passable(int k) const { return cost_[static_cast<size_t>(k)] < kInf; }
+
+double DistanceField::edge(int u, int v, int n) const {
+  if (!passable(u) || !passable(v)) return kInf;
+  const Neighbour& nb = neighbours_[static_cast<size_t>(n)];
+  if (nb.di != 0 && nb.dj != 0) {
+    // A diagonal step passes the corner of the two cells beside it: both must be passable.
+    const int iu = u % grid_.nx, ju = u / grid_.nx;
+    if (!passable(grid_.index(iu + nb.di, ju)) || !passable(grid_.index(iu, ju + nb.dj)))
+      return kInf;
+  }
+  // Symmetric in u and v, so relaxing either way gives the same number.
+  return nb.length * 0.5 * (cost_[static_cast<size_t>(u)] + cost_[static_cast<size_t>(v)]);
+}
+
+double DistanceField::source_value(int k) const {
+  if (!passable(k)) return kInf;
+  const double dx = grid_.center_x(k % grid_.nx) - goal_.x;
+  const double dy = grid_.center_y(k / grid_.nx) - goal_.y;
+  const double r = std::sqrt(dx * dx + dy * dy);
+  return r <= params_.goal_reach ? r : kInf;
+}
+
+double DistanceField::best_from_neighbours(int v, int& parent) const {
+  double best = source_value(v);
+  parent = best < kInf ? -2 : -1;
+  const int iv = v % grid_.nx, jv = v / grid_.nx;
+  for (size_t n = 0; n < neighbours_.size(); ++n) {
+    const int iu = iv + neighbours_[n].di, ju = jv + neighbours_[n].dj;
+    if (!grid_.inside(iu, ju)) continue;
+    const int u = grid_.index(iu, ju);
+    const double du = d_[static_cast<size_t>(u)];
+    if (!(du < kInf)) continue;
+    // edge() is symmetric: the same weight propagate() gives the step u -> v.
+    const double w = edge(v, u, static_cast<int>(n));
+    if (!(w < kInf)) continue;
+    const double cand = du + w;
+    if (cand < best) {
+      best = cand;
+      parent = u;
+    }
+  }
+  return best;
+}
+
+void DistanceField::propagate(std::vector<int> seeds) {
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  for (int k : seeds) open.emplace(d_[static_cast<size_t>(k)], k);
+  while (!open.empty()) {
+    const auto [dk, k] = open.top();
+    open.pop();
+    if (dk != d_[static_cast<size_t>(k)]) continue;  // superseded by a lower value
+    ++last_touched_;
+    const int ik = k % grid_.nx, jk = k / grid_.nx;
+    for (size_t n = 0; n < neighbours_.size(); ++n) {
+      const int iv = ik + neighbours_[n].di, jv = jk + neighbours_[n].dj;
+      if (!grid_.inside(iv, jv)) continue;
+      const int v = grid_.index(iv, jv);
+      const double w = edge(k, v, static_cast<int>(n));
+      if (!(w < kInf)) continue;
+      const double nd = dk + w;
+      if (nd < d_[static_cast<size_t>(v)]) {
+        d_[static_cast<size_t>(v)] = nd;
+        parent_[static_cast<size_t>(v)] = k;
+        open.emplace(nd, v);
+      }
+    }
+  }
+}
+
+void DistanceField::set_goal(Vec2 goal) { goal_ = goal; }
+
+void DistanceField::recompute(const Belief& b) {
+  const auto n = static_cast<size_t>(grid_.size());
+  for (size_t k = 0; k < n; ++k) class_[k] = cell_class(b, k);
+  std::fill(near_occupied_.begin(), near_occupied_.end(), 0);
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i) {
+      if (class_[static_cast<size_t>(grid_.index(i, j))] != CellClass::kOccupied) continue;
+      for (const auto& [di, dj] : stencil_)
+        if (grid_.inside(i + di, j + dj)) ++near_occupied_[static_cast<size_t>(grid_.index(i + di, j + dj))];
+    }
+  for (size_t k = 0; k < n; ++k) cost_[k] = cell_cost(b, static_cast<int>(k));
+  std::fill(d_.begin(), d_.end(), kInf);
+  std::fill(parent_.begin(), parent_.end(), -1);
+  std::vector<int> seeds;
+  for (int k = 0; k < grid_.size(); ++k) {
+    const double s = source_value(k);
+    if (s < kInf) {
+      d_[static_cast<size_t>(k)] = s;
+      parent_[static_cast<size_t>(k)] = -2;
+      seeds.push_back(k);
+    }
+  }
+  sources_ = static_cast<int>(seeds.size());
+  last_touched_ = 0;
+  ++full_count_;
+  propagate(std::move(seeds));
+}
+
+void DistanceField::refresh_costs(const Belief& b, std::vector<int>& raised,
+                                  std::vector<int>& lowered) {
+  // Cells whose class changed move the occupied counts of their stencil; every cell those
+  // touch may change its cost. Collect them once each (mark_), then price them.
+  std::vector<int> touched;
+  auto touch = [&](int k) {
+    if (!mark_[static_cast<size_t>(k)]) {
+      mark_[static_cast<size_t>(k)] = 1;
+      touched.push_back(k);
+    }
+  };
+  for (int x : b.class_changes) {
+    const auto xi = static_cast<size_t>(x);
+    const CellClass now = cell_class(b, xi), before = class_[xi];
+    if (now == before) continue;
+    class_[xi] = now;
+    touch(x);
+    const int delta = (now == CellClass::kOccupied) - (before == CellClass::kOccupied);
+    if (delta == 0) continue;
+    const int i = x % grid_.nx, j = x / grid_.nx;
+    for (const auto& [di, dj] : stencil_) {
+      if (!grid_.inside(i + di, j + dj)) continue;
+      const int k = grid_.index(i + di, j + dj);
+      near_occupied_[static_cast<size_t>(k)] += delta;
+      touch(k);
+    }
+  }
+  for (int k : touched) {
+    mark_[static_cast<size_t>(k)] = 0;
+    const double now = cell_cost(b, k), before = cost_[static_cast<size_t>(k)];
+    if (now > before) raised.push_back(k);
+    if (now < before) lowered.push_back(k);
+    cost_[static_cast<size_t>(k)] = now;
+  }
+}
+
+void DistanceField::update(Belief& b, Vec2 goal, double goal_move) {
+  if (!initialised_ || aif::distance(goal, goal_) >= goal_move) {
+    initialised_ = true;
+    set_goal(goal);
+    b.class_changes.clear();
+    recompute(b);
+    return;
+  }
+  last_touched_ = 0;
+  std::vector<int> raised, lowered;
+  refresh_costs(b, raised, lowered);
+  b.class_changes.clear();
+  if (raised.empty() && lowered.empty()) return;
+
+  // A raised cell changes its own edges and the diagonals past its corners: every cell whose
+  // path to the goal starts through one of them (the subtree below it in the shortest-path
+  // tree) is invalidated.
+  std::vector<int> invalid, stack;
+  auto mark = [&](int k) {
+    if (!mark_[static_cast<size_t>(k)]) {
+      mark_[static_cast<size_t>(k)] = 1;
+      stack.push_back(k);
+    }
+  };
+  auto around = [&](int x, auto&& f) {
+    const int i = x % grid_.nx, j = x / grid_.nx;
+    f(x);
+    for (const Neighbour& nb : neighbours_)
+      if (grid_.inside(i + nb.di, j + nb.dj)) f(grid_.index(i + nb.di, j + nb.dj));
+  };
+  for (int x : raised) around(x, mark);
+  while (!stack.empty()) {
+    const int v = stack.back();
+    stack.pop_back();
+    invalid.push_back(v);
+    around(v, [&](int u) {
+      if (parent_[static_cast<size_t>(u)] == v) mark(u);
+    });
+  }
+  for (int v : invalid) {
+    d_[static_cast<size_t>(v)] = kInf;
+    parent_[static_cast<size_t>(v)] = -1;
+  }
+  // Refill from the boundary: each invalidated cell, and each lowered cell and its neighbours,
+  // takes the best its neighbours (or the goal) now offer.
+  std::vector<int> seeds;
+  auto reseed = [&](int v) {
+    int p = -1;
+    const double best = best_from_neighbours(v, p);
+    if (best < d_[static_cast<size_t>(v)]) {
+      d_[static_cast<size_t>(v)] = best;
+      parent_[static_cast<size_t>(v)] = p;
+      seeds.push_back(v);
+    }
+  };
+  for (int v : invalid) reseed(v);
+  for (int x : lowered) around(x, reseed);
+  for (int v : invalid) mark_[static_cast<size_t>(v)] = 0;
+  last_touched_ += static_cast<int>(invalid.size());
+  propagate(std::move(seeds));
+  sources_ = 0;
+  for (int k = 0; k < grid_.size(); ++k) sources_ += parent_[static_cast<size_t>(k)] == -2;
+}
+
+double DistanceField::distance(Vec2 p) const {
+  const int i = grid_.col(p.x), j = grid_.row(p.y);
+  double best = kInf;
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di) {
+      if (!grid_.inside(i + di, j + dj)) continue;
+      const double dn = d_[static_cast<size_t>(grid_.index(i + di, j + dj))];
+      if (!(dn < kInf)) continue;
+      const double cand =
+          dn + std::hypot(p.x - grid_.center_x(i + di), p.y - grid_.center_y(j + dj));
+      if (cand < best) best = cand;
+    }
+  return best;
+}
+
+Vec2 DistanceField::descent(Vec2 p, int lookahead) const {
+  auto toward = [&](Vec2 target) {
+    const double dx = target.x - p.x, dy = target.y - p.y, r = std::hypot(dx, dy);
+    return r > 1e-9 ? Vec2{dx / r, dy / r} : Vec2{1.0, 0.0};
+  };
+  const int i = grid_.col(p.x), j = grid_.row(p.y);
+  double best = kInf;
+  int start = -1;
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di) {
+      if (!grid_.inside(i + di, j + dj)) continue;
+      const int n = grid_.index(i + di, j + dj);
+      const double dn = d_[static_cast<size_t>(n)];
+      if (!(dn < kInf)) continue;
+      const double cand = dn + std::hypot(p.x - grid_.center_x(i + di), p.y - grid_.center_y(j + dj));
+      if (cand < best) {
+        best = cand;
+        start = n;
+      }
+    }
+  if (start < 0) return toward(goal_);
+  int k = start;
+  for (int s = 0; s < lookahead; ++s) {
+    const int next = parent_[static_cast<size_t>(k)];
+    if (next < 0) return toward(goal_);  // k is a source: the goal is next
+    k = next;
+  }
+  return toward({grid_.center_x(k % grid_.nx), grid_.center_y(k / grid_.nx)});
+}
+
+}  // namespace aif

@@ -1,0 +1,224 @@
+// The navigator's distance field (include/aif/distance_field.hpp): against a brute-force
+// Bellman-Ford reference of the same metric on random maps (exact equality), the optimistic
+// cost of unknown cells by hand, and the incremental repair against a full recomputation after
+// random map edits (exact equality).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "aif/belief.hpp"
+#include "aif/distance_field.hpp"
+#include "aif/rng.hpp"
+
+namespace aif {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void set_class(Belief& b, int k, CellClass c) {
+  const auto i = static_cast<size_t>(k);
+  b.uncertainty[i] = c == CellClass::kUnknown ? 1.0 : 0.5;
+  b.logodds_steps[i] = c == CellClass::kOccupied ? 10 : (c == CellClass::kFree ? -10 : 0);
+  b.class_changes.push_back(k);
+}
+
+Belief random_belief(const GridGeometry& g, Rng& rng, double p_occupied, double p_unknown) {
+  Belief b = make_belief(g);
+  for (int k = 0; k < g.size(); ++k) {
+    const double u = rng.uniform01();
+    set_class(b, k, u < p_occupied ? CellClass::kOccupied
+                    : u < p_occupied + p_unknown ? CellClass::kUnknown
+                                                 : CellClass::kFree);
+  }
+  b.class_changes.clear();
+  return b;
+}
+
+// The metric of distance_field.hpp written out plainly: costs by brute force over all occupied
+// cells, then Bellman-Ford sweeps until nothing changes.
+std::vector<double> reference_field(const Belief& b, const DistanceFieldParams& p, Vec2 goal) {
+  const GridGeometry& g = b.grid;
+  const double cw = g.cell_w(), ch = g.cell_h();
+  const auto n = static_cast<size_t>(g.size());
+  std::vector<double> cost(n);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const double x = g.center_x(i), y = g.center_y(j);
+      bool blocked = x < p.inflation || y < p.inflation || x > g.width - p.inflation ||
+                     y > g.height - p.inflation;
+      for (int jj = 0; jj < g.ny && !blocked; ++jj)
+        for (int ii = 0; ii < g.nx && !blocked; ++ii)
+          if (cell_class(b, static_cast<size_t>(g.index(ii, jj))) == CellClass::kOccupied &&
+              std::hypot(std::abs(ii - i) * cw, std::abs(jj - j) * ch) <= p.inflation)
+            blocked = true;
+      const CellClass c = cell_class(b, static_cast<size_t>(g.index(i, j)));
+      cost[static_cast<size_t>(g.index(i, j))] =
+          blocked ? kInf : (c == CellClass::kUnknown ? p.unknown_cost : 1.0);
+    }
+  auto ok = [&](int i, int j) { return g.inside(i, j) && cost[static_cast<size_t>(g.index(i, j))] < kInf; };
+  std::vector<double> d(n, kInf);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const double r = std::sqrt((g.center_x(i) - goal.x) * (g.center_x(i) - goal.x) +
+                                 (g.center_y(j) - goal.y) * (g.center_y(j) - goal.y));
+      if (ok(i, j) && r <= p.goal_reach) d[static_cast<size_t>(g.index(i, j))] = r;
+    }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        if (!ok(i, j)) continue;
+        const auto v = static_cast<size_t>(g.index(i, j));
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            if ((di == 0 && dj == 0) || !ok(i + di, j + dj)) continue;
+            if (di != 0 && dj != 0 && !(ok(i + di, j) && ok(i, j + dj))) continue;
+            const auto u = static_cast<size_t>(g.index(i + di, j + dj));
+            const double w =
+                std::hypot(std::abs(di) * cw, std::abs(dj) * ch) * 0.5 * (cost[u] + cost[v]);
+            if (d[u] + w < d[v]) {
+              d[v] = d[u] + w;
+              changed = true;
+            }
+          }
+      }
+  }
+  return d;
+}
+
+void expect_same(const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size());
+  int differ = 0;
+  for (size_t k = 0; k < a.size(); ++k)
+    if (!(a[k] == b[k] || (std::isinf(a[k]) && std::isinf(b[k])))) ++differ;
+  EXPECT_EQ(differ, 0) << what << ": cells that differ";
+}
+
+TEST(DistanceField, EqualsBruteForceReferenceOnRandomMaps) {
+  Rng rng(7);
+  for (int trial = 0; trial < 12; ++trial) {
+    const int nx = 10 + static_cast<int>(rng.next_u64() % 30), ny = 10 + static_cast<int>(rng.next_u64() % 30);
+    const GridGeometry g{nx, ny, nx * 0.1, ny * (0.08 + 0.04 * rng.uniform01())};
+    Belief b = random_belief(g, rng, 0.08, 0.3);
+    DistanceFieldParams p;
+    p.inflation = 0.05 + 0.2 * rng.uniform01();
+    p.unknown_cost = 1.0 + rng.uniform01();
+    p.goal_reach = 0.1 + 0.3 * rng.uniform01();
+    const Vec2 goal{rng.uniform(0.0, g.width), rng.uniform(0.0, g.height)};
+    DistanceField f(g, p);
+    f.update(b, goal);
+    expect_same(f.values(), reference_field(b, p, goal), "full computation vs reference");
+  }
+}
+
+TEST(DistanceField, UnknownCellsArePassableAtTheirExtraCost) {
+  // An unseen 2 m x 1 m room of 0.1 m cells, no inflation beyond the edge cells: the goal at
+  // the centre of cell (3, 5). Along row 5 every edge costs 0.1 x 1.5, so cell (3 + n, 5) is
+  // 0.15 n from the source at the goal itself.
+  const GridGeometry g{20, 10, 2.0, 1.0};
+  Belief b = make_belief(g);
+  DistanceFieldParams p;
+  p.inflation = 0.04;
+  p.unknown_cost = 1.5;
+  p.goal_reach = 0.01;
+  DistanceField f(g, p);
+  const Vec2 goal{g.center_x(3), g.center_y(5)};
+  f.update(b, goal);
+  EXPECT_EQ(f.values()[static_cast<size_t>(g.index(3, 5))], 0.0);
+  EXPECT_NEAR(f.values()[static_cast<size_t>(g.index(13, 5))], 10 * 0.15, 1e-12);
+  // Seen and free, the same row costs 0.1 per cell.
+  for (int i = 0; i < g.nx; ++i) set_class(b, g.index(i, 5), CellClass::kFree);
+  f.update(b, goal);
+  EXPECT_NEAR(f.values()[static_cast<size_t>(g.index(13, 5))], 10 * 0.1, 1e-12);
+  // A point halfway between two centres adds its distance to the nearer one.
+  EXPECT_NEAR(f.distance({g.center_x(13) + 0.03, g.center_y(5)}), 1.0 + 0.03, 1e-12);
+  // The way down the row: descent points along -x.
+  const Vec2 dir = f.descent({g.center_x(13), g.center_y(5)});
+  EXPECT_NEAR(dir.x, -1.0, 1e-12);
+  EXPECT_NEAR(dir.y, 0.0, 1e-12);
+}
+
+TEST(DistanceField, AWallWithADoorIsWalkedAround) {
+  // 4 m x 4 m, 0.1 m cells, a wall along x = 2 with a door at y in [3.2, 3.6]: from (1, 1) to
+  // the goal at (3, 1) the way leads through the door, far longer than the straight 2 m.
+  const GridGeometry g{40, 40, 4.0, 4.0};
+  Belief b = make_belief(g);
+  for (int k = 0; k < g.size(); ++k) set_class(b, k, CellClass::kFree);
+  for (int j = 0; j < g.ny; ++j) {
+    const double y = g.center_y(j);
+    if (y > 3.2 && y < 3.6) continue;
+    set_class(b, g.index(20, j), CellClass::kOccupied);
+  }
+  b.class_changes.clear();
+  DistanceFieldParams p;
+  p.inflation = 0.1;
+  DistanceField f(g, p);
+  f.update(b, {3.05, 1.05});
+  const double d = f.distance({1.05, 1.05});
+  // Around through the door: at least the two straight legs to the door's centre, (1, 1) ->
+  // (2, 3.4) -> (3, 1), at most 15% more (8-connected paths are longer than straight lines).
+  const double legs = 2 * std::hypot(1.0, 2.4);
+  EXPECT_GT(d, legs - 0.3);
+  EXPECT_LT(d, 1.15 * legs);
+  // Heading from (1, 1): up toward the door, not straight at the goal.
+  const Vec2 dir = f.descent({1.05, 1.05});
+  EXPECT_GT(dir.y, 0.5);
+  expect_same(f.values(), reference_field(b, p, {3.05, 1.05}), "door room vs reference");
+}
+
+TEST(DistanceField, IncrementalRepairEqualsFullRecomputation) {
+  Rng rng(11);
+  for (int trial = 0; trial < 6; ++trial) {
+    const GridGeometry g{48, 40, 4.8, 4.0};
+    Belief b = random_belief(g, rng, 0.03, 0.6);
+    DistanceFieldParams p;
+    p.inflation = 0.1 + 0.15 * rng.uniform01();
+    p.unknown_cost = 1.0 + rng.uniform01();
+    const Vec2 goal{rng.uniform(0.5, 4.3), rng.uniform(0.5, 3.5)};
+    DistanceField incremental(g, p);
+    incremental.update(b, goal);
+    for (int round = 0; round < 40; ++round) {
+      // A burst of edits somewhere, as a scan makes them: some cells seen, some flipping.
+      const int ci = static_cast<int>(rng.next_u64() % 48), cj = static_cast<int>(rng.next_u64() % 40);
+      const int edits = 1 + static_cast<int>(rng.next_u64() % 25);
+      for (int e = 0; e < edits; ++e) {
+        const int i = std::clamp(ci + static_cast<int>(rng.next_u64() % 9) - 4, 0, 47);
+        const int j = std::clamp(cj + static_cast<int>(rng.next_u64() % 9) - 4, 0, 39);
+        const double u = rng.uniform01();
+        set_class(b, g.index(i, j), u < 0.3 ? CellClass::kOccupied
+                                    : u < 0.4 ? CellClass::kUnknown
+                                              : CellClass::kFree);
+      }
+      incremental.update(b, goal);
+      DistanceField full(g, p);
+      full.update(b, goal);
+      expect_same(incremental.values(), full.values(), "incremental vs full");
+      if (::testing::Test::HasFailure()) return;
+    }
+    EXPECT_EQ(incremental.full_recomputations(), 1);
+    expect_same(incremental.values(), reference_field(b, p, goal), "after the edits vs reference");
+  }
+}
+
+TEST(DistanceField, TheJournalRecordsClassChangesOfTheScan) {
+  const GridGeometry g{72, 72, 6.0, 6.0};
+  MapConfig map;
+  Belief b = make_belief(g, map);
+  b.journal_enabled = true;
+  integrate_ray(b, map, {1.0, 1.0}, 0.0, 1.0, 4.0);  // free to x = 2, a hit there
+  // Every cell the ray traversed changed from unknown: (1, 1) to (2, 1) is 13 cells (12 free,
+  // the 13th, at x = 2.0 + 1e-6, hit).
+  EXPECT_EQ(b.class_changes.size(), 13u);
+  EXPECT_EQ(cell_class(b, static_cast<size_t>(b.class_changes.back())), CellClass::kOccupied);
+  b.class_changes.clear();
+  integrate_ray(b, map, {1.0, 1.0}, 0.0, 1.0, 4.0);  // the same evidence again: no change
+  EXPECT_TRUE(b.class_changes.empty());
+  Belief quiet = make_belief(g, map);  // off by default: nothing recorded
+  integrate_ray(quiet, map, {1.0, 1.0}, 0.0, 1.0, 4.0);
+  EXPECT_TRUE(quiet.class_changes.empty());
+}
+
+}  // namespace
+}  // namespace aif
