@@ -122,3 +122,53 @@ TEST(EpisodeStages, RecordShowsPhaseAndCommitmentAsEnums) {
 
 }  // namespace
 }  // namespace aif
+
+namespace aif {
+namespace {
+
+EpisodeSummary failed(int steps, double displacement, double path, int blocked, int escapes) {
+  EpisodeSummary s;
+  s.reason = "step_cap";
+  s.closest_to_object_m = 2.0;
+  s.recent = RecentMotion{steps, displacement, path, blocked, escapes};
+  return s;
+}
+
+TEST(FailureClasses, EachIsToldApartInOrder) {
+  const Config cfg;
+  EpisodeSummary ok;
+  ok.success = true;
+  EXPECT_EQ(stages::classify_failure(ok, cfg), FailureClass::kNone);
+  EpisodeSummary error = failed(300, 0.0, 0.0, 0, 0);
+  error.reason = "error: ValueError";
+  EXPECT_EQ(stages::classify_failure(error, cfg), FailureClass::kError);
+  EpisodeSummary grasp = failed(300, 0.0, 0.0, 200, 5);
+  grasp.grasp_attempts = 3;
+  grasp.closest_to_object_m = 0.5;  // within 0.42 + 0.1
+  EXPECT_EQ(stages::classify_failure(grasp, cfg), FailureClass::kGraspFailed);
+  grasp.closest_to_object_m = 0.53;
+  EXPECT_NE(stages::classify_failure(grasp, cfg), FailureClass::kGraspFailed);
+  EXPECT_EQ(stages::classify_failure(failed(300, 0.1, 1.0, 75, 0), cfg), FailureClass::kStuckBlocked);
+  EXPECT_EQ(stages::classify_failure(failed(300, 0.1, 1.0, 74, 2), cfg), FailureClass::kTrapped);
+  EXPECT_EQ(stages::classify_failure(failed(300, 1.0, 1.0, 0, 2), cfg), FailureClass::kTimeout);
+  EXPECT_EQ(stages::classify_failure(failed(300, 0.4, 2.0, 0, 1), cfg), FailureClass::kOscillating);
+  EXPECT_EQ(stages::classify_failure(failed(300, 0.5, 2.0, 0, 1), cfg), FailureClass::kTimeout);
+  EXPECT_STREQ(to_string(FailureClass::kStuckBlocked), "stuck_blocked");
+  EXPECT_STREQ(to_string(FailureClass::kNone), "");
+}
+
+TEST(FailureClasses, AnEpisodeThatRunsOutOfStepsIsClassified) {
+  Config cfg;
+  cfg.task.max_steps = 420;
+  cfg.grasp.range = 0.01;  // the grasp never triggers: the episode cannot succeed
+  Episode e(cfg, default_scene(), 3);
+  e.run();
+  const EpisodeSummary s = e.summary();
+  ASSERT_FALSE(s.success);
+  EXPECT_NE(s.failure, FailureClass::kNone);
+  EXPECT_EQ(s.recent.steps, 320);  // from the mark at step 100, the newest 300 or more back
+  EXPECT_GE(s.recent.path_m, s.recent.displacement_m);
+}
+
+}  // namespace
+}  // namespace aif

@@ -23,6 +23,16 @@ TEST(EvalMetrics, SplIsSuccessTimesOracleOverTheLongerOfPathAndOracle) {
   EXPECT_DOUBLE_EQ(spl(true, 0.0, 3.0), 1.0);  // home on the object
 }
 
+TEST(EvalMetrics, SoftSplCreditsTheTaskDone) {
+  // 8 m oracle, 3 m of it left, 10 m walked: (1 - 3/8) x 8 / 10 = 0.5.
+  EXPECT_DOUBLE_EQ(soft_spl(false, 8.0, 3.0, 10.0), 0.5);
+  // Nothing done (more left than the oracle: wandered off) is 0, not negative.
+  EXPECT_DOUBLE_EQ(soft_spl(false, 8.0, 9.0, 10.0), 0.0);
+  // A success is SPL.
+  EXPECT_DOUBLE_EQ(soft_spl(true, 8.0, 0.0, 10.0), 0.8);
+  EXPECT_DOUBLE_EQ(soft_spl(false, 0.0, 0.0, 10.0), 0.0);
+}
+
 TEST(EvalMetrics, EpisodeMetricsFromASummary) {
   EpisodeSummary s;
   s.success = true;

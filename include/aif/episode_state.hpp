@@ -52,6 +52,22 @@ struct TaskState {
   bool slipped = false;        // faults.slip_step has fired (it fires once)
 };
 
+// Where the robot was every kTraceEvery steps, with the counters then: the summary's last
+// stretch (RecentMotion) is read from it.
+struct MotionTrace {
+  static constexpr int kTraceEvery = 50;
+  static constexpr int kWindow = 300;
+  struct Mark {
+    int step = 0;
+    Vec2 position;
+    double path_m = 0.0;
+    int blocked_steps = 0;
+    int escapes = 0;
+  };
+  std::vector<Mark> marks;
+  double closest_to_object_m = 1e300;
+};
+
 struct EpisodeState {
   PlanarState plant;
   MotionParams plant_params;   // the true plant now (faults.plant_change alters it)
@@ -65,6 +81,7 @@ struct EpisodeState {
   PostPickupRoutine post_pickup;  // sec 12
   TaskState task;
   EpisodeSummary summary;      // counters and events so far
+  MotionTrace trace;
   Rng decision_rng;            // the random baseline's own stream
   Rng fault_rng;               // fault injection's own stream (faults never perturb other draws)
 };

@@ -31,6 +31,27 @@ struct FaultEvent {
                      // for plant_change
 };
 
+// How an episode ended, when it did not succeed (failure.cpp says how each is told apart).
+enum class FailureClass {
+  kNone,             // a success
+  kError,            // a step raised (reason "error: ...")
+  kGraspFailed,      // reached the object, never captured it
+  kStuckBlocked,     // pressing against an obstacle at the end (often one the rays never saw)
+  kTrapped,          // escapes without getting out: a local minimum of the objective
+  kOscillating,      // moving a lot at the end without getting anywhere
+  kTimeout,          // still making its way when the step cap came
+};
+const char* to_string(FailureClass f);  // "" for kNone, else grasp_failed, stuck_blocked, ...
+
+// The last stretch of an episode (up to 300 steps), for the failure classes.
+struct RecentMotion {
+  int steps = 0;
+  double displacement_m = 0.0;  // straight-line distance between the stretch's ends
+  double path_m = 0.0;          // distance travelled in it
+  int blocked_steps = 0;
+  int escapes = 0;
+};
+
 struct EpisodeSummary {
   bool success = false;
   std::string reason;           // "success" | "step_cap" | "running" | "error: <message>"
@@ -54,6 +75,13 @@ struct EpisodeSummary {
   CalibrationReport calibration;
   MapScore map;
   std::optional<ObjectPose> placed_object;  // where a placed object came to rest
+  // How it ended: where, holding the object or not, the closest it came to the object while
+  // seeking it, the last stretch, and (failures) the class.
+  Vec2 final_position;
+  bool ended_with_object = false;
+  double closest_to_object_m = 0.0;
+  RecentMotion recent;
+  FailureClass failure = FailureClass::kNone;
 };
 
 }  // namespace aif

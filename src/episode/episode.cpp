@@ -202,6 +202,11 @@ EpisodeSummary Episode::summary() const {
   s.sim_time_s = state_.task.step * setup_.config.world.dt;
   s.model_final = state_.model;
   s.map = score_map(state_.belief, setup_.true_map);
+  s.final_position = {state_.plant.x, state_.plant.y};
+  s.ended_with_object = state_.task.has_object;
+  s.closest_to_object_m = s.pickup_step >= 0 ? 0.0 : state_.trace.closest_to_object_m;
+  s.recent = stages::recent_motion(state_.trace, state_);
+  if (state_.task.done) s.failure = stages::classify_failure(s, setup_.config);
   return s;
 }
 

@@ -16,6 +16,8 @@ Vec2 observe(const EpisodeSetup& setup, EpisodeState& s, const World& world) {
   world.cast_rays(s.plant.pose(), setup.ray_fan.angles, sensing.range, s.observation.ranges);
   perturb_ranges(setup.config.faults, sensing.range, s.fault_rng, s.observation.ranges);
   complete_observation(s.observation, sensing, s.plant, goal);
+  if (!s.task.has_object && s.observation.goal_distance < s.trace.closest_to_object_m)
+    s.trace.closest_to_object_m = s.observation.goal_distance;
   return goal;
 }
 

@@ -93,6 +93,11 @@ void switch_goal(EpisodeState& state, GraspEvent event, int step);
 // Success at home with the object (placing it if task.place_at_home), or the step cap.
 void check_done(const EpisodeSetup& setup, EpisodeState& state, World& world, int step);
 
+// ---- failure.cpp: how an episode that did not succeed ended ----
+
+RecentMotion recent_motion(const MotionTrace& trace, const EpisodeState& state);
+FailureClass classify_failure(const EpisodeSummary& summary, const Config& config);
+
 // ---- calibrate.cpp: sec 7.2 ----
 
 void calibrate(const EpisodeSetup& setup, EpisodeState& state, const World& world,

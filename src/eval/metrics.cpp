@@ -16,11 +16,20 @@ double spl(bool success, double oracle_length, double path_length) {
   return oracle_length / std::max(path_length, oracle_length);
 }
 
-EpisodeMetrics episode_metrics(const EpisodeSummary& s, double oracle_length_m) {
+double soft_spl(bool success, double oracle_length, double remaining_length, double path_length) {
+  if (success) return spl(true, oracle_length, path_length);
+  if (!(oracle_length > 0.0)) return 0.0;
+  const double done = std::clamp(1.0 - remaining_length / oracle_length, 0.0, 1.0);
+  return done * oracle_length / std::max(path_length, oracle_length);
+}
+
+EpisodeMetrics episode_metrics(const EpisodeSummary& s, double oracle_length_m,
+                               double remaining_m) {
   EpisodeMetrics m;
   m.seed = s.seed;
   m.success = s.success;
   m.reason = s.reason;
+  m.failure = to_string(s.failure);
   m.steps = s.steps;
   m.pickup_step = s.pickup_step;
   m.home_step = s.home_step;
@@ -29,6 +38,9 @@ EpisodeMetrics episode_metrics(const EpisodeSummary& s, double oracle_length_m) 
   // No oracle path (a jittered start the robot cannot leave): SPL is undefined, not 0.
   m.spl = oracle_length_m >= 0.0 ? spl(s.success, oracle_length_m, s.path_length_m)
                                  : std::numeric_limits<double>::quiet_NaN();
+  m.soft_spl = oracle_length_m >= 0.0 && remaining_m >= 0.0
+                   ? soft_spl(s.success, oracle_length_m, remaining_m, s.path_length_m)
+                   : std::numeric_limits<double>::quiet_NaN();
   m.blocked_steps = s.blocked_steps;
   m.escapes = s.escapes;
   m.grasp_attempts = s.grasp_attempts;
@@ -47,6 +59,8 @@ nlohmann::ordered_json metrics_to_json(const EpisodeMetrics& m) {
   j["clutter"] = m.clutter;
   j["success"] = m.success;
   j["reason"] = m.reason;
+  if (m.failure.empty()) j["failure"] = nullptr;
+  else j["failure"] = m.failure;
   j["steps"] = m.steps;
   j["pickup_step"] = m.pickup_step;
   j["home_step"] = m.home_step;
@@ -54,6 +68,8 @@ nlohmann::ordered_json metrics_to_json(const EpisodeMetrics& m) {
   j["oracle_length_m"] = m.oracle_length_m;
   if (std::isfinite(m.spl)) j["spl"] = m.spl;
   else j["spl"] = nullptr;
+  if (std::isfinite(m.soft_spl)) j["soft_spl"] = m.soft_spl;
+  else j["soft_spl"] = nullptr;
   j["blocked_steps"] = m.blocked_steps;
   j["escapes"] = m.escapes;
   j["grasp_attempts"] = m.grasp_attempts;
@@ -110,6 +126,10 @@ EpisodeMetrics metrics_from_json(const nlohmann::json& j, const std::string& whe
   const auto& reason = field(j, "reason", where);
   if (!reason.is_string()) throw InputError(where + ": reason: expected a string");
   m.reason = reason.get<std::string>();
+  const auto& failure = field(j, "failure", where);
+  if (!failure.is_null() && !failure.is_string())
+    throw InputError(where + ": failure: expected a string or null");
+  m.failure = failure.is_null() ? "" : failure.get<std::string>();
   m.steps = integer(j, "steps", where);
   m.pickup_step = integer(j, "pickup_step", where);
   m.home_step = integer(j, "home_step", where);
@@ -117,6 +137,8 @@ EpisodeMetrics metrics_from_json(const nlohmann::json& j, const std::string& whe
   m.oracle_length_m = number(j, "oracle_length_m", where);
   m.spl = field(j, "spl", where).is_null() ? std::numeric_limits<double>::quiet_NaN()
                                             : number(j, "spl", where);
+  m.soft_spl = field(j, "soft_spl", where).is_null() ? std::numeric_limits<double>::quiet_NaN()
+                                                      : number(j, "soft_spl", where);
   m.blocked_steps = integer(j, "blocked_steps", where);
   m.escapes = integer(j, "escapes", where);
   m.grasp_attempts = integer(j, "grasp_attempts", where);

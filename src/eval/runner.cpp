@@ -287,6 +287,23 @@ Scene episode_scene(const EvalSpec& spec, int index, double* coverage) {
   return default_scene();
 }
 
+namespace {
+
+// The oracle's length of what the episode left undone (soft-SPL): from where it ended home, with
+// the object; else to where the object started and from there home. -1 if no path.
+double remaining_task(const Oracle& oracle, const EpisodeSummary& s, const OraclePath& round_trip) {
+  if (s.success) return 0.0;
+  if (!round_trip.reachable) return -1.0;
+  if (s.ended_with_object) {
+    const OraclePath home = oracle.shortest_path(s.final_position, s.home);
+    return home.reachable ? home.length : -1.0;
+  }
+  const OraclePath to_object = oracle.shortest_path(s.final_position, s.object_start);
+  return to_object.reachable ? to_object.length + 0.5 * round_trip.length : -1.0;
+}
+
+}  // namespace
+
 EpisodeMetrics run_episode(const EvalSpec& spec, int index) {
   const auto t0 = std::chrono::steady_clock::now();
   double coverage = 0.0;
@@ -296,7 +313,8 @@ EpisodeMetrics run_episode(const EvalSpec& spec, int index) {
   const EpisodeSummary s = episode.summary();
   const Oracle oracle(scene, spec.config.robot.radius);
   const OraclePath best = oracle.round_trip(s.home, s.object_start);
-  EpisodeMetrics m = episode_metrics(s, best.reachable ? best.length : -1.0);
+  EpisodeMetrics m = episode_metrics(s, best.reachable ? best.length : -1.0,
+                                     remaining_task(oracle, s, best));
   m.index = index;
   const SceneSet& set = spec.scenes;
   m.scene = set.kind == SceneSet::Kind::kDefault  ? "default"

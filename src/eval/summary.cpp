@@ -57,6 +57,7 @@ Proportion wilson(int k, int n) {
 const std::vector<MetricColumn>& summary_metrics() {
   static const std::vector<MetricColumn> columns = {
       {"spl", [](const EpisodeMetrics& m) { return m.spl; }},
+      {"soft_spl", [](const EpisodeMetrics& m) { return m.soft_spl; }},
       {"steps", [](const EpisodeMetrics& m) { return static_cast<double>(m.steps); }},
       {"path_length_m", [](const EpisodeMetrics& m) { return m.path_length_m; }},
       {"oracle_length_m",
@@ -99,11 +100,12 @@ nlohmann::ordered_json summarize(const std::vector<EpisodeMetrics>& episodes,
   j["expected"] = expected;
   j["complete"] = n == expected;
   int k = 0, unreachable = 0;
-  std::map<std::string, int> reasons;
+  std::map<std::string, int> reasons, failures;
   for (const EpisodeMetrics& m : episodes) {
     k += m.success ? 1 : 0;
     unreachable += m.oracle_length_m < 0.0 ? 1 : 0;
     ++reasons[m.reason];
+    if (!m.failure.empty()) ++failures[m.failure];
   }
   const Proportion p = wilson(k, n);
   j["success_rate"] = {{"value", p.rate}, {"successes", k}, {"ci95", {p.lo, p.hi}}};
@@ -122,6 +124,9 @@ nlohmann::ordered_json summarize(const std::vector<EpisodeMetrics>& episodes,
   nlohmann::ordered_json r = nlohmann::ordered_json::object();
   for (const auto& [reason, count] : reasons) r[reason] = count;
   j["reasons"] = r;
+  nlohmann::ordered_json f = nlohmann::ordered_json::object();
+  for (const auto& [failure, count] : failures) f[failure] = count;
+  j["failures"] = f;
   double episode_wall = 0.0;
   for (const EpisodeMetrics& m : episodes) episode_wall += m.wall_time_s;
   nlohmann::ordered_json timing;

@@ -145,6 +145,8 @@ nlohmann::ordered_json summary_to_json(const EpisodeSummary& s, double wall_time
   nlohmann::ordered_json j;
   j["success"] = s.success;
   j["reason"] = s.reason;
+  if (s.failure == FailureClass::kNone) j["failure"] = nullptr;
+  else j["failure"] = to_string(s.failure);
   j["steps"] = s.steps;
   j["sim_time_s"] = s.sim_time_s;
   j["pickup_step"] = s.pickup_step >= 0 ? nlohmann::ordered_json(s.pickup_step) : nullptr;

@@ -16,6 +16,10 @@ namespace aif::eval {
 // An oracle length of 0 (home on the object) gives 1 for a success; a failure gives 0.
 double spl(bool success, double oracle_length, double path_length);
 
+// Soft-SPL (Datta et al. 2021): like SPL, with success replaced by the fraction of the task's
+// oracle length done, 1 - remaining / oracle (clipped to [0, 1]); equal to SPL on a success.
+double soft_spl(bool success, double oracle_length, double remaining_length, double path_length);
+
 struct EpisodeMetrics {
   int index = 0;              // episode number in the run (0-based); fixes scene and seed
   std::string scene;          // "default", "random" or the scene file's name
@@ -24,12 +28,14 @@ struct EpisodeMetrics {
   double clutter = 0.0;       // floor fraction covered by furniture (-)
   bool success = false;
   std::string reason;         // success | step_cap
+  std::string failure;        // "" on success, else a FailureClass name (JSON null on success)
   int steps = 0;
   int pickup_step = -1;       // -1: never picked up
   int home_step = -1;
   double path_length_m = 0.0;
   double oracle_length_m = 0.0;  // shortest home -> object -> home for the robot (m); -1: none
   double spl = 0.0;              // NaN (JSON null) when there is no oracle path
+  double soft_spl = 0.0;         // NaN (JSON null) when there is no oracle path
   int blocked_steps = 0;
   int escapes = 0;
   int grasp_attempts = 0;
@@ -41,7 +47,10 @@ struct EpisodeMetrics {
 
 // Fills everything but index, scene, scene_seed, clutter and wall_time_s. oracle_length_m < 0
 // (no oracle path: a jittered start the robot cannot leave) leaves SPL undefined (NaN).
-EpisodeMetrics episode_metrics(const EpisodeSummary& summary, double oracle_length_m);
+// `remaining_m` is the oracle's length of what was left of the task at the end (to the object
+// and back home, or home with the object; 0 on a success), for soft-SPL.
+EpisodeMetrics episode_metrics(const EpisodeSummary& summary, double oracle_length_m,
+                               double remaining_m = 0.0);
 
 // One JSON object, keys in the order above (wall_time_s last).
 nlohmann::ordered_json metrics_to_json(const EpisodeMetrics& m);
