@@ -15,6 +15,7 @@
 #include "aif/eval/runner.hpp"
 #include "aif/eval/summary.hpp"
 #include "aif/files.hpp"
+#include "aif/presets.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 #include "random_scene_options.hpp"
@@ -83,15 +84,20 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
     throw InputError(knob + ": shapes procedural rooms; it needs --scenes random (got --scenes " + o.scenes + ")");
   eval::EvalSpec spec;
   Config config;
+  if (!o.common.preset.empty()) apply_preset(o.common.preset, config);
   if (!o.common.config_path.empty()) load_config_file(o.common.config_path, config);
   nlohmann::ordered_json choices;
+  choices["preset"] = o.common.preset.empty() ? "default" : o.common.preset;
   // The choices of this command line, in the order they apply: controller, ablations, --set.
   if (!o.controller.empty()) {
     if (o.controller != "aif" && o.controller != "reactive" && o.controller != "random")
       throw InputError("--controller " + o.controller + ": expected aif, reactive or random");
     config.controller.kind = o.controller;
   }
-  std::string label = config.controller.kind;
+  // Runs are labelled by preset (the default agent by its controller alone, as before).
+  std::string label = o.common.preset.empty() || o.common.preset == "default"
+                          ? config.controller.kind
+                          : o.common.preset + (config.controller.kind == "aif" ? "" : " " + config.controller.kind);
   std::vector<std::string> ablated;
   for (const std::string& v : split_list(o.ablate)) {
     if (std::find(std::begin(kVoices), std::end(kVoices), v) == std::end(kVoices))

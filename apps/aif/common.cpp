@@ -3,12 +3,17 @@
 #include <filesystem>
 
 #include "aif/config_io.hpp"
+#include "aif/presets.hpp"
 #include "aif/run_log.hpp"
 #include "aif/scene_io.hpp"
 
 namespace aif::cli {
 
 void add_config_options(CLI::App& cmd, CommonOptions& o) {
+  std::string names;
+  for (const std::string& n : preset_names()) names += (names.empty() ? "" : ", ") + n;
+  cmd.add_option("--preset", o.preset,
+                 "start from a shipped preset (" + names + "); --config and --set apply on top");
   cmd.add_option("--config", o.config_path, "YAML file overriding part of the default config");
   cmd.add_option("--set", o.overrides, "override one entry, e.g. --set voices.goal.weight=1.5")
       ->type_name("KEY=VALUE");
@@ -26,6 +31,7 @@ void ensure_parent_folder(const std::string& file, const std::string& what) {
 
 Config resolve_config(const CommonOptions& o) {
   Config c;
+  if (!o.preset.empty()) apply_preset(o.preset, c);
   if (!o.config_path.empty()) load_config_file(o.config_path, c);
   for (const std::string& a : o.overrides) apply_config_override(a, c);
   validate_config(c, config_source(o));

@@ -13,6 +13,7 @@
 namespace aif::cli {
 
 struct CommonOptions {
+  std::string preset;  // --preset NAME: applied before --config and --set
   std::string config_path;
   std::string scene_path;
   std::vector<std::string> overrides;

@@ -1,0 +1,12 @@
+# preset default: aif's own agent, the built-in defaults (this file changes nothing). It is the
+# paper's agent (preset paper) with these additions, each a config key:
+#
+#   plant.collision: sweep              Bullet convex sweep of the robot's footprint, where the
+#                                       paper traces a thin ray between the centres (sec 4.2):
+#                                       the footprint, not the centre, must stay clear.
+#   voices.safety.blocked_penalty: 3.0  a step the plant refused is a tactile cue: candidates
+#                                       driving the same way again are penalised (sec 9.2 has
+#                                       two direct penalties only).
+#   escape.blocked_is_contact: true     a blocked step counts as contact for the escape trigger
+#                                       (sec 11 counts touch events of the rays only), so traps
+#                                       behind the robot, outside the ray fan, are noticed.

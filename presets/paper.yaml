@@ -1,0 +1,17 @@
+# preset paper: the agent of the paper as written (A. D. Shaw, "A Hybrid Active Inference Agent
+# in a 3D Physical World"), wherever the paper speaks. Every addition of ours beyond the paper is
+# switched off here; where the paper gives no number, the value is our documented choice (the
+# entries marked "ours" in `aif config`, listed in docs/presets.md).
+#
+#   aif run --preset paper            aif eval --preset paper ...
+#   aif config --preset paper         prints the whole effective config
+
+plant:
+  collision: ray              # sec 4.2: a ray from the current to the proposed base position
+
+voices:
+  safety:
+    blocked_penalty: 0.0      # sec 9.2 names two direct penalties only (touch, near ray)
+
+escape:
+  blocked_is_contact: false   # sec 11: touch events are the rays' touch flag only

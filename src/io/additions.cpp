@@ -1,0 +1,17 @@
+#include "aif/additions.hpp"
+
+namespace aif {
+
+const std::vector<Addition>& additions() {
+  static const std::vector<Addition> list = {
+      {"plant.collision", "ray",
+       "motion check by a Bullet convex sweep of the footprint, not the centre ray of sec 4.2"},
+      {"voices.safety.blocked_penalty", "0",
+       "a refused step is a tactile cue: candidates driving the same way again are penalised"},
+      {"escape.blocked_is_contact", "false",
+       "a refused step counts as contact for the escape trigger (traps behind the ray fan)"},
+  };
+  return list;
+}
+
+}  // namespace aif
