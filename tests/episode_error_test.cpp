@@ -13,9 +13,9 @@ namespace aif {
 namespace {
 
 // Throws while armed, like a Python voice that raises (or returns None).
-class ThrowingVoice final : public Voice {
+class ThrowingVoice final : public ParamVoice<VoiceParams> {
  public:
-  explicit ThrowingVoice(const bool* armed) : Voice("throwing", 1.0, true), armed_(armed) {}
+  explicit ThrowingVoice(const bool* armed) : ParamVoice("throwing", VoiceParams{}), armed_(armed) {}
   double score(const Rollout&, const PlanningContext&) const override {
     if (*armed_) throw std::runtime_error("boom\nsecond line");
     return 0.0;

@@ -18,9 +18,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Scores each candidate with the value the test set for its primitive index.
-class FixedVoice final : public Voice {
+class FixedVoice final : public ParamVoice<VoiceParams> {
  public:
-  explicit FixedVoice(const std::vector<double>* scores) : Voice("fixed", 1.0, true), scores_(scores) {}
+  explicit FixedVoice(const std::vector<double>* scores) : ParamVoice("fixed", VoiceParams{}), scores_(scores) {}
   double score(const Rollout& r, const PlanningContext&) const override {
     return (*scores_)[static_cast<size_t>(r.primitive)];
   }

@@ -3,11 +3,11 @@
 
 #include "aif/belief.hpp"
 #include "aif/planner.hpp"
-#include "aif/voices/efficiency.hpp"
-#include "aif/voices/epistemic.hpp"
-#include "aif/voices/goal.hpp"
-#include "aif/voices/memory.hpp"
-#include "aif/voices/safety.hpp"
+#include "voices/efficiency.hpp"
+#include "voices/epistemic.hpp"
+#include "voices/goal.hpp"
+#include "voices/memory.hpp"
+#include "voices/safety.hpp"
 
 namespace aif {
 namespace {
@@ -136,6 +136,22 @@ TEST(Planner, SumsWeightedVoicesAndPicksLowest) {
   planner.find_voice("goal")->set_enabled(false);
   const Evaluation& off = planner.evaluate(f.ctx({5.0, 1.0}), cfg.model.initial);
   for (size_t k = 0; k < 9; ++k) EXPECT_DOUBLE_EQ(off.weighted(k, 0), 0.0);
+}
+
+// The weight has one home (the voice's config block): setting it once is what the next
+// evaluation multiplies by, with nothing else to keep in step.
+TEST(Planner, SetWeightTakesEffectOnTheNextEvaluation) {
+  Config cfg;
+  Planner planner(cfg, make_primitives(cfg.primitives));
+  Fixture f;
+  f.belief = make_belief(GridGeometry{72, 72, 6.0, 6.0});
+  f.belief.mu = {1.0, 1.0, 0.0, 0.0, 0.0};
+  Voice& goal = *planner.find_voice("goal");
+  EXPECT_EQ(goal.weight(), cfg.voices.goal.weight);
+  goal.set_weight(0.5);
+  EXPECT_EQ(goal.weight(), 0.5);
+  const Evaluation& e = planner.evaluate(f.ctx({5.0, 1.0}), cfg.model.initial);
+  for (size_t k = 0; k < 9; ++k) EXPECT_EQ(e.weighted(k, 0), 0.5 * e.raw(k, 0));
 }
 
 }  // namespace

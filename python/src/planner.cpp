@@ -65,10 +65,11 @@ int positional_arity(const py::object& fn) {
   }
 }
 
-class PyVoice final : public Voice {
+// Its weight and switch live in its VoiceParams block, like a built-in voice's in its config block.
+class PyVoice final : public ParamVoice<VoiceParams> {
  public:
   PyVoice(std::string name, double weight, bool enabled, py::object fn, const Planner* planner)
-      : Voice(std::move(name), weight, enabled), fn_(std::move(fn)), planner_(planner) {
+      : ParamVoice(std::move(name), VoiceParams{enabled, weight}), fn_(std::move(fn)), planner_(planner) {
     with_context_ = positional_arity(fn_) >= 3;
     if (py::hasattr(fn_, "prepare")) prepare_ = fn_.attr("prepare");
   }

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <limits>
 
-#include "aif/voices/efficiency.hpp"
-#include "aif/voices/epistemic.hpp"
-#include "aif/voices/goal.hpp"
-#include "aif/voices/memory.hpp"
-#include "aif/voices/safety.hpp"
+#include "voices/efficiency.hpp"
+#include "voices/epistemic.hpp"
+#include "voices/goal.hpp"
+#include "voices/memory.hpp"
+#include "voices/safety.hpp"
 
 namespace aif {
 

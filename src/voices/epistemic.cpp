@@ -1,4 +1,4 @@
-#include "aif/voices/epistemic.hpp"
+#include "epistemic.hpp"
 
 #include "rollout_cells.hpp"
 
@@ -15,12 +15,12 @@ double EpistemicVoice::score(const Rollout& r, const PlanningContext& ctx) const
   for (const PlanarState& s : r.states) {
     const int i = g.col(s.x), j = g.row(s.y);
     const double u = window_means_.get(g.index(i, j), [&] {
-      return window_mean(ctx.belief.uncertainty, g, i, j, cfg_.window);
+      return window_mean(ctx.belief.uncertainty, g, i, j, params_.window);
     });
-    ev += (seen.first_visit(g.index(i, j)) ? cfg_.novelty_new : cfg_.novelty_repeat) * u;
+    ev += (seen.first_visit(g.index(i, j)) ? params_.novelty_new : params_.novelty_repeat) * u;
   }
   ev /= static_cast<double>(r.states.size());
-  return -cfg_.gain * ev;
+  return -params_.gain * ev;
 }
 
 }  // namespace aif

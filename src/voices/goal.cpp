@@ -1,4 +1,4 @@
-#include "aif/voices/goal.hpp"
+#include "goal.hpp"
 
 #include <cmath>
 
@@ -13,7 +13,7 @@ double GoalVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   const double end_dist = distance({last.x, last.y}, ctx.goal);      // (25)
   const double progress = start_dist - end_dist;                      // (26)
   const double heading_error = std::abs(bearing_to(last.pose(), ctx.goal));
-  return end_dist - cfg_.progress_gain * progress + cfg_.heading_gain * heading_error;
+  return end_dist - params_.progress_gain * progress + params_.heading_gain * heading_error;
 }
 
 }  // namespace aif

@@ -1,4 +1,4 @@
-#include "aif/voices/memory.hpp"
+#include "memory.hpp"
 
 #include "rollout_cells.hpp"
 
@@ -10,10 +10,10 @@ double MemoryVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   double sum = 0.0;
   for (const PlanarState& s : r.states) {
     const int k = g.cell_index(s.x, s.y);
-    const double factor = seen.first_visit(k) ? 1.0 : cfg_.repeat_factor;
+    const double factor = seen.first_visit(k) ? 1.0 : params_.repeat_factor;
     sum += factor * ctx.belief.visits[static_cast<size_t>(k)];
   }
-  return cfg_.gamma * sum / static_cast<double>(r.states.size());
+  return params_.gamma * sum / static_cast<double>(r.states.size());
 }
 
 }  // namespace aif

@@ -1,4 +1,4 @@
-#include "aif/voices/safety.hpp"
+#include "safety.hpp"
 
 namespace aif {
 
@@ -12,16 +12,16 @@ double SafetyVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   for (const PlanarState& s : r.states) {
     const int i = g.col(s.x), j = g.row(s.y);
     const double p = window_means_.get(g.index(i, j), [&] {
-      return window_mean(ctx.belief.occupancy, g, i, j, cfg_.window);
+      return window_mean(ctx.belief.occupancy, g, i, j, params_.window);
     });
-    sum += cfg_.quadratic * p * p + cfg_.linear * p;
+    sum += params_.quadratic * p * p + params_.linear * p;
   }
   double j = sum / static_cast<double>(r.states.size());
   const bool drives_forward = r.command.v > 0.0;
-  if (drives_forward && ctx.observation.touch) j += cfg_.touch_penalty;
-  if (drives_forward && ctx.observation.min_range < cfg_.near_range) j += cfg_.near_penalty;
+  if (drives_forward && ctx.observation.touch) j += params_.touch_penalty;
+  if (drives_forward && ctx.observation.min_range < params_.near_range) j += params_.near_penalty;
   if (ctx.blocked_direction != 0 && sign(r.command.v) == ctx.blocked_direction)
-    j += cfg_.blocked_penalty;
+    j += params_.blocked_penalty;
   return j;
 }
 

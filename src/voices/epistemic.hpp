@@ -9,16 +9,14 @@
 
 namespace aif {
 
-class EpistemicVoice final : public Voice {
+class EpistemicVoice final : public ParamVoice<EpistemicVoiceConfig> {
  public:
-  explicit EpistemicVoice(const EpistemicVoiceConfig& cfg)
-      : Voice("epistemic", cfg.weight, cfg.enabled), cfg_(cfg) {}
+  explicit EpistemicVoice(const EpistemicVoiceConfig& params) : ParamVoice("epistemic", params) {}
   void prepare(const PlanningContext& context) override;
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 
  private:
   mutable CellMemo window_means_;  // this step's window means, by cell
-  EpistemicVoiceConfig cfg_;
 };
 
 }  // namespace aif

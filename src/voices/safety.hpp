@@ -10,16 +10,14 @@
 
 namespace aif {
 
-class SafetyVoice final : public Voice {
+class SafetyVoice final : public ParamVoice<SafetyVoiceConfig> {
  public:
-  explicit SafetyVoice(const SafetyVoiceConfig& cfg)
-      : Voice("safety", cfg.weight, cfg.enabled), cfg_(cfg) {}
+  explicit SafetyVoice(const SafetyVoiceConfig& params) : ParamVoice("safety", params) {}
   void prepare(const PlanningContext& context) override;
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 
  private:
   mutable CellMemo window_means_;  // this step's window means, by cell
-  SafetyVoiceConfig cfg_;
 };
 
 }  // namespace aif

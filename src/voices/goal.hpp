@@ -8,14 +8,10 @@
 
 namespace aif {
 
-class GoalVoice final : public Voice {
+class GoalVoice final : public ParamVoice<GoalVoiceConfig> {
  public:
-  explicit GoalVoice(const GoalVoiceConfig& cfg)
-      : Voice("goal", cfg.weight, cfg.enabled), cfg_(cfg) {}
+  explicit GoalVoice(const GoalVoiceConfig& params) : ParamVoice("goal", params) {}
   double score(const Rollout& rollout, const PlanningContext& context) const override;
-
- private:
-  GoalVoiceConfig cfg_;
 };
 
 }  // namespace aif

@@ -7,14 +7,10 @@
 
 namespace aif {
 
-class EfficiencyVoice final : public Voice {
+class EfficiencyVoice final : public ParamVoice<EfficiencyVoiceConfig> {
  public:
-  explicit EfficiencyVoice(const EfficiencyVoiceConfig& cfg)
-      : Voice("efficiency", cfg.weight, cfg.enabled), cfg_(cfg) {}
+  explicit EfficiencyVoice(const EfficiencyVoiceConfig& params) : ParamVoice("efficiency", params) {}
   double score(const Rollout& rollout, const PlanningContext& context) const override;
-
- private:
-  EfficiencyVoiceConfig cfg_;
 };
 
 }  // namespace aif

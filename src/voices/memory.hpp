@@ -7,14 +7,10 @@
 
 namespace aif {
 
-class MemoryVoice final : public Voice {
+class MemoryVoice final : public ParamVoice<MemoryVoiceConfig> {
  public:
-  explicit MemoryVoice(const MemoryVoiceConfig& cfg)
-      : Voice("memory", cfg.weight, cfg.enabled), cfg_(cfg) {}
+  explicit MemoryVoice(const MemoryVoiceConfig& params) : ParamVoice("memory", params) {}
   double score(const Rollout& rollout, const PlanningContext& context) const override;
-
- private:
-  MemoryVoiceConfig cfg_;
 };
 
 }  // namespace aif
