@@ -17,16 +17,21 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Scores each candidate with the value the test set for its primitive index.
+// Scores each candidate with the value the test set for its primitive index. A `vetoing` one
+// also vetoes a score that is not below 10 (a NaN too), as the safety voice does above its
+// threshold.
 class FixedVoice final : public ParamVoice<VoiceParams> {
  public:
-  explicit FixedVoice(const std::vector<double>* scores) : ParamVoice("fixed", VoiceParams{}), scores_(scores) {}
+  FixedVoice(const std::vector<double>* scores, bool vetoing)
+      : ParamVoice("fixed", VoiceParams{}), scores_(scores), vetoing_(vetoing) {}
   double score(const Rollout& r, const PlanningContext&) const override {
     return (*scores_)[static_cast<size_t>(r.primitive)];
   }
+  bool vetoes(double raw) const override { return vetoing_ && !(raw < 10.0); }
 
  private:
   const std::vector<double>* scores_;
+  bool vetoing_;
 };
 
 struct ScoredPlanner {
@@ -35,12 +40,12 @@ struct ScoredPlanner {
   Belief belief = make_belief(GridGeometry{72, 72, 6.0, 6.0});
   Observation obs;
   std::vector<double> scores;
-  ScoredPlanner() {
+  explicit ScoredPlanner(bool vetoing = false) {
     belief.mu = {1.0, 1.0, 0.0, 0.0, 0.0};
     obs.min_range = 4.0;
     // Only the fixed voice counts, so its scores alone decide.
     for (const auto& v : planner.voices()) v->set_enabled(false);
-    planner.add_voice(std::make_unique<FixedVoice>(&scores));
+    planner.add_voice(std::make_unique<FixedVoice>(&scores, vetoing));
   }
   const Evaluation& evaluate(std::vector<double> s) {
     scores = std::move(s);
@@ -67,24 +72,25 @@ TEST(PlannerNonFinite, CommitmentLeavesANonFiniteCandidate) {
   ScoredPlanner s;
   CommitmentConfig cfg;
   CommitmentState st;
-  commit(st, s.evaluate({0, 1, 2, 3, 4, 5, 6, 7, 8}), cfg, -1);
+  commit(st, s.evaluate({0, 1, 2, 3, 4, 5, 6, 7, 8}), cfg);
   ASSERT_EQ(st.current, 0);
   // The committed candidate turns NaN: a finite one is better than +inf by any margin.
-  const CommitmentDecision d = commit(st, s.evaluate({kNaN, 1, 2, 3, 4, 5, 6, 7, 8}), cfg, -1);
+  const CommitmentDecision d = commit(st, s.evaluate({kNaN, 1, 2, 3, 4, 5, 6, 7, 8}), cfg);
   EXPECT_EQ(d.primitive, 1);
   EXPECT_EQ(d.reason, CommitmentReason::kBetter);
 }
 
-TEST(PlannerNonFinite, NaNSafetyCountsAsUnsafe) {
-  ScoredPlanner s;
+TEST(PlannerNonFinite, NaNFromAVetoingVoiceCountsAsUnsafe) {
+  ScoredPlanner s(/*vetoing=*/true);
   CommitmentConfig cfg;
-  cfg.margin = 1e9;  // only the safety check may switch
+  cfg.margin = 1e9;  // only a veto may switch
   CommitmentState st;
-  commit(st, s.evaluate({0, 1, 2, 3, 4, 5, 6, 7, 8}), cfg, -1);
+  commit(st, s.evaluate({0, 1, 2, 3, 4, 5, 6, 7, 8}), cfg);
   ASSERT_EQ(st.current, 0);
-  // Read the fixed voice as the safety voice: NaN at the committed candidate is not safe.
+  // NaN at the committed candidate is not safe.
   const Evaluation& e = s.evaluate({kNaN, 1, 2, 3, 4, 5, 6, 7, 8});
-  const CommitmentDecision d = commit(st, e, cfg, static_cast<int>(e.voices - 1));
+  EXPECT_EQ(e.vetoed[0], 1);
+  const CommitmentDecision d = commit(st, e, cfg);
   EXPECT_EQ(d.reason, CommitmentReason::kUnsafe);
   EXPECT_EQ(d.primitive, 1);
 }

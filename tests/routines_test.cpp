@@ -12,31 +12,30 @@
 namespace aif {
 namespace {
 
-// Two voices per candidate: a dummy and safety (index 1).
-Evaluation eval_with(std::vector<double> totals, std::vector<double> safety) {
+// One planning step's totals, and which candidates some voice vetoes (1).
+Evaluation eval_with(std::vector<double> totals, std::vector<uint8_t> vetoed) {
   Evaluation e;
   e.resize(totals.size(), 2);
   e.total = totals;
-  for (size_t k = 0; k < totals.size(); ++k) {
-    e.raw_scores[k * 2 + 1] = safety[k];
+  e.vetoed = vetoed;
+  for (size_t k = 0; k < totals.size(); ++k)
     if (totals[k] < totals[static_cast<size_t>(e.best)]) e.best = static_cast<int>(k);
-  }
   return e;
 }
 
 TEST(Commitment, KeepsForFourStepsWithinMargin) {
   CommitmentConfig cfg;  // 4 steps, margin 0.15
   CommitmentState st;
-  EXPECT_EQ(commit(st, eval_with({1.0, 2.0}, {0, 0}), cfg, 1).reason, CommitmentReason::kNew);
+  EXPECT_EQ(commit(st, eval_with({1.0, 2.0}, {0, 0}), cfg).reason, CommitmentReason::kNew);
   EXPECT_EQ(st.current, 0);
   // Candidate 1 now best but only by 0.1 < margin: keep 0 for the rest of the 4 steps.
   for (int k = 0; k < 3; ++k) {
-    const CommitmentDecision d = commit(st, eval_with({1.0, 0.9}, {0, 0}), cfg, 1);
+    const CommitmentDecision d = commit(st, eval_with({1.0, 0.9}, {0, 0}), cfg);
     EXPECT_EQ(d.primitive, 0);
     EXPECT_EQ(d.reason, CommitmentReason::kKept);
   }
   // Commitment over: the new best is taken.
-  const CommitmentDecision d = commit(st, eval_with({1.0, 0.9}, {0, 0}), cfg, 1);
+  const CommitmentDecision d = commit(st, eval_with({1.0, 0.9}, {0, 0}), cfg);
   EXPECT_EQ(d.primitive, 1);
   EXPECT_EQ(d.reason, CommitmentReason::kNew);
 }
@@ -44,12 +43,12 @@ TEST(Commitment, KeepsForFourStepsWithinMargin) {
 TEST(Commitment, SwitchesWhenClearlyBetterOrUnsafe) {
   CommitmentConfig cfg;
   CommitmentState st;
-  commit(st, eval_with({1.0, 2.0}, {0, 0}), cfg, 1);
-  const CommitmentDecision better = commit(st, eval_with({1.0, 0.8}, {0, 0}), cfg, 1);
+  commit(st, eval_with({1.0, 2.0}, {0, 0}), cfg);
+  const CommitmentDecision better = commit(st, eval_with({1.0, 0.8}, {0, 0}), cfg);
   EXPECT_EQ(better.primitive, 1);  // 0.2 > margin
   EXPECT_EQ(better.reason, CommitmentReason::kBetter);
-  // Current (1) becomes unsafe (raw safety 3 > 2.5) though within margin of the best.
-  const CommitmentDecision unsafe = commit(st, eval_with({0.75, 0.8}, {0, 3.0}), cfg, 1);
+  // Current (1) becomes unsafe (a voice vetoes it) though within margin of the best.
+  const CommitmentDecision unsafe = commit(st, eval_with({0.75, 0.8}, {0, 1}), cfg);
   EXPECT_EQ(unsafe.primitive, 0);
   EXPECT_EQ(unsafe.reason, CommitmentReason::kUnsafe);
 }

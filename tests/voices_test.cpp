@@ -1,6 +1,8 @@
 // Each voice of sec 9 on a crafted 10 x 10 map of 1 m cells, values by hand.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "aif/belief.hpp"
 #include "aif/planner.hpp"
 #include "voices/efficiency.hpp"
@@ -51,7 +53,7 @@ TEST(SafetyVoice, OccupancyWindowAndDirectPenalties) {
   Fixture f;
   SafetyVoiceConfig cfg;
   cfg.window = 0;  // single cell, for hand values
-  SafetyVoice v(cfg);
+  SafetyVoice v(cfg, CommitmentConfig{}.unsafe_safety);
   f.belief.occupancy[kGrid.index(2, 3)] = 0.2;  // the other cell keeps the prior 0.5
   const Rollout r = rollout_through({{1.5, 1.5, 0, 0, 0}, {2.5, 3.5, 0, 0, 0}});
   // (5*0.25 + 1.5*0.5 + 5*0.04 + 1.5*0.2) / 2 = (2.0 + 0.5) / 2
@@ -70,9 +72,19 @@ TEST(SafetyVoice, OccupancyWindowAndDirectPenalties) {
   EXPECT_NEAR(f.score(v, r, bumped), 1.25 + 2.0 + 1.0, 1e-12);
 }
 
+// Sec 10's "clearly unsafe": above commitment.unsafe_safety, and a NaN (not "safe" either).
+TEST(SafetyVoice, VetoesAboveTheUnsafeThresholdAndNaN) {
+  const SafetyVoice v(SafetyVoiceConfig{}, 2.5);
+  EXPECT_FALSE(v.vetoes(0.0));
+  EXPECT_FALSE(v.vetoes(2.5));
+  EXPECT_TRUE(v.vetoes(2.5000001));
+  EXPECT_TRUE(v.vetoes(std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_TRUE(v.vetoes(std::numeric_limits<double>::infinity()));
+}
+
 TEST(SafetyVoice, WindowAveragesNeighbours) {
   Fixture f;
-  SafetyVoice v(SafetyVoiceConfig{});  // window 2: 5 x 5 cells
+  SafetyVoice v(SafetyVoiceConfig{}, CommitmentConfig{}.unsafe_safety);  // window 2: 5 x 5 cells
   for (int j = 0; j < 10; ++j)
     for (int i = 0; i < 10; ++i) f.belief.occupancy[kGrid.index(i, j)] = 0.0;
   f.belief.occupancy[kGrid.index(5, 5)] = 1.0;

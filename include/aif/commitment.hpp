@@ -1,5 +1,7 @@
 // Policy commitment, sec 10: a chosen primitive is kept for `steps` steps unless a new best is
-// better than it by more than `margin`, or it has become unsafe.
+// better than it by more than `margin`, or it has become unsafe: some voice vetoes it (as a
+// Nav2 DWB critic may reject a trajectory; the safety voice does above
+// commitment.unsafe_safety).
 #pragma once
 
 #include "aif/commitment_reason.hpp"
@@ -19,9 +21,8 @@ struct CommitmentDecision {
   CommitmentReason reason = CommitmentReason::kNew;
 };
 
-// `safety_index` is the position of the safety voice in the evaluation (-1 if absent); the
-// current primitive is unsafe when its raw safety exceeds cfg.unsafe_safety.
+// The current primitive is unsafe when evaluation.vetoed says so.
 CommitmentDecision commit(CommitmentState& state, const Evaluation& evaluation,
-                          const CommitmentConfig& cfg, int safety_index);
+                          const CommitmentConfig& cfg);
 
 }  // namespace aif

@@ -3,6 +3,7 @@
 // knows nothing about any particular voice. All per-candidate, per-voice scores are kept.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,13 +19,15 @@ namespace aif {
 // the viewer and the Python bindings can show them without copying).
 // raw(k, m) = J_m(pi_k); weighted(k, m) = w_m J_m(pi_k) (0 for a disabled voice);
 // total[k] = sum_m weighted(k, m), or +inf when that sum is not finite (a NaN or inf from a
-// voice must never win the argmin nor be kept by commitment).
+// voice must never win the argmin nor be kept by commitment); vetoed[k] = 1 when an enabled
+// voice vetoes candidate k (Voice::vetoes of its raw score), which commitment then drops.
 struct Evaluation {
   size_t candidates = 0;
   size_t voices = 0;
   std::vector<double> raw_scores;       // candidates * voices
   std::vector<double> weighted_scores;  // candidates * voices
   std::vector<double> total;            // candidates
+  std::vector<uint8_t> vetoed;          // candidates: 1 = some enabled voice vetoes it
   int best = 0;  // argmin total (first on ties: the library order decides)
 
   double raw(size_t k, size_t m) const { return raw_scores[k * voices + m]; }
@@ -38,6 +41,7 @@ struct Evaluation {
     raw_scores.assign(k * m, 0.0);
     weighted_scores.assign(k * m, 0.0);
     total.assign(k, 0.0);
+    vetoed.assign(k, 0);
   }
 };
 
@@ -47,7 +51,7 @@ class Planner {
 
   // The paper's five voices from config, in the order goal, safety, epistemic, efficiency,
   // memory.
-  static std::vector<std::unique_ptr<Voice>> default_voices(const VoicesConfig& cfg);
+  static std::vector<std::unique_ptr<Voice>> default_voices(const Config& config);
 
   // Adding a voice changes the evaluation's shape. The last evaluation's buffers are kept
   // (frozen) for the planner's lifetime rather than reallocated, so views of them handed out

@@ -72,18 +72,21 @@ class PyVoice final : public ParamVoice<VoiceParams> {
       : ParamVoice(std::move(name), VoiceParams{enabled, weight}), fn_(std::move(fn)), planner_(planner) {
     with_context_ = positional_arity(fn_) >= 3;
     if (py::hasattr(fn_, "prepare")) prepare_ = fn_.attr("prepare");
+    if (py::hasattr(fn_, "vetoes")) vetoes_ = fn_.attr("vetoes");
   }
 
   ~PyVoice() override {
     if (!Py_IsInitialized()) {  // interpreter gone: nothing left to release
       fn_.release();
       prepare_.release();
+      vetoes_.release();
       context_.release();
       return;
     }
     py::gil_scoped_acquire gil;
     fn_ = py::object();
     prepare_ = py::object();
+    vetoes_ = py::object();
     context_ = py::object();
   }
 
@@ -103,6 +106,12 @@ class PyVoice final : public ParamVoice<VoiceParams> {
     py::object view = py::cast(RolloutView{r.states, r.command, r.primitive, name});
     py::object result = with_context_ ? fn_(view, belief(ctx), context_) : fn_(view, belief(ctx));
     return checked_score(result, name);
+  }
+
+  bool vetoes(double raw_score) const override {
+    if (!vetoes_) return false;
+    py::gil_scoped_acquire gil;
+    return py::bool_(vetoes_(raw_score)).cast<bool>();
   }
 
  private:
@@ -132,7 +141,7 @@ class PyVoice final : public ParamVoice<VoiceParams> {
     return s;
   }
 
-  py::object fn_, prepare_;
+  py::object fn_, prepare_, vetoes_;
   const Planner* planner_;
   bool with_context_ = false;
   mutable py::object context_;  // this planning step's ContextView (copies only)
@@ -211,6 +220,9 @@ One term of the polyphonic objective J = sum_m w_m J_m (sec 9). Owned by the pla
       .def_property_readonly("name", &Voice::name)
       .def_property("weight", &Voice::weight, &Voice::set_weight)
       .def_property("enabled", &Voice::enabled, &Voice::set_enabled)
+      .def("vetoes", &Voice::vetoes, py::arg("score"),
+           "True when this raw score makes a candidate unacceptable (safety: above "
+           "commitment.unsafe_safety, or NaN).")
       .def_property_readonly("is_python", [](const Voice& v) { return dynamic_cast<const PyVoice*>(&v) != nullptr; })
       .def_property_readonly("fn", [](const Voice& v) -> py::object {
         const auto* p = dynamic_cast<const PyVoice*>(&v);
@@ -224,7 +236,8 @@ One term of the polyphonic objective J = sum_m w_m J_m (sec 9). Owned by the pla
   py::class_<Evaluation>(m, "Evaluation", R"doc(
 Scores of the last planning step, candidates x voices (9 x 5 with the built-in voices):
 raw[k, m] = J_m(pi_k), weighted[k, m] = w_m J_m(pi_k) (0 for a disabled voice),
-total[k] = sum_m weighted[k, m] (+inf where that is not finite). Read-only views of the
+total[k] = sum_m weighted[k, m] (+inf where that is not finite), vetoed[k] (a list: some
+enabled voice, such as safety above commitment.unsafe_safety, vetoes k). Read-only views of the
 planner's memory (no copy), updated in place at every planning step. Adding a voice changes
 the shape: views taken before keep the old scores, frozen (never freed memory), and the
 evaluation is empty (0 x 0) until the next planning step; re-read the views then.)doc")
@@ -242,7 +255,12 @@ evaluation is empty (0 x 0) until the next planning step; re-read the views then
       .def_property_readonly("total", [](py::object self) {
         const auto& e = self.cast<const Evaluation&>();
         return readonly_vector(e.total.data(), e.candidates, self);
-      });
+      })
+      .def_property_readonly("vetoed", [](const Evaluation& e) {
+        py::list l;
+        for (const uint8_t v : e.vetoed) l.append(py::bool_(v != 0));
+        return l;
+      }, "Per candidate: some enabled voice vetoes it (commitment drops a vetoed primitive).");
 
   py::class_<Planner>(m, "Planner", R"doc(
 Policy selection (sec 9): every primitive rolled out H steps under the learned model and scored
@@ -269,7 +287,9 @@ by every voice. Reach it as episode.planner.)doc")
 Adds a voice written in Python: fn(rollout, belief) -> float (lower is better) is called for
 every candidate at every planning step and enters J with `weight`, like the built-in voices.
 fn may take a third argument, the PlanningContext (goal, rays, ...); an object with a
-prepare(belief, context) method has it called once per planning step first. Add voices before
+prepare(belief, context) method has it called once per planning step first, and one with a
+vetoes(score) -> bool method may veto a candidate (commitment then drops it, as it does one the
+safety voice finds clearly unsafe). Add voices before
 the first step when the episode logs steps or candidates (the CSV columns follow the voices),
 and between steps (RuntimeError while the episode steps).
 

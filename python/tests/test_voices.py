@@ -147,3 +147,36 @@ def test_voice_errors(planned_step):
     ep.step_with(0.5, 0.0)
     assert ep.steps == steps
     assert np.array_equal(ep.visits, visits) and np.array_equal(ep.uncertainty, uncertainty)
+
+
+def test_a_python_voice_may_veto(planned_step):
+    """An object with vetoes(score) vetoes candidates like the safety voice does; the evaluation
+    says which, and a vetoed committed primitive is dropped (commitment reason "unsafe")."""
+    ep = make_episode(**{"commitment.margin": 100.0})  # only a veto (or expiry) ends a commitment
+    first = planned_step(ep)
+
+    class Ban:
+        def __call__(self, rollout, belief):
+            return 1.0 if rollout.name == first.policy else 0.0
+
+        def vetoes(self, score):
+            return score == 1.0
+
+    # A banned candidate is never the best, so the veto has somewhere to go.
+    ep.planner.add_voice("ban", 1e6, Ban())
+    assert ep.planner.voice("ban").vetoes(1.0) and not ep.planner.voice("ban").vetoes(0.0)
+    for _ in range(50):
+        rec = ep.step()
+        if rec.planned:
+            break
+    vetoed = ep.planner.last_evaluation.vetoed
+    assert vetoed == [n == first.policy for n in ep.planner.primitive_names]
+    assert rec.policy != first.policy
+    assert rec.commitment in ("unsafe", "new")  # "new" only if the commitment had run out
+
+
+def test_the_safety_voice_vetoes_above_unsafe_safety():
+    ep = make_episode(**{"commitment.unsafe_safety": 2.5})
+    safety = ep.planner.voice("safety")
+    assert not safety.vetoes(2.5) and safety.vetoes(2.6) and safety.vetoes(float("nan"))
+    assert not ep.planner.voice("goal").vetoes(1e9)

@@ -89,10 +89,7 @@ Decision plan(const EpisodeSetup& setup, EpisodeState& s, Planner& planner, Vec2
               Decision d) {
   const PlanningContext ctx{s.belief, s.observation, goal, s.task.blocked_direction};
   const Evaluation& e = planner.evaluate(ctx, s.model);
-  int safety_index = -1;
-  for (size_t m = 0; m < planner.voices().size(); ++m)
-    if (planner.voices()[m]->name() == "safety") safety_index = static_cast<int>(m);
-  const CommitmentDecision c = commit(s.commitment, e, setup.config.commitment, safety_index);
+  const CommitmentDecision c = commit(s.commitment, e, setup.config.commitment);
   const Primitive& p = planner.primitives()[static_cast<size_t>(c.primitive)];
   d.planned = true;
   d.primitive = c.primitive;

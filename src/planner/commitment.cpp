@@ -2,8 +2,7 @@
 
 namespace aif {
 
-CommitmentDecision commit(CommitmentState& st, const Evaluation& e, const CommitmentConfig& cfg,
-                          int safety_index) {
+CommitmentDecision commit(CommitmentState& st, const Evaluation& e, const CommitmentConfig& cfg) {
   const int best = e.best;
   auto choose = [&](CommitmentReason why) {
     st.current = best;
@@ -12,9 +11,7 @@ CommitmentDecision commit(CommitmentState& st, const Evaluation& e, const Commit
   };
   if (st.current < 0 || st.remaining <= 0) return choose(CommitmentReason::kNew);
   const auto cur = static_cast<size_t>(st.current);
-  // Written as "not safe" so that a NaN safety score counts as unsafe too.
-  const bool unsafe =
-      safety_index >= 0 && !(e.raw(cur, static_cast<size_t>(safety_index)) <= cfg.unsafe_safety);
+  const bool unsafe = e.vetoed[cur] != 0;
   if (unsafe && best != st.current) return choose(CommitmentReason::kUnsafe);
   if (e.total[static_cast<size_t>(best)] < e.total[cur] - cfg.margin)
     return choose(CommitmentReason::kBetter);

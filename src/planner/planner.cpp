@@ -13,7 +13,7 @@ namespace aif {
 
 Planner::Planner(const Config& config, std::vector<Primitive> primitives)
     : primitives_(std::move(primitives)),
-      voices_(default_voices(config.voices)),
+      voices_(default_voices(config)),
       horizon_(config.planner.horizon),
       dt_(config.world.dt),
       drag_floor_(config.plant.drag_floor) {
@@ -24,10 +24,11 @@ Planner::Planner(const Config& config, std::vector<Primitive> primitives)
   for (size_t k = 0; k < primitives_.size(); ++k) rollouts_[k].primitive = static_cast<int>(k);
 }
 
-std::vector<std::unique_ptr<Voice>> Planner::default_voices(const VoicesConfig& cfg) {
+std::vector<std::unique_ptr<Voice>> Planner::default_voices(const Config& config) {
+  const VoicesConfig& cfg = config.voices;
   std::vector<std::unique_ptr<Voice>> v;
   v.push_back(std::make_unique<GoalVoice>(cfg.goal));
-  v.push_back(std::make_unique<SafetyVoice>(cfg.safety));
+  v.push_back(std::make_unique<SafetyVoice>(cfg.safety, config.commitment.unsafe_safety));
   v.push_back(std::make_unique<EpistemicVoice>(cfg.epistemic));
   v.push_back(std::make_unique<EfficiencyVoice>(cfg.efficiency));
   v.push_back(std::make_unique<MemoryVoice>(cfg.memory));
@@ -63,6 +64,7 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
       e.raw_scores[k * nm + m] = raw;
       e.weighted_scores[k * nm + m] = v.weight() * raw;
       e.total[k] += v.weight() * raw;
+      if (v.vetoes(raw)) e.vetoed[k] = 1;
     }
     // A NaN compares false with everything, so it would win the argmin at k = 0 and never be
     // displaced by commitment; -inf would always win. Such a candidate is simply not chosen.
