@@ -73,6 +73,8 @@ TEST_F(Cli, BadInputTable) {
       {"run --set robot.radius=-1", "robot.radius"},
       {"run --set voices.goal.weight=-2", "voices.goal.weight"},
       {"run --set plant.collision=teleport", "plant.collision"},
+      {"run --set planner.voices=[goal,foo]", "planner.voices: unknown voice \"foo\""},
+      {"run --set planner.voices=[goal,goal]", "planner.voices: voice \"goal\" listed twice"},
       {"run --set plant.a_v", "plant.a_v"},
       {"run --scene " + home_in_box.string(), "home"},
       {"run --scene " + object_out.string(), "object"},

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "aif/error.hpp"
+#include "aif/voice_registry.hpp"
 #include "cli_fixture.hpp"
 
 namespace aif {
@@ -28,6 +29,13 @@ std::string write_temp(const std::string& name, const std::string& text) {
 
 using aif::testing::error_of;
 
+// The registered voice names as the messages list them.
+std::string known_voices() {
+  std::string out;
+  for (const std::string& n : builtin_voices().names()) (out += out.empty() ? "" : ", ") += n;
+  return out;
+}
+
 // A config that differs from the defaults in every kind of field, including values whose
 // decimal form is long (1/3, 0.1 + 0.2), tiny (exponent form) and negative zero.
 Config unusual_config() {
@@ -41,6 +49,7 @@ Config unusual_config() {
   c.model.initial.d_turn = 0.123456789012345;
   c.model.adapt = false;
   c.voices.memory.enabled = false;
+  c.planner.voices = {"memory", "goal"};
   c.escape.reverse_v = -0.0;
   c.primitives.forward = {0.7, -0.1};
   c.task.place_at_home = true;
@@ -74,6 +83,12 @@ TEST(ConfigIo, RoundTripRestoresEveryEntry) {
   EXPECT_FALSE(b.model.adapt);
   EXPECT_TRUE(std::signbit(b.escape.reverse_v));
   EXPECT_EQ(b.primitives.forward[1], -0.1);
+  EXPECT_EQ(b.planner.voices, (std::vector<std::string>{"memory", "goal"}));
+}
+
+TEST(ConfigIo, VoicesPrintAsAFlowList) {
+  EXPECT_NE(config_to_yaml(Config{}).find("voices: [goal, safety, epistemic, efficiency, memory] "),
+            std::string::npos);
 }
 
 TEST(ConfigIo, PrintedYamlHasEveryKeyOnceWithAComment) {
@@ -179,6 +194,12 @@ TEST(ConfigIo, BadFilesGiveOneLineNamingFileAndKey) {
        "[1, \"x\"]"},
       {"primitives: {forward: 1}",
        "primitives.forward: expected a list [v_cmd, omega_cmd] of two numbers in [-10, 10], got 1"},
+      {"planner: {voices: goal}",
+       "planner.voices: expected a list of names like [goal, safety], got \"goal\""},
+      {"planner: {voices: [goal, [safety]]}",
+       "planner.voices: expected a list of names like [goal, safety], got a list of 2 items"},
+      {"planner: {voices: [goal, \"\"]}",
+       "planner.voices: expected a list of names like [goal, safety], got [\"goal\", \"\"]"},
       {"- 1\n- 2\n", "expected a map of config sections, got [1, 2]"},
       {"plant:\n  a_v: 0.9\n b_v: 1\n", "malformed YAML at line 3, column 2: end of map not found"},
       {"plant: {a_v: 0.9", "malformed YAML at line 1"},
@@ -214,6 +235,10 @@ TEST(ConfigIo, SetOverridesOneEntry) {
   EXPECT_FALSE(c.model.adapt);
   EXPECT_EQ(c.sensing.rays, 33);
   EXPECT_EQ(c.primitives.forward, (std::array<double, 2>{0.5, 0.1}));
+  apply_config_override("planner.voices=[goal,safety]", c);
+  EXPECT_EQ(c.planner.voices, (std::vector<std::string>{"goal", "safety"}));
+  apply_config_override("planner.voices=[safety, \"goal\"]", c);
+  EXPECT_EQ(c.planner.voices, (std::vector<std::string>{"safety", "goal"}));
 }
 
 TEST(ConfigIo, BadSetGivesOneLine) {
@@ -271,6 +296,12 @@ TEST(ConfigIo, ValidateChecksRangesOfCodeBuiltConfigs) {
        "cfg: sensing.touch_range: expected less than sensing.range (4), got 5"},
       {[](Config& c) { c.grasp.finger_open_gap = 0.05; },
        "cfg: grasp.finger_open_gap: expected more than object.size (0.08), got 0.05"},
+      {[](Config& c) { c.planner.voices = {"goal", "foo"}; },
+       "cfg: planner.voices: unknown voice \"foo\" (known: " + known_voices() + ")"},
+      {[](Config& c) { c.planner.voices = {"goal", "safety", "goal"}; },
+       "cfg: planner.voices: voice \"goal\" listed twice"},
+      {[](Config& c) { c.planner.voices = {}; },
+       "cfg: planner.voices: expected at least one voice"},
   };
   for (const auto& [change, expected] : cases) {
     Config c;

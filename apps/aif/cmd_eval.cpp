@@ -15,6 +15,7 @@
 #include "aif/eval/runner.hpp"
 #include "aif/eval/summary.hpp"
 #include "aif/files.hpp"
+#include "aif/voice_registry.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 #include "random_scene_options.hpp"
@@ -41,8 +42,6 @@ struct EvalCliOptions {
   std::string label;
   bool quiet = false;
 };
-
-const char* const kVoices[] = {"goal", "safety", "epistemic", "efficiency", "memory"};
 
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;
@@ -94,9 +93,11 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   std::string label = config.controller.kind;
   std::vector<std::string> ablated;
   for (const std::string& v : split_list(o.ablate)) {
-    if (std::find(std::begin(kVoices), std::end(kVoices), v) == std::end(kVoices))
-      throw InputError("--ablate " + o.ablate + ": " + v +
-                       ": expected voice names from goal, safety, epistemic, efficiency, memory");
+    if (!builtin_voices().contains(v)) {
+      std::string known;
+      for (const std::string& n : builtin_voices().names()) (known += known.empty() ? "" : ", ") += n;
+      throw InputError("--ablate " + o.ablate + ": " + v + ": expected voice names from " + known);
+    }
     apply_config_override("voices." + v + ".enabled=false", config);
     ablated.push_back(v);
     label += " -" + v;

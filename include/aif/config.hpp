@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace aif {
 
@@ -88,6 +89,9 @@ struct CalibrationConfig {
 
 struct PlannerConfig {
   int horizon = 5;  // rollout horizon H (steps), sec 8
+  // The voices of J = sum_m w_m J_m by name, in the order of the sum, sec 9: the paper's five.
+  // Each has its parameters under voices.<name>; docs/voices.md lists the others.
+  std::vector<std::string> voices{"goal", "safety", "epistemic", "efficiency", "memory"};
 };
 
 struct GoalVoiceConfig {

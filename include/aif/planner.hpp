@@ -1,6 +1,7 @@
 // Policy selection, sec 9: every primitive is rolled forward H steps under the learned model
 // from the belief mean, every voice scores every rollout, and J = sum_m w_m J_m. The planner
-// knows nothing about any particular voice. All per-candidate, per-voice scores are kept.
+// knows nothing about any particular voice: it makes the ones config.planner.voices names
+// through a VoiceRegistry. All per-candidate, per-voice scores are kept.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include "aif/primitives.hpp"
 #include "aif/rollout.hpp"
 #include "aif/voice.hpp"
+#include "aif/voice_registry.hpp"
 
 namespace aif {
 
@@ -47,11 +49,11 @@ struct Evaluation {
 
 class Planner {
  public:
-  Planner(const Config& config, std::vector<Primitive> primitives);
-
-  // The paper's five voices from config, in the order goal, safety, epistemic, efficiency,
-  // memory.
-  static std::vector<std::unique_ptr<Voice>> default_voices(const Config& config);
+  // The voices are those config.planner.voices lists, in that order (the order of the sum),
+  // each made by `registry` from `config`. An unknown or repeated name throws InputError
+  // "config: planner.voices: ...".
+  Planner(const Config& config, std::vector<Primitive> primitives,
+          const VoiceRegistry& registry = builtin_voices());
 
   // Adding a voice changes the evaluation's shape. The last evaluation's buffers are kept
   // (frozen) for the planner's lifetime rather than reallocated, so views of them handed out

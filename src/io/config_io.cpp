@@ -15,6 +15,7 @@
 #include "aif/belief.hpp"
 #include "aif/error.hpp"
 #include "aif/files.hpp"
+#include "aif/voice_registry.hpp"
 #include "io/yaml_read.hpp"
 
 namespace aif {
@@ -47,7 +48,8 @@ constexpr Range kNone{};                     // bool and text entries
 // A typed pointer to one field of a Config. Captureless lambdas (see AT) convert to exactly one
 // of these, which selects the entry's type.
 using Field = std::variant<double* (*)(Config&), int* (*)(Config&), bool* (*)(Config&),
-                           std::string* (*)(Config&), std::array<double, 2>* (*)(Config&)>;
+                           std::string* (*)(Config&), std::array<double, 2>* (*)(Config&),
+                           std::vector<std::string>* (*)(Config&)>;
 
 // The accessor of the field at `path` inside a Config.
 #define AT(path) +[](Config& c) { return &c.path; }
@@ -150,6 +152,8 @@ const std::vector<Entry>& registry() {
        "turn rate of the turning seed states (rad/s), sec 7.2 (ours)"},
 
       {"planner.horizon", AT(planner.horizon), in(1, 100), "rollout horizon H (steps), sec 8"},
+      {"planner.voices", AT(planner.voices), kNone,
+       "the voices of J = sum_m w_m J_m, in summation order, sec 9"},
 
       {"voices.goal.enabled", AT(voices.goal.enabled), kNone,
        "goal voice on/off (ablation), sec 9.1"},
@@ -416,6 +420,9 @@ std::string expected_text(const Entry& e, bool finite = false) {
         if constexpr (std::is_same_v<T, std::array<double, 2>>) {
           return "a list [v_cmd, omega_cmd] of two numbers in " + range_text(e.range);
         }
+        if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+          return "a list of names like [goal, safety]";
+        }
         if constexpr (std::is_same_v<T, std::string>) {
           std::string out = "one of ";
           for (std::size_t i = 0; i < e.choices.size(); ++i) (out += i ? "|" : "") += e.choices[i];
@@ -460,6 +467,10 @@ void assign(const Entry& e, const YAML::Node& node, Config& config, const std::s
           const auto x = io::read_pair(node);
           if (!x || !in_range((*x)[0], e.range) || !in_range((*x)[1], e.range)) reject();
           *field = *x;
+        } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+          auto x = io::read_names(node);
+          if (!x) reject();
+          *field = std::move(*x);
         } else {
           static_assert(std::is_same_v<T, std::string>);
           // Choices are plain words, so a quoted "ray" is accepted as well.
@@ -513,6 +524,9 @@ std::string yaml_value(const Entry& e, const Config& config) {
           return io::format_yaml_pair(v);
         }
         if constexpr (std::is_same_v<T, std::string>) return io::format_yaml_string(v);
+        if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+          return io::format_yaml_names(v);
+        }
       },
       e.field);
 }
@@ -569,6 +583,10 @@ void validate_config(const Config& config, const std::string& source) {
   for (const Entry& e : registry()) {
     assign(e, io::parse_yaml(yaml_value(e, config), lead + std::string(e.key)), scratch, lead);
   }
+
+  // Every listed voice exists, once (the planner refuses the list otherwise, too).
+  if (const std::string why = builtin_voices().problem(config.planner.voices); !why.empty())
+    fail(lead, "planner.voices", why);
 
   using io::format_short;
   // Checks between entries.
@@ -648,9 +666,12 @@ std::string config_to_yaml(const Config& config) {
                      e.doc});
     previous = parts;
   }
+  // Comments align in one column after the longest line of at most this many characters; a
+  // longer one (a list of voices) has its comment two spaces after it instead of pushing them all.
+  constexpr std::size_t kAlignUpTo = 40;
   std::size_t column = 0;
   for (const Line& l : lines) {
-    if (!l.comment.empty()) column = std::max(column, l.text.size());
+    if (!l.comment.empty() && l.text.size() <= kAlignUpTo) column = std::max(column, l.text.size());
   }
   std::string out =
       "# aif effective configuration: every entry, with units and paper section.\n"
@@ -658,7 +679,8 @@ std::string config_to_yaml(const Config& config) {
   for (const Line& l : lines) {
     out += l.text;
     if (!l.comment.empty())
-      out += std::string(column - l.text.size() + 2, ' ') + "# " + std::string(l.comment);
+      out += std::string(std::max(column, l.text.size()) - l.text.size() + 2, ' ') + "# " +
+             std::string(l.comment);
     out += '\n';
   }
   return out;

@@ -88,6 +88,16 @@ std::optional<std::array<double, 2>> read_pair(const YAML::Node& node) {
   return pair;
 }
 
+std::optional<std::vector<std::string>> read_names(const YAML::Node& node) {
+  if (!node.IsSequence()) return std::nullopt;
+  std::vector<std::string> names;
+  for (const auto& item : node) {
+    if (!item.IsScalar() || item.Scalar().empty()) return std::nullopt;
+    names.push_back(item.Scalar());
+  }
+  return names;
+}
+
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
   if (node.IsMap()) return "a map";
@@ -133,6 +143,13 @@ std::string format_yaml_pair(const std::array<double, 2>& p) {
   out += format_yaml_number(p[0]);
   out += ", ";
   out += format_yaml_number(p[1]);
+  return out += "]";
+}
+
+std::string format_yaml_names(const std::vector<std::string>& names) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < names.size(); ++i)
+    (out += i ? ", " : "") += format_yaml_string(names[i]);
   return out += "]";
 }
 

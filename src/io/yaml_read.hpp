@@ -8,6 +8,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace aif::io {
 
@@ -24,6 +25,8 @@ std::optional<long long> read_integer(const YAML::Node& node);
 std::optional<bool> read_bool(const YAML::Node& node);
 // A two-element list of finite numbers.
 std::optional<std::array<double, 2>> read_pair(const YAML::Node& node);
+// A list of non-empty scalars (names such as [goal, safety]; quoted ones too).
+std::optional<std::vector<std::string>> read_names(const YAML::Node& node);
 
 // What a node holds, for the "got ..." part of a message: numbers and booleans as written,
 // other scalars in double quotes, short lists inline ([1, 0, 0]), "a map", "nothing".
@@ -34,6 +37,8 @@ std::string describe(const YAML::Node& node);
 std::string format_yaml_number(double x);
 // A pair in YAML flow form: [1.0, -0.45].
 std::string format_yaml_pair(const std::array<double, 2>& p);
+// Names in YAML flow form, each as format_yaml_string writes it: [goal, safety].
+std::string format_yaml_names(const std::vector<std::string>& names);
 // A string as a YAML scalar: plain when it is a simple word (sweep), else double-quoted.
 std::string format_yaml_string(const std::string& s);
 // The same shortest form without the forced ".0", for messages: 1 -> 1, 1.5 -> 1.5.

@@ -3,17 +3,12 @@
 #include <cmath>
 #include <limits>
 
-#include "voices/efficiency.hpp"
-#include "voices/epistemic.hpp"
-#include "voices/goal.hpp"
-#include "voices/memory.hpp"
-#include "voices/safety.hpp"
-
 namespace aif {
 
-Planner::Planner(const Config& config, std::vector<Primitive> primitives)
+Planner::Planner(const Config& config, std::vector<Primitive> primitives,
+                 const VoiceRegistry& registry)
     : primitives_(std::move(primitives)),
-      voices_(default_voices(config)),
+      voices_(registry.make_listed(config)),
       horizon_(config.planner.horizon),
       dt_(config.world.dt),
       drag_floor_(config.plant.drag_floor) {
@@ -22,17 +17,6 @@ Planner::Planner(const Config& config, std::vector<Primitive> primitives)
     p.command = clip_command(p.command, config.plant.v_cmd_max, config.plant.omega_cmd_max);
   rollouts_.resize(primitives_.size());
   for (size_t k = 0; k < primitives_.size(); ++k) rollouts_[k].primitive = static_cast<int>(k);
-}
-
-std::vector<std::unique_ptr<Voice>> Planner::default_voices(const Config& config) {
-  const VoicesConfig& cfg = config.voices;
-  std::vector<std::unique_ptr<Voice>> v;
-  v.push_back(std::make_unique<GoalVoice>(cfg.goal));
-  v.push_back(std::make_unique<SafetyVoice>(cfg.safety, config.commitment.unsafe_safety));
-  v.push_back(std::make_unique<EpistemicVoice>(cfg.epistemic));
-  v.push_back(std::make_unique<EfficiencyVoice>(cfg.efficiency));
-  v.push_back(std::make_unique<MemoryVoice>(cfg.memory));
-  return v;
 }
 
 void Planner::add_voice(std::unique_ptr<Voice> voice) {

@@ -9,7 +9,8 @@ namespace aif {
 
 class EfficiencyVoice final : public ParamVoice<EfficiencyVoiceConfig> {
  public:
-  explicit EfficiencyVoice(const EfficiencyVoiceConfig& params) : ParamVoice("efficiency", params) {}
+  explicit EfficiencyVoice(const EfficiencyVoiceConfig& params)
+      : ParamVoice("efficiency", params) {}
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 };
 

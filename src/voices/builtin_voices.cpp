@@ -1,0 +1,31 @@
+// The one list of built-in voices: a name and a factory from the Config each. Adding a voice
+// is its own file (src/voices/<name>.{hpp,cpp}), a voices.<name> config block, and one line
+// here; list it in planner.voices to use it (docs/voices.md).
+#include "aif/voice_registry.hpp"
+#include "voices/efficiency.hpp"
+#include "voices/epistemic.hpp"
+#include "voices/goal.hpp"
+#include "voices/memory.hpp"
+#include "voices/safety.hpp"
+
+namespace aif {
+
+const VoiceRegistry& builtin_voices() {
+  static const VoiceRegistry registry = [] {
+    VoiceRegistry r;
+    // The paper's five, sec 9.1-9.5 (planner.voices' default, in this order).
+    r.add("goal", [](const Config& c) { return std::make_unique<GoalVoice>(c.voices.goal); });
+    r.add("safety", [](const Config& c) {
+      return std::make_unique<SafetyVoice>(c.voices.safety, c.commitment.unsafe_safety);
+    });
+    r.add("epistemic",
+          [](const Config& c) { return std::make_unique<EpistemicVoice>(c.voices.epistemic); });
+    r.add("efficiency",
+          [](const Config& c) { return std::make_unique<EfficiencyVoice>(c.voices.efficiency); });
+    r.add("memory", [](const Config& c) { return std::make_unique<MemoryVoice>(c.voices.memory); });
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace aif
