@@ -20,7 +20,13 @@ std::string format_double(double x) {
 }
 
 namespace {
-constexpr size_t kBuiltinVoices = 5;  // goal, safety, epistemic, efficiency, memory
+// The paper's five voices (planner.voices' default) keep their fixed place in steps.csv, before
+// J_total and in the planner's order; any other voice (listed in planner.voices, or added from
+// Python) gets its J_<name> column after `commitment`.
+bool in_fixed_place(const Voice& v) {
+  static const std::vector<std::string> paper = PlannerConfig{}.voices;
+  return std::find(paper.begin(), paper.end(), v.name()) != paper.end();
+}
 
 void append_double(std::string& out, double x) {
   char buf[32];
@@ -67,11 +73,11 @@ std::string steps_csv_header(const Planner& planner) {
   std::string h =
       "step,t,phase,x,y,theta,v,omega,v_cmd,omega_cmd,blocked,policy,has_object,goal_x,goal_y,"
       "goal_dist,goal_bearing,min_ray,touch";
-  // The paper's five voices keep their fixed place; voices added later go at the end.
-  const auto& voices = planner.voices();
-  for (size_t m = 0; m < std::min(kBuiltinVoices, voices.size()); ++m) h += ",J_" + voices[m]->name();
+  for (const auto& v : planner.voices())
+    if (in_fixed_place(*v)) h += ",J_" + v->name();
   h += ",J_total,a_v,b_v,a_w,b_w,d_turn,commitment";
-  for (size_t m = kBuiltinVoices; m < voices.size(); ++m) h += ",J_" + voices[m]->name();
+  for (const auto& v : planner.voices())
+    if (!in_fixed_place(*v)) h += ",J_" + v->name();
   h += '\n';
   return h;
 }
@@ -94,12 +100,13 @@ void append_steps_csv_row(std::string& o, const StepRecord& r, const Planner& pl
   }
   o += r.touch ? '1' : '0';
   // Weighted voice terms of the chosen primitive; empty when a scripted routine acted.
-  const size_t nv = planner.voices().size();
+  const auto& voices = planner.voices();
   auto term = [&](size_t m) {
     o += ',';
     if (r.planned && m < r.voice_terms.size()) append_double(o, r.voice_terms[m]);
   };
-  for (size_t m = 0; m < std::min(kBuiltinVoices, nv); ++m) term(m);
+  for (size_t m = 0; m < voices.size(); ++m)
+    if (in_fixed_place(*voices[m])) term(m);
   o += ',';
   if (r.planned) append_double(o, r.total);
   for (double x : {r.model.a_v, r.model.b_v, r.model.a_w, r.model.b_w, r.model.d_turn}) {
@@ -108,7 +115,8 @@ void append_steps_csv_row(std::string& o, const StepRecord& r, const Planner& pl
   }
   o += ',';
   o += to_string(r.commitment);
-  for (size_t m = kBuiltinVoices; m < nv; ++m) term(m);
+  for (size_t m = 0; m < voices.size(); ++m)
+    if (!in_fixed_place(*voices[m])) term(m);
   o += '\n';
 }
 

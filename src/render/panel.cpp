@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <vector>
 
 #include "aif/render/palette.hpp"
 
@@ -84,12 +85,15 @@ void voice_chart(const Episode& e, const StepRecord* last) {
   const float px_per_unit = static_cast<float>((height - 2 * pad) / range);
   const float slot = width / static_cast<float>(ev.candidates);
   const float alpha = fresh ? 1.0f : 0.35f;
+  std::vector<palette::Rgb> colors;  // by voice name, not position
+  for (size_t m = 0; m < std::max(ev.voices, voices.size()); ++m)
+    colors.push_back(palette::voice_color(m < voices.size() ? voices[m]->name() : ""));
   for (size_t k = 0; k < ev.candidates; ++k) {
     const float x0 = o.x + slot * k + 0.18f * slot, x1 = o.x + slot * (k + 1) - 0.18f * slot;
     float up = zero_y, down = zero_y;
     for (size_t m = 0; m < ev.voices; ++m) {
       const float h = static_cast<float>(ev.weighted(k, m)) * px_per_unit;
-      const ImU32 c = color(palette::kVoice[m % palette::kVoice.size()], alpha);
+      const ImU32 c = color(colors[m], alpha);
       if (h > 0) {
         dl->AddRectFilled(ImVec2(x0, up - h), ImVec2(x1, up), c);
         up -= h;
@@ -116,7 +120,7 @@ void voice_chart(const Episode& e, const StepRecord* last) {
     const ImVec2 p = ImGui::GetCursorScreenPos();
     const float s = ImGui::GetTextLineHeight() - 3.0f;
     ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + 2), ImVec2(p.x + s, p.y + 2 + s),
-                                              color(palette::kVoice[m % palette::kVoice.size()]));
+                                              color(colors[m]));
     ImGui::Dummy(ImVec2(s, s));
     ImGui::SameLine(0.0f, 2.0f);
     const std::string& n = voices[m]->name();

@@ -3,6 +3,10 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <cstdint>
+#include <string_view>
+#include <utility>
 
 #include "aif/phase.hpp"
 
@@ -33,14 +37,34 @@ inline constexpr std::array<Rgb, kPhaseCount> kPhase{{
     {0.90f, 0.16f, 0.12f},  // escape: red
 }};
 
-// The five voices, in the planner's order goal, safety, epistemic, efficiency, memory; more
-// voices cycle.
-inline constexpr std::array<Rgb, 5> kVoice{{
-    {0.20f, 0.63f, 0.17f},  // goal
-    {0.89f, 0.10f, 0.11f},  // safety
-    {0.12f, 0.47f, 0.71f},  // epistemic
-    {1.00f, 0.50f, 0.00f},  // efficiency
-    {0.42f, 0.24f, 0.60f},  // memory
+// The paper's five voices, by name: a voice has its colour wherever it sits in planner.voices.
+inline constexpr std::array<std::pair<std::string_view, Rgb>, 5> kVoice{{
+    {"goal", {0.20f, 0.63f, 0.17f}},
+    {"safety", {0.89f, 0.10f, 0.11f}},
+    {"epistemic", {0.12f, 0.47f, 0.71f}},
+    {"efficiency", {1.00f, 0.50f, 0.00f}},
+    {"memory", {0.42f, 0.24f, 0.60f}},
 }};
+
+// A voice's colour: the paper's five from kVoice; any other voice (a built-in example, a Python
+// voice) a colour of its own derived from its name (FNV-1a hash -> hue; fixed saturation and
+// value), the same in every run and every view.
+inline Rgb voice_color(std::string_view name) {
+  for (const auto& [known, rgb] : kVoice)
+    if (known == name) return rgb;
+  uint32_t h = 2166136261u;
+  for (const char c : name) h = (h ^ static_cast<uint8_t>(c)) * 16777619u;
+  const float hue = static_cast<float>(h % 360u) / 60.0f;  // [0, 6)
+  const float s = 0.55f, v = 0.85f, c = v * s;
+  const float x = c * (1.0f - std::fabs(std::fmod(hue, 2.0f) - 1.0f)), m = v - c;
+  const int sector = static_cast<int>(hue);
+  const Rgb rgb = sector == 0   ? Rgb{c, x, 0}
+                  : sector == 1 ? Rgb{x, c, 0}
+                  : sector == 2 ? Rgb{0, c, x}
+                  : sector == 3 ? Rgb{0, x, c}
+                  : sector == 4 ? Rgb{x, 0, c}
+                                : Rgb{c, 0, x};
+  return {rgb[0] + m, rgb[1] + m, rgb[2] + m};
+}
 
 }  // namespace aif::render::palette
