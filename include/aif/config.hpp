@@ -143,12 +143,22 @@ struct MemoryVoiceConfig {
   double repeat_factor = 0.3;    // penalty factor for a cell repeated within a rollout (ours)
 };
 
+// Not one of the paper's voices: the worked example of docs/voices.md (list it in
+// planner.voices to use it).
+struct ClearanceVoiceConfig {
+  bool enabled = true;
+  double weight = 1.0;     // w_clearance (ours)
+  double radius = 0.6;     // distance to a believed obstacle below which J grows (m) (ours)
+  double occupied = 0.65;  // a cell counts as an obstacle at this occupancy probability (ours)
+};
+
 struct VoicesConfig {
   GoalVoiceConfig goal;
   SafetyVoiceConfig safety;
   EpistemicVoiceConfig epistemic;
   EfficiencyVoiceConfig efficiency;
   MemoryVoiceConfig memory;
+  ClearanceVoiceConfig clearance;  // example, off by default (not in planner.voices)
 };
 
 struct CommitmentConfig {

@@ -210,6 +210,13 @@ const std::vector<Entry>& registry() {
       {"voices.memory.gamma", AT(voices.memory.gamma), kWeight, "gamma (-), sec 9.5"},
       {"voices.memory.repeat_factor", AT(voices.memory.repeat_factor), kWeight,
        "penalty factor for a cell repeated within a rollout (-), sec 9.5 (ours)"},
+      {"voices.clearance.enabled", AT(voices.clearance.enabled), kNone,
+       "clearance voice on/off when listed in planner.voices, ours (docs/voices.md)"},
+      {"voices.clearance.weight", AT(voices.clearance.weight), kWeight, "w_clearance (-), ours"},
+      {"voices.clearance.radius", AT(voices.clearance.radius), above(0.0, 5.0),
+       "distance to a believed obstacle below which J grows (m), ours"},
+      {"voices.clearance.occupied", AT(voices.clearance.occupied), kFraction,
+       "occupancy probability from which a cell is an obstacle (-), ours"},
 
       {"commitment.steps", AT(commitment.steps), kPhase,
        "steps a chosen primitive is kept, sec 10"},

@@ -2,6 +2,7 @@
 // is its own file (src/voices/<name>.{hpp,cpp}), a voices.<name> config block, and one line
 // here; list it in planner.voices to use it (docs/voices.md).
 #include "aif/voice_registry.hpp"
+#include "voices/clearance.hpp"
 #include "voices/efficiency.hpp"
 #include "voices/epistemic.hpp"
 #include "voices/goal.hpp"
@@ -23,6 +24,9 @@ const VoiceRegistry& builtin_voices() {
     r.add("efficiency",
           [](const Config& c) { return std::make_unique<EfficiencyVoice>(c.voices.efficiency); });
     r.add("memory", [](const Config& c) { return std::make_unique<MemoryVoice>(c.voices.memory); });
+    // Examples, off by default (list them in planner.voices to use them).
+    r.add("clearance",
+          [](const Config& c) { return std::make_unique<ClearanceVoice>(c.voices.clearance); });
     return r;
   }();
   return registry;
