@@ -180,3 +180,15 @@ def test_the_safety_voice_vetoes_above_unsafe_safety():
     safety = ep.planner.voice("safety")
     assert not safety.vetoes(2.5) and safety.vetoes(2.6) and safety.vetoes(float("nan"))
     assert not ep.planner.voice("goal").vetoes(1e9)
+
+
+def test_planner_voices_lists_the_voices_in_use():
+    c = aif.Config()
+    assert c.get("planner.voices") == ["goal", "safety", "epistemic", "efficiency", "memory"]
+    ep = aif.Episode(c.set("planner.voices", ["memory", "goal", "clearance"]), aif.Scene.default(), 1)
+    assert ep.planner.voice_names == ["memory", "goal", "clearance"]
+    assert c.to_dict()["planner"]["voices"] == ["memory", "goal", "clearance"]
+    with pytest.raises(ValueError, match=r'planner.voices: unknown voice "foo" \(known: goal, '):
+        aif.Episode(aif.Config().set("planner.voices", ["goal", "foo"]), aif.Scene.default(), 1)
+    with pytest.raises(ValueError, match=r'planner.voices: voice "goal" listed twice'):
+        aif.Episode(aif.Config().set("planner.voices", ["goal", "goal"]), aif.Scene.default(), 1)
