@@ -1,13 +1,15 @@
 // Each voice of sec 9 on a crafted 10 x 10 map of 1 m cells, values by hand.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "aif/belief.hpp"
 #include "aif/planner.hpp"
-#include "aif/voices/efficiency.hpp"
-#include "aif/voices/epistemic.hpp"
-#include "aif/voices/goal.hpp"
-#include "aif/voices/memory.hpp"
-#include "aif/voices/safety.hpp"
+#include "voices/efficiency.hpp"
+#include "voices/epistemic.hpp"
+#include "voices/goal.hpp"
+#include "voices/memory.hpp"
+#include "voices/safety.hpp"
 
 namespace aif {
 namespace {
@@ -51,7 +53,7 @@ TEST(SafetyVoice, OccupancyWindowAndDirectPenalties) {
   Fixture f;
   SafetyVoiceConfig cfg;
   cfg.window = 0;  // single cell, for hand values
-  SafetyVoice v(cfg);
+  SafetyVoice v(cfg, CommitmentConfig{}.unsafe_safety);
   f.belief.occupancy[kGrid.index(2, 3)] = 0.2;  // the other cell keeps the prior 0.5
   const Rollout r = rollout_through({{1.5, 1.5, 0, 0, 0}, {2.5, 3.5, 0, 0, 0}});
   // (5*0.25 + 1.5*0.5 + 5*0.04 + 1.5*0.2) / 2 = (2.0 + 0.5) / 2
@@ -70,9 +72,19 @@ TEST(SafetyVoice, OccupancyWindowAndDirectPenalties) {
   EXPECT_NEAR(f.score(v, r, bumped), 1.25 + 2.0 + 1.0, 1e-12);
 }
 
+// Sec 10's "clearly unsafe": above commitment.unsafe_safety, and a NaN (not "safe" either).
+TEST(SafetyVoice, VetoesAboveTheUnsafeThresholdAndNaN) {
+  const SafetyVoice v(SafetyVoiceConfig{}, 2.5);
+  EXPECT_FALSE(v.vetoes(0.0));
+  EXPECT_FALSE(v.vetoes(2.5));
+  EXPECT_TRUE(v.vetoes(2.5000001));
+  EXPECT_TRUE(v.vetoes(std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_TRUE(v.vetoes(std::numeric_limits<double>::infinity()));
+}
+
 TEST(SafetyVoice, WindowAveragesNeighbours) {
   Fixture f;
-  SafetyVoice v(SafetyVoiceConfig{});  // window 2: 5 x 5 cells
+  SafetyVoice v(SafetyVoiceConfig{}, CommitmentConfig{}.unsafe_safety);  // window 2: 5 x 5 cells
   for (int j = 0; j < 10; ++j)
     for (int i = 0; i < 10; ++i) f.belief.occupancy[kGrid.index(i, j)] = 0.0;
   f.belief.occupancy[kGrid.index(5, 5)] = 1.0;
@@ -136,6 +148,22 @@ TEST(Planner, SumsWeightedVoicesAndPicksLowest) {
   planner.find_voice("goal")->set_enabled(false);
   const Evaluation& off = planner.evaluate(f.ctx({5.0, 1.0}), cfg.model.initial);
   for (size_t k = 0; k < 9; ++k) EXPECT_DOUBLE_EQ(off.weighted(k, 0), 0.0);
+}
+
+// The weight has one home (the voice's config block): setting it once is what the next
+// evaluation multiplies by, with nothing else to keep in step.
+TEST(Planner, SetWeightTakesEffectOnTheNextEvaluation) {
+  Config cfg;
+  Planner planner(cfg, make_primitives(cfg.primitives));
+  Fixture f;
+  f.belief = make_belief(GridGeometry{72, 72, 6.0, 6.0});
+  f.belief.mu = {1.0, 1.0, 0.0, 0.0, 0.0};
+  Voice& goal = *planner.find_voice("goal");
+  EXPECT_EQ(goal.weight(), cfg.voices.goal.weight);
+  goal.set_weight(0.5);
+  EXPECT_EQ(goal.weight(), 0.5);
+  const Evaluation& e = planner.evaluate(f.ctx({5.0, 1.0}), cfg.model.initial);
+  for (size_t k = 0; k < 9; ++k) EXPECT_EQ(e.weighted(k, 0), 0.5 * e.raw(k, 0));
 }
 
 }  // namespace

@@ -3,17 +3,12 @@
 #include <cmath>
 #include <limits>
 
-#include "aif/voices/efficiency.hpp"
-#include "aif/voices/epistemic.hpp"
-#include "aif/voices/goal.hpp"
-#include "aif/voices/memory.hpp"
-#include "aif/voices/safety.hpp"
-
 namespace aif {
 
-Planner::Planner(const Config& config, std::vector<Primitive> primitives)
+Planner::Planner(const Config& config, std::vector<Primitive> primitives,
+                 const VoiceRegistry& registry)
     : primitives_(std::move(primitives)),
-      voices_(default_voices(config.voices)),
+      voices_(registry.make_listed(config)),
       horizon_(config.planner.horizon),
       dt_(config.world.dt),
       drag_floor_(config.plant.drag_floor) {
@@ -22,16 +17,6 @@ Planner::Planner(const Config& config, std::vector<Primitive> primitives)
     p.command = clip_command(p.command, config.plant.v_cmd_max, config.plant.omega_cmd_max);
   rollouts_.resize(primitives_.size());
   for (size_t k = 0; k < primitives_.size(); ++k) rollouts_[k].primitive = static_cast<int>(k);
-}
-
-std::vector<std::unique_ptr<Voice>> Planner::default_voices(const VoicesConfig& cfg) {
-  std::vector<std::unique_ptr<Voice>> v;
-  v.push_back(std::make_unique<GoalVoice>(cfg.goal));
-  v.push_back(std::make_unique<SafetyVoice>(cfg.safety));
-  v.push_back(std::make_unique<EpistemicVoice>(cfg.epistemic));
-  v.push_back(std::make_unique<EfficiencyVoice>(cfg.efficiency));
-  v.push_back(std::make_unique<MemoryVoice>(cfg.memory));
-  return v;
 }
 
 void Planner::add_voice(std::unique_ptr<Voice> voice) {
@@ -63,6 +48,7 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
       e.raw_scores[k * nm + m] = raw;
       e.weighted_scores[k * nm + m] = v.weight() * raw;
       e.total[k] += v.weight() * raw;
+      if (v.vetoes(raw)) e.vetoed[k] = 1;
     }
     // A NaN compares false with everything, so it would win the argmin at k = 0 and never be
     // displaced by commitment; -inf would always win. Such a candidate is simply not chosen.
