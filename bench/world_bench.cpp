@@ -52,7 +52,7 @@ BENCHMARK(BM_Rays17);
 // Arg 0: "sweep" (default), 1: "ray".
 void BM_MotionSweep(benchmark::State& state) {
   Config c;
-  if (state.range(0) == 1) c.plant.collision = "ray";
+  if (state.range(0) == 1) c.plant.collision = CollisionMode::kRay;
   const Scene scene = default_scene();
   const World world(scene, c, {scene.object[0], scene.object[1]});
   const std::vector<Pose2> poses = free_poses(scene, c.robot.radius);

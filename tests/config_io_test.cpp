@@ -35,7 +35,8 @@ Config unusual_config() {
   c.world.dt = 0.1 + 0.2;
   c.world.substeps = 7;
   c.plant.params.a_v = 1.0 / 3.0;
-  c.plant.collision = "ray";
+  c.plant.collision = CollisionMode::kRay;
+  c.controller.kind = ControllerKind::kReactive;
   c.sensing.rays = 31;
   c.map.logodds_free = -1e-7;
   c.model.initial.d_turn = 0.123456789012345;
@@ -69,7 +70,8 @@ TEST(ConfigIo, RoundTripRestoresEveryEntry) {
   EXPECT_EQ(config_to_yaml(b), unusual);
   EXPECT_EQ(b.world.dt, 0.1 + 0.2);
   EXPECT_EQ(b.plant.params.a_v, 1.0 / 3.0);
-  EXPECT_EQ(b.plant.collision, "ray");
+  EXPECT_EQ(b.plant.collision, CollisionMode::kRay);
+  EXPECT_EQ(b.controller.kind, ControllerKind::kReactive);
   EXPECT_EQ(b.map.logodds_free, -1e-7);
   EXPECT_FALSE(b.model.adapt);
   EXPECT_TRUE(std::signbit(b.escape.reverse_v));
@@ -179,6 +181,8 @@ TEST(ConfigIo, BadFilesGiveOneLineNamingFileAndKey) {
        "[1, \"x\"]"},
       {"primitives: {forward: 1}",
        "primitives.forward: expected a list [v_cmd, omega_cmd] of two numbers in [-10, 10], got 1"},
+      {"controller: {kind: Random}",
+       "controller.kind: expected one of aif|reactive|random, got \"Random\""},
       {"- 1\n- 2\n", "expected a map of config sections, got [1, 2]"},
       {"plant:\n  a_v: 0.9\n b_v: 1\n", "malformed YAML at line 3, column 2: end of map not found"},
       {"plant: {a_v: 0.9", "malformed YAML at line 1"},
@@ -208,12 +212,14 @@ TEST(ConfigIo, SetOverridesOneEntry) {
   apply_config_override("model.adapt=false", c);
   apply_config_override("sensing.rays=33", c);
   apply_config_override("primitives.forward=[0.5, 0.1]", c);
+  apply_config_override("controller.kind=random", c);
   EXPECT_EQ(c.plant.params.a_v, 0.9);
   EXPECT_EQ(c.plant.params.b_v, 1.2);
-  EXPECT_EQ(c.plant.collision, "ray");
+  EXPECT_EQ(c.plant.collision, CollisionMode::kRay);
   EXPECT_FALSE(c.model.adapt);
   EXPECT_EQ(c.sensing.rays, 33);
   EXPECT_EQ(c.primitives.forward, (std::array<double, 2>{0.5, 0.1}));
+  EXPECT_EQ(c.controller.kind, ControllerKind::kRandom);
 }
 
 TEST(ConfigIo, BadSetGivesOneLine) {
@@ -243,10 +249,10 @@ TEST(ConfigIo, ValidateChecksRangesOfCodeBuiltConfigs) {
        "cfg: robot.radius: expected a finite number in (0, 2], got .nan"},
       {[](Config& c) { c.sensing.rays = 0; },
        "cfg: sensing.rays: expected an integer in [1, 1024], got 0"},
-      {[](Config& c) { c.plant.collision = "laser"; },
-       "cfg: plant.collision: expected one of sweep|ray, got \"laser\""},
-      {[](Config& c) { c.plant.collision = "a: b"; },
-       "cfg: plant.collision: expected one of sweep|ray, got \"a: b\""},
+      {[](Config& c) { c.plant.collision = static_cast<CollisionMode>(7); },
+       "cfg: plant.collision: expected one of sweep|ray, got 7"},
+      {[](Config& c) { c.controller.kind = static_cast<ControllerKind>(-1); },
+       "cfg: controller.kind: expected one of aif|reactive|random, got -1"},
       {[](Config& c) { c.map.cells = 1; },
        "cfg: map.cells: expected an integer in [2, 4096], got 1"},
       {[](Config& c) {

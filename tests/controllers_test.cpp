@@ -71,7 +71,7 @@ TEST(Episode, StepPrimitiveByName) {
 }
 
 TEST(Episode, BaselinesRunAndAreDeterministic) {
-  for (const char* kind : {"reactive", "random"}) {
+  for (const ControllerKind kind : {ControllerKind::kReactive, ControllerKind::kRandom}) {
     Config c;
     c.controller.kind = kind;
     c.task.max_steps = 400;
@@ -81,8 +81,8 @@ TEST(Episode, BaselinesRunAndAreDeterministic) {
       return e.summary().path_length_m;
     };
     const double a = trace();
-    EXPECT_GT(a, 0.0) << kind;
-    EXPECT_EQ(a, trace()) << kind;
+    EXPECT_GT(a, 0.0) << to_string(kind);
+    EXPECT_EQ(a, trace()) << to_string(kind);
   }
 }
 

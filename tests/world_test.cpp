@@ -178,7 +178,7 @@ TEST(World, UnblockedMotionsNeverOverlap) {
 TEST(World, RayModePassesWhereTheSweepBlocks) {
   Config sweep;
   Config ray;
-  ray.plant.collision = "ray";
+  ray.plant.collision = CollisionMode::kRay;
   const World ws(small_scene(), sweep, {3.2, 0.8});
   const World wr(small_scene(), ray, {3.2, 0.8});
   // The centre passes 15 cm below the box's corner (1.5, 1.5); the 20 cm footprint clips it.

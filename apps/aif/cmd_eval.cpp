@@ -87,11 +87,11 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   nlohmann::ordered_json choices;
   // The choices of this command line, in the order they apply: controller, ablations, --set.
   if (!o.controller.empty()) {
-    if (o.controller != "aif" && o.controller != "reactive" && o.controller != "random")
-      throw InputError("--controller " + o.controller + ": expected aif, reactive or random");
-    config.controller.kind = o.controller;
+    const auto kind = parse_choice<ControllerKind>(o.controller);
+    if (!kind) throw InputError("--controller " + o.controller + ": expected aif, reactive or random");
+    config.controller.kind = *kind;
   }
-  std::string label = config.controller.kind;
+  std::string label = to_string(config.controller.kind);
   std::vector<std::string> ablated;
   for (const std::string& v : split_list(o.ablate)) {
     if (std::find(std::begin(kVoices), std::end(kVoices), v) == std::end(kVoices))
@@ -115,7 +115,7 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
     label += " " + a;
   }
   validate_config(config, o.common.config_path.empty() ? "config" : o.common.config_path);
-  choices["controller"] = config.controller.kind;
+  choices["controller"] = to_string(config.controller.kind);
   choices["ablate"] = ablated;
   choices["adapt"] = config.model.adapt;
   choices["calibrate"] = config.calibration.enabled;

@@ -54,9 +54,9 @@ Episode::Episode(const Config& config, const Scene& scene, uint64_t seed)
       ray_fan_(make_ray_fan(config.sensing)),
       model_(config.model.initial),
       planner_(config_, make_primitives(config.primitives)),
-      controller_(config.controller.kind == "reactive" ? ControllerKind::kReactive
-                  : config.controller.kind == "random" ? ControllerKind::kRandom
-                                                       : ControllerKind::kActiveInference),
+      controller_(config.controller.kind == aif::ControllerKind::kReactive ? ControllerKind::kReactive
+                  : config.controller.kind == aif::ControllerKind::kRandom ? ControllerKind::kRandom
+                                                                           : ControllerKind::kActiveInference),
       decision_rng_(seed ^ 0x6A09E667F3BCC909ull),
       fault_rng_(seed ^ 0xBB67AE8584CAA73Bull),
       plant_params_(config.plant.params),

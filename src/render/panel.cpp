@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
+#include "aif/config.hpp"
 #include "aif/render/palette.hpp"
 
 namespace aif::render {
@@ -39,13 +39,11 @@ ImU32 color(const palette::Rgb& c, float a = 1.0f) {
 }
 ImVec4 color4(const palette::Rgb& c) { return ImVec4(c[0], c[1], c[2], 1.0f); }
 
+// The primitive's label from the config table (include/aif/config.def), else its name.
 const char* short_name(const std::string& primitive) {
-  static const std::map<std::string, const char*> names = {
-      {"forward", "fwd"},     {"slow_forward", "slw"}, {"left_arc", "arL"},
-      {"right_arc", "arR"},   {"gentle_left", "gnL"},  {"gentle_right", "gnR"},
-      {"pivot_left", "pvL"},  {"pivot_right", "pvR"},  {"reverse", "rev"}};
-  const auto it = names.find(primitive);
-  return it == names.end() ? primitive.c_str() : it->second;
+  for (const PrimitiveEntry& p : kPrimitiveTable)
+    if (primitive == p.name) return p.label;
+  return primitive.c_str();
 }
 
 void section(const char* title) {

@@ -164,7 +164,7 @@ struct World::Impl {
   WorldConfig world_config;
   double tip_offset;
   double reach;       // farthest any robot body gets from the base centre (m)
-  bool sweep_motion;  // plant.collision == "sweep"
+  bool sweep_motion;  // plant.collision == CollisionMode::kSweep
   ArmGeometry arm;
 
   // Bullet pipeline; declared before the bodies, which ~Impl removes from the world first.
@@ -228,7 +228,7 @@ World::Impl::Impl(const Scene& scene, const Config& config, Vec2 object_start)
             ArmGeometry{}.finger_length +
             std::hypot(0.5 * config.grasp.finger_open_gap + ArmGeometry{}.finger_thickness,
                        config.robot.radius)),
-      sweep_motion(config.plant.collision != "ray"),
+      sweep_motion(config.plant.collision == CollisionMode::kSweep),
       footprint(btScalar(config.robot.radius),
                 btScalar(std::max(config.robot.height - 2.0 * kFootprintClearance,
                                   0.5 * config.robot.height))),
