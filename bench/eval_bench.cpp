@@ -9,17 +9,16 @@
 namespace {
 
 void BM_RandomScene(benchmark::State& state) {
-  const aif::Config config;
-  aif::RandomSceneParams p;
-  p.clutter = static_cast<double>(state.range(0)) / 100.0;
+  aif::Config config;
+  config.random_scene.clutter = static_cast<double>(state.range(0)) / 100.0;
   uint64_t seed = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(aif::random_scene(p, config, seed++));
+  for (auto _ : state) benchmark::DoNotOptimize(aif::random_scene(config, seed++));
 }
 BENCHMARK(BM_RandomScene)->Arg(12)->Arg(25)->Unit(benchmark::kMicrosecond);
 
 void BM_OracleRoundTrip(benchmark::State& state) {
   const aif::Config config;
-  const aif::Scene scene = aif::random_scene(aif::RandomSceneParams{}, config, 1).scene;
+  const aif::Scene scene = aif::random_scene(config, 1).scene;
   for (auto _ : state) {
     const aif::Oracle oracle(scene, config.robot.radius);
     benchmark::DoNotOptimize(oracle.round_trip({scene.home[0], scene.home[1]}, {scene.object[0], scene.object[1]}));
@@ -28,14 +27,14 @@ void BM_OracleRoundTrip(benchmark::State& state) {
 BENCHMARK(BM_OracleRoundTrip)->Unit(benchmark::kMicrosecond);
 
 void BM_FloorCoverage(benchmark::State& state) {
-  const aif::Scene scene = aif::random_scene(aif::RandomSceneParams{}, aif::Config{}, 1).scene;
+  const aif::Scene scene = aif::random_scene(aif::Config{}, 1).scene;
   for (auto _ : state) benchmark::DoNotOptimize(aif::floor_coverage(scene));
 }
 BENCHMARK(BM_FloorCoverage)->Unit(benchmark::kMicrosecond);
 
 void BM_EvalEpisodeRandomRoom(benchmark::State& state) {
   aif::eval::EvalSpec spec;
-  spec.scenes = aif::eval::load_scene_set("random", aif::RandomSceneParams{}, spec.config);
+  spec.scenes = aif::eval::load_scene_set("random", spec.config);
   int i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(aif::eval::run_episode(spec, i++));
 }

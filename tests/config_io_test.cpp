@@ -45,6 +45,7 @@ Config unusual_config() {
   c.escape.reverse_v = -0.0;
   c.primitives.forward = {0.7, -0.1};
   c.task.place_at_home = true;
+  c.random_scene.clutter_max = 0.3;
   return c;
 }
 
@@ -183,6 +184,13 @@ TEST(ConfigIo, BadFilesGiveOneLineNamingFileAndKey) {
        "primitives.forward: expected a list [v_cmd, omega_cmd] of two numbers in [-10, 10], got 1"},
       {"controller: {kind: Random}",
        "controller.kind: expected one of aif|reactive|random, got \"Random\""},
+      {"random_scene: {obstacles: -1}",
+       "random_scene.obstacles: expected an integer in [0, 200], got -1"},
+      {"random_scene: {min_gap: -0.5}", "random_scene.min_gap: expected a number >= 0, got -0.5"},
+      {"random_scene: {narrow_gap: 0}", "random_scene.narrow_gap: expected a number > 0, got 0"},
+      {"random_scene: {clutter: .inf}",
+       "random_scene.clutter: expected a finite number in [0, 0.6], got .inf"},
+      {"random_scene: 3", "random_scene: expected a map of random_scene.* entries, got 3"},
       {"- 1\n- 2\n", "expected a map of config sections, got [1, 2]"},
       {"plant:\n  a_v: 0.9\n b_v: 1\n", "malformed YAML at line 3, column 2: end of map not found"},
       {"plant: {a_v: 0.9", "malformed YAML at line 1"},
@@ -213,6 +221,7 @@ TEST(ConfigIo, SetOverridesOneEntry) {
   apply_config_override("sensing.rays=33", c);
   apply_config_override("primitives.forward=[0.5, 0.1]", c);
   apply_config_override("controller.kind=random", c);
+  apply_config_override("random_scene.obstacles=8", c);
   EXPECT_EQ(c.plant.params.a_v, 0.9);
   EXPECT_EQ(c.plant.params.b_v, 1.2);
   EXPECT_EQ(c.plant.collision, CollisionMode::kRay);
@@ -220,6 +229,28 @@ TEST(ConfigIo, SetOverridesOneEntry) {
   EXPECT_EQ(c.sensing.rays, 33);
   EXPECT_EQ(c.primitives.forward, (std::array<double, 2>{0.5, 0.1}));
   EXPECT_EQ(c.controller.kind, ControllerKind::kRandom);
+  EXPECT_EQ(c.random_scene.obstacles, 8);
+}
+
+TEST(ConfigIo, SetEntryNamesItsSource) {
+  // A command-line shortcut (--obstacles 8) sets its key with its own name in the message.
+  Config c;
+  set_config_entry("random_scene.obstacles", "8", "--obstacles", c);
+  EXPECT_EQ(c.random_scene.obstacles, 8);
+  EXPECT_EQ(error_of([&] { set_config_entry("random_scene.obstacles", "x", "--obstacles", c); }),
+            "--obstacles: random_scene.obstacles: expected an integer in [0, 200], got \"x\"");
+  EXPECT_EQ(error_of([&] { set_config_entry("random_scene.nope", "1", "--nope", c); }),
+            "--nope: random_scene.nope: unknown key (`aif config` lists them all)");
+  EXPECT_EQ(c.random_scene.obstacles, 8);
+}
+
+TEST(ConfigIo, SectionChecksOnlyItsKeys) {
+  Config c;
+  c.world.dt = -1.0;
+  EXPECT_NO_THROW(validate_config_section(c, "random_scene", "random scene"));
+  c.random_scene.dead_ends = 9;
+  EXPECT_EQ(error_of([&] { validate_config_section(c, "random_scene", "random scene"); }),
+            "random scene: random_scene.dead_ends: expected an integer in [0, 4], got 9");
 }
 
 TEST(ConfigIo, BadSetGivesOneLine) {
@@ -253,6 +284,8 @@ TEST(ConfigIo, ValidateChecksRangesOfCodeBuiltConfigs) {
        "cfg: plant.collision: expected one of sweep|ray, got 7"},
       {[](Config& c) { c.controller.kind = static_cast<ControllerKind>(-1); },
        "cfg: controller.kind: expected one of aif|reactive|random, got -1"},
+      {[](Config& c) { c.random_scene.flush_fraction = 1.5; },
+       "cfg: random_scene.flush_fraction: expected a number in [0, 1], got 1.5"},
       {[](Config& c) { c.map.cells = 1; },
        "cfg: map.cells: expected an integer in [2, 4096], got 1"},
       {[](Config& c) {

@@ -6,7 +6,6 @@
 // other way, and the registry checks catch a key that reaches the wrong field.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <optional>
@@ -133,9 +132,8 @@ TEST(ConfigTable, PrimitivesComeFromTheTable) {
   const Config c;
   for (const PrimitiveEntry& p : kPrimitiveTable) {
     labels.insert(p.label);
-    const std::vector<std::string> keys = config_keys();
-    EXPECT_NE(std::find(keys.begin(), keys.end(), std::string("primitives.") + p.name), keys.end())
-        << p.name;
+    const ConfigValue v = config_value(c, std::string("primitives.") + p.name);
+    EXPECT_EQ((std::get<std::array<double, 2>>(v)), c.primitives.*p.command) << p.name;
   }
   EXPECT_EQ(labels.size(), 9u);
   EXPECT_EQ(c.primitives.pivot_left, (std::array<double, 2>{0.0, 0.95}));
@@ -152,6 +150,19 @@ TEST(ConfigTable, ChoicesHaveOneWordEach) {
   EXPECT_EQ(parse_choice<CollisionMode>("laser"), std::nullopt);
   EXPECT_EQ(parse_choice<ControllerKind>("Random"), std::nullopt);
   EXPECT_STREQ(to_string(static_cast<CollisionMode>(9)), "?");
+}
+
+TEST(ConfigTable, TypedValues) {
+  Config c;
+  c.controller.kind = ControllerKind::kReactive;
+  EXPECT_EQ(std::get<double>(config_value(c, "voices.goal.weight")), 2.2);
+  EXPECT_EQ(std::get<int>(config_value(c, "map.cells")), 72);
+  EXPECT_EQ(std::get<bool>(config_value(c, "model.adapt")), true);
+  EXPECT_EQ(std::get<std::string>(config_value(c, "plant.collision")), "sweep");
+  EXPECT_EQ(std::get<std::string>(config_value(c, "controller.kind")), "reactive");
+  EXPECT_EQ(config_value_yaml(c, "random_scene.clutter"), "0.12");
+  EXPECT_THROW(config_value(c, "plant.params.a_v"), InputError);
+  EXPECT_THROW(config_value(c, "plant"), InputError);
 }
 
 }  // namespace

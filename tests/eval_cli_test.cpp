@@ -179,6 +179,31 @@ TEST_F(EvalCli, SceneRandomIsDeterministicAndValid) {
   EXPECT_EQ(ran.status, 0) << ran.err;
 }
 
+TEST_F(EvalCli, RoomOptionsAreShortcutsForConfigKeys) {
+  // --obstacles and --clutter LO:HI set random_scene.*, like --set and a config file do; the
+  // provenance comment (two lines) names the knobs either way.
+  const auto room = [](const CliResult& r) { return r.out.substr(r.out.find("\n", r.out.find("\n") + 1)); };
+  const CliResult a = run("scene random --seed 4 --obstacles 8 --clutter 0.1:0.2");
+  const CliResult b = run("scene random --seed 4 --set random_scene.obstacles=8 --set random_scene.clutter=0.1 "
+                          "--set random_scene.clutter_max=0.2");
+  const fs::path config = dir_ / "room_knobs.yaml";
+  std::ofstream(config) << "random_scene: {obstacles: 8, clutter: 0.1, clutter_max: 0.2}\n";
+  const CliResult c = run("scene random --seed 4 --config " + config.string());
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(room(a), room(b));
+  EXPECT_EQ(room(a), room(c));
+  EXPECT_NE(room(a), room(run("scene random --seed 4")));
+  EXPECT_EQ(a.out.rfind("# aif scene random --seed 4 --obstacles 8 --clutter 0.1:0.2 ", 0), 0u) << a.out;
+  // --set comes after the shortcuts.
+  EXPECT_EQ(room(run("scene random --seed 4 --obstacles 3 --clutter 0.1:0.2 --set random_scene.obstacles=8")),
+            room(a));
+  const CliResult bad = run("scene random --obstacles 300");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.err, "aif: --obstacles: random_scene.obstacles: expected an integer in [0, 200], got 300\n");
+}
+
 TEST_F(EvalCli, EvalWritesItsFilesAndAgreesAcrossJobsAndShards) {
   const std::string sweep = "eval --quiet --episodes 6 --scenes random --seed 3 --max-steps 1500 ";
   ASSERT_EQ(run(sweep + "--jobs 1 --out " + (dir_ / "j1").string()).status, 0);

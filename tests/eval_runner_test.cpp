@@ -19,6 +19,7 @@
 #include "aif/eval/report.hpp"
 #include "aif/eval/runner.hpp"
 #include "aif/files.hpp"
+#include "aif/random_scene.hpp"
 #include "aif/scene_io.hpp"
 #include "cli_fixture.hpp"
 
@@ -55,7 +56,7 @@ class EvalRunner : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     spec_.config.task.max_steps = 1500;
-    spec_.scenes = load_scene_set("random", RandomSceneParams{}, spec_.config);
+    spec_.scenes = load_scene_set("random", spec_.config);
     spec_.episodes = 9;
     spec_.seed = 42;
     spec_.label = "test";
@@ -185,9 +186,9 @@ TEST_F(EvalRunner, OneWriterPerFolder) {
 
 TEST_F(EvalRunner, EveryRoomOfTheShardIsDrawnBeforeAnythingIsWritten) {
   // Knobs under which the first rooms can be drawn but a later one cannot.
-  spec_.scenes.random.clutter = 0.4;
-  spec_.scenes.random.obstacles = 8;
-  spec_.scenes.random.min_gap = 0.7;
+  spec_.config.random_scene.clutter = 0.4;
+  spec_.config.random_scene.obstacles = 8;
+  spec_.config.random_scene.min_gap = 0.7;
   spec_.episodes = 20;
   spec_.seed = 1;
   EXPECT_NO_THROW(validate_room_seeds(spec_, {0}));
@@ -247,7 +248,7 @@ TEST_F(EvalRunner, SceneFilesAreKnownByTheirContentsNotTheirPath) {
   spec_.episodes = 2;
   spec_.config.task.max_steps = 200;
   auto with_scenes = [&](const std::string& path) {
-    spec_.scenes = load_scene_set(path, RandomSceneParams{}, spec_.config);
+    spec_.scenes = load_scene_set(path, spec_.config);
   };
   with_scenes(rooms.string());
   run("abs", 2);
@@ -281,7 +282,7 @@ TEST_F(EvalRunner, EpisodesReproduceFromTheirRecordedSeeds) {
   const EpisodeMetrics m = run_episode(spec_, 5);
   EXPECT_EQ(m.scene_seed, scene_seed(42, 5));
   EXPECT_EQ(m.seed, episode_seed(42, 5));
-  const Scene s = random_scene(RandomSceneParams{}, spec_.config, m.scene_seed).scene;
+  const Scene s = random_scene(spec_.config, m.scene_seed).scene;
   Episode e(spec_.config, s, m.seed);
   e.run();
   EXPECT_EQ(e.summary().steps, m.steps);

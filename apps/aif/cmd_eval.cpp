@@ -84,6 +84,7 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   eval::EvalSpec spec;
   Config config;
   if (!o.common.config_path.empty()) load_config_file(o.common.config_path, config);
+  apply_random_scene_options(cmd, o.room, config);
   nlohmann::ordered_json choices;
   // The choices of this command line, in the order they apply: controller, ablations, --set.
   if (!o.controller.empty()) {
@@ -125,7 +126,7 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   choices["config_file_fnv1a64"] = o.common.config_path.empty() ? "" : fnv1a64_hex(read_file(o.common.config_path));
 
   spec.config = config;
-  spec.scenes = eval::load_scene_set(o.scenes, resolve_random_scene(o.room), config);
+  spec.scenes = eval::load_scene_set(o.scenes, config);
   spec.episodes = o.episodes >= 0 ? o.episodes
                   : spec.scenes.kind == eval::SceneSet::Kind::kFiles ? static_cast<int>(spec.scenes.scenes.size())
                                                                       : 100;

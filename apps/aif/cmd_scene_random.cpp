@@ -32,19 +32,20 @@ std::string config_args(const CommonOptions& c) {
 }
 
 // A comment that says how to make the same room again.
-std::string provenance(const SceneRandomOptions& o, const RandomSceneParams& p, const RandomSceneResult& r) {
+std::string provenance(const SceneRandomOptions& o, const RandomSceneConfig& p, const RandomSceneResult& r) {
+  const std::string clutter = p.clutter_max > p.clutter
+                                  ? format_double(p.clutter) + ":" + format_double(p.clutter_max)
+                                  : format_double(p.clutter);
   char buf[2048];
   std::snprintf(buf, sizeof buf,
                 "# aif scene random --seed %llu --obstacles %d --clutter %s --min-gap %s --narrow-gaps %d"
                 " --narrow-gap %s --dead-ends %d --room-width %s --room-height %s --min-separation %s"
                 " --flush %s%s\n# clutter drawn %.4f, floor covered %.4f; %d draw(s)\n",
-                static_cast<unsigned long long>(o.seed), p.obstacles,
-                o.room.clutter.empty() ? "0.12" : o.room.clutter.c_str(), format_double(p.min_gap).c_str(),
-                p.narrow_gaps, format_double(p.narrow_gap).c_str(), p.dead_ends,
-                format_double(p.width).c_str(), format_double(p.height).c_str(),
+                static_cast<unsigned long long>(o.seed), p.obstacles, clutter.c_str(),
+                format_double(p.min_gap).c_str(), p.narrow_gaps, format_double(p.narrow_gap).c_str(),
+                p.dead_ends, format_double(p.width).c_str(), format_double(p.height).c_str(),
                 format_double(p.min_separation).c_str(), format_double(p.flush_fraction).c_str(),
-                config_args(o.common).c_str(), r.clutter, floor_coverage(r.scene),
-                r.attempts);
+                config_args(o.common).c_str(), r.clutter, floor_coverage(r.scene), r.attempts);
   return buf;
 }
 
@@ -61,11 +62,11 @@ Action register_scene_random(CLI::App& scene) {
   add_config_options(*cmd, o->common);
   return [o, cmd]() -> int {
     if (!cmd->parsed()) return -1;
-    const Config config = resolve_config(o->common);
-    const RandomSceneParams p = resolve_random_scene(o->room);
-    const RandomSceneResult r = random_scene(p, config, o->seed);
+    const Config config =
+        resolve_config(o->common, [&](Config& c) { apply_random_scene_options(*cmd, o->room, c); });
+    const RandomSceneResult r = random_scene(config, o->seed);
     validate_scene(r.scene, config, "random scene");
-    const std::string text = provenance(*o, p, r) + scene_to_yaml(r.scene);
+    const std::string text = provenance(*o, config.random_scene, r) + scene_to_yaml(r.scene);
     if (o->out.empty()) {
       std::fputs(text.c_str(), stdout);
     } else {

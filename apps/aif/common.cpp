@@ -24,9 +24,10 @@ void ensure_parent_folder(const std::string& file, const std::string& what) {
   ensure_output_dir(parent.empty() ? "." : parent.string(), what + " " + file + ": folder");
 }
 
-Config resolve_config(const CommonOptions& o) {
+Config resolve_config(const CommonOptions& o, const std::function<void(Config&)>& shortcuts) {
   Config c;
   if (!o.config_path.empty()) load_config_file(o.config_path, c);
+  if (shortcuts) shortcuts(c);
   for (const std::string& a : o.overrides) apply_config_override(a, c);
   validate_config(c, o.config_path.empty() ? "config" : o.config_path);
   return c;

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,9 @@ void add_scene_options(CLI::App& cmd, CommonOptions& o);   // --scene, --seed
 // missing, and is writable; else InputError. aif::ensure_output_dir does the checking.
 void ensure_parent_folder(const std::string& file, const std::string& what);
 
-// Defaults <- --config file <- each --set, then cross-checks. Throws InputError.
-Config resolve_config(const CommonOptions& o);
+// Defaults <- --config file <- `shortcuts` (options that set config keys, such as --obstacles)
+// <- each --set, then cross-checks. Throws InputError.
+Config resolve_config(const CommonOptions& o, const std::function<void(Config&)>& shortcuts = {});
 // default_scene() or --scene file, validated against the config. Throws InputError.
 Scene resolve_scene(const CommonOptions& o, const Config& config);
 

@@ -2,8 +2,12 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <string_view>
+#include <variant>
 
+#include "aif/config_io.hpp"
 #include "aif/error.hpp"
+#include "aif/outputs.hpp"
 
 namespace aif::cli {
 
@@ -17,53 +21,55 @@ double parse_number(const std::string& text, const std::string& what) {
   return x;
 }
 
+// --clutter X (one clutter for every room) or LO:HI (drawn per room).
+void apply_clutter(const std::string& text, Config& config) {
+  const std::string source = "--clutter " + text;
+  const size_t colon = text.find(':');
+  double lo = 0.0, hi = -1.0;  // clutter_max -1: one fixed clutter
+  if (colon == std::string::npos) {
+    lo = parse_number(text, text);
+  } else {
+    lo = parse_number(text.substr(0, colon), text);
+    hi = parse_number(text.substr(colon + 1), text);
+    if (hi < lo) throw InputError(source + ": expected LO <= HI");
+  }
+  set_config_entry("random_scene.clutter", format_double(lo), source, config);
+  set_config_entry("random_scene.clutter_max", format_double(hi), source, config);
+}
+
 }  // namespace
 
 void add_random_scene_options(CLI::App& cmd, RandomSceneOptions& o) {
-  const RandomSceneParams d;
-  const std::string g = "random scenes";
-  cmd.add_option("--obstacles", o.params.obstacles, "furniture boxes per room")
-      ->default_val(d.obstacles)->group(g);
-  cmd.add_option("--clutter", o.clutter, "floor fraction covered by furniture, X or a range LO:HI (default 0.12)")
-      ->group(g);
-  cmd.add_option("--min-gap", o.params.min_gap,
-                 "narrowest opening between boxes or a box and a wall, unless flush (m)")
-      ->default_val(d.min_gap)->group(g);
-  cmd.add_option("--narrow-gaps", o.params.narrow_gaps, "boxes placed with a narrow opening to a neighbour")
-      ->default_val(d.narrow_gaps)->group(g);
-  cmd.add_option("--narrow-gap", o.params.narrow_gap, "width of those narrow openings (m)")
-      ->default_val(d.narrow_gap)->group(g);
-  cmd.add_option("--dead-ends", o.params.dead_ends, "U-shaped traps across the way home -> object (0-4)")
-      ->default_val(d.dead_ends)->group(g);
-  cmd.add_option("--room-width", o.params.width, "room extent along x (m)")->default_val(d.width)->group(g);
-  cmd.add_option("--room-height", o.params.height, "room extent along y (m)")->default_val(d.height)->group(g);
-  cmd.add_option("--min-separation", o.params.min_separation, "home-object distance at least (m)")
-      ->default_val(d.min_separation)->group(g);
-  cmd.add_option("--flush", o.params.flush_fraction, "share of boxes pushed flush against a wall")
-      ->default_val(d.flush_fraction)->group(g);
+  const Config defaults;
+  for (std::size_t i = 0; i < kRandomSceneShortcuts.size(); ++i) {
+    const RandomSceneShortcut& s = kRandomSceneShortcuts[i];
+    const ConfigValue d = config_value(defaults, s.key);
+    const bool clutter = std::string_view(s.option) == "--clutter";
+    cmd.add_option(s.option, o.values[i],
+                   std::string(s.help) + " (" + s.key + (clutter ? ", random_scene.clutter_max)" : ")"))
+        ->type_name(clutter ? "X|LO:HI" : std::holds_alternative<int>(d) ? "INT" : "FLOAT")
+        ->default_str(std::holds_alternative<int>(d) ? std::to_string(std::get<int>(d))
+                                                     : format_double(std::get<double>(d)))
+        ->group("random scenes");
+  }
 }
 
 std::string given_random_scene_option(const CLI::App& cmd) {
-  for (const char* name : {"--obstacles", "--clutter", "--min-gap", "--narrow-gaps", "--narrow-gap", "--dead-ends",
-                           "--room-width", "--room-height", "--min-separation", "--flush"})
-    if (cmd.count(name) > 0) return name;
+  for (const RandomSceneShortcut& s : kRandomSceneShortcuts)
+    if (cmd.count(s.option) > 0) return s.option;
   return "";
 }
 
-RandomSceneParams resolve_random_scene(const RandomSceneOptions& o) {
-  RandomSceneParams p = o.params;
-  if (!o.clutter.empty()) {
-    const size_t colon = o.clutter.find(':');
-    if (colon == std::string::npos) {
-      p.clutter = parse_number(o.clutter, o.clutter);
-      p.clutter_max = -1.0;
+void apply_random_scene_options(const CLI::App& cmd, const RandomSceneOptions& o, Config& config) {
+  for (std::size_t i = 0; i < kRandomSceneShortcuts.size(); ++i) {
+    const RandomSceneShortcut& s = kRandomSceneShortcuts[i];
+    if (cmd.count(s.option) == 0) continue;
+    if (std::string_view(s.option) == "--clutter") {
+      apply_clutter(o.values[i], config);
     } else {
-      p.clutter = parse_number(o.clutter.substr(0, colon), o.clutter);
-      p.clutter_max = parse_number(o.clutter.substr(colon + 1), o.clutter);
-      if (p.clutter_max < p.clutter) throw InputError("--clutter " + o.clutter + ": expected LO <= HI");
+      set_config_entry(s.key, o.values[i], s.option, config);
     }
   }
-  return p;
 }
 
 }  // namespace aif::cli

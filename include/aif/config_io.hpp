@@ -3,7 +3,10 @@
 // source, the key and what was expected.
 #pragma once
 
+#include <array>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include "aif/config.hpp"
@@ -21,14 +24,30 @@ void parse_config_yaml(const std::string& text, const std::string& source, Confi
 // Errors read "--set key.path: ...".
 void apply_config_override(const std::string& assignment, Config& config);
 
+// Overrides the entry `key` from the YAML text of its value; errors read "<source>: key: ...".
+// Command-line shortcuts use it (`--obstacles 8` sets random_scene.obstacles).
+void set_config_entry(const std::string& key, const std::string& yaml_value,
+                      const std::string& source, Config& config);
+
 // Every entry's range and type, then the checks between entries (for example logodds_min <
 // logodds_max). Throws InputError "<source>: key: ...".
 void validate_config(const Config& config, const std::string& source = "config");
+
+// The range and type checks of the entries under `section` only ("random_scene").
+void validate_config_section(const Config& config, std::string_view section,
+                             const std::string& source);
 
 // The complete effective config as commented YAML (units and paper section per entry).
 std::string config_to_yaml(const Config& config);
 
 // All keys, in print order (for docs and tests).
 std::vector<std::string> config_keys();
+
+// One entry's value as the library types it; a choice (plant.collision) as its word. Unknown
+// keys throw InputError "key: unknown key ...".
+using ConfigValue = std::variant<bool, int, double, std::string, std::array<double, 2>>;
+ConfigValue config_value(const Config& config, std::string_view key);
+// The same value as `aif config` prints it ("0.12", "[1.0, 0.0]", "sweep").
+std::string config_value_yaml(const Config& config, std::string_view key);
 
 }  // namespace aif

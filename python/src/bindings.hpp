@@ -75,6 +75,10 @@ class Stepping {
 // JSON (summary.json's document) as plain Python objects, key order kept.
 py::object json_to_python(const nlohmann::ordered_json& j);
 
+// The YAML text of a Python value (bool, int, float, str or a sequence of them), as it would
+// follow "key=" in `--set key=value`. TypeError for other values.
+std::string yaml_text(const py::handle& value);
+
 void bind_config(py::module_& m);
 void bind_scene(py::module_& m);
 void bind_state(py::module_& m);

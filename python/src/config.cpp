@@ -22,8 +22,9 @@ std::string float_yaml(double x) {
   return py::repr(py::float_(x)).cast<std::string>();  // shortest text that reads back exactly
 }
 
-// The YAML text of a Python value, as it would follow "key=" on the command line.
-std::string to_yaml_text(const py::handle& v) {
+}  // namespace
+
+std::string yaml_text(const py::handle& v) {
   if (py::isinstance<py::bool_>(v) || py::type::of(v).attr("__name__").cast<std::string>() == "bool_")
     return v.cast<bool>() ? "true" : "false";
   if (py::isinstance<py::str>(v)) return v.cast<std::string>();
@@ -36,13 +37,15 @@ std::string to_yaml_text(const py::handle& v) {
     for (const py::handle item : v) {
       if (!first) s += ", ";
       first = false;
-      s += to_yaml_text(item);
+      s += yaml_text(item);
     }
     return s + "]";
   }
   throw py::type_error("Config.set: cannot express a " +
                        py::type::of(v).attr("__name__").cast<std::string>() + " as a config value");
 }
+
+namespace {
 
 bool whole_match_double(const std::string& s, double& out) {
   const char* end = s.data() + s.size();
@@ -109,7 +112,7 @@ is made.)doc")
       .def(
           "set",
           [](ConfigHandle& h, const std::string& key, const py::object& value) -> ConfigHandle& {
-            apply_config_override(key + "=" + to_yaml_text(value), h.config);
+            apply_config_override(key + "=" + yaml_text(value), h.config);
             return h;
           },
           py::arg("key"), py::arg("value"), py::return_value_policy::reference_internal,

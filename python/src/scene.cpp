@@ -1,6 +1,9 @@
 // aif.Scene: the room (walls, furniture boxes, home, object), read and checked by scene_io.
 #include <pybind11/stl.h>
 
+#include <algorithm>
+
+#include "aif/config_io.hpp"
 #include "aif/scene_io.hpp"
 #include "bindings.hpp"
 
@@ -15,39 +18,26 @@ namespace aif::py_bindings {
 #ifdef AIF_PY_RANDOM_SCENE
 namespace {
 
-// Scene.random(seed, config=None, **params): every RandomSceneParams field by name.
+// Scene.random(seed, config=None, **params): each parameter is the config key
+// random_scene.<name>, set (and checked) as `--set` would, on a copy of `config`.
 SceneHandle random_scene_from_python(uint64_t seed, const ConfigHandle* config,
                                      const py::kwargs& params) {
-  RandomSceneParams p;
+  Config c = config ? config->config : Config{};
+  const std::string prefix = "random_scene.";
+  std::vector<std::string> names;
+  for (const std::string& key : config_keys())
+    if (key.compare(0, prefix.size(), prefix) == 0) names.push_back(key.substr(prefix.size()));
   for (const auto& [key, value] : params) {
     const std::string k = key.cast<std::string>();
-    auto number = [&](double& field) { field = value.cast<double>(); };
-    auto integer = [&](int& field) {
-      if (!PyIndex_Check(value.ptr()))
-        throw py::value_error("random scene: " + k + ": expected an integer");
-      field = value.cast<int>();
-    };
-    if (k == "width") number(p.width);
-    else if (k == "height") number(p.height);
-    else if (k == "obstacles") integer(p.obstacles);
-    else if (k == "clutter") number(p.clutter);
-    else if (k == "clutter_max") number(p.clutter_max);
-    else if (k == "min_gap") number(p.min_gap);
-    else if (k == "narrow_gaps") integer(p.narrow_gaps);
-    else if (k == "narrow_gap") number(p.narrow_gap);
-    else if (k == "dead_ends") integer(p.dead_ends);
-    else if (k == "flush_fraction") number(p.flush_fraction);
-    else if (k == "min_separation") number(p.min_separation);
-    else if (k == "clearance") number(p.clearance);
-    else
-      throw py::value_error("random scene: " + k +
-                            ": unknown parameter (width, height, obstacles, clutter, clutter_max, "
-                            "min_gap, narrow_gaps, narrow_gap, dead_ends, flush_fraction, "
-                            "min_separation, clearance)");
+    if (std::find(names.begin(), names.end(), k) == names.end()) {
+      std::string list;
+      for (const std::string& n : names) (list += list.empty() ? "" : ", ") += n;
+      throw py::value_error("random scene: " + k + ": unknown parameter (" + list + ")");
+    }
+    set_config_entry(prefix + k, yaml_text(value), "random scene", c);
   }
-  const Config c = config ? config->config : Config{};
-  validate_random_scene_params(p, c);
-  return SceneHandle{random_scene(p, c, seed).scene, "random scene " + std::to_string(seed)};
+  validate_random_scene_params(c);
+  return SceneHandle{random_scene(c, seed).scene, "random scene " + std::to_string(seed)};
 }
 
 }  // namespace
@@ -86,9 +76,10 @@ robot (validate(config)) when an Episode is made.)doc")
       .def_static("random", &random_scene_from_python, py::arg("seed"), py::arg("config") = nullptr,
                   R"doc(
 A procedural room for `seed` (the same seed always gives the same room), reachable from home to
-the object for the robot of `config`. Keyword parameters: width, height, obstacles, clutter,
-clutter_max, min_gap, narrow_gaps, narrow_gap, dead_ends, flush_fraction, min_separation,
-clearance (include/aif/random_scene.hpp has their meaning and defaults).)doc")
+the object for the robot of `config`. Keyword parameters override the config keys
+random_scene.*: width, height, obstacles, clutter, clutter_max, min_gap, narrow_gaps, narrow_gap,
+dead_ends, flush_fraction, min_separation, clearance (`aif config` has their meaning and
+defaults).)doc")
 #endif
       .def_property_readonly("width", [](const SceneHandle& s) { return s.scene.width; })
       .def_property_readonly("height", [](const SceneHandle& s) { return s.scene.height; })

@@ -116,3 +116,12 @@ def test_random_scene():
         aif.Scene.random(1, clutter=0.9)
     with pytest.raises(ValueError, match="clutterr"):
         aif.Scene.random(1, clutterr=0.1)
+
+
+@pytest.mark.skipif(not hasattr(aif.Scene, "random"), reason="library without random scenes")
+def test_random_scene_knobs_are_config_keys():
+    c = aif.Config().set("random_scene.obstacles", 3).set("random_scene.clutter", 0.05)
+    assert aif.Scene.random(7, c).to_yaml() == aif.Scene.random(7, obstacles=3, clutter=0.05).to_yaml()
+    assert aif.Scene.random(7, c, obstacles=6, clutter=0.12).to_yaml() == aif.Scene.random(7).to_yaml()
+    with pytest.raises(ValueError, match="random_scene.obstacles: expected an integer"):
+        aif.Scene.random(1, obstacles=2.5)

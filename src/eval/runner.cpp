@@ -28,6 +28,7 @@
 #include "aif/files.hpp"
 #include "aif/oracle.hpp"
 #include "aif/outputs.hpp"
+#include "aif/random_scene.hpp"
 #include "aif/rng.hpp"
 #include "aif/scene_io.hpp"
 
@@ -41,7 +42,7 @@ constexpr uint64_t kEpisodeStream = 0xE9150DE5EED00001ull;   // episode i's seed
 constexpr uint64_t kRoomSeedStream = 0x5CE4E5EED0000002ull;  // episode i's room seed from it
 constexpr int kMaxJobs = 256;
 
-nlohmann::ordered_json random_params_json(const RandomSceneParams& p) {
+nlohmann::ordered_json random_params_json(const RandomSceneConfig& p) {
   nlohmann::ordered_json j;
   j["width"] = p.width;
   j["height"] = p.height;
@@ -143,10 +144,9 @@ uint64_t scene_seed(uint64_t run_seed, int index) {
   return derive_seed(run_seed, static_cast<uint64_t>(index), kRoomSeedStream);
 }
 
-SceneSet load_scene_set(const std::string& spec, const RandomSceneParams& random, const Config& config) {
+SceneSet load_scene_set(const std::string& spec, const Config& config) {
   SceneSet set;
   set.spec = spec;
-  set.random = random;
   if (spec == "default") {
     set.kind = SceneSet::Kind::kDefault;
     const Scene s = default_scene();
@@ -156,7 +156,7 @@ SceneSet load_scene_set(const std::string& spec, const RandomSceneParams& random
   }
   if (spec == "random") {
     set.kind = SceneSet::Kind::kRandom;
-    validate_random_scene_params(random, config);
+    validate_random_scene_params(config);
     return set;
   }
   set.kind = SceneSet::Kind::kFiles;
@@ -214,7 +214,7 @@ nlohmann::ordered_json run_identity(const EvalSpec& spec) {
   j["label"] = spec.label;
   j["choices"] = spec.choices.is_null() ? nlohmann::ordered_json::object() : spec.choices;
   j["scenes"] = set.kind == SceneSet::Kind::kFiles ? folder_name(set.spec) : set.spec;
-  if (set.kind == SceneSet::Kind::kRandom) j["random_scene"] = random_params_json(set.random);
+  if (set.kind == SceneSet::Kind::kRandom) j["random_scene"] = random_params_json(spec.config.random_scene);
   if (set.kind == SceneSet::Kind::kFiles) {
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
     for (size_t k = 0; k < set.names.size(); ++k)
@@ -242,7 +242,7 @@ void validate_room_seeds(const EvalSpec& spec, const std::vector<int>& episodes)
   if (spec.scenes.kind != SceneSet::Kind::kRandom) return;
   for (int i : episodes) {
     try {
-      random_scene(spec.scenes.random, spec.config, scene_seed(spec.seed, i));
+      random_scene(spec.config, scene_seed(spec.seed, i));
     } catch (const InputError& e) {
       throw InputError("--scenes random: episode " + std::to_string(i) + ": " + e.what());
     }
@@ -274,7 +274,7 @@ Scene episode_scene(const EvalSpec& spec, int index, double* coverage) {
       if (coverage) *coverage = set.coverage.at(0);
       return default_scene();
     case SceneSet::Kind::kRandom: {
-      Scene s = random_scene(set.random, spec.config, scene_seed(spec.seed, index)).scene;
+      Scene s = random_scene(spec.config, scene_seed(spec.seed, index)).scene;
       if (coverage) *coverage = floor_coverage(s);
       return s;
     }

@@ -194,6 +194,21 @@ std::string yaml_value(const Entry& e, const Config& config) {
       e.field);
 }
 
+// The entry's value as the library types it (choices as their words).
+ConfigValue typed_value(const Entry& e, const Config& config) {
+  return std::visit(
+      [&](const auto& accessor) -> ConfigValue {
+        using T = FieldType<decltype(accessor)>;
+        const T& v = *read_field<T>(e, config);
+        if constexpr (kIsChoice<T>) {
+          return std::string(choice_word(v));
+        } else {
+          return v;
+        }
+      },
+      e.field);
+}
+
 // The checks a file goes through, for the value an entry holds in `config`: the value is printed
 // and read back into a scratch Config (printing is exact), so the messages match a file's.
 void check_entry(const Entry& e, const Config& config, const std::string& lead) {
@@ -248,6 +263,11 @@ void apply_config_override(const std::string& assignment, Config& config) {
   if (eq == std::string::npos) throw InputError("--set " + assignment + ": expected key=value");
   const std::string key = trim(std::string_view(assignment).substr(0, eq));
   set_entry(key, assignment.substr(eq + 1), "--set ", config);
+}
+
+void set_config_entry(const std::string& key, const std::string& yaml_value,
+                      const std::string& source, Config& config) {
+  set_entry(key, yaml_value, source + ": ", config);
 }
 
 void validate_config(const Config& config, const std::string& source) {
@@ -308,6 +328,16 @@ void validate_config(const Config& config, const std::string& source) {
   }
 }
 
+void validate_config_section(const Config& config, std::string_view section,
+                             const std::string& source) {
+  const std::string lead = source + ": ";
+  for (const Entry& e : registry()) {
+    if (e.key.size() > section.size() && e.key.compare(0, section.size(), section) == 0 &&
+        e.key[section.size()] == '.')
+      check_entry(e, config, lead);
+  }
+}
+
 std::string config_to_yaml(const Config& config) {
   // Lay out every line first, then align the comments in one column.
   struct Line {
@@ -353,6 +383,18 @@ std::vector<std::string> config_keys() {
   std::vector<std::string> keys;
   for (const Entry& e : registry()) keys.push_back(e.key);
   return keys;
+}
+
+ConfigValue config_value(const Config& config, std::string_view key) {
+  const Entry* e = find_entry(key);
+  if (e == nullptr) fail("", key, "unknown key (`aif config` lists them all)");
+  return typed_value(*e, config);
+}
+
+std::string config_value_yaml(const Config& config, std::string_view key) {
+  const Entry* e = find_entry(key);
+  if (e == nullptr) fail("", key, "unknown key (`aif config` lists them all)");
+  return yaml_value(*e, config);
 }
 
 }  // namespace aif

@@ -10,10 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "aif/config_io.hpp"
 #include "aif/error.hpp"
 #include "aif/math.hpp"
 #include "aif/oracle.hpp"
 #include "aif/rng.hpp"
+#include "io/yaml_read.hpp"
 
 namespace aif {
 
@@ -38,13 +40,12 @@ struct Placed {
 
 class Draw {
  public:
-  Draw(const RandomSceneParams& p, const Config& c, Rng& rng, double clutter)
-      : p_(p), rng_(rng), clutter_(clutter) {
+  Draw(const Config& c, Rng& rng, double clutter) : p_(c.random_scene), rng_(rng), clutter_(clutter) {
     radius_ = c.robot.radius;
     // Home and the object may jitter by +/- task.jitter on each axis: keep that whole square,
     // grown by the robot and the clearance, free of walls and boxes.
-    place_margin_ = radius_ + c.task.jitter * std::sqrt(2.0) + p.clearance;
-    wall_margin_ = radius_ + c.task.jitter + p.clearance;
+    place_margin_ = radius_ + c.task.jitter * std::sqrt(2.0) + p_.clearance;
+    wall_margin_ = radius_ + c.task.jitter + p_.clearance;
   }
 
   bool run(Scene& scene) {
@@ -234,7 +235,7 @@ class Draw {
     return true;
   }
 
-  const RandomSceneParams& p_;
+  const RandomSceneConfig& p_;
   Rng& rng_;
   double clutter_;
   double radius_ = 0.2, place_margin_ = 0.0, wall_margin_ = 0.0;
@@ -245,46 +246,42 @@ class Draw {
 
 }  // namespace
 
-void validate_random_scene_params(const RandomSceneParams& p, const Config& config) {
+void validate_random_scene_params(const Config& config) {
+  // Each knob's own range (the config table), then the checks between knobs and the robot.
+  validate_config_section(config, "random_scene", "random scene");
+  const RandomSceneConfig& p = config.random_scene;
   auto fail = [](const std::string& key, const std::string& what) {
-    throw InputError("random scene: " + key + ": " + what);
+    throw InputError("random scene: random_scene." + key + ": " + what);
   };
-  auto finite = [](double x) { return std::isfinite(x); };
-  if (!finite(p.width) || p.width < 2.0 || p.width > 100.0)
-    fail("width", "expected a number in [2, 100] m");
-  if (!finite(p.height) || p.height < 2.0 || p.height > 100.0)
-    fail("height", "expected a number in [2, 100] m");
-  if (p.obstacles < 0 || p.obstacles > 200) fail("obstacles", "expected an integer in [0, 200]");
-  if (!finite(p.clutter) || p.clutter < 0.0 || p.clutter > 0.6)
-    fail("clutter", "expected a floor fraction in [0, 0.6]");
-  if (p.clutter_max >= 0.0 && (!finite(p.clutter_max) || p.clutter_max < p.clutter || p.clutter_max > 0.6))
-    fail("clutter", "expected a range LO:HI with 0 <= LO <= HI <= 0.6");
+  using io::format_short;
+  if (p.clutter_max >= 0.0 && p.clutter_max < p.clutter)
+    fail("clutter_max", "expected at least random_scene.clutter (" + format_short(p.clutter) +
+                            ") or -1 (no range), got " + format_short(p.clutter_max));
   if (p.clutter > 0.0 && p.obstacles == 0) fail("obstacles", "clutter > 0 needs at least one box");
-  if (!finite(p.min_gap) || p.min_gap < 0.0) fail("min_gap", "expected a non-negative number (m)");
-  if (p.narrow_gaps < 0 || p.narrow_gaps > p.obstacles)
-    fail("narrow_gaps", "expected an integer in [0, obstacles]");
-  if (!finite(p.narrow_gap) || p.narrow_gap <= 2.0 * config.robot.radius)
+  if (p.narrow_gaps > p.obstacles)
+    fail("narrow_gaps", "expected at most random_scene.obstacles (" + std::to_string(p.obstacles) +
+                            "), got " + std::to_string(p.narrow_gaps));
+  if (p.narrow_gap <= 2.0 * config.robot.radius)
     fail("narrow_gap", "expected more than 2 x robot.radius (" +
-                           std::to_string(2.0 * config.robot.radius) + " m)");
-  if (p.dead_ends < 0 || p.dead_ends > 4) fail("dead_ends", "expected an integer in [0, 4]");
-  if (!finite(p.flush_fraction) || p.flush_fraction < 0.0 || p.flush_fraction > 1.0)
-    fail("flush_fraction", "expected a number in [0, 1]");
-  if (!finite(p.clearance) || p.clearance < 0.0) fail("clearance", "expected a non-negative number (m)");
+                           format_short(2.0 * config.robot.radius) + " m), got " +
+                           format_short(p.narrow_gap));
   const double margin = config.robot.radius + config.task.jitter + p.clearance;
   const double span = std::hypot(p.width - 2.0 * margin, p.height - 2.0 * margin);
   if (p.width <= 2.0 * margin || p.height <= 2.0 * margin)
     fail("width", "the room leaves no place for home and the object");
-  if (!finite(p.min_separation) || p.min_separation < 0.0 || p.min_separation > 0.9 * span)
-    fail("min_separation", "expected a distance in [0, " + std::to_string(0.9 * span) + "] m");
+  if (p.min_separation > 0.9 * span)
+    fail("min_separation", "expected a distance in [0, " + format_short(0.9 * span) +
+                               "] m in this room, got " + format_short(p.min_separation));
 }
 
-RandomSceneResult random_scene(const RandomSceneParams& p, const Config& config, uint64_t seed) {
-  validate_random_scene_params(p, config);
+RandomSceneResult random_scene(const Config& config, uint64_t seed) {
+  validate_random_scene_params(config);
+  const RandomSceneConfig& p = config.random_scene;
   Rng rng(seed ^ kRoomDrawStream);
   RandomSceneResult out;
   out.clutter = p.clutter_max > p.clutter ? rng.uniform(p.clutter, p.clutter_max) : p.clutter;
   for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {
-    Draw draw(p, config, rng, out.clutter);
+    Draw draw(config, rng, out.clutter);
     if (draw.run(out.scene)) {
       out.attempts = attempt;
       return out;

@@ -15,7 +15,6 @@
 
 #include "aif/config.hpp"
 #include "aif/eval/metrics.hpp"
-#include "aif/random_scene.hpp"
 #include "aif/scene.hpp"
 
 namespace aif::eval {
@@ -30,7 +29,6 @@ struct SceneSet {
   enum class Kind { kDefault, kRandom, kFiles };
   Kind kind = Kind::kDefault;
   std::string spec = "default";    // "default", "random" or the folder as given
-  RandomSceneParams random;        // kRandom
   std::vector<std::string> names;  // kFiles: file names, sorted
   std::vector<std::string> digests;  // kFiles: FNV-1a 64 of each file's bytes (hex)
   std::vector<Scene> scenes;       // kFiles: loaded and validated; episode i runs i mod size
@@ -38,8 +36,9 @@ struct SceneSet {
 };
 
 // "default" | "random" | a folder of *.yaml / *.yml scene files. Every file is validated
-// against the config first. Throws InputError.
-SceneSet load_scene_set(const std::string& spec, const RandomSceneParams& random, const Config& config);
+// against the config first; random rooms take their knobs from config.random_scene. Throws
+// InputError.
+SceneSet load_scene_set(const std::string& spec, const Config& config);
 
 // Episode i belongs to shard (i mod count) + 1.
 struct Shard {
