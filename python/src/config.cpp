@@ -1,13 +1,12 @@
 // aif.Config: the library's Config with its own reading and checking (config_io.hpp). A value
 // set from Python is printed as the YAML text `--set key=value` would carry and goes through
-// apply_config_override, so the checks and the messages are the CLI's.
+// apply_config_override, so the checks and the messages are the CLI's; values are read back
+// typed (config_value), so this layer parses no YAML of its own.
 #include <pybind11/stl.h>
 
-#include <charconv>
+#include <algorithm>
 #include <cmath>
-#include <sstream>
-
-#include <yaml-cpp/yaml.h>
+#include <variant>
 
 #include "aif/config_io.hpp"
 #include "bindings.hpp"
@@ -47,43 +46,30 @@ std::string yaml_text(const py::handle& v) {
 
 namespace {
 
-bool whole_match_double(const std::string& s, double& out) {
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  return r.ec == std::errc() && r.ptr == end;
+// One entry's value as a Python object: bool, int, float, str, or a list of floats or strings.
+py::object to_python(const ConfigValue& value) {
+  return std::visit([](const auto& v) -> py::object { return py::cast(v); }, value);
 }
 
-bool whole_match_int(const std::string& s, long long& out) {
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  return r.ec == std::errc() && r.ptr == end;
-}
-
-// The printed config (config_to_yaml) back as Python objects: bool, int, float, str, list.
-py::object yaml_to_python(const YAML::Node& n) {
-  if (n.IsMap()) {
-    py::dict d;
-    for (const auto& kv : n) d[py::str(kv.first.as<std::string>())] = yaml_to_python(kv.second);
-    return d;
+// The entries under `prefix` ("" for all, "voices" for a section) as nested dicts, in the order
+// `aif config` prints them; None when no key is under it.
+py::object config_dict(const Config& c, const std::string& prefix = "") {
+  py::dict root;
+  bool any = false;
+  for (const std::string& key : config_keys()) {
+    if (!prefix.empty() && key.compare(0, prefix.size() + 1, prefix + ".") != 0) continue;
+    any = true;
+    py::dict node = root;
+    std::size_t start = prefix.empty() ? 0 : prefix.size() + 1;
+    for (std::size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1) {
+      const py::str part(key.substr(start, dot - start));
+      if (!node.contains(part)) node[part] = py::dict();
+      node = node[part].cast<py::dict>();
+    }
+    node[py::str(key.substr(start))] = to_python(config_value(c, key));
   }
-  if (n.IsSequence()) {
-    py::list l;
-    for (const auto& e : n) l.append(yaml_to_python(e));
-    return l;
-  }
-  if (!n.IsScalar()) return py::none();
-  const std::string s = n.Scalar();
-  if (n.Tag() == "!") return py::str(s);  // quoted
-  if (s == "true") return py::bool_(true);
-  if (s == "false") return py::bool_(false);
-  long long i = 0;
-  if (whole_match_int(s, i)) return py::int_(i);
-  double x = 0.0;
-  if (whole_match_double(s, x)) return py::float_(x);
-  return py::str(s);
+  return any ? py::object(root) : py::object(py::none());
 }
-
-py::object config_dict(const Config& c) { return yaml_to_python(YAML::Load(config_to_yaml(c))); }
 
 }  // namespace
 
@@ -127,16 +113,13 @@ is made.)doc")
           "Overrides one entry from 'key=value' exactly as `--set key=value` does; returns self.")
       .def(
           "get",
-          [](const ConfigHandle& h, const std::string& key) {
-            py::object node = config_dict(h.config);
-            std::stringstream ss(key);
-            std::string part;
-            while (std::getline(ss, part, '.')) {
-              if (!py::isinstance<py::dict>(node) || !node.contains(part))
-                throw py::key_error(key);
-              node = node[py::str(part)];
-            }
-            return node;
+          [](const ConfigHandle& h, const std::string& key) -> py::object {
+            const std::vector<std::string> keys = config_keys();
+            if (std::find(keys.begin(), keys.end(), key) != keys.end())
+              return to_python(config_value(h.config, key));
+            py::object section = config_dict(h.config, key);
+            if (section.is_none()) throw py::key_error(key);
+            return section;
           },
           py::arg("key"), "One entry's value (or a group's dict) by its dotted key.")
       .def(

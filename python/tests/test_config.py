@@ -118,6 +118,19 @@ def test_random_scene():
         aif.Scene.random(1, clutterr=0.1)
 
 
+def test_typed_values_choices_and_sections():
+    c = aif.Config()
+    assert c.get("controller.kind") == "aif"
+    assert c.set("controller.kind", "random").get("controller.kind") == "random"
+    assert c.get("random_scene")["obstacles"] == 6
+    assert c.get("voices.goal") == c.to_dict()["voices"]["goal"]
+    for missing in ["plant.params", "plant.a_v.x", "voices.go", "nothing"]:
+        with pytest.raises(KeyError):
+            c.get(missing)
+    with pytest.raises(ValueError, match="controller.kind: expected one of aif|reactive|random"):
+        c.set("controller.kind", "greedy")
+
+
 @pytest.mark.skipif(not hasattr(aif.Scene, "random"), reason="library without random scenes")
 def test_random_scene_knobs_are_config_keys():
     c = aif.Config().set("random_scene.obstacles", 3).set("random_scene.clutter", 0.05)
