@@ -45,6 +45,7 @@ Config unusual_config() {
   c.escape.reverse_v = -0.0;
   c.primitives.forward = {0.7, -0.1};
   c.task.place_at_home = true;
+  c.planner.voices = {"memory", "goal"};
   c.random_scene.clutter_max = 0.3;
   return c;
 }
@@ -184,6 +185,12 @@ TEST(ConfigIo, BadFilesGiveOneLineNamingFileAndKey) {
        "primitives.forward: expected a list [v_cmd, omega_cmd] of two numbers in [-10, 10], got 1"},
       {"controller: {kind: Random}",
        "controller.kind: expected one of aif|reactive|random, got \"Random\""},
+      {"planner: {voices: goal}", "planner.voices: expected a list of 1 to 64 names, got \"goal\""},
+      {"planner: {voices: []}", "planner.voices: expected a list of 1 to 64 names, got []"},
+      {"planner: {voices: [goal, 1.5]}",
+       "planner.voices: expected a list of 1 to 64 names, got [\"goal\", 1.5]"},
+      {"planner: {voices: [goal, \"a b\"]}",
+       "planner.voices: expected a list of 1 to 64 names, got [\"goal\", \"a b\"]"},
       {"random_scene: {obstacles: -1}",
        "random_scene.obstacles: expected an integer in [0, 200], got -1"},
       {"random_scene: {min_gap: -0.5}", "random_scene.min_gap: expected a number >= 0, got -0.5"},
@@ -220,6 +227,7 @@ TEST(ConfigIo, SetOverridesOneEntry) {
   apply_config_override("model.adapt=false", c);
   apply_config_override("sensing.rays=33", c);
   apply_config_override("primitives.forward=[0.5, 0.1]", c);
+  apply_config_override("planner.voices=[memory, goal]", c);
   apply_config_override("controller.kind=random", c);
   apply_config_override("random_scene.obstacles=8", c);
   EXPECT_EQ(c.plant.params.a_v, 0.9);
@@ -228,6 +236,7 @@ TEST(ConfigIo, SetOverridesOneEntry) {
   EXPECT_FALSE(c.model.adapt);
   EXPECT_EQ(c.sensing.rays, 33);
   EXPECT_EQ(c.primitives.forward, (std::array<double, 2>{0.5, 0.1}));
+  EXPECT_EQ(c.planner.voices, (std::vector<std::string>{"memory", "goal"}));
   EXPECT_EQ(c.controller.kind, ControllerKind::kRandom);
   EXPECT_EQ(c.random_scene.obstacles, 8);
 }
@@ -251,6 +260,17 @@ TEST(ConfigIo, SectionChecksOnlyItsKeys) {
   c.random_scene.dead_ends = 9;
   EXPECT_EQ(error_of([&] { validate_config_section(c, "random_scene", "random scene"); }),
             "random scene: random_scene.dead_ends: expected an integer in [0, 4], got 9");
+}
+
+TEST(ConfigIo, AListOfNamesPrintsAsAFlowListWithoutMovingTheComments) {
+  Config c;
+  c.planner.voices = {"goal", "safety", "epistemic", "efficiency", "memory", "a_much_longer_name"};
+  const std::string text = config_to_yaml(c);
+  EXPECT_NE(text.find("\n  voices: [goal, safety, epistemic, efficiency, memory, a_much_longer_name]"
+                      "  # "),
+            std::string::npos);
+  // The column of the other comments is the one without the list.
+  EXPECT_NE(text.find("\n  horizon: 5                      # "), std::string::npos) << text;
 }
 
 TEST(ConfigIo, BadSetGivesOneLine) {
@@ -284,6 +304,8 @@ TEST(ConfigIo, ValidateChecksRangesOfCodeBuiltConfigs) {
        "cfg: plant.collision: expected one of sweep|ray, got 7"},
       {[](Config& c) { c.controller.kind = static_cast<ControllerKind>(-1); },
        "cfg: controller.kind: expected one of aif|reactive|random, got -1"},
+      {[](Config& c) { c.planner.voices.clear(); },
+       "cfg: planner.voices: expected a list of 1 to 64 names, got []"},
       {[](Config& c) { c.random_scene.flush_fraction = 1.5; },
        "cfg: random_scene.flush_fraction: expected a number in [0, 1], got 1.5"},
       {[](Config& c) { c.map.cells = 1; },

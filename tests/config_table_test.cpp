@@ -160,6 +160,8 @@ TEST(ConfigTable, TypedValues) {
   EXPECT_EQ(std::get<bool>(config_value(c, "model.adapt")), true);
   EXPECT_EQ(std::get<std::string>(config_value(c, "plant.collision")), "sweep");
   EXPECT_EQ(std::get<std::string>(config_value(c, "controller.kind")), "reactive");
+  EXPECT_EQ(std::get<std::vector<std::string>>(config_value(c, "planner.voices")),
+            (std::vector<std::string>{"goal", "safety", "epistemic", "efficiency", "memory"}));
   EXPECT_EQ(config_value_yaml(c, "random_scene.clutter"), "0.12");
   EXPECT_THROW(config_value(c, "plant.params.a_v"), InputError);
   EXPECT_THROW(config_value(c, "plant"), InputError);

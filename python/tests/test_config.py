@@ -118,8 +118,11 @@ def test_random_scene():
         aif.Scene.random(1, clutterr=0.1)
 
 
-def test_typed_values_choices_and_sections():
+def test_lists_choices_and_sections():
     c = aif.Config()
+    assert c.get("planner.voices") == ["goal", "safety", "epistemic", "efficiency", "memory"]
+    c.set("planner.voices", ["memory", "goal"])
+    assert c.to_dict()["planner"]["voices"] == ["memory", "goal"]
     assert c.get("controller.kind") == "aif"
     assert c.set("controller.kind", "random").get("controller.kind") == "random"
     assert c.get("random_scene")["obstacles"] == 6

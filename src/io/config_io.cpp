@@ -22,6 +22,7 @@ namespace {
 
 using config_table::Entry;
 using config_table::kInf;
+using config_table::Names;
 using config_table::Range;
 
 // The field type an entry's accessor points to.
@@ -96,6 +97,10 @@ std::string expected_text(const Entry& e, bool finite = false) {
         if constexpr (std::is_same_v<T, std::array<double, 2>>) {
           return "a list [v_cmd, omega_cmd] of two numbers " + range_text(e.range);
         }
+        if constexpr (std::is_same_v<T, Names>) {
+          return "a list of " + io::format_short(e.range.lo) + " to " +
+                 io::format_short(e.range.hi) + " names";
+        }
         if constexpr (kIsChoice<T>) return "one of " + choices_text(T{});
       },
       e.field);
@@ -105,6 +110,13 @@ std::string expected_text(const Entry& e, bool finite = false) {
 // messages read "config.yaml: plant.a_v: ..." and "--set plant.a_v: ...".
 [[noreturn]] void fail(const std::string& lead, std::string_view key, const std::string& what) {
   throw InputError(lead + std::string(key) + ": " + what);
+}
+
+// A name in a list: a plain word (letters, digits, '_'), as `aif config` prints it unquoted.
+bool is_name(const YAML::Node& node) {
+  if (!node.IsScalar() || node.Tag() != "?") return false;
+  const std::string& s = node.Scalar();
+  return !s.empty() && io::format_yaml_string(s) == s;
 }
 
 // ---- assignment from YAML ----
@@ -136,6 +148,14 @@ void assign(const Entry& e, const YAML::Node& node, Config& config, const std::s
           const auto x = io::read_pair(node);
           if (!x || !in_range((*x)[0], e.range) || !in_range((*x)[1], e.range)) reject();
           *field = *x;
+        } else if constexpr (std::is_same_v<T, Names>) {
+          if (!node.IsSequence() || !in_range(static_cast<double>(node.size()), e.range)) reject();
+          Names names;
+          for (const auto& item : node) {
+            if (!is_name(item)) reject();
+            names.push_back(item.Scalar());
+          }
+          *field = std::move(names);
         } else {
           static_assert(kIsChoice<T>);
           // Choices are plain words, so a quoted "ray" is accepted as well.
@@ -184,6 +204,12 @@ std::string yaml_value(const Entry& e, const Config& config) {
         if constexpr (std::is_same_v<T, int>) return std::to_string(v);
         if constexpr (std::is_same_v<T, bool>) return v ? "true" : "false";
         if constexpr (std::is_same_v<T, std::array<double, 2>>) return io::format_yaml_pair(v);
+        if constexpr (std::is_same_v<T, Names>) {
+          std::string out = "[";
+          for (std::size_t i = 0; i < v.size(); ++i)
+            (out += i ? ", " : "") += io::format_yaml_string(v[i]);
+          return out + "]";
+        }
         if constexpr (kIsChoice<T>) {
           // A value outside the enum (only a cast can make one) prints as its number, which
           // validate_config then refuses.
@@ -339,10 +365,12 @@ void validate_config_section(const Config& config, std::string_view section,
 }
 
 std::string config_to_yaml(const Config& config) {
-  // Lay out every line first, then align the comments in one column.
+  // Lay out every line first, then align the comments in one column. A list of names (a flow
+  // list as long as its user makes it) does not widen the column: its comment follows it.
   struct Line {
     std::string text;
     std::string_view comment;
+    bool sets_column = false;
   };
   std::vector<Line> lines;
   std::vector<std::string_view> previous;
@@ -360,12 +388,12 @@ std::string config_to_yaml(const Config& config) {
     }
     lines.push_back({std::string(2 * (parts.size() - 1), ' ') + std::string(parts.back()) + ": " +
                          yaml_value(e, config),
-                     e.doc});
+                     e.doc, !std::holds_alternative<config_table::Accessor<Names>>(e.field)});
     previous = parts;
   }
   std::size_t column = 0;
   for (const Line& l : lines) {
-    if (!l.comment.empty()) column = std::max(column, l.text.size());
+    if (l.sets_column) column = std::max(column, l.text.size());
   }
   std::string out =
       "# aif effective configuration: every entry, with units and paper section.\n"
@@ -373,7 +401,8 @@ std::string config_to_yaml(const Config& config) {
   for (const Line& l : lines) {
     out += l.text;
     if (!l.comment.empty())
-      out += std::string(column - l.text.size() + 2, ' ') + "# " + std::string(l.comment);
+      out += std::string(std::max(column, l.text.size()) - l.text.size() + 2, ' ') + "# " +
+             std::string(l.comment);
     out += '\n';
   }
   return out;

@@ -18,7 +18,7 @@ namespace aif::config_table {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Allowed interval of a number (an int key uses it with integer bounds; a pair key applies it to
-// both elements).
+// both elements; a list key bounds its length with it).
 struct Range {
   double lo = -kInf;
   double hi = kInf;
@@ -38,13 +38,15 @@ constexpr Range kGain = in(0.0, 10.0);       // b_v, b_w
 constexpr Range kDrag = in(0.0, 5.0);        // d_turn
 constexpr Range kAny{};                      // bool and choice keys
 
+using Names = std::vector<std::string>;
+
 // A typed pointer to one field of a Config; the alternative selects the key's type. A key of a
 // new type (a new enum, say) needs an alternative here and a case in config_io.cpp.
 template <class T>
 using Accessor = std::function<T*(Config&)>;
 using Field = std::variant<Accessor<double>, Accessor<int>, Accessor<bool>,
-                           Accessor<std::array<double, 2>>, Accessor<CollisionMode>,
-                           Accessor<ControllerKind>>;
+                           Accessor<std::array<double, 2>>, Accessor<Names>,
+                           Accessor<CollisionMode>, Accessor<ControllerKind>>;
 
 struct Entry {
   std::string key;  // dotted YAML path, e.g. "plant.a_v"
