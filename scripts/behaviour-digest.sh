@@ -7,8 +7,9 @@
 # It runs a 600-episode evaluation on random rooms (--seed 1), a 100-seed evaluation of the
 # default room, and `aif run` with candidates.csv for seeds 0-4 of the default room, and prints
 # one sha256 per output file. Left out: the wall-clock fields (wall_time_s, steps_per_second,
-# summary.json's timing) and run.json (it carries a digest of the whole effective config, which
-# changes whenever a config key is added). Set AIF_DIGEST_KEEP=DIR to keep the outputs there.
+# summary.json's timing) and run.json with its copy in summary.json's "run" block (they carry a
+# digest of the whole effective config, which changes whenever a config key is added or a key's
+# doc is reworded). Set AIF_DIGEST_KEEP=DIR to keep the outputs there.
 set -euo pipefail
 aif="${1:-build/aif}"
 aif="$(cd "$(dirname "$aif")" && pwd)/$(basename "$aif")"
@@ -25,7 +26,7 @@ eval_digest() {  # name, aif eval arguments...
   "$aif" eval --quiet --jobs 2 --out "$work/$name" "$@" >/dev/null
   jq -c 'del(.wall_time_s)' "$work/$name/episodes.jsonl" | jq -s -c 'sort_by(.index)[]' |
     digest "$name/episodes.jsonl"
-  jq -S 'del(.timing)' "$work/$name/summary.json" | digest "$name/summary.json"
+  jq -S 'del(.timing, .run.config_digest)' "$work/$name/summary.json" | digest "$name/summary.json"
 }
 
 eval_digest random600 --episodes 600 --scenes random --seed 1

@@ -20,7 +20,7 @@ plant:
   drag_floor: 0.2                 # lower bound of the turn drag (-), eq (1)
   v_cmd_max: 1.0                  # |v_cmd| clip (-), sec 3
   omega_cmd_max: 1.2              # |omega_cmd| clip (-), sec 3 ("approximately")
-  collision: sweep                # sweep (convex sweep of the footprint) or ray (centre ray), sec 4.2
+  collision: sweep                # sweep (Bullet convex sweep of the footprint) or ray (the paper's centre ray), sec 4.2
   blocked_v_factor: -0.25         # v <- factor * v on a blocked step (-), eq (9)
   blocked_omega_factor: 0.75      # omega <- factor * omega on a blocked step (-), eq (10)
 
@@ -77,6 +77,7 @@ calibration:
 
 planner:
   horizon: 5                      # rollout horizon H (steps), sec 8
+  voices: [goal, safety, epistemic, efficiency, memory]  # the voices the planner sums, by name, sec 9
 
 voices:
   goal:
@@ -89,7 +90,7 @@ voices:
     weight: 1.7                   # w_safety (-), sec 9
     quadratic: 5.0                # factor of P^2 (-), sec 9.2
     linear: 1.5                   # factor of P (-), sec 9.2
-    window: 2                     # half-width of the local window (cells), sec 9.2 (ours)
+    window: 2                     # half-width w of the local window of (2w+1)^2 cells (cells), sec 9.2 (ours)
     touch_penalty: 2.0            # added when touching and driving forward (-), sec 9.2 (ours)
     near_range: 0.35              # "very small" minimum ray distance (m), sec 9.2 (ours)
     near_penalty: 1.0             # added when min ray < near_range and driving forward (-), sec 9.2 (ours)
@@ -138,34 +139,36 @@ escape:
 grasp:
   range: 0.42                     # pickup distance (m), sec 12
   bearing_deg: 40.0               # pickup bearing window +/- (deg), sec 12
-  reach_steps: 6                  # reach phase length (steps), sec 12 (ours)
+  reach_steps: 6                  # shortest reach phase; the arm's full travel takes this long (steps), sec 12 (ours)
+  reach_max_steps: 15             # longest reach phase, while the robot centres the object (steps), sec 12 (ours)
+  align_tolerance: 0.03           # the arm extends while the object is this close to its axis (m), sec 12 (ours)
   close_steps: 4                  # close phase length (steps), sec 12 (ours)
   retract_steps: 6                # retract phase length (steps), sec 12 (ours)
   arm_max_extension: 0.3          # arm travel beyond the body front (m), sec 12 (ours)
   tip_offset: 0.03                # held object sits this far ahead of the tip (m), sec 12
   finger_open_gap: 0.2            # inner gap of the open fingers (m), sec 12 (ours)
   capture_depth: 0.07             # object centre must be within this of the fingers' line (m), sec 12 (ours)
-  align_gain: 2.0                 # omega_cmd per rad of bearing while reaching (1/rad), sec 12 (ours)
   retry_cooldown: 20              # steps before a failed grasp may trigger again, sec 12 (ours)
 
 post_pickup:
   reverse_steps: 6                # reverse for this many steps, sec 12 (ours)
   reverse_v: -0.6                 # v_cmd while reversing (-), sec 12 (ours)
   pivot_max_steps: 25             # then pivot toward home for at most this many steps, sec 12 (ours)
-  pivot_omega: 0.95               # |omega_cmd| while pivoting (-), sec 12 (ours)
+  pivot_omega: 0.95               # largest |omega_cmd| while pivoting (-), sec 12 (ours)
+  pivot_aim_steps: 3              # the turn toward home is spread over this many steps, sec 12 (ours)
   pivot_tolerance_deg: 20.0       # ... until home is within this bearing (deg), sec 12 (ours)
   settle_steps: 5                 # then settle forward for this many steps, sec 12 (ours)
   settle_v: 0.5                   # v_cmd while settling (-), sec 12 (ours)
 
 controller:
   kind: aif                       # decision rule when no routine acts: aif (the paper), reactive or random baselines
-  reactive_goal_weight: 1.0       # reactive baseline: weight of the goal direction (-), ours
-  reactive_clearance_weight: 0.8  # reactive baseline: weight of a ray's free range (-), ours
-  reactive_min_clearance: 0.45    # reactive baseline: rays shorter than this are avoided (m), ours
+  reactive_goal_weight: 1.0       # reactive baseline: weight of cos(ray angle - goal bearing) (-), ours
+  reactive_clearance_weight: 0.8  # reactive baseline: weight of a ray's free range / sensing.range (-), ours
+  reactive_min_clearance: 0.45    # reactive baseline: rays shorter than this are not steered along (m), ours
   reactive_turn_gain: 1.5         # reactive baseline: omega_cmd per rad of steering angle (1/rad), ours
   reactive_max_v: 0.6             # reactive baseline: v_cmd with the way ahead clear (-), ours
   reactive_stop_range: 0.3        # reactive baseline: v_cmd is 0 when the way ahead is this short (m), ours
-  reactive_slow_range: 2.0        # reactive baseline: distance over which v_cmd ramps up (m), ours
+  reactive_slow_range: 2.0        # reactive baseline: v_cmd ramps up to full speed over this distance beyond the stop range (m), ours
 
 faults:
   ray_noise_sigma: 0.0            # Gaussian noise on every range (m), fault injection (0 = off)
@@ -203,3 +206,17 @@ primitives:
   pivot_left: [0.0, 0.95]         # motor primitive [v_cmd, omega_cmd] (-), sec 8
   pivot_right: [0.0, -0.95]       # motor primitive [v_cmd, omega_cmd] (-), sec 8
   reverse: [-0.6, 0.0]            # motor primitive [v_cmd, omega_cmd] (-), sec 8
+
+random_scene:
+  width: 6.0                      # room extent along x (m), ours
+  height: 6.0                     # room extent along y (m), ours
+  obstacles: 6                    # furniture boxes (-), ours
+  clutter: 0.12                   # floor fraction the furniture covers (-), ours; the default room has 0.10
+  clutter_max: -1.0               # above clutter: the clutter is drawn per room in [clutter, clutter_max] (-1 = fixed), ours
+  min_gap: 0.8                    # narrowest opening between two boxes or a box and a wall, unless flush (m), ours
+  narrow_gaps: 0                  # boxes placed on purpose with a narrow opening to a neighbour (-), ours
+  narrow_gap: 0.55                # width of those openings, more than 2 x robot.radius (m), ours
+  dead_ends: 0                    # U-shaped traps across the way home -> object (-), ours
+  flush_fraction: 0.35            # share of boxes pushed flush against a wall (-), ours
+  min_separation: 3.0             # home-object distance at least (m), ours
+  clearance: 0.1                  # free margin around home and object beyond the robot and the jitter, also for the oracle's path (m), ours
