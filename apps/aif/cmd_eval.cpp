@@ -83,14 +83,15 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   eval::EvalSpec spec;
   Config config;
   if (!o.common.config_path.empty()) load_config_file(o.common.config_path, config);
+  apply_random_scene_options(cmd, o.room, config);
   nlohmann::ordered_json choices;
   // The choices of this command line, in the order they apply: controller, ablations, --set.
   if (!o.controller.empty()) {
-    if (o.controller != "aif" && o.controller != "reactive" && o.controller != "random")
-      throw InputError("--controller " + o.controller + ": expected aif, reactive or random");
-    config.controller.kind = o.controller;
+    const auto kind = parse_choice<ControllerKind>(o.controller);
+    if (!kind) throw InputError("--controller " + o.controller + ": expected aif, reactive or random");
+    config.controller.kind = *kind;
   }
-  std::string label = config.controller.kind;
+  std::string label = to_string(config.controller.kind);
   std::vector<std::string> ablated;
   for (const std::string& v : split_list(o.ablate)) {
     if (!builtin_voices().contains(v)) {
@@ -116,7 +117,7 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
     label += " " + a;
   }
   validate_config(config, o.common.config_path.empty() ? "config" : o.common.config_path);
-  choices["controller"] = config.controller.kind;
+  choices["controller"] = to_string(config.controller.kind);
   choices["ablate"] = ablated;
   choices["adapt"] = config.model.adapt;
   choices["calibrate"] = config.calibration.enabled;
@@ -126,7 +127,7 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   choices["config_file_fnv1a64"] = o.common.config_path.empty() ? "" : fnv1a64_hex(read_file(o.common.config_path));
 
   spec.config = config;
-  spec.scenes = eval::load_scene_set(o.scenes, resolve_random_scene(o.room), config);
+  spec.scenes = eval::load_scene_set(o.scenes, config);
   spec.episodes = o.episodes >= 0 ? o.episodes
                   : spec.scenes.kind == eval::SceneSet::Kind::kFiles ? static_cast<int>(spec.scenes.scenes.size())
                                                                       : 100;

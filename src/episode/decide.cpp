@@ -24,14 +24,6 @@ std::string_view routine_label(const char* routine, Stage stage) {
   return labels[static_cast<size_t>(stage)];
 }
 
-enum class ControllerKind { kActiveInference, kReactive, kRandom };
-
-ControllerKind controller_kind(const ControllerConfig& c) {
-  return c.kind == "reactive" ? ControllerKind::kReactive
-         : c.kind == "random" ? ControllerKind::kRandom
-                              : ControllerKind::kActiveInference;
-}
-
 // The object in reach and in sight: nothing between (the gripper does not reach through).
 bool object_in_sight(const EpisodeState& s, const World& world, Vec2 goal) {
   return world.line_of_sight({s.plant.x, s.plant.y}, goal, world.object_pose().z);
@@ -148,7 +140,7 @@ Decision decide(const EpisodeSetup& setup, EpisodeState& s, const World& world,
 
   if (external) return outside();
   const ControllerConfig& c = setup.config.controller;
-  switch (controller_kind(c)) {
+  switch (c.kind) {
     case ControllerKind::kActiveInference: return plan(setup, s, planner, goal, d);
     case ControllerKind::kRandom: return plan_random(setup, s, planner, d);
     case ControllerKind::kReactive:
