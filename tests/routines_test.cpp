@@ -5,7 +5,7 @@
 #include "aif/commitment.hpp"
 #include "aif/routines/escape.hpp"
 #include "aif/routines/grasp.hpp"
-#include "aif/routines/motion_helpers.hpp"
+#include "routines/motion_helpers.hpp"
 #include "aif/routines/post_pickup.hpp"
 #include "aif/routines/progress_monitor.hpp"
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "aif/render/palette.hpp"
+#include "aif/palette.hpp"
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "aif/outputs.hpp"
-#include "aif/render/palette.hpp"
+#include "aif/palette.hpp"
 
 namespace aif {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "aif/config.hpp"
-#include "aif/render/palette.hpp"
+#include "aif/palette.hpp"
 
 namespace aif::render {
 

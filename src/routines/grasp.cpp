@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "aif/observation.hpp"
-#include "aif/routines/motion_helpers.hpp"
+#include "routines/motion_helpers.hpp"
 
 namespace aif {
 

@@ -1,4 +1,4 @@
-#include "aif/routines/motion_helpers.hpp"
+#include "routines/motion_helpers.hpp"
 
 #include <algorithm>
 

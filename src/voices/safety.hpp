@@ -7,7 +7,7 @@
 
 #include "aif/config.hpp"
 #include "aif/voice.hpp"
-#include "aif/cell_memo.hpp"
+#include "cell_memo.hpp"
 
 namespace aif {
 
