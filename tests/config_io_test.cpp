@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "aif/error.hpp"
-#include "aif/voice_registry.hpp"
 #include "cli_fixture.hpp"
 
 namespace aif {
@@ -29,13 +28,6 @@ std::string write_temp(const std::string& name, const std::string& text) {
 
 using aif::testing::error_of;
 
-// The registered voice names as the messages list them.
-std::string known_voices() {
-  std::string out;
-  for (const std::string& n : builtin_voices().names()) (out += out.empty() ? "" : ", ") += n;
-  return out;
-}
-
 // A config that differs from the defaults in every kind of field, including values whose
 // decimal form is long (1/3, 0.1 + 0.2), tiny (exponent form) and negative zero.
 Config unusual_config() {
@@ -43,16 +35,18 @@ Config unusual_config() {
   c.world.dt = 0.1 + 0.2;
   c.world.substeps = 7;
   c.plant.params.a_v = 1.0 / 3.0;
-  c.plant.collision = "ray";
+  c.plant.collision = CollisionMode::kRay;
+  c.controller.kind = ControllerKind::kReactive;
   c.sensing.rays = 31;
   c.map.logodds_free = -1e-7;
   c.model.initial.d_turn = 0.123456789012345;
   c.model.adapt = false;
   c.voices.memory.enabled = false;
-  c.planner.voices = {"memory", "goal"};
   c.escape.reverse_v = -0.0;
   c.primitives.forward = {0.7, -0.1};
   c.task.place_at_home = true;
+  c.planner.voices = {"memory", "goal"};
+  c.random_scene.clutter_max = 0.3;
   return c;
 }
 
@@ -78,17 +72,12 @@ TEST(ConfigIo, RoundTripRestoresEveryEntry) {
   EXPECT_EQ(config_to_yaml(b), unusual);
   EXPECT_EQ(b.world.dt, 0.1 + 0.2);
   EXPECT_EQ(b.plant.params.a_v, 1.0 / 3.0);
-  EXPECT_EQ(b.plant.collision, "ray");
+  EXPECT_EQ(b.plant.collision, CollisionMode::kRay);
+  EXPECT_EQ(b.controller.kind, ControllerKind::kReactive);
   EXPECT_EQ(b.map.logodds_free, -1e-7);
   EXPECT_FALSE(b.model.adapt);
   EXPECT_TRUE(std::signbit(b.escape.reverse_v));
   EXPECT_EQ(b.primitives.forward[1], -0.1);
-  EXPECT_EQ(b.planner.voices, (std::vector<std::string>{"memory", "goal"}));
-}
-
-TEST(ConfigIo, VoicesPrintAsAFlowList) {
-  EXPECT_NE(config_to_yaml(Config{}).find("voices: [goal, safety, epistemic, efficiency, memory] "),
-            std::string::npos);
 }
 
 TEST(ConfigIo, PrintedYamlHasEveryKeyOnceWithAComment) {
@@ -194,12 +183,21 @@ TEST(ConfigIo, BadFilesGiveOneLineNamingFileAndKey) {
        "[1, \"x\"]"},
       {"primitives: {forward: 1}",
        "primitives.forward: expected a list [v_cmd, omega_cmd] of two numbers in [-10, 10], got 1"},
-      {"planner: {voices: goal}",
-       "planner.voices: expected a list of names like [goal, safety], got \"goal\""},
-      {"planner: {voices: [goal, [safety]]}",
-       "planner.voices: expected a list of names like [goal, safety], got a list of 2 items"},
-      {"planner: {voices: [goal, \"\"]}",
-       "planner.voices: expected a list of names like [goal, safety], got [\"goal\", \"\"]"},
+      {"controller: {kind: Random}",
+       "controller.kind: expected one of aif|reactive|random, got \"Random\""},
+      {"planner: {voices: goal}", "planner.voices: expected a list of 1 to 64 names, got \"goal\""},
+      {"planner: {voices: []}", "planner.voices: expected a list of 1 to 64 names, got []"},
+      {"planner: {voices: [goal, 1.5]}",
+       "planner.voices: expected a list of 1 to 64 names, got [\"goal\", 1.5]"},
+      {"planner: {voices: [goal, \"a b\"]}",
+       "planner.voices: expected a list of 1 to 64 names, got [\"goal\", \"a b\"]"},
+      {"random_scene: {obstacles: -1}",
+       "random_scene.obstacles: expected an integer in [0, 200], got -1"},
+      {"random_scene: {min_gap: -0.5}", "random_scene.min_gap: expected a number >= 0, got -0.5"},
+      {"random_scene: {narrow_gap: 0}", "random_scene.narrow_gap: expected a number > 0, got 0"},
+      {"random_scene: {clutter: .inf}",
+       "random_scene.clutter: expected a finite number in [0, 0.6], got .inf"},
+      {"random_scene: 3", "random_scene: expected a map of random_scene.* entries, got 3"},
       {"- 1\n- 2\n", "expected a map of config sections, got [1, 2]"},
       {"plant:\n  a_v: 0.9\n b_v: 1\n", "malformed YAML at line 3, column 2: end of map not found"},
       {"plant: {a_v: 0.9", "malformed YAML at line 1"},
@@ -229,16 +227,50 @@ TEST(ConfigIo, SetOverridesOneEntry) {
   apply_config_override("model.adapt=false", c);
   apply_config_override("sensing.rays=33", c);
   apply_config_override("primitives.forward=[0.5, 0.1]", c);
+  apply_config_override("planner.voices=[memory, goal]", c);
+  apply_config_override("controller.kind=random", c);
+  apply_config_override("random_scene.obstacles=8", c);
   EXPECT_EQ(c.plant.params.a_v, 0.9);
   EXPECT_EQ(c.plant.params.b_v, 1.2);
-  EXPECT_EQ(c.plant.collision, "ray");
+  EXPECT_EQ(c.plant.collision, CollisionMode::kRay);
   EXPECT_FALSE(c.model.adapt);
   EXPECT_EQ(c.sensing.rays, 33);
   EXPECT_EQ(c.primitives.forward, (std::array<double, 2>{0.5, 0.1}));
-  apply_config_override("planner.voices=[goal,safety]", c);
-  EXPECT_EQ(c.planner.voices, (std::vector<std::string>{"goal", "safety"}));
-  apply_config_override("planner.voices=[safety, \"goal\"]", c);
-  EXPECT_EQ(c.planner.voices, (std::vector<std::string>{"safety", "goal"}));
+  EXPECT_EQ(c.planner.voices, (std::vector<std::string>{"memory", "goal"}));
+  EXPECT_EQ(c.controller.kind, ControllerKind::kRandom);
+  EXPECT_EQ(c.random_scene.obstacles, 8);
+}
+
+TEST(ConfigIo, SetEntryNamesItsSource) {
+  // A command-line shortcut (--obstacles 8) sets its key with its own name in the message.
+  Config c;
+  set_config_entry("random_scene.obstacles", "8", "--obstacles", c);
+  EXPECT_EQ(c.random_scene.obstacles, 8);
+  EXPECT_EQ(error_of([&] { set_config_entry("random_scene.obstacles", "x", "--obstacles", c); }),
+            "--obstacles: random_scene.obstacles: expected an integer in [0, 200], got \"x\"");
+  EXPECT_EQ(error_of([&] { set_config_entry("random_scene.nope", "1", "--nope", c); }),
+            "--nope: random_scene.nope: unknown key (`aif config` lists them all)");
+  EXPECT_EQ(c.random_scene.obstacles, 8);
+}
+
+TEST(ConfigIo, SectionChecksOnlyItsKeys) {
+  Config c;
+  c.world.dt = -1.0;
+  EXPECT_NO_THROW(validate_config_section(c, "random_scene", "random scene"));
+  c.random_scene.dead_ends = 9;
+  EXPECT_EQ(error_of([&] { validate_config_section(c, "random_scene", "random scene"); }),
+            "random scene: random_scene.dead_ends: expected an integer in [0, 4], got 9");
+}
+
+TEST(ConfigIo, AListOfNamesPrintsAsAFlowListWithoutMovingTheComments) {
+  Config c;
+  c.planner.voices = {"goal", "safety", "epistemic", "efficiency", "memory", "a_much_longer_name"};
+  const std::string text = config_to_yaml(c);
+  EXPECT_NE(text.find("\n  voices: [goal, safety, epistemic, efficiency, memory, a_much_longer_name]"
+                      "  # "),
+            std::string::npos);
+  // The column of the other comments is the one without the list.
+  EXPECT_NE(text.find("\n  horizon: 5                      # "), std::string::npos) << text;
 }
 
 TEST(ConfigIo, BadSetGivesOneLine) {
@@ -268,10 +300,14 @@ TEST(ConfigIo, ValidateChecksRangesOfCodeBuiltConfigs) {
        "cfg: robot.radius: expected a finite number in (0, 2], got .nan"},
       {[](Config& c) { c.sensing.rays = 0; },
        "cfg: sensing.rays: expected an integer in [1, 1024], got 0"},
-      {[](Config& c) { c.plant.collision = "laser"; },
-       "cfg: plant.collision: expected one of sweep|ray, got \"laser\""},
-      {[](Config& c) { c.plant.collision = "a: b"; },
-       "cfg: plant.collision: expected one of sweep|ray, got \"a: b\""},
+      {[](Config& c) { c.plant.collision = static_cast<CollisionMode>(7); },
+       "cfg: plant.collision: expected one of sweep|ray, got 7"},
+      {[](Config& c) { c.controller.kind = static_cast<ControllerKind>(-1); },
+       "cfg: controller.kind: expected one of aif|reactive|random, got -1"},
+      {[](Config& c) { c.planner.voices.clear(); },
+       "cfg: planner.voices: expected a list of 1 to 64 names, got []"},
+      {[](Config& c) { c.random_scene.flush_fraction = 1.5; },
+       "cfg: random_scene.flush_fraction: expected a number in [0, 1], got 1.5"},
       {[](Config& c) { c.map.cells = 1; },
        "cfg: map.cells: expected an integer in [2, 4096], got 1"},
       {[](Config& c) {
@@ -296,12 +332,6 @@ TEST(ConfigIo, ValidateChecksRangesOfCodeBuiltConfigs) {
        "cfg: sensing.touch_range: expected less than sensing.range (4), got 5"},
       {[](Config& c) { c.grasp.finger_open_gap = 0.05; },
        "cfg: grasp.finger_open_gap: expected more than object.size (0.08), got 0.05"},
-      {[](Config& c) { c.planner.voices = {"goal", "foo"}; },
-       "cfg: planner.voices: unknown voice \"foo\" (known: " + known_voices() + ")"},
-      {[](Config& c) { c.planner.voices = {"goal", "safety", "goal"}; },
-       "cfg: planner.voices: voice \"goal\" listed twice"},
-      {[](Config& c) { c.planner.voices = {}; },
-       "cfg: planner.voices: expected at least one voice"},
   };
   for (const auto& [change, expected] : cases) {
     Config c;
