@@ -10,8 +10,14 @@ plant:
   collision: ray              # sec 4.2: a ray from the current to the proposed base position
 
 voices:
+  goal:
+    distance: euclidean       # sec 9.1: startDist, endDist and the heading to the goal itself
   safety:
     blocked_penalty: 0.0      # sec 9.2 names two direct penalties only (touch, near ray)
+    unseen_penalty: 0.0
+
+map:
+  cell_size: 0.0              # sec 6.2: 72 x 72 cells over the room
 
 escape:
   blocked_is_contact: false   # sec 11: touch events are the rays' touch flag only

@@ -28,12 +28,20 @@ enum class ControllerKind {
   kRandom,           // "random": a random primitive, held for commitment.steps
 };
 
+// How the goal voice measures the distance to the goal (sec 9.1, eqs 24-26).
+enum class GoalDistance {
+  kEuclidean,  // "euclidean": the straight line, the paper
+  kField,      // "field": cost-to-go over the belief map (the navigator, distance_field.hpp)
+};
+
 // The words of each choice in YAML, CSV, JSON and Python, in enumerator order. Strings exist
 // only at those edges; inside the library the enums are used.
 inline constexpr std::array<const char*, 2> kCollisionModeWords = {"sweep", "ray"};
 inline constexpr std::array<const char*, 3> kControllerKindWords = {"aif", "reactive", "random"};
+inline constexpr std::array<const char*, 2> kGoalDistanceWords = {"euclidean", "field"};
 constexpr const auto& choice_words(CollisionMode) { return kCollisionModeWords; }
 constexpr const auto& choice_words(ControllerKind) { return kControllerKindWords; }
+constexpr const auto& choice_words(GoalDistance) { return kGoalDistanceWords; }
 
 // A choice's word ("?" for a value outside the enum).
 template <class E>
@@ -44,6 +52,7 @@ constexpr const char* choice_word(E e) {
 }
 inline const char* to_string(CollisionMode m) { return choice_word(m); }
 inline const char* to_string(ControllerKind k) { return choice_word(k); }
+inline const char* to_string(GoalDistance d) { return choice_word(d); }
 
 // The choice spelled `word`, or nullopt: parse_choice<CollisionMode>("ray").
 template <class E>

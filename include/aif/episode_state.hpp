@@ -9,11 +9,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "aif/belief.hpp"
 #include "aif/commitment.hpp"
 #include "aif/config.hpp"
+#include "aif/distance_field.hpp"
 #include "aif/episode_summary.hpp"
 #include "aif/observation.hpp"
 #include "aif/plant.hpp"
@@ -82,6 +84,9 @@ struct EpisodeState {
   TaskState task;
   EpisodeSummary summary;      // counters and events so far
   MotionTrace trace;
+  // The navigator's cost-to-go over the belief map (voices.goal.distance: field), updated by
+  // the infer stage toward the current goal; empty for the paper's Euclidean goal voice.
+  std::optional<DistanceField> field;
   Rng decision_rng;            // the random baseline's own stream
   Rng fault_rng;               // fault injection's own stream (faults never perturb other draws)
 };

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "aif/belief.hpp"
+#include "aif/distance_field.hpp"
 #include "aif/math.hpp"
 #include "aif/observation.hpp"
 #include "aif/rollout.hpp"
@@ -22,6 +23,8 @@ struct PlanningContext {
   Vec2 goal;
   // +1 / -1 when the plant blocked the last step while driving forward / backward, else 0.
   int blocked_direction = 0;
+  // The cost-to-go over the belief map, toward `goal`, when voices.goal.distance is field.
+  const DistanceField* field = nullptr;
 };
 
 // The interface the planner sees. The weight and the on/off switch are read and written

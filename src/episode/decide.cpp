@@ -79,7 +79,8 @@ Decision escape(const EpisodeSetup& setup, EpisodeState& s) {
 // choice unless a new best is clearly better or the current one has become unsafe.
 Decision plan(const EpisodeSetup& setup, EpisodeState& s, Planner& planner, Vec2 goal,
               Decision d) {
-  const PlanningContext ctx{s.belief, s.observation, goal, s.task.blocked_direction};
+  const PlanningContext ctx{s.belief, s.observation, goal, s.task.blocked_direction,
+                            s.field ? &*s.field : nullptr};
   const Evaluation& e = planner.evaluate(ctx, s.model);
   const CommitmentDecision c = commit(s.commitment, e, setup.config.commitment);
   const Primitive& p = planner.primitives()[static_cast<size_t>(c.primitive)];

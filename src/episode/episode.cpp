@@ -2,7 +2,9 @@
 // of each step, filled in one place.
 #include "aif/episode.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "aif/error.hpp"
 #include "aif/primitives.hpp"
@@ -12,8 +14,15 @@ namespace aif {
 
 namespace {
 
+// The belief's grid: map.cells x map.cells over the room (sec 6.2), or cells of about
+// map.cell_size whatever the room's size.
 GridGeometry grid_for(const Config& cfg, const Scene& scene) {
-  return GridGeometry{cfg.map.cells, cfg.map.cells, scene.width, scene.height};
+  if (cfg.map.cell_size <= 0.0)
+    return GridGeometry{cfg.map.cells, cfg.map.cells, scene.width, scene.height};
+  const auto cells = [&](double extent) {
+    return std::clamp(static_cast<int>(std::lround(extent / cfg.map.cell_size)), 2, 4096);
+  };
+  return GridGeometry{cells(scene.width), cells(scene.height), scene.width, scene.height};
 }
 
 EpisodeSetup make_setup(const Config& config, const Scene& scene, uint64_t seed) {
@@ -47,6 +56,11 @@ EpisodeState make_state(const EpisodeSetup& m) {
       .fault_rng = Rng(seed ^ 0xBB67AE8584CAA73Bull),
   };
   s.observation.ranges.assign(m.ray_fan.angles.size(), cfg.sensing.range);
+  if (cfg.voices.goal.distance == GoalDistance::kField) {
+    const NavigationConfig& nav = cfg.navigation;
+    s.belief.journal_enabled = true;  // the field follows the map's changes
+    s.field.emplace(s.belief.grid, DistanceFieldParams{nav.inflation, nav.unknown_cost, nav.goal_reach});
+  }
   EpisodeSummary& sum = s.summary;
   sum.reason = "running";
   sum.seed = seed;
@@ -151,7 +165,7 @@ const StepRecord& Episode::advance_once(const External* external, bool routines)
   const bool had_object = s.task.has_object;
 
   const Vec2 goal = observe(m, s, world_);
-  infer(m, s);
+  infer(m, s, goal);
   ExternalChoice outside;
   if (external) {
     outside.command = external->command;

@@ -42,7 +42,8 @@ Vec2 observe(const EpisodeSetup& setup, EpisodeState& state, const World& world)
 
 // ---- infer.cpp ----
 
-void infer(const EpisodeSetup& setup, EpisodeState& state);
+// `goal` is what observe() took the goal cue for: the distance field (if any) follows it.
+void infer(const EpisodeSetup& setup, EpisodeState& state, Vec2 goal);
 
 // ---- decide.cpp ----
 

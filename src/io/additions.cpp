@@ -10,6 +10,11 @@ const std::vector<Addition>& additions() {
        "a refused step is a tactile cue: candidates driving the same way again are penalised"},
       {"escape.blocked_is_contact", "false",
        "a refused step counts as contact for the escape trigger (traps behind the ray fan)"},
+      {"voices.goal.distance", "euclidean",
+       "the goal voice measures cost-to-go over the belief map and heads along its descent"},
+      {"voices.safety.unseen_penalty", "0",
+       "candidates moving into never-observed cells (behind the ray fan) carry that risk"},
+      {"map.cell_size", "0", "the map keeps the paper's cell size in rooms of any size"},
   };
   return list;
 }

@@ -15,7 +15,9 @@ const VoiceRegistry& builtin_voices() {
   static const VoiceRegistry registry = [] {
     VoiceRegistry r;
     // The paper's five, sec 9.1-9.5 (planner.voices' default, in this order).
-    r.add("goal", [](const Config& c) { return std::make_unique<GoalVoice>(c.voices.goal); });
+    r.add("goal", [](const Config& c) {
+      return std::make_unique<GoalVoice>(c.voices.goal, c.navigation.lookahead);
+    });
     r.add("safety", [](const Config& c) {
       return std::make_unique<SafetyVoice>(c.voices.safety, c.commitment.unsafe_safety);
     });

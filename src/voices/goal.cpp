@@ -6,13 +6,33 @@
 
 namespace aif {
 
+void GoalVoice::prepare(const PlanningContext& ctx) {
+  use_field_ = false;
+  if (params_.distance != GoalDistance::kField || !ctx.field || !ctx.field->has_sources()) return;
+  robot_field_ = ctx.field->distance({ctx.belief.mu.x, ctx.belief.mu.y});
+  use_field_ = std::isfinite(robot_field_);
+}
+
 double GoalVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   const PlanarState& first = r.states.front();
   const PlanarState& last = r.states.back();
-  const double start_dist = distance({first.x, first.y}, ctx.goal);  // (24)
-  const double end_dist = distance({last.x, last.y}, ctx.goal);      // (25)
-  const double progress = start_dist - end_dist;                      // (26)
-  const double heading_error = std::abs(bearing_to(last.pose(), ctx.goal));
+  if (!use_field_) {
+    const double start_dist = distance({first.x, first.y}, ctx.goal);  // (24)
+    const double end_dist = distance({last.x, last.y}, ctx.goal);      // (25)
+    const double progress = start_dist - end_dist;                      // (26)
+    const double heading_error = std::abs(bearing_to(last.pose(), ctx.goal));
+    return end_dist - params_.progress_gain * progress + params_.heading_gain * heading_error;
+  }
+  const DistanceField& f = *ctx.field;
+  const auto cost_to_go = [&](const PlanarState& s) {
+    const double d = f.distance({s.x, s.y});
+    return std::isfinite(d) ? d : robot_field_ + kUnreachedPenalty;
+  };
+  const double start_dist = cost_to_go(first);  // (24) over the map
+  const double end_dist = cost_to_go(last);     // (25)
+  const double progress = start_dist - end_dist;  // (26)
+  const Vec2 way = f.descent({last.x, last.y}, lookahead_);
+  const double heading_error = std::abs(wrap_angle(std::atan2(way.y, way.x) - last.theta));
   return end_dist - params_.progress_gain * progress + params_.heading_gain * heading_error;
 }
 

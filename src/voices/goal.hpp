@@ -1,6 +1,15 @@
 // Goal voice, sec 9.1: J = endDist - progress_gain * (startDist - endDist) + heading_gain |dtheta|,
 // with startDist from the first predicted position, endDist from the last, and dtheta the final
-// heading error relative to the direction to the goal.
+// heading error.
+//
+// voices.goal.distance chooses the distance:
+//   euclidean  the straight line to the goal, dtheta relative to the direction to the goal
+//              (the paper);
+//   field      the cost-to-go over the belief map (distance_field.hpp), dtheta relative to the
+//              field's descent direction, navigation.lookahead cells down its path (ours). A
+//              step where the field reaches neither the goal nor the robot falls back to the
+//              straight line for every candidate; a predicted position it does not reach
+//              (inside a grown obstacle) counts kUnreachedPenalty farther than the robot is.
 #pragma once
 
 #include "aif/config.hpp"
@@ -10,8 +19,17 @@ namespace aif {
 
 class GoalVoice final : public ParamVoice<GoalVoiceConfig> {
  public:
-  explicit GoalVoice(const GoalVoiceConfig& params) : ParamVoice("goal", params) {}
+  static constexpr double kUnreachedPenalty = 5.0;  // (m)
+
+  GoalVoice(const GoalVoiceConfig& params, int lookahead = 4)
+      : ParamVoice("goal", params), lookahead_(lookahead) {}
+  void prepare(const PlanningContext& context) override;
   double score(const Rollout& rollout, const PlanningContext& context) const override;
+
+ private:
+  int lookahead_;
+  bool use_field_ = false;    // this step: the field reaches the robot
+  double robot_field_ = 0.0;  // the field's distance at the robot (m)
 };
 
 }  // namespace aif

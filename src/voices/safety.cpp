@@ -4,7 +4,25 @@ namespace aif {
 
 void SafetyVoice::prepare(const PlanningContext& ctx) {
   window_means_.begin_step(static_cast<size_t>(ctx.belief.grid.size()));
+  if (params_.unseen_penalty > 0.0) unseen_shares_.begin_step(static_cast<size_t>(ctx.belief.grid.size()));
 }
+
+namespace {
+
+// The share of never-observed cells (uncertainty still 1) in the window around cell (i, j).
+double unseen_share(const Belief& b, int i, int j, int w) {
+  const GridGeometry& g = b.grid;
+  int n = 0, unseen = 0;
+  for (int jj = j - w; jj <= j + w; ++jj)
+    for (int ii = i - w; ii <= i + w; ++ii) {
+      if (!g.inside(ii, jj)) continue;
+      ++n;
+      unseen += b.uncertainty[static_cast<size_t>(g.index(ii, jj))] >= 1.0;
+    }
+  return n > 0 ? static_cast<double>(unseen) / n : 0.0;
+}
+
+}  // namespace
 
 double SafetyVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   const GridGeometry& g = ctx.belief.grid;
@@ -17,6 +35,16 @@ double SafetyVoice::score(const Rollout& r, const PlanningContext& ctx) const {
     sum += params_.quadratic * p * p + params_.linear * p;
   }
   double j = sum / static_cast<double>(r.states.size());
+  if (params_.unseen_penalty > 0.0) {  // ours: motion into what the rays never saw
+    double unseen = 0.0;
+    for (const PlanarState& s : r.states) {
+      const int i = g.col(s.x), jj = g.row(s.y);
+      unseen += unseen_shares_.get(g.index(i, jj), [&] {
+        return unseen_share(ctx.belief, i, jj, params_.window);
+      });
+    }
+    j += params_.unseen_penalty * unseen / static_cast<double>(r.states.size());
+  }
   const bool drives_forward = r.command.v > 0.0;
   if (drives_forward && ctx.observation.touch) j += params_.touch_penalty;
   if (drives_forward && ctx.observation.min_range < params_.near_range) j += params_.near_penalty;
