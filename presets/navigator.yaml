@@ -9,3 +9,4 @@ voices:
 
 map:
   cell_size: 0.08333333333333333  # the paper's 6/72 m cells in rooms of any size
+  contact_evidence: true   # a bump puts the obstacle it met into the map

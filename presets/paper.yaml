@@ -18,6 +18,7 @@ voices:
 
 map:
   cell_size: 0.0              # sec 6.2: 72 x 72 cells over the room
+  contact_evidence: false     # sec 6.2: the map takes evidence from the rays only
 
 escape:
   blocked_is_contact: false   # sec 11: touch events are the rays' touch flag only

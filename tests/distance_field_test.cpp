@@ -46,16 +46,18 @@ std::vector<double> reference_field(const Belief& b, const DistanceFieldParams& 
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       const double x = g.center_x(i), y = g.center_y(j);
-      bool blocked = x < p.inflation || y < p.inflation || x > g.width - p.inflation ||
-                     y > g.height - p.inflation;
-      for (int jj = 0; jj < g.ny && !blocked; ++jj)
-        for (int ii = 0; ii < g.nx && !blocked; ++ii)
-          if (cell_class(b, static_cast<size_t>(g.index(ii, jj))) == CellClass::kOccupied &&
-              std::hypot(std::abs(ii - i) * cw, std::abs(jj - j) * ch) <= p.inflation)
-            blocked = true;
+      const double edge = std::min(std::min(x, g.width - x), std::min(y, g.height - y));
+      double nearest = kInf;  // to an occupied cell's centre
+      for (int jj = 0; jj < g.ny; ++jj)
+        for (int ii = 0; ii < g.nx; ++ii)
+          if (cell_class(b, static_cast<size_t>(g.index(ii, jj))) == CellClass::kOccupied)
+            nearest = std::min(nearest, std::hypot(std::abs(ii - i) * cw, std::abs(jj - j) * ch));
       const CellClass c = cell_class(b, static_cast<size_t>(g.index(i, j)));
+      const double base = c == CellClass::kUnknown ? p.unknown_cost : 1.0;
+      const bool blocked = edge < p.lethal || nearest <= p.lethal;
+      const bool inflated = edge < p.inflation || nearest <= p.inflation;
       cost[static_cast<size_t>(g.index(i, j))] =
-          blocked ? kInf : (c == CellClass::kUnknown ? p.unknown_cost : 1.0);
+          blocked ? kInf : (inflated ? base * p.inflation_cost : base);
     }
   auto ok = [&](int i, int j) { return g.inside(i, j) && cost[static_cast<size_t>(g.index(i, j))] < kInf; };
   std::vector<double> d(n, kInf);
@@ -103,7 +105,9 @@ TEST(DistanceField, EqualsBruteForceReferenceOnRandomMaps) {
     const GridGeometry g{nx, ny, nx * 0.1, ny * (0.08 + 0.04 * rng.uniform01())};
     Belief b = random_belief(g, rng, 0.08, 0.3);
     DistanceFieldParams p;
-    p.inflation = 0.05 + 0.2 * rng.uniform01();
+    p.lethal = 0.05 + 0.15 * rng.uniform01();
+    p.inflation = p.lethal + 0.2 * rng.uniform01();
+    p.inflation_cost = 1.0 + 2.0 * rng.uniform01();
     p.unknown_cost = 1.0 + rng.uniform01();
     p.goal_reach = 0.1 + 0.3 * rng.uniform01();
     const Vec2 goal{rng.uniform(0.0, g.width), rng.uniform(0.0, g.height)};
@@ -120,7 +124,7 @@ TEST(DistanceField, UnknownCellsArePassableAtTheirExtraCost) {
   const GridGeometry g{20, 10, 2.0, 1.0};
   Belief b = make_belief(g);
   DistanceFieldParams p;
-  p.inflation = 0.04;
+  p.lethal = p.inflation = 0.04;
   p.unknown_cost = 1.5;
   p.goal_reach = 0.01;
   DistanceField f(g, p);
@@ -153,7 +157,7 @@ TEST(DistanceField, AWallWithADoorIsWalkedAround) {
   }
   b.class_changes.clear();
   DistanceFieldParams p;
-  p.inflation = 0.1;
+  p.lethal = p.inflation = 0.1;
   DistanceField f(g, p);
   f.update(b, {3.05, 1.05});
   const double d = f.distance({1.05, 1.05});
@@ -174,7 +178,9 @@ TEST(DistanceField, IncrementalRepairEqualsFullRecomputation) {
     const GridGeometry g{48, 40, 4.8, 4.0};
     Belief b = random_belief(g, rng, 0.03, 0.6);
     DistanceFieldParams p;
-    p.inflation = 0.1 + 0.15 * rng.uniform01();
+    p.lethal = 0.1 + 0.1 * rng.uniform01();
+    p.inflation = p.lethal + 0.15 * rng.uniform01();
+    p.inflation_cost = 1.0 + rng.uniform01();
     p.unknown_cost = 1.0 + rng.uniform01();
     const Vec2 goal{rng.uniform(0.5, 4.3), rng.uniform(0.5, 3.5)};
     DistanceField incremental(g, p);

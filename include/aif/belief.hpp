@@ -77,6 +77,11 @@ void integrate_ray(Belief& b, const MapConfig& cfg, Vec2 origin, double angle, d
 void integrate_ray_dir(Belief& b, const MapConfig& cfg, Vec2 origin, double c, double s,
                        double d, double range);
 
+// A bump (ours, map.contact_evidence): the plant refused a motion that met an obstacle at
+// `contact`; the cell just beyond it, along `direction` (a unit vector), gets the hit evidence
+// of eq (12) as a ray ending there would give it.
+void integrate_contact(Belief& b, const MapConfig& cfg, Vec2 contact, Vec2 direction);
+
 // All rays of one scan from `pose`: the fan's directions and the measured ranges.
 void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose, const RayFan& fan,
                     std::span<const double> ranges, double range);

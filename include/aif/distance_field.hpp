@@ -4,9 +4,11 @@
 // the field is optimistic about the unknown and the robot explores toward it.
 //
 //   cell cost c(k):  +inf  (blocked) when an occupied cell, or the room's edge, lies within
-//                          `inflation` of the cell's centre (the robot's footprint);
-//                    unknown_cost  for a never-observed cell;
-//                    1             for an observed free cell.
+//                          `lethal` of the cell's centre (the robot's footprint: its radius
+//                          less half a cell, for the grid's rounding);
+//                    b x inflation_cost  when one lies within `inflation` (paths keep clear);
+//                    b                   otherwise,
+//                    with b = unknown_cost for a never-observed cell, 1 for an observed free one.
 //   edge u-v:        w = |c_u - c_v centres| (c(u) + c(v)) / 2; a diagonal only when both
 //                    cells beside it are passable (no cutting past a blocked corner).
 //   sources:         passable cells whose centre lies within `goal_reach` of the goal, at
@@ -30,7 +32,9 @@
 namespace aif {
 
 struct DistanceFieldParams {
-  double inflation = 0.2;     // obstacles and walls grown by this (m): the robot radius
+  double lethal = 0.16;       // obstacles and walls grown by this block (m)
+  double inflation = 0.2;     // ... and by this cost inflation_cost times more (m)
+  double inflation_cost = 1.0;
   double unknown_cost = 1.25; // cost per metre through never-observed cells (free cells: 1)
   double goal_reach = 0.3;    // cells within this of the goal are sources (m)
 };
@@ -59,6 +63,8 @@ class DistanceField {
 
   // Does any path lead from anywhere to the goal?
   bool has_sources() const { return sources_ > 0; }
+  // Can the robot's centre be at p (its cell not blocked)?
+  bool passable_at(Vec2 p) const { return passable(grid_.cell_index(p.x, p.y)); }
 
   const GridGeometry& grid() const { return grid_; }
   const std::vector<double>& values() const { return d_; }  // D(k), +inf unreachable
@@ -86,9 +92,14 @@ class DistanceField {
   GridGeometry grid_;
   DistanceFieldParams params_;
   std::vector<Neighbour> neighbours_;  // the 8 offsets
-  std::vector<std::pair<int, int>> stencil_;  // cell offsets within the inflation radius
-  std::vector<uint8_t> edge_blocked_;   // centre within inflation of the room's edge
-  std::vector<int> near_occupied_;      // occupied cells within the inflation radius
+  struct Offset {
+    int di, dj;
+    bool lethal;  // within the lethal radius (else only within the inflation radius)
+  };
+  std::vector<Offset> stencil_;         // cell offsets within the inflation radius
+  std::vector<uint8_t> edge_near_;      // centre near the room's edge: 2 lethal, 1 inflated
+  std::vector<int> near_lethal_;        // occupied cells within the lethal radius
+  std::vector<int> near_inflated_;      // occupied cells within the inflation radius
   std::vector<CellClass> class_;        // as the field last saw the belief
   std::vector<double> cost_;
   std::vector<double> d_;

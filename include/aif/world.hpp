@@ -50,6 +50,13 @@ class World {
   // block, so a robot touching a wall can move away or along it. "ray": the paper's thin ray
   // between the two centres (sec 4.2).
   bool motion_blocked(const Pose2& from, const Pose2& to) const;
+  // The same check, with where the motion first meets the obstacle (a point on its surface)
+  // when it is blocked: what a bumper would feel.
+  struct MotionCheck {
+    bool blocked = false;
+    Vec2 contact;
+  };
+  MotionCheck check_motion(const Pose2& from, const Pose2& to) const;
 
   // Repositions the robot's kinematic bodies: base at `pose`, arm extension (m, 0 = retracted),
   // inner gap between the fingers (m). A held object is moved with the tip.

@@ -114,6 +114,14 @@ void integrate_ray_dir(Belief& b, const MapConfig& cfg, Vec2 origin, double c, d
   if (hit) add_evidence(b, cfg, hit_cell, b.lattice.hit);  // (12)
 }
 
+void integrate_contact(Belief& b, const MapConfig& cfg, Vec2 contact, Vec2 direction) {
+  // Nudged past the surface, as a ray's hit is (walls lie outside the grid: the clamp maps
+  // them onto the border cells).
+  const double nudge = 1e-3;
+  add_evidence(b, cfg, b.grid.cell_index(contact.x + nudge * direction.x, contact.y + nudge * direction.y),
+               b.lattice.hit);
+}
+
 void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose, const RayFan& fan,
                     std::span<const double> ranges, double range) {
   // One sincos per scan: each ray's direction is its fan direction rotated by the heading.

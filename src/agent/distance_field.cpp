@@ -19,21 +19,26 @@ DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams
   for (int dj = -1; dj <= 1; ++dj)
     for (int di = -1; di <= 1; ++di)
       if (di != 0 || dj != 0) neighbours_.push_back({di, dj, std::hypot(std::abs(di) * cw, std::abs(dj) * ch)});
-  // Offsets whose centres lie within the inflation radius of a cell's centre.
-  const int ri = static_cast<int>(std::ceil(params.inflation / cw));
-  const int rj = static_cast<int>(std::ceil(params.inflation / ch));
+  // Offsets whose centres lie within the inflation (or lethal) radius of a cell's centre.
+  const double reach = std::max(params.inflation, params.lethal);
+  const int ri = static_cast<int>(std::ceil(reach / cw));
+  const int rj = static_cast<int>(std::ceil(reach / ch));
   for (int dj = -rj; dj <= rj; ++dj)
-    for (int di = -ri; di <= ri; ++di)
-      if (std::hypot(di * cw, dj * ch) <= params.inflation) stencil_.emplace_back(di, dj);
+    for (int di = -ri; di <= ri; ++di) {
+      const double r = std::hypot(std::abs(di) * cw, std::abs(dj) * ch);
+      if (r <= reach) stencil_.push_back({di, dj, r <= params.lethal});
+    }
   const auto n = static_cast<size_t>(grid.size());
-  edge_blocked_.assign(n, 0);
+  edge_near_.assign(n, 0);
   for (int j = 0; j < grid.ny; ++j)
     for (int i = 0; i < grid.nx; ++i) {
-      const double x = grid.center_x(i), y = grid.center_y(j), r = params.inflation;
-      edge_blocked_[static_cast<size_t>(grid.index(i, j))] =
-          x < r || y < r || x > grid.width - r || y > grid.height - r;
+      const double x = grid.center_x(i), y = grid.center_y(j);
+      const double edge = std::min(std::min(x, grid.width - x), std::min(y, grid.height - y));
+      edge_near_[static_cast<size_t>(grid.index(i, j))] =
+          edge < params.lethal ? 2 : (edge < params.inflation ? 1 : 0);
     }
-  near_occupied_.assign(n, 0);
+  near_lethal_.assign(n, 0);
+  near_inflated_.assign(n, 0);
   class_.assign(n, CellClass::kUnknown);
   cost_.assign(n, kInf);
   d_.assign(n, kInf);
@@ -43,8 +48,9 @@ DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams
 
 double DistanceField::cell_cost(const Belief&, int k) const {
   const auto i = static_cast<size_t>(k);
-  if (edge_blocked_[i] || near_occupied_[i] > 0) return kInf;
-  return class_[i] == CellClass::kUnknown ? params_.unknown_cost : 1.0;
+  if (edge_near_[i] == 2 || near_lethal_[i] > 0) return kInf;
+  const double base = class_[i] == CellClass::kUnknown ? params_.unknown_cost : 1.0;
+  return edge_near_[i] == 1 || near_inflated_[i] > 0 ? base * params_.inflation_cost : base;
 }
 
 bool DistanceField::passable(int k) const { return cost_[static_cast<size_t>(k)] < kInf; }
@@ -123,12 +129,16 @@ void DistanceField::set_goal(Vec2 goal) { goal_ = goal; }
 void DistanceField::recompute(const Belief& b) {
   const auto n = static_cast<size_t>(grid_.size());
   for (size_t k = 0; k < n; ++k) class_[k] = cell_class(b, k);
-  std::fill(near_occupied_.begin(), near_occupied_.end(), 0);
+  std::fill(near_lethal_.begin(), near_lethal_.end(), 0);
+  std::fill(near_inflated_.begin(), near_inflated_.end(), 0);
   for (int j = 0; j < grid_.ny; ++j)
     for (int i = 0; i < grid_.nx; ++i) {
       if (class_[static_cast<size_t>(grid_.index(i, j))] != CellClass::kOccupied) continue;
-      for (const auto& [di, dj] : stencil_)
-        if (grid_.inside(i + di, j + dj)) ++near_occupied_[static_cast<size_t>(grid_.index(i + di, j + dj))];
+      for (const Offset& o : stencil_) {
+        if (!grid_.inside(i + o.di, j + o.dj)) continue;
+        const auto k = static_cast<size_t>(grid_.index(i + o.di, j + o.dj));
+        ++(o.lethal ? near_lethal_ : near_inflated_)[k];
+      }
     }
   for (size_t k = 0; k < n; ++k) cost_[k] = cell_cost(b, static_cast<int>(k));
   std::fill(d_.begin(), d_.end(), kInf);
@@ -168,10 +178,10 @@ void DistanceField::refresh_costs(const Belief& b, std::vector<int>& raised,
     const int delta = (now == CellClass::kOccupied) - (before == CellClass::kOccupied);
     if (delta == 0) continue;
     const int i = x % grid_.nx, j = x / grid_.nx;
-    for (const auto& [di, dj] : stencil_) {
-      if (!grid_.inside(i + di, j + dj)) continue;
-      const int k = grid_.index(i + di, j + dj);
-      near_occupied_[static_cast<size_t>(k)] += delta;
+    for (const Offset& o : stencil_) {
+      if (!grid_.inside(i + o.di, j + o.dj)) continue;
+      const int k = grid_.index(i + o.di, j + o.dj);
+      (o.lethal ? near_lethal_ : near_inflated_)[static_cast<size_t>(k)] += delta;
       touch(k);
     }
   }

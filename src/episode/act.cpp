@@ -2,6 +2,8 @@
 // under the true parameters; Bullet checks the motion (sec 4.2) and a blocked step stays put
 // with damped, partly reflected velocities (eqs 7-10). The robot's bodies follow and Bullet
 // steps the object's dynamics.
+#include <cmath>
+
 #include "stages.hpp"
 
 namespace aif::stages {
@@ -26,7 +28,14 @@ Transition act(const EpisodeSetup& setup, EpisodeState& s, World& world, Command
   const Command applied = perturb_command(cfg, s.fault_rng, u);
   const PlanarState proposed = motion_step(s.plant_params, s.plant, applied, cfg.world.dt,
                                            pc.drag_floor);
-  const bool blocked = world.motion_blocked(s.plant.pose(), proposed.pose());
+  const World::MotionCheck check = world.check_motion(s.plant.pose(), proposed.pose());
+  const bool blocked = check.blocked;
+  if (blocked && cfg.map.contact_evidence) {
+    // A bump is sensed where it happens: the obstacle the footprint met goes into the map.
+    const double dx = proposed.x - s.plant.x, dy = proposed.y - s.plant.y;
+    const double r = std::hypot(dx, dy);
+    integrate_contact(s.belief, cfg.map, check.contact, {dx / r, dy / r});
+  }
   const PlanarState next =
       blocked ? blocked_step(s.plant, proposed, pc.blocked_v_factor, pc.blocked_omega_factor)
               : proposed;

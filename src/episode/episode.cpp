@@ -59,7 +59,9 @@ EpisodeState make_state(const EpisodeSetup& m) {
   if (cfg.voices.goal.distance == GoalDistance::kField) {
     const NavigationConfig& nav = cfg.navigation;
     s.belief.journal_enabled = true;  // the field follows the map's changes
-    s.field.emplace(s.belief.grid, DistanceFieldParams{nav.inflation, nav.unknown_cost, nav.goal_reach});
+    s.field.emplace(s.belief.grid, DistanceFieldParams{nav.lethal, nav.inflation,
+                                                                 nav.inflation_cost, nav.unknown_cost,
+                                                                 nav.goal_reach});
   }
   EpisodeSummary& sum = s.summary;
   sum.reason = "running";

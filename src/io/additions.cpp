@@ -15,6 +15,8 @@ const std::vector<Addition>& additions() {
       {"voices.safety.unseen_penalty", "0",
        "candidates moving into never-observed cells (behind the ray fan) carry that risk"},
       {"map.cell_size", "0", "the map keeps the paper's cell size in rooms of any size"},
+      {"map.contact_evidence", "false",
+       "a refused step marks the obstacle it met in the map (tactile evidence)"},
   };
   return list;
 }

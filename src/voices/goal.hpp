@@ -8,8 +8,10 @@
 //   field      the cost-to-go over the belief map (distance_field.hpp), dtheta relative to the
 //              field's descent direction, navigation.lookahead cells down its path (ours). A
 //              step where the field reaches neither the goal nor the robot falls back to the
-//              straight line for every candidate; a predicted position it does not reach
-//              (inside a grown obstacle) counts kUnreachedPenalty farther than the robot is.
+//              straight line for every candidate; a rollout that passes through a cell the
+//              field blocks (a believed obstacle grown by the robot's footprint) ends, for
+//              this voice, kUnreachedPenalty farther than the robot is: the imagined motion
+//              would collide.
 #pragma once
 
 #include "aif/config.hpp"

@@ -404,21 +404,28 @@ bool World::line_of_sight(Vec2 from, Vec2 to, double z) const {
 }
 
 bool World::motion_blocked(const Pose2& from, const Pose2& to) const {
+  return check_motion(from, to).blocked;
+}
+
+World::MotionCheck World::check_motion(const Pose2& from, const Pose2& to) const {
   const double dx = to.x - from.x, dy = to.y - from.y;
   const double length = std::hypot(dx, dy);
-  if (length < kMinMotion) return false;
+  if (length < kMinMotion) return {};
   if (!impl_->sweep_motion) {
     // The paper's thin ray between the two centres (sec 4.2).
     const double z = impl_->robot.sensor_height;
-    return impl_->ray_targets.ray_fraction(vec(from.x, from.y, z), vec(to.x, to.y, z)) <
-           btScalar(1);
+    const btScalar f =
+        impl_->ray_targets.ray_fraction(vec(from.x, from.y, z), vec(to.x, to.y, z));
+    if (!(f < btScalar(1))) return {};
+    return {true, {from.x + double(f) * dx, from.y + double(f) * dy}};
   }
   const double z = impl_->footprint_z;
   const btTransform a = translation(from.x, from.y, z);
   const btTransform b = translation(to.x, to.y, z);
   ApproachingHitCallback hit(a.getOrigin(), b.getOrigin(), vec(dx / length, dy / length, 0.0));
   impl_->sweep_targets.sweep(impl_->footprint, a, b, hit);
-  return hit.hasHit() && hit.m_closestHitFraction < btScalar(1);
+  if (!(hit.hasHit() && hit.m_closestHitFraction < btScalar(1))) return {};
+  return {true, {double(hit.m_hitPointWorld.x()), double(hit.m_hitPointWorld.y())}};
 }
 
 void World::set_robot(const Pose2& pose, double arm_extension, double finger_gap) {
