@@ -32,7 +32,7 @@
 namespace aif {
 
 struct DistanceFieldParams {
-  double lethal = 0.16;       // obstacles and walls grown by this block (m)
+  double lethal = 0.2;        // obstacles and walls grown by this block (m)
   double inflation = 0.2;     // ... and by this cost inflation_cost times more (m)
   double inflation_cost = 1.0;
   double unknown_cost = 1.25; // cost per metre through never-observed cells (free cells: 1)
@@ -47,6 +47,14 @@ class DistanceField {
   // and `goal`: a full computation at the first call or when the goal moved by at least
   // `goal_move` (m), otherwise an incremental repair of what changed.
   void update(Belief& belief, Vec2 goal, double goal_move = 0.05);
+
+  // update() in two halves, so the values can follow the map less often than the costs: follow()
+  // takes the journal into the costs at once (passable_at() is current) and keeps what changed;
+  // repair() brings the values up to date. follow() returns whether a repair is pending (false
+  // after a full computation).
+  bool follow(Belief& belief, Vec2 goal, double goal_move = 0.05);
+  void repair();
+  bool repair_pending() const { return !pending_raised_.empty() || !pending_lowered_.empty(); }
 
   // Recomputes everything from the belief and goal last given (the reference the incremental
   // repair must equal).
@@ -82,6 +90,7 @@ class DistanceField {
   double cell_cost(const Belief& b, int k) const;
   bool passable(int k) const;
   double edge(int u, int v, int n) const;  // w(u, v) for neighbour offset n of u; inf if none
+  double edge_at(int u, int iu, int ju, int v, int n) const;  // the same, u = (iu, ju)
   double source_value(int k) const;        // |centre(k) - goal| when k is a source, else inf
   // min(source value, min over neighbours u of D(u) + w(u, v)); sets parent.
   double best_from_neighbours(int v, int& parent) const;
@@ -105,6 +114,9 @@ class DistanceField {
   std::vector<double> d_;
   std::vector<int> parent_;             // next cell toward the goal; -1 none, -2 a source
   std::vector<uint8_t> mark_;           // scratch
+  std::vector<int> pending_raised_, pending_lowered_;  // cost changes not yet repaired
+  double min_edge_ = 1.0;                 // the bucket queue's width (m)
+  std::vector<std::vector<int>> buckets_;  // its buckets, by value / width (kept to reuse)
   Vec2 goal_{0.0, 0.0};
   bool initialised_ = false;
   int sources_ = 0;

@@ -39,6 +39,8 @@ DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams
     }
   near_lethal_.assign(n, 0);
   near_inflated_.assign(n, 0);
+  // The bucket queue's width is the cheapest edge: cost 1 along the shorter side.
+  min_edge_ = std::min(cw, ch);
   class_.assign(n, CellClass::kUnknown);
   cost_.assign(n, kInf);
   d_.assign(n, kInf);
@@ -56,22 +58,28 @@ double DistanceField::cell_cost(const Belief&, int k) const {
 bool DistanceField::passable(int k) const { return cost_[static_cast<size_t>(k)] < kInf; }
 
 double DistanceField::edge(int u, int v, int n) const {
-  if (!passable(u) || !passable(v)) return kInf;
+  return edge_at(u, u % grid_.nx, u / grid_.nx, v, n);
+}
+
+double DistanceField::edge_at(int u, int iu, int ju, int v, int n) const {
+  const double cu = cost_[static_cast<size_t>(u)], cv = cost_[static_cast<size_t>(v)];
+  if (!(cu < kInf) || !(cv < kInf)) return kInf;
   const Neighbour& nb = neighbours_[static_cast<size_t>(n)];
   if (nb.di != 0 && nb.dj != 0) {
     // A diagonal step passes the corner of the two cells beside it: both must be passable.
-    const int iu = u % grid_.nx, ju = u / grid_.nx;
     if (!passable(grid_.index(iu + nb.di, ju)) || !passable(grid_.index(iu, ju + nb.dj)))
       return kInf;
   }
   // Symmetric in u and v, so relaxing either way gives the same number.
-  return nb.length * 0.5 * (cost_[static_cast<size_t>(u)] + cost_[static_cast<size_t>(v)]);
+  return nb.length * 0.5 * (cu + cv);
 }
 
 double DistanceField::source_value(int k) const {
-  if (!passable(k)) return kInf;
   const double dx = grid_.center_x(k % grid_.nx) - goal_.x;
   const double dy = grid_.center_y(k / grid_.nx) - goal_.y;
+  // Most cells are far from the goal: no square root for them.
+  if (std::abs(dx) > params_.goal_reach || std::abs(dy) > params_.goal_reach || !passable(k))
+    return kInf;
   const double r = std::sqrt(dx * dx + dy * dy);
   return r <= params_.goal_reach ? r : kInf;
 }
@@ -98,29 +106,49 @@ double DistanceField::best_from_neighbours(int v, int& parent) const {
   return best;
 }
 
+// Dijkstra with a bucket queue (Dial's algorithm): buckets `width` wide, no wider than the
+// cheapest edge, so a cell can only improve cells of later buckets and the cells of one bucket
+// can be settled in any order. The values are those of any Dijkstra (the least sums over
+// paths); only the work differs: no heap.
 void DistanceField::propagate(std::vector<int> seeds) {
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  for (int k : seeds) open.emplace(d_[static_cast<size_t>(k)], k);
-  while (!open.empty()) {
-    const auto [dk, k] = open.top();
-    open.pop();
-    if (dk != d_[static_cast<size_t>(k)]) continue;  // superseded by a lower value
-    ++last_touched_;
-    const int ik = k % grid_.nx, jk = k / grid_.nx;
-    for (size_t n = 0; n < neighbours_.size(); ++n) {
-      const int iv = ik + neighbours_[n].di, jv = jk + neighbours_[n].dj;
-      if (!grid_.inside(iv, jv)) continue;
-      const int v = grid_.index(iv, jv);
-      const double w = edge(k, v, static_cast<int>(n));
-      if (!(w < kInf)) continue;
-      const double nd = dk + w;
-      if (nd < d_[static_cast<size_t>(v)]) {
-        d_[static_cast<size_t>(v)] = nd;
-        parent_[static_cast<size_t>(v)] = k;
-        open.emplace(nd, v);
+  const double width = min_edge_;
+  auto bucket_of = [&](double d) { return static_cast<size_t>(d / width); };
+  auto push = [&](int k, size_t b) {
+    if (b >= buckets_.size()) buckets_.resize(b + 1);
+    buckets_[b].push_back(k);
+  };
+  size_t current = buckets_.size(), last = 0;
+  for (int k : seeds) {
+    const size_t b = bucket_of(d_[static_cast<size_t>(k)]);
+    push(k, b);
+    current = std::min(current, b);
+    last = std::max(last, b);
+  }
+  for (; current <= last && current < buckets_.size(); ++current) {
+    // Cells pushed into this bucket while it is processed are settled in the same pass.
+    for (size_t q = 0; q < buckets_[current].size(); ++q) {
+      const int k = buckets_[current][q];
+      const double dk = d_[static_cast<size_t>(k)];
+      if (bucket_of(dk) != current) continue;  // superseded by a lower value
+      ++last_touched_;
+      const int ik = k % grid_.nx, jk = k / grid_.nx;
+      for (size_t n = 0; n < neighbours_.size(); ++n) {
+        const int iv = ik + neighbours_[n].di, jv = jk + neighbours_[n].dj;
+        if (!grid_.inside(iv, jv)) continue;
+        const int v = grid_.index(iv, jv);
+        const double w = edge_at(k, ik, jk, v, static_cast<int>(n));
+        if (!(w < kInf)) continue;
+        const double nd = dk + w;
+        if (nd < d_[static_cast<size_t>(v)]) {
+          d_[static_cast<size_t>(v)] = nd;
+          parent_[static_cast<size_t>(v)] = k;
+          const size_t b = bucket_of(nd);
+          push(v, b);
+          last = std::max(last, b);
+        }
       }
     }
+    buckets_[current].clear();
   }
 }
 
@@ -195,17 +223,29 @@ void DistanceField::refresh_costs(const Belief& b, std::vector<int>& raised,
 }
 
 void DistanceField::update(Belief& b, Vec2 goal, double goal_move) {
+  if (follow(b, goal, goal_move)) repair();
+}
+
+bool DistanceField::follow(Belief& b, Vec2 goal, double goal_move) {
   if (!initialised_ || aif::distance(goal, goal_) >= goal_move) {
     initialised_ = true;
     set_goal(goal);
     b.class_changes.clear();
+    pending_raised_.clear();
+    pending_lowered_.clear();
     recompute(b);
-    return;
+    return false;
   }
+  refresh_costs(b, pending_raised_, pending_lowered_);
+  b.class_changes.clear();
+  return !pending_raised_.empty() || !pending_lowered_.empty();
+}
+
+void DistanceField::repair() {
   last_touched_ = 0;
   std::vector<int> raised, lowered;
-  refresh_costs(b, raised, lowered);
-  b.class_changes.clear();
+  raised.swap(pending_raised_);
+  lowered.swap(pending_lowered_);
   if (raised.empty() && lowered.empty()) return;
 
   // A raised cell changes its own edges and the diagonals past its corners: every cell whose

@@ -14,8 +14,15 @@ void infer(const EpisodeSetup& setup, EpisodeState& s, Vec2 goal) {
   update_visits(s.belief, cfg.map, {s.plant.x, s.plant.y});
   update_progress(s.progress, cfg.escape, s.observation.goal_distance, s.observation.touch,
                   s.task.blocked_direction != 0);
-  // The navigator's cost-to-go follows the map and the goal (repaired, not recomputed).
-  if (s.field) s.field->update(s.belief, goal, cfg.navigation.goal_move);
+  // The navigator's cost-to-go follows the map and the goal: its costs every step (so what is
+  // blocked is always current), its values every navigation.repair_interval steps (repaired,
+  // not recomputed), and at once when the goal moves. Not while grasping or disengaging: the
+  // planner does not run then, and the object, the goal, moves with the fingers; the map's
+  // changes wait in the journal.
+  const bool planner_idle = s.grasp.active() || s.post_pickup.active();
+  if (s.field && !planner_idle && s.field->follow(s.belief, goal, cfg.navigation.goal_move) &&
+      s.task.step % cfg.navigation.repair_interval == 0)
+    s.field->repair();
 }
 
 }  // namespace aif::stages
