@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "aif/config_io.hpp"
+#include "aif/presets.hpp"
 #include "bindings.hpp"
 
 namespace aif::py_bindings {
@@ -95,6 +96,18 @@ is made.)doc")
             return h;
           },
           py::arg("path"), "Defaults overridden by the entries of the YAML file `path`.")
+      .def_static(
+          "preset",
+          [](const std::string& name) {
+            ConfigHandle h;
+            apply_preset(name, h.config);
+            h.source = "preset " + name;
+            return h;
+          },
+          py::arg("name"),
+          "A shipped preset (like --preset): 'paper' (the paper as written), 'default', "
+          "'navigator'; set() applies on top. ValueError for an unknown name.")
+      .def_static("presets", &preset_names, "The preset names.")
       .def(
           "set",
           [](ConfigHandle& h, const std::string& key, const py::object& value) -> ConfigHandle& {

@@ -141,3 +141,19 @@ def test_random_scene_knobs_are_config_keys():
     assert aif.Scene.random(7, c, obstacles=6, clutter=0.12).to_yaml() == aif.Scene.random(7).to_yaml()
     with pytest.raises(ValueError, match="random_scene.obstacles: expected an integer"):
         aif.Scene.random(1, obstacles=2.5)
+
+
+def test_presets_load_like_the_cli():
+    assert aif.Config.presets() == ["paper", "default", "navigator"]
+    paper = aif.Config.preset("paper")
+    assert paper.get("plant.collision") == "ray"
+    assert paper.get("voices.safety.blocked_penalty") == 0.0
+    assert paper.get("escape.blocked_is_contact") is False
+    nav = aif.Config.preset("navigator").set("navigation.inflation", 0.4)
+    assert nav.get("voices.goal.distance") == "field"
+    assert nav.get("navigation.inflation") == 0.4
+    with pytest.raises(ValueError, match="unknown preset"):
+        aif.Config.preset("papper")
+    ep = aif.Episode(aif.Config.preset("navigator"), aif.Scene.default(), seed=1)
+    ep.run()
+    assert ep.success
