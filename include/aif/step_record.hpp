@@ -1,5 +1,5 @@
 // What happened in one control step: one row of steps.csv. The loop fills it in one place
-// (src/episode/episode.cpp, record_step) from what its stages returned.
+// (the end of Episode::advance_once, src/episode/episode.cpp) from what its stages returned.
 #pragma once
 
 #include <string>
