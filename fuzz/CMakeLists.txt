@@ -1,7 +1,8 @@
 # libFuzzer targets for the config and scene parsers (clang only: configure this folder on its
 # own with CXX=clang++; scripts/fuzz.sh does). They compile just the parsing sources, with
 # AddressSanitizer and UndefinedBehaviorSanitizer. Scene validation asks the oracle whether the
-# object is reachable, so the oracle is part of parsing.
+# object is reachable, so the oracle is part of parsing; config validation asks the voice
+# registry, so the voices are too.
 cmake_minimum_required(VERSION 3.20)
 project(aif_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -13,6 +14,9 @@ set(parsing_sources
   ${root}/src/io/files.cpp
   ${root}/src/world/scene.cpp ${root}/src/world/oracle.cpp
   ${root}/src/agent/belief.cpp ${root}/src/agent/observation.cpp)
+# validate_config checks planner.voices against the voice registry, which builds the voices.
+file(GLOB voice_sources ${root}/src/voices/*.cpp)
+list(APPEND parsing_sources ${voice_sources} ${root}/src/agent/distance_field.cpp)
 foreach(target config_fuzz scene_fuzz)
   add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp ${parsing_sources})
   target_include_directories(${target} PRIVATE ${root}/include ${root}/src)
