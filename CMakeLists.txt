@@ -22,7 +22,8 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # The library in layers, each linking only what it needs (docs/architecture.md):
 #   aif_core  world (Bullet), agent, planner, voices, routines, controllers, episode: Bullet only;
-#   aif_io    config and scene YAML, logs, maps, figures, RecordedEpisode: + yaml-cpp, JSON, cairo;
+#   aif_io    config and scene YAML, procedural rooms, logs, maps, figures, RecordedEpisode:
+#             + yaml-cpp, JSON, cairo;
 #   aif_eval  evaluation runner, summaries, reports, plots: + threads and file locking;
 #   aifrender (below) the OpenGL renderer, viewer panel and video.
 # `aiflib` is all three, for the tools and tests that use everything.
@@ -33,6 +34,13 @@ foreach(dir ${AIF_CORE_DIRS})
   list(APPEND AIF_CORE_SOURCES ${dir_sources})
 endforeach()
 file(GLOB AIF_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
+# The procedural rooms (src/world/random_scene.cpp, src/world/families/) read their knobs through
+# the config's own checks (config_io), so they are built with the io layer; the episode loop
+# never needs them.
+file(GLOB AIF_SCENE_GENERATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/world/random_scene.cpp
+     ${CMAKE_SOURCE_DIR}/src/world/families/*.cpp)
+list(REMOVE_ITEM AIF_CORE_SOURCES ${AIF_SCENE_GENERATOR_SOURCES})
+list(APPEND AIF_IO_SOURCES ${AIF_SCENE_GENERATOR_SOURCES})
 file(GLOB AIF_EVAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/eval/*.cpp)
 
 find_package(PkgConfig REQUIRED)

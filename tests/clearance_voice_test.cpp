@@ -16,7 +16,7 @@
 namespace aif {
 namespace {
 
-const GridGeometry kGrid{10, 10, 10.0, 10.0};
+const GridGeometry kClearanceGrid{10, 10, 10.0, 10.0};
 
 Rollout through(std::vector<PlanarState> states) {
   Rollout r;
@@ -26,7 +26,7 @@ Rollout through(std::vector<PlanarState> states) {
 }
 
 TEST(ClearanceVoice, PenalisesPositionsNearBelievedObstacles) {
-  Belief belief = make_belief(kGrid);  // every cell at the prior P = 0.5: no obstacle
+  Belief belief = make_belief(kClearanceGrid);  // every cell at the prior P = 0.5: no obstacle
   Observation obs;
   const PlanningContext ctx{belief, obs, {9.0, 9.0}};
   ClearanceVoiceConfig cfg;
@@ -38,19 +38,19 @@ TEST(ClearanceVoice, PenalisesPositionsNearBelievedObstacles) {
 
   // One obstacle, cell (3, 1) with centre (3.5, 1.5). Distances 2 (beyond the radius: 0),
   // 1 (1 - 1/1.5 = 1/3) and sqrt(0.5) (1 - 0.7071/1.5).
-  belief.occupancy[static_cast<size_t>(kGrid.index(3, 1))] = 0.9;
+  belief.occupancy[static_cast<size_t>(kClearanceGrid.index(3, 1))] = 0.9;
   const double expected = (0.0 + (1.0 - 1.0 / 1.5) + (1.0 - std::sqrt(0.5) / 1.5)) / 3.0;
   EXPECT_NEAR(v.score(r, ctx), expected, 1e-12);
 
   // The nearest obstacle counts: a second one at cell (1, 2), centre (1.5, 2.5), is 1 m from
   // the first state (1/3) and farther than the first obstacle from the other two.
-  belief.occupancy[static_cast<size_t>(kGrid.index(1, 2))] = 0.7;
+  belief.occupancy[static_cast<size_t>(kClearanceGrid.index(1, 2))] = 0.7;
   const double nearer =
       ((1.0 - 1.0 / 1.5) + (1.0 - 1.0 / 1.5) + (1.0 - std::sqrt(0.5) / 1.5)) / 3.0;
   EXPECT_NEAR(v.score(r, ctx), nearer, 1e-12);
 
   // Below the `occupied` threshold a cell is no obstacle.
-  belief.occupancy[static_cast<size_t>(kGrid.index(1, 2))] = 0.6;
+  belief.occupancy[static_cast<size_t>(kClearanceGrid.index(1, 2))] = 0.6;
   EXPECT_NEAR(v.score(r, ctx), expected, 1e-12);
 }
 
