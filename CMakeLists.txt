@@ -26,7 +26,7 @@ find_package(nlohmann_json 3 REQUIRED)
 #   aif_eval  evaluation runner, summaries, reports, plots: + threads and file locking;
 #   aifrender (below) the OpenGL renderer, viewer panel and video.
 # `aiflib` is all three, for the tools and tests that use everything.
-set(AIF_CORE_DIRS world agent planner voices routines controllers episode)
+set(AIF_CORE_DIRS world world/families agent planner voices routines controllers episode)
 set(AIF_CORE_SOURCES)
 foreach(dir ${AIF_CORE_DIRS})
   file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${dir}/*.cpp)

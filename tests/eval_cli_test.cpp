@@ -96,6 +96,10 @@ TEST_F(EvalCli, BadInputTable) {
       {"eval --episodes -3", "episodes"},
       {"scene random --clutter 2", "clutter"},
       {"scene random --dead-ends 9", "dead_ends"},
+      {"scene random --family maze", "--family: random_scene.family: expected one of furnished|divider|"},
+      {"scene random --family house --room-width 10", "the house family draws its own room size"},
+      {"eval --family divider", "--family: shapes procedural rooms; it needs --scenes random"},
+      {"eval --scenes random --family zigzag --obstacles 3", "random_scene.obstacles: the zigzag family"},
       {"report " + (dir_ / "empty").string(), "no aif eval run"},
       {"report " + (dir_ / "nowhere").string(), "not a folder"},
       {"report " + (dir_ / "badrun1").string(), "badrun1/run.json: not an aif eval run.json (scenes"},
@@ -176,6 +180,29 @@ TEST_F(EvalCli, SceneRandomIsDeterministicAndValid) {
   EXPECT_EQ(check.status, 0) << check.err;
   EXPECT_NE(check.out.find("9 obstacles"), std::string::npos) << check.out;  // 6 + one U of 3
   const CliResult ran = run("run --quiet --scene " + file.string() + " --out " + (dir_ / "r").string());
+  EXPECT_EQ(ran.status, 0) << ran.err;
+}
+
+TEST_F(EvalCli, SceneRandomFamilyNamesItsKnobsAndRuns) {
+  const CliResult a = run("scene random --family divider --seed 3");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out.rfind("# aif scene random --family divider --seed 3 --room-width 6 --room-height 6 "
+                        "--min-gap 0.8 --min-separation 3\n",
+                        0),
+            0u)
+      << a.out;
+  // The same key through --set: the same room (below the two provenance lines).
+  const auto room = [](const std::string& out) { return out.substr(out.find("\n", out.find("\n") + 1)); };
+  EXPECT_EQ(room(a.out), room(run("scene random --seed 3 --set random_scene.family=divider").out));
+  // A family with its own size names no room size.
+  const CliResult h = run("scene random --family house --seed 3");
+  EXPECT_EQ(h.out.rfind("# aif scene random --family house --seed 3 --min-gap 0.8 --min-separation 3\n", 0), 0u)
+      << h.out;
+  const fs::path file = dir_ / "house.yaml";
+  ASSERT_EQ(run("scene random --family house --seed 3 --out " + file.string()).status, 0);
+  EXPECT_EQ(slurp(file), h.out);
+  EXPECT_EQ(run("scene check " + file.string()).status, 0);
+  const CliResult ran = run("run --quiet --max-steps 50 --scene " + file.string() + " --out " + (dir_ / "r").string());
   EXPECT_EQ(ran.status, 0) << ran.err;
 }
 

@@ -31,8 +31,21 @@ std::string config_args(const CommonOptions& c) {
   return out;
 }
 
-// A comment that says how to make the same room again.
+// A comment that says how to make the same room again: the knobs the family reads. (The
+// furnished family's line is the one rooms had before there were families, byte for byte.)
 std::string provenance(const SceneRandomOptions& o, const RandomSceneConfig& p, const RandomSceneResult& r) {
+  if (p.family != RoomFamily::kFurnished) {
+    const std::string size = family_draws_own_size(p.family) ? ""
+                             : " --room-width " + format_double(p.width) + " --room-height " + format_double(p.height);
+    char buf[2048];
+    std::snprintf(buf, sizeof buf,
+                  "# aif scene random --family %s --seed %llu%s --min-gap %s --min-separation %s%s\n"
+                  "# floor covered %.4f; %d draw(s)\n",
+                  to_string(p.family), static_cast<unsigned long long>(o.seed), size.c_str(),
+                  format_double(p.min_gap).c_str(), format_double(p.min_separation).c_str(),
+                  config_args(o.common).c_str(), floor_coverage(r.scene), r.attempts);
+    return buf;
+  }
   const std::string clutter = p.clutter_max > p.clutter
                                   ? format_double(p.clutter) + ":" + format_double(p.clutter_max)
                                   : format_double(p.clutter);

@@ -45,11 +45,17 @@ void add_random_scene_options(CLI::App& cmd, RandomSceneOptions& o) {
     const RandomSceneShortcut& s = kRandomSceneShortcuts[i];
     const ConfigValue d = config_value(defaults, s.key);
     const bool clutter = std::string_view(s.option) == "--clutter";
+    const char* type = clutter                                   ? "X|LO:HI"
+                       : std::holds_alternative<std::string>(d) ? "NAME"
+                       : std::holds_alternative<int>(d)         ? "INT"
+                                                                : "FLOAT";
+    const std::string value = std::holds_alternative<std::string>(d) ? std::get<std::string>(d)
+                              : std::holds_alternative<int>(d)       ? std::to_string(std::get<int>(d))
+                                                                     : format_double(std::get<double>(d));
     cmd.add_option(s.option, o.values[i],
                    std::string(s.help) + " (" + s.key + (clutter ? ", random_scene.clutter_max)" : ")"))
-        ->type_name(clutter ? "X|LO:HI" : std::holds_alternative<int>(d) ? "INT" : "FLOAT")
-        ->default_str(std::holds_alternative<int>(d) ? std::to_string(std::get<int>(d))
-                                                     : format_double(std::get<double>(d)))
+        ->type_name(type)
+        ->default_str(value)
         ->group("random scenes");
   }
 }

@@ -18,7 +18,9 @@ struct RandomSceneShortcut {
   const char* key;
   const char* help;
 };
-inline constexpr std::array<RandomSceneShortcut, 10> kRandomSceneShortcuts = {{
+inline constexpr std::array<RandomSceneShortcut, 11> kRandomSceneShortcuts = {{
+    {"--family", "random_scene.family",
+     "room family: furnished, divider, zigzag, utrap, corridor, narrow-door, house"},
     {"--obstacles", "random_scene.obstacles", "furniture boxes per room"},
     {"--clutter", "random_scene.clutter", "floor fraction covered by furniture, X or a range LO:HI"},
     {"--min-gap", "random_scene.min_gap",

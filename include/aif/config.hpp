@@ -28,12 +28,26 @@ enum class ControllerKind {
   kRandom,           // "random": a random primitive, held for commitment.steps
 };
 
+// The kind of procedural room `aif scene random` draws (src/world/families/, docs/scenes.md).
+enum class RoomFamily {
+  kFurnished,   // "furnished": furniture boxes in one room (the knobs random_scene.*)
+  kDivider,     // "divider": a wall across the room with one door
+  kZigzag,      // "zigzag": parallel walls whose doors alternate ends
+  kUtrap,       // "utrap": a U of three walls opening toward home, the object behind it
+  kCorridor,    // "corridor": a long corridor with side alcoves, home and object at its ends
+  kNarrowDoor,  // "narrow-door": a divider whose door is 0.6-0.7 m wide
+  kHouse,       // "house": a grid of rooms joined by doors, with loops
+};
+
 // The words of each choice in YAML, CSV, JSON and Python, in enumerator order. Strings exist
 // only at those edges; inside the library the enums are used.
 inline constexpr std::array<const char*, 2> kCollisionModeWords = {"sweep", "ray"};
 inline constexpr std::array<const char*, 3> kControllerKindWords = {"aif", "reactive", "random"};
+inline constexpr std::array<const char*, 7> kRoomFamilyWords = {
+    "furnished", "divider", "zigzag", "utrap", "corridor", "narrow-door", "house"};
 constexpr const auto& choice_words(CollisionMode) { return kCollisionModeWords; }
 constexpr const auto& choice_words(ControllerKind) { return kControllerKindWords; }
+constexpr const auto& choice_words(RoomFamily) { return kRoomFamilyWords; }
 
 // A choice's word ("?" for a value outside the enum).
 template <class E>
@@ -44,6 +58,7 @@ constexpr const char* choice_word(E e) {
 }
 inline const char* to_string(CollisionMode m) { return choice_word(m); }
 inline const char* to_string(ControllerKind k) { return choice_word(k); }
+inline const char* to_string(RoomFamily f) { return choice_word(f); }
 
 // The choice spelled `word`, or nullopt: parse_choice<CollisionMode>("ray").
 template <class E>

@@ -77,9 +77,10 @@ robot (validate(config)) when an Episode is made.)doc")
                   R"doc(
 A procedural room for `seed` (the same seed always gives the same room), reachable from home to
 the object for the robot of `config`. Keyword parameters override the config keys
-random_scene.*: width, height, obstacles, clutter, clutter_max, min_gap, narrow_gaps, narrow_gap,
+random_scene.*: family ("furnished", "divider", "zigzag", "utrap", "corridor", "narrow-door",
+"house"), width, height, obstacles, clutter, clutter_max, min_gap, narrow_gaps, narrow_gap,
 dead_ends, flush_fraction, min_separation, clearance (`aif config` has their meaning and
-defaults).)doc")
+defaults; docs/scenes.md the families), e.g. aif.Scene.random(3, family="divider").)doc")
 #endif
       .def_property_readonly("width", [](const SceneHandle& s) { return s.scene.width; })
       .def_property_readonly("height", [](const SceneHandle& s) { return s.scene.height; })

@@ -1,5 +1,6 @@
 """aif.Config / aif.Scene: defaults, overrides, and the CLI's checks raised as ValueError."""
 
+import re
 import subprocess
 
 import pytest
@@ -141,3 +142,18 @@ def test_random_scene_knobs_are_config_keys():
     assert aif.Scene.random(7, c, obstacles=6, clutter=0.12).to_yaml() == aif.Scene.random(7).to_yaml()
     with pytest.raises(ValueError, match="random_scene.obstacles: expected an integer"):
         aif.Scene.random(1, obstacles=2.5)
+
+
+@pytest.mark.skipif(not hasattr(aif.Scene, "random"), reason="library without random scenes")
+def test_random_scene_families():
+    # The family is the key random_scene.family, like any other knob.
+    divider = aif.Scene.random(3, family="divider")
+    assert divider.to_yaml() == aif.Scene.random(3, family="divider").to_yaml()
+    assert divider.to_yaml() != aif.Scene.random(3).to_yaml()
+    house = aif.Scene.random(3, family="house")
+    assert 9.0 <= house.width <= 12.0 and 9.0 <= house.height <= 12.0
+    assert aif.Scene.random(3, aif.Config().set("random_scene.family", "house")).to_yaml() == house.to_yaml()
+    with pytest.raises(ValueError, match=re.escape("random_scene.family: expected one of furnished|divider|")):
+        aif.Scene.random(3, family="maze")
+    with pytest.raises(ValueError, match="the divider family draws its own furniture"):
+        aif.Scene.random(3, family="divider", obstacles=2)

@@ -46,7 +46,8 @@ template <class T>
 using Accessor = std::function<T*(Config&)>;
 using Field = std::variant<Accessor<double>, Accessor<int>, Accessor<bool>,
                            Accessor<std::array<double, 2>>, Accessor<Names>,
-                           Accessor<CollisionMode>, Accessor<ControllerKind>>;
+                           Accessor<CollisionMode>, Accessor<ControllerKind>,
+                           Accessor<RoomFamily>>;
 
 struct Entry {
   std::string key;  // dotted YAML path, e.g. "plant.a_v"
