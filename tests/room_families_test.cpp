@@ -275,11 +275,18 @@ TEST(RandomSceneFamily, CorridorRunsFromHomeToTheObjectWithAlcoves) {
     const double lo = a.at + 0.5 * a.thickness, hi = b.at - 0.5 * b.thickness;
     EXPECT_GE(hi - lo, 1.0 - kTol);
     EXPECT_LE(hi - lo, 1.4 + kTol);
+    // The cross walls between alcoves run across the corridor's direction, each on one side.
+    const auto cross = lines_of(walls, along_x);
+    EXPECT_GE(cross.size(), 4u);
     for (const auto& [at, pieces] : sides) {
       EXPECT_GE(pieces.size(), 4u) << "alcoves along each side";
       for (const auto& door : doors_of(pieces)) {
         EXPECT_GE(door[1] - door[0], families::kAlcoveDoor.min - kTol);
         EXPECT_LE(door[1] - door[0], families::kAlcoveDoor.max + kTol);
+        // Each door opens into one alcove: no cross wall of its side runs into it.
+        for (const auto& [c, cross_pieces] : cross)
+          for (const Piece& p : cross_pieces)
+            if (p.lo <= at && at <= p.hi) EXPECT_TRUE(c + 0.07 < door[0] || c - 0.07 > door[1]) << c;
       }
     }
     // Home and the object in the corridor, at its two ends.

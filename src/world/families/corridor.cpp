@@ -1,9 +1,9 @@
 // The corridor family: a room 8-10 m long whose middle is a corridor 1.0-1.4 m wide between two
 // thin walls, with home at one end of the corridor and the object at the other. Beside the
-// corridor, on both sides, a row of alcoves 0.9-1.3 m deep and 1.4-2.4 m long, each opening onto
+// corridor, on both sides, a row of alcoves 0.9-1.3 m deep and 1.6-4 m long, each opening onto
 // the corridor through one door: side pockets that an exploring agent may enter and must leave.
 // The room's size is the family's own (random_scene.width and height stay at their defaults): its
-// length is 8-10 m, its depth the corridor plus the two rows of alcoves and walls (2.9-4.2 m).
+// length is 8-10 m, its depth the corridor plus the two rows of alcoves and walls (2.96-4.24 m).
 #include <vector>
 
 #include "world/families/family.hpp"
@@ -16,7 +16,9 @@ namespace {
 constexpr double kLengthMin = 8.0, kLengthMax = 10.0;       // the room along the corridor (m)
 constexpr double kWidthMin = 1.0, kWidthMax = 1.4;          // the corridor (m)
 constexpr double kAlcoveDepthMin = 0.9, kAlcoveDepthMax = 1.3;
-constexpr double kAlcoveLengthMin = 1.4, kAlcoveLengthMax = 2.4;
+// An alcove is 1.6-2.4 m long (the last one what is left: up to 4 m); 1.6 m holds the widest door
+// with its jambs between the cross walls.
+constexpr double kAlcoveLengthMin = 1.6, kAlcoveLengthMax = 2.4;
 constexpr double kThicknessMin = 0.08, kThicknessMax = 0.12;
 constexpr double kJambMin = 0.2;   // wall kept between a door and an alcove's end walls (m)
 constexpr double kEndReach = 0.5;  // home and the object within this of the corridor's ends (m)
