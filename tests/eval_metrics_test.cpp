@@ -1,5 +1,6 @@
 // Evaluation arithmetic: SPL (Anderson et al. 2018), confidence intervals, the JSON line of an
-// episode and the summary's independence from the order episodes finished in.
+// episode, the summary's independence from the order episodes finished in, and its blocks and
+// tables per room family.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -157,6 +158,72 @@ TEST(EvalStats, SummaryDependsOnTheEpisodesNotTheirOrder) {
   EXPECT_TRUE(a["complete"].get<bool>());
   const std::string table = markdown_table({a});
   EXPECT_NE(table.find("| x |"), std::string::npos);
+}
+
+// Episodes of `family` with `k` successes out of `n` (SPL 0.5 each success), from index `first`.
+std::vector<EpisodeMetrics> family_episodes(const std::string& family, int n, int k, int first) {
+  std::vector<EpisodeMetrics> out;
+  for (int i = 0; i < n; ++i) {
+    EpisodeMetrics m;
+    m.index = first + i;
+    m.family = family;
+    m.success = i < k;
+    m.reason = m.success ? "success" : "step_cap";
+    m.spl = m.success ? 0.5 : 0.0;
+    m.oracle_length_m = 8.0;
+    out.push_back(m);
+  }
+  return out;
+}
+
+TEST(EvalStats, SummaryHasABlockPerFamilyInTheOrderFirstSeen) {
+  auto a = family_episodes("divider", 4, 1, 0), b = family_episodes("corridor", 2, 2, 10);
+  std::vector<EpisodeMetrics> all = {a[0], a[1], b[0], a[2], b[1], a[3]};
+  std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.index < y.index; });
+  const auto s = summarize(all, {{"label", "x"}}, 6, 1.0);
+  ASSERT_EQ(s["families"].size(), 2u);
+  EXPECT_EQ(s["families"].begin().key(), "divider");
+  for (const auto& [name, mine] : {std::pair{"divider", a}, std::pair{"corridor", b}}) {
+    const auto alone = summarize(mine, {}, static_cast<int>(mine.size()), 0.0);
+    const auto& block = s["families"][name];
+    EXPECT_EQ(block["episodes"], mine.size());
+    for (const char* key : {"success_rate", "oracle_unreachable", "metrics", "reasons"})
+      EXPECT_EQ(block[key], alone[key]) << name << " " << key;
+  }
+  EXPECT_EQ(s["families"]["divider"]["success_rate"]["successes"], 1);
+  EXPECT_EQ(s["families"]["corridor"]["success_rate"]["value"], 1.0);
+  // The family is in the episode's line; a line from before families reads as none.
+  nlohmann::ordered_json line = metrics_to_json(a[0]);
+  EXPECT_EQ(std::next(line.begin()).key(), "family");
+  EXPECT_EQ(metrics_from_json(line, "x").family, "divider");
+  line.erase("family");
+  EXPECT_EQ(metrics_from_json(line, "x").family, "");
+  line["family"] = 3;
+  EXPECT_THROW(metrics_from_json(line, "x"), InputError);
+}
+
+TEST(EvalStats, FamilyTableHasARowPerRunLabelAndAColumnPerFamily) {
+  auto with = [](const std::string& label, std::vector<EpisodeMetrics> eps) {
+    std::sort(eps.begin(), eps.end(), [](const auto& x, const auto& y) { return x.index < y.index; });
+    return summarize(eps, {{"label", label}}, static_cast<int>(eps.size()), 0.0);
+  };
+  auto suite = family_episodes("furnished", 4, 4, 0);
+  for (const auto& m : family_episodes("divider", 4, 1, 4)) suite.push_back(m);
+  const std::vector<nlohmann::ordered_json> runs = {
+      with("aif", suite), with("reactive", family_episodes("furnished", 5, 4, 0)),
+      with("aif", family_episodes("house", 2, 0, 0))};  // another aif run: its cell joins aif's row
+  EXPECT_TRUE(has_several_families(runs));
+  EXPECT_FALSE(has_several_families({runs[1], runs[2]}));
+  EXPECT_EQ(family_table(runs),
+            "| run | furnished | divider | house |\n"
+            "|---|--:|--:|--:|\n"
+            "| aif | 100.0% / 0.50 | 25.0% / 0.12 | 0.0% / 0.00 |\n"
+            "| reactive | 80.0% / 0.40 | | |\n");
+  const std::string blocks = family_blocks(runs);
+  EXPECT_NE(blocks.find("| furnished | aif | 4 | 100.0% [51.0, 100.0] | 0.500 |"), std::string::npos) << blocks;
+  EXPECT_NE(blocks.find("| furnished | reactive | 5 | 80.0% "), std::string::npos) << blocks;
+  EXPECT_LT(blocks.find("| furnished | reactive"), blocks.find("| divider | aif"));  // by family
+  EXPECT_NE(blocks.find("| house | aif | 2 | 0.0% "), std::string::npos) << blocks;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// aif eval: many episodes in parallel (default room, procedural rooms or a folder of scenes),
-// for one controller and ablation, sharded and resumable; episodes.jsonl + summary.json.
+// aif eval: many episodes in parallel (default room, procedural rooms, a folder of scenes or a
+// frozen suite), for one controller and ablation, sharded and resumable; episodes.jsonl +
+// summary.json.
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,6 +30,8 @@ struct EvalCliOptions {
   RandomSceneOptions room;
   int episodes = -1;
   std::string scenes = "default";
+  std::string suite;     // a frozen suite (suites/<name>), instead of --scenes
+  std::string families;  // with --suite: only these of its families
   uint64_t seed = 0;
   int jobs = 0;
   std::string controller;
@@ -77,9 +80,27 @@ void draw_progress(const eval::Progress& p, bool final) {
   if (final) std::fprintf(stderr, "\n");
 }
 
+// A suite fixes its scenes, episodes and seeds: the options that would choose them are refused.
+void check_suite_options(const EvalCliOptions& o, const CLI::App& cmd) {
+  if (o.suite.empty()) {
+    if (cmd.count("--families") > 0)
+      throw InputError("--families " + o.families + ": selects families of a suite; it needs --suite");
+    return;
+  }
+  if (cmd.count("--scenes") > 0)
+    throw InputError("--suite " + o.suite + ": runs the suite's own scenes; it takes no --scenes (got --scenes " +
+                     o.scenes + ")");
+  if (cmd.count("--episodes") > 0)
+    throw InputError("--episodes: the suite fixes the episodes (each scene once per episode seed); it takes no --episodes");
+  if (cmd.count("--seed") > 0)
+    throw InputError("--seed: the suite fixes every episode's seed; it takes no --seed");
+}
+
 int run(const EvalCliOptions& o, const CLI::App& cmd) {
-  if (const std::string knob = given_random_scene_option(cmd); !knob.empty() && o.scenes != "random")
-    throw InputError(knob + ": shapes procedural rooms; it needs --scenes random (got --scenes " + o.scenes + ")");
+  check_suite_options(o, cmd);
+  if (const std::string knob = given_random_scene_option(cmd); !knob.empty() && (!o.suite.empty() || o.scenes != "random"))
+    throw InputError(knob + ": shapes procedural rooms; it needs --scenes random (got " +
+                     (o.suite.empty() ? "--scenes " + o.scenes : "--suite " + o.suite) + ")");
   eval::EvalSpec spec;
   Config config;
   if (!o.common.config_path.empty()) load_config_file(o.common.config_path, config);
@@ -127,8 +148,10 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   choices["config_file_fnv1a64"] = o.common.config_path.empty() ? "" : fnv1a64_hex(read_file(o.common.config_path));
 
   spec.config = config;
-  spec.scenes = eval::load_scene_set(o.scenes, config);
-  spec.episodes = o.episodes >= 0 ? o.episodes
+  spec.scenes = o.suite.empty() ? eval::load_scene_set(o.scenes, config)
+                                : eval::load_suite_set(o.suite, split_list(o.families), config);
+  spec.episodes = spec.scenes.kind == eval::SceneSet::Kind::kSuite ? static_cast<int>(spec.scenes.suite.episodes.size())
+                  : o.episodes >= 0                                ? o.episodes
                   : spec.scenes.kind == eval::SceneSet::Kind::kFiles ? static_cast<int>(spec.scenes.scenes.size())
                                                                       : 100;
   spec.seed = o.seed;
@@ -148,6 +171,7 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   const nlohmann::ordered_json summary = eval::run_eval(spec, options);
   if (!o.quiet) {
     std::fputs(eval::markdown_table({summary}).c_str(), stdout);
+    if (eval::has_several_families({summary})) std::fputs(eval::by_family_section({summary}).c_str(), stdout);
     std::printf("episodes in %s/episodes.jsonl, summary in %s/summary.json\n", o.out.c_str(), o.out.c_str());
   }
   return 0;
@@ -162,6 +186,10 @@ Action register_eval(CLI::App& app) {
   cmd->add_option("--episodes", o->episodes, "episodes in the run (default 100; with a folder: one per file)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--scenes", o->scenes, "default | random | a folder of scene files")->capture_default_str();
+  cmd->add_option("--suite", o->suite,
+                  "a frozen suite instead of --scenes: its name (v1: suites/v1) or its folder; it fixes the "
+                  "episodes and seeds");
+  cmd->add_option("--families", o->families, "with --suite: only these of its families, e.g. divider,house");
   cmd->add_option("--seed", o->seed, "run seed: episode i's seed and room come from it and i alone")
       ->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "worker threads, 1 to 256 (default: the number of cores)")->check(CLI::PositiveNumber);

@@ -16,6 +16,7 @@ struct ReportCliOptions {
   std::vector<std::string> dirs;
   std::string out = "report";
   bool no_plots = false;
+  bool by_family = false;
   double clutter_bin = 0.04;
 };
 
@@ -25,6 +26,7 @@ int run(const ReportCliOptions& o) {
   options.out = o.out;
   options.inputs = o.dirs;
   options.plots = !o.no_plots;
+  options.by_family = o.by_family;
   options.clutter_bin = o.clutter_bin;
   const std::string md = eval::write_report(groups, options);
   std::fputs(md.c_str(), stdout);
@@ -48,6 +50,8 @@ Action register_report(CLI::App& app) {
       ->required();
   cmd->add_option("--out", o->out, "report folder (empty: print the table only)")->capture_default_str();
   cmd->add_flag("--no-plots", o->no_plots, "skip the PNG/SVG plots");
+  cmd->add_flag("--by-family", o->by_family,
+                "also the tables by room family (runs x families; printed anyway when a run has several)");
   cmd->add_option("--clutter-bin", o->clutter_bin, "bin width of the clutter axis")
       ->check(CLI::Range(0.005, 1.0))
       ->capture_default_str();

@@ -41,6 +41,7 @@ EpisodeMetrics episode_metrics(const EpisodeSummary& s, double oracle_length_m) 
 nlohmann::ordered_json metrics_to_json(const EpisodeMetrics& m) {
   nlohmann::ordered_json j;
   j["index"] = m.index;
+  j["family"] = m.family;
   j["scene"] = m.scene;
   j["scene_seed"] = m.scene_seed;
   j["seed"] = m.seed;
@@ -98,6 +99,10 @@ EpisodeMetrics metrics_from_json(const nlohmann::json& j, const std::string& whe
   EpisodeMetrics m;
   m.index = integer(j, "index", where);
   if (m.index < 0) throw InputError(where + ": index: expected a non-negative integer");
+  if (const auto it = j.find("family"); it != j.end()) {
+    if (!it->is_string()) throw InputError(where + ": family: expected a string");
+    m.family = it->get<std::string>();
+  }
   const auto& scene = field(j, "scene", where);
   if (!scene.is_string()) throw InputError(where + ": scene: expected a string");
   m.scene = scene.get<std::string>();

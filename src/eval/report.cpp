@@ -273,6 +273,7 @@ std::string write_report(const std::vector<RunGroup>& groups, const ReportOption
   std::vector<nlohmann::ordered_json> summaries;
   for (const RunGroup& g : groups) summaries.push_back(group_summary(g));
   std::string md = markdown_table(summaries);
+  if (o.by_family || has_several_families(summaries)) md += by_family_section(summaries);
   std::string notes;
   for (const RunGroup& g : groups) {
     if (static_cast<int>(g.episodes.size()) != g.expected)

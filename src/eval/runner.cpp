@@ -44,6 +44,8 @@ constexpr int kMaxJobs = 256;
 
 nlohmann::ordered_json random_params_json(const RandomSceneConfig& p) {
   nlohmann::ordered_json j;
+  // Furnished rooms leave the family out, so the runs from before families keep their identity.
+  if (p.family != RoomFamily::kFurnished) j["family"] = to_string(p.family);
   j["width"] = p.width;
   j["height"] = p.height;
   j["obstacles"] = p.obstacles;
@@ -182,6 +184,29 @@ SceneSet load_scene_set(const std::string& spec, const Config& config) {
   return set;
 }
 
+SceneSet load_suite_set(const std::string& suite, const std::vector<std::string>& families,
+                        const Config& config) {
+  SceneSet set;
+  set.kind = SceneSet::Kind::kSuite;
+  set.spec = suite;
+  set.suite = load_suite(suite, config, families);
+  for (const SuiteScene& s : set.suite.scenes) set.coverage.push_back(floor_coverage(s.scene));
+  return set;
+}
+
+std::string episode_family(const SceneSet& set, const Config& config, int index) {
+  switch (set.kind) {
+    case SceneSet::Kind::kDefault: return "default";
+    case SceneSet::Kind::kRandom: return to_string(config.random_scene.family);
+    case SceneSet::Kind::kFiles: return "files";
+    case SceneSet::Kind::kSuite: {
+      const SuiteEpisode& e = set.suite.episodes.at(static_cast<size_t>(index));
+      return set.suite.scenes[static_cast<size_t>(e.scene)].family;
+    }
+  }
+  return "files";
+}
+
 Shard parse_shard(const std::string& text) {
   const auto fail = [&] {
     throw InputError("--shard " + text + ": expected K/N with 1 <= K <= N, e.g. 2/8");
@@ -213,8 +238,19 @@ nlohmann::ordered_json run_identity(const EvalSpec& spec) {
   j["format"] = 2;
   j["label"] = spec.label;
   j["choices"] = spec.choices.is_null() ? nlohmann::ordered_json::object() : spec.choices;
-  j["scenes"] = set.kind == SceneSet::Kind::kFiles ? folder_name(set.spec) : set.spec;
+  j["scenes"] = set.kind == SceneSet::Kind::kFiles   ? folder_name(set.spec)
+                : set.kind == SceneSet::Kind::kSuite ? "suite " + set.suite.name
+                                                     : set.spec;
   if (set.kind == SceneSet::Kind::kRandom) j["random_scene"] = random_params_json(spec.config.random_scene);
+  if (set.kind == SceneSet::Kind::kSuite) {
+    // The suite by its contents: the same files found another way are the same run.
+    nlohmann::ordered_json families = nlohmann::ordered_json::array();
+    for (const SuiteFamily& f : set.suite.families) families.push_back(f.name);
+    j["suite"] = {{"name", set.suite.name},
+                  {"families", families},
+                  {"manifest_fnv1a64", set.suite.manifest_digest},
+                  {"scenes_fnv1a64", set.suite.scenes_digest}};
+  }
   if (set.kind == SceneSet::Kind::kFiles) {
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
     for (size_t k = 0; k < set.names.size(); ++k)
@@ -228,6 +264,7 @@ nlohmann::ordered_json run_identity(const EvalSpec& spec) {
   // As typed, for the reader only: the same files reached another way are the same run.
   nlohmann::ordered_json paths = nlohmann::ordered_json::object();
   if (set.kind == SceneSet::Kind::kFiles) paths["scenes"] = set.spec;
+  if (set.kind == SceneSet::Kind::kSuite) paths["suite"] = set.suite.folder;
   if (!spec.config_path.empty()) paths["config_file"] = spec.config_path;
   j["paths"] = paths;
   return j;
@@ -283,15 +320,31 @@ Scene episode_scene(const EvalSpec& spec, int index, double* coverage) {
       if (coverage) *coverage = set.coverage[k];
       return set.scenes[k];
     }
+    case SceneSet::Kind::kSuite: {
+      const size_t k = static_cast<size_t>(set.suite.episodes.at(static_cast<size_t>(index)).scene);
+      if (coverage) *coverage = set.coverage[k];
+      return set.suite.scenes[k].scene;
+    }
   }
   return default_scene();
 }
+
+namespace {
+
+// Episode `index`'s seed: the suite's own, else derived from the run seed.
+uint64_t seed_of(const EvalSpec& spec, int index) {
+  if (spec.scenes.kind == SceneSet::Kind::kSuite)
+    return spec.scenes.suite.episodes.at(static_cast<size_t>(index)).seed;
+  return episode_seed(spec.seed, index);
+}
+
+}  // namespace
 
 EpisodeMetrics run_episode(const EvalSpec& spec, int index) {
   const auto t0 = std::chrono::steady_clock::now();
   double coverage = 0.0;
   const Scene scene = episode_scene(spec, index, &coverage);
-  Episode episode(spec.config, scene, episode_seed(spec.seed, index));
+  Episode episode(spec.config, scene, seed_of(spec, index));
   episode.run();
   const EpisodeSummary s = episode.summary();
   const Oracle oracle(scene, spec.config.robot.radius);
@@ -299,10 +352,22 @@ EpisodeMetrics run_episode(const EvalSpec& spec, int index) {
   EpisodeMetrics m = episode_metrics(s, best.reachable ? best.length : -1.0);
   m.index = index;
   const SceneSet& set = spec.scenes;
-  m.scene = set.kind == SceneSet::Kind::kDefault  ? "default"
-            : set.kind == SceneSet::Kind::kRandom ? "random"
-                                                   : set.names[static_cast<size_t>(index) % set.names.size()];
-  m.scene_seed = set.kind == SceneSet::Kind::kRandom ? scene_seed(spec.seed, index) : 0;
+  m.family = episode_family(set, spec.config, index);
+  switch (set.kind) {
+    case SceneSet::Kind::kDefault: m.scene = "default"; break;
+    case SceneSet::Kind::kRandom:
+      m.scene = "random";
+      m.scene_seed = scene_seed(spec.seed, index);
+      break;
+    case SceneSet::Kind::kFiles: m.scene = set.names[static_cast<size_t>(index) % set.names.size()]; break;
+    case SceneSet::Kind::kSuite: {
+      // Its file in the suite and the room seed it was made from, for replaying it by hand.
+      const SuiteScene& s = set.suite.scenes[static_cast<size_t>(set.suite.episodes[static_cast<size_t>(index)].scene)];
+      m.scene = s.file;
+      m.scene_seed = s.seed;
+      break;
+    }
+  }
   m.clutter = coverage;
   m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return m;

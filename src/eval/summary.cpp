@@ -89,15 +89,12 @@ nlohmann::ordered_json estimate_json(const Estimate& e) {
 
 }  // namespace
 
-nlohmann::ordered_json summarize(const std::vector<EpisodeMetrics>& episodes,
-                                 const nlohmann::ordered_json& run, int expected,
-                                 double run_wall_time_s) {
-  nlohmann::ordered_json j;
-  j["run"] = run;
+namespace {
+
+// The aggregates of a set of episodes (a run, or one family of it), added to `j`: the success
+// rate, episodes without an oracle path, every metric's mean, the reasons.
+void add_aggregates(const std::vector<EpisodeMetrics>& episodes, nlohmann::ordered_json& j) {
   const int n = static_cast<int>(episodes.size());
-  j["episodes"] = n;
-  j["expected"] = expected;
-  j["complete"] = n == expected;
   int k = 0, unreachable = 0;
   std::map<std::string, int> reasons;
   for (const EpisodeMetrics& m : episodes) {
@@ -122,6 +119,36 @@ nlohmann::ordered_json summarize(const std::vector<EpisodeMetrics>& episodes,
   nlohmann::ordered_json r = nlohmann::ordered_json::object();
   for (const auto& [reason, count] : reasons) r[reason] = count;
   j["reasons"] = r;
+}
+
+}  // namespace
+
+nlohmann::ordered_json summarize(const std::vector<EpisodeMetrics>& episodes,
+                                 const nlohmann::ordered_json& run, int expected,
+                                 double run_wall_time_s) {
+  nlohmann::ordered_json j;
+  j["run"] = run;
+  const int n = static_cast<int>(episodes.size());
+  j["episodes"] = n;
+  j["expected"] = expected;
+  j["complete"] = n == expected;
+  add_aggregates(episodes, j);
+  // The same per family, in the order the families first appear (by index: a suite's order).
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<EpisodeMetrics>> by_family;
+  for (const EpisodeMetrics& m : episodes) {
+    auto [it, fresh] = by_family.try_emplace(m.family);
+    if (fresh) order.push_back(m.family);
+    it->second.push_back(m);
+  }
+  nlohmann::ordered_json families = nlohmann::ordered_json::object();
+  for (const std::string& f : order) {
+    nlohmann::ordered_json block;
+    block["episodes"] = static_cast<int>(by_family[f].size());
+    add_aggregates(by_family[f], block);
+    families[f] = block;
+  }
+  j["families"] = families;
   double episode_wall = 0.0;
   for (const EpisodeMetrics& m : episodes) episode_wall += m.wall_time_s;
   nlohmann::ordered_json timing;
@@ -169,6 +196,42 @@ std::string mean_of(const nlohmann::ordered_json& s, const char* key, const char
 
 }  // namespace
 
+namespace {
+
+// "95.0% [89.1, 98.2]" of a summary or family block.
+std::string success_cell(const nlohmann::ordered_json& s) {
+  const auto& sr = s["success_rate"];
+  return fmt("%.1f%%", 100.0 * sr["value"].get<double>()) + " [" +
+         fmt("%.1f", 100.0 * sr["ci95"][0].get<double>()) + ", " +
+         fmt("%.1f", 100.0 * sr["ci95"][1].get<double>()) + "]";
+}
+
+// The metric columns shared by both tables, from SPL to map recall, each cell with its " | ".
+std::string metric_cells(const nlohmann::ordered_json& s) {
+  return mean_pm(s, "spl", "%.3f") + " | " + mean_pm(s, "path_length_m", "%.1f") + " | " +
+         mean_of(s, "oracle_length_m", "%.1f") + " | " + mean_pm(s, "steps", "%.0f") + " | " +
+         mean_of(s, "blocked_steps", "%.1f") + " | " + mean_of(s, "escapes", "%.2f") + " | " +
+         mean_of(s, "grasp_attempts", "%.2f") + " | " + mean_of(s, "model_error", "%.3f") + " | " +
+         mean_of(s, "map_precision", "%.3f") + " | " + mean_of(s, "map_recall", "%.3f");
+}
+
+std::string label_of(const nlohmann::ordered_json& s) {
+  const auto& run = s["run"];
+  return run.contains("label") && run["label"].is_string() ? run["label"].get<std::string>() : "?";
+}
+
+// The families of the summaries, in the order first seen.
+std::vector<std::string> families_of(const std::vector<nlohmann::ordered_json>& summaries) {
+  std::vector<std::string> out;
+  for (const auto& s : summaries)
+    if (s.contains("families"))
+      for (auto it = s["families"].begin(); it != s["families"].end(); ++it)
+        if (std::find(out.begin(), out.end(), it.key()) == out.end()) out.push_back(it.key());
+  return out;
+}
+
+}  // namespace
+
 std::string markdown_table(const std::vector<nlohmann::ordered_json>& summaries) {
   std::string out =
       "| run | scenes | episodes | success [95% CI] | SPL | path (m) | oracle (m) | steps | "
@@ -176,25 +239,77 @@ std::string markdown_table(const std::vector<nlohmann::ordered_json>& summaries)
       "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
   for (const auto& s : summaries) {
     const auto& run = s["run"];
-    const std::string label = run.contains("label") ? run["label"].get<std::string>() : "?";
     const std::string scenes = run.contains("scenes") ? run["scenes"].get<std::string>() : "?";
     const int n = s["episodes"].get<int>(), expected = s["expected"].get<int>();
     std::string episodes = std::to_string(n);
-    if (n != expected) episodes += "/" + std::to_string(expected);
-    const auto& sr = s["success_rate"];
-    std::string success = fmt("%.1f%%", 100.0 * sr["value"].get<double>()) + " [" +
-                          fmt("%.1f", 100.0 * sr["ci95"][0].get<double>()) + ", " +
-                          fmt("%.1f", 100.0 * sr["ci95"][1].get<double>()) + "]";
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+    if (n != expected) (episodes += "/") += std::to_string(expected);
     const double wall = get(s, {"timing", "episode_wall_time_s", "mean"});
-    out += "| " + label + " | " + scenes + " | " + episodes + " | " + success + " | " +
-           mean_pm(s, "spl", "%.3f") + " | " + mean_pm(s, "path_length_m", "%.1f") + " | " +
-           mean_of(s, "oracle_length_m", "%.1f") + " | " + mean_pm(s, "steps", "%.0f") + " | " +
-           mean_of(s, "blocked_steps", "%.1f") + " | " + mean_of(s, "escapes", "%.2f") + " | " +
-           mean_of(s, "grasp_attempts", "%.2f") + " | " + mean_of(s, "model_error", "%.3f") +
-           " | " + mean_of(s, "map_precision", "%.3f") + " | " + mean_of(s, "map_recall", "%.3f") +
-           " | " + fmt("%.3f", wall) + " |\n";
+    out += "| " + label_of(s) + " | " + scenes + " | " + episodes + " | " + success_cell(s) + " | " +
+           metric_cells(s) + " | " + fmt("%.3f", wall) + " |\n";
   }
   return out;
+}
+
+bool has_several_families(const std::vector<nlohmann::ordered_json>& summaries) {
+  for (const auto& s : summaries)
+    if (s.contains("families") && s["families"].size() > 1) return true;
+  return false;
+}
+
+std::string family_table(const std::vector<nlohmann::ordered_json>& summaries) {
+  const std::vector<std::string> families = families_of(summaries);
+  // One row per label: runs of one agent on different families (one --scenes random run per
+  // family, say) share a row; the first run with a family fills its cell.
+  std::vector<std::string> labels;
+  std::map<std::string, std::map<std::string, const nlohmann::ordered_json*>> cells;
+  for (const auto& s : summaries) {
+    const std::string label = label_of(s);
+    if (std::find(labels.begin(), labels.end(), label) == labels.end()) labels.push_back(label);
+    if (!s.contains("families")) continue;
+    for (auto it = s["families"].begin(); it != s["families"].end(); ++it)
+      cells[label].try_emplace(it.key(), &it.value());
+  }
+  std::string out = "| run |";
+  for (const std::string& f : families) out += " " + f + " |";
+  out += "\n|---|";
+  for (size_t k = 0; k < families.size(); ++k) out += "--:|";
+  out += "\n";
+  for (const std::string& label : labels) {
+    out += "| " + label + " |";
+    for (const std::string& f : families) {
+      const auto it = cells[label].find(f);
+      if (it == cells[label].end()) {
+        out += " |";
+        continue;
+      }
+      const nlohmann::ordered_json& b = *it->second;
+      ((out += " ") += fmt("%.1f%%", 100.0 * b["success_rate"]["value"].get<double>())) +=
+          " / " + mean_of(b, "spl", "%.2f") + " |";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string family_blocks(const std::vector<nlohmann::ordered_json>& summaries) {
+  std::string out =
+      "| family | run | episodes | success [95% CI] | SPL | path (m) | oracle (m) | steps | blocked | "
+      "escapes | grasps | model err | map P | map R |\n"
+      "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+  for (const std::string& f : families_of(summaries))
+    for (const auto& s : summaries) {
+      if (!s.contains("families") || !s["families"].contains(f)) continue;
+      const nlohmann::ordered_json& b = s["families"][f];
+      out += "| " + f + " | " + label_of(s) + " | " + std::to_string(b["episodes"].get<int>()) + " | " +
+             success_cell(b) + " | " + metric_cells(b) + " |\n";
+    }
+  return out;
+}
+
+std::string by_family_section(const std::vector<nlohmann::ordered_json>& summaries) {
+  return "\nBy family (success rate / mean SPL):\n\n" + family_table(summaries) +
+         "\nPer family:\n\n" + family_blocks(summaries);
 }
 
 }  // namespace aif::eval

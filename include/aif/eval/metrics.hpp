@@ -18,8 +18,9 @@ double spl(bool success, double oracle_length, double path_length);
 
 struct EpisodeMetrics {
   int index = 0;              // episode number in the run (0-based); fixes scene and seed
-  std::string scene;          // "default", "random" or the scene file's name
-  uint64_t scene_seed = 0;    // the room's seed (random scenes; `aif scene random --seed`)
+  std::string family;         // the room family (a suite's, random_scene.family), "default" or "files"
+  std::string scene;          // "default", "random" or the scene file's name (in a suite: its path)
+  uint64_t scene_seed = 0;    // the room's seed (random scenes, suites; `aif scene random --seed`)
   uint64_t seed = 0;          // the episode's seed (`aif run --seed`)
   double clutter = 0.0;       // floor fraction covered by furniture (-)
   bool success = false;
@@ -39,13 +40,14 @@ struct EpisodeMetrics {
   double wall_time_s = 0.0;   // the only field that differs between identical runs
 };
 
-// Fills everything but index, scene, scene_seed, clutter and wall_time_s. oracle_length_m < 0
+// Fills everything but index, family, scene, scene_seed, clutter and wall_time_s. oracle_length_m < 0
 // (no oracle path: a jittered start the robot cannot leave) leaves SPL undefined (NaN).
 EpisodeMetrics episode_metrics(const EpisodeSummary& summary, double oracle_length_m);
 
 // One JSON object, keys in the order above (wall_time_s last).
 nlohmann::ordered_json metrics_to_json(const EpisodeMetrics& m);
-// Throws InputError naming `where` (e.g. "out/episodes.jsonl:12") on a missing or bad key.
+// Throws InputError naming `where` (e.g. "out/episodes.jsonl:12") on a missing or bad key
+// (`family` may be missing, in lines from before families: "").
 EpisodeMetrics metrics_from_json(const nlohmann::json& j, const std::string& where);
 
 }  // namespace aif::eval

@@ -37,11 +37,15 @@ struct ReportOptions {
                               // refused when it is one of `inputs` or of the run folders
   std::vector<std::string> inputs;  // the folders given to aif report
   bool plots = true;
+  // The by-family tables (eval/summary.hpp) after the main one: always, or (false) only when a
+  // run holds several families (a suite).
+  bool by_family = false;
   double clutter_bin = 0.04;  // width of the clutter bins of the plots (-)
   int min_bin_episodes = 10;  // bins with fewer episodes are left out
 };
 
-// The Markdown report (the table first); with options.out also writes the files.
+// The Markdown report (the table first, then the by-family tables when asked for or when a run
+// holds several families); with options.out also writes the files.
 std::string write_report(const std::vector<RunGroup>& groups, const ReportOptions& options);
 
 // Equal apart from wall_time_s?

@@ -16,6 +16,7 @@
 #include "aif/config.hpp"
 #include "aif/eval/metrics.hpp"
 #include "aif/scene.hpp"
+#include "aif/suite.hpp"
 
 namespace aif::eval {
 
@@ -26,19 +27,27 @@ uint64_t episode_seed(uint64_t run_seed, int index);
 uint64_t scene_seed(uint64_t run_seed, int index);
 
 struct SceneSet {
-  enum class Kind { kDefault, kRandom, kFiles };
+  enum class Kind { kDefault, kRandom, kFiles, kSuite };
   Kind kind = Kind::kDefault;
-  std::string spec = "default";    // "default", "random" or the folder as given
+  std::string spec = "default";    // "default", "random", the folder or the suite as given
   std::vector<std::string> names;  // kFiles: file names, sorted
   std::vector<std::string> digests;  // kFiles: FNV-1a 64 of each file's bytes (hex)
   std::vector<Scene> scenes;       // kFiles: loaded and validated; episode i runs i mod size
-  std::vector<double> coverage;    // kFiles / kDefault: floor_coverage per scene
+  std::vector<double> coverage;    // kFiles / kDefault / kSuite: floor_coverage per scene
+  Suite suite;                     // kSuite: its scenes, and episode i is suite.episodes[i]
 };
 
 // "default" | "random" | a folder of *.yaml / *.yml scene files. Every file is validated
 // against the config first; random rooms take their knobs from config.random_scene. Throws
 // InputError.
 SceneSet load_scene_set(const std::string& spec, const Config& config);
+// A frozen suite (include/aif/suite.hpp), only `families` of it when not empty.
+SceneSet load_suite_set(const std::string& suite, const std::vector<std::string>& families,
+                        const Config& config);
+
+// The family an episode of the set belongs to, as episodes.jsonl names it: the suite's family,
+// random_scene.family for random rooms, "default" for the default room, "files" for a folder.
+std::string episode_family(const SceneSet& set, const Config& config, int index);
 
 // Episode i belongs to shard (i mod count) + 1.
 struct Shard {
@@ -59,9 +68,10 @@ struct EvalSpec {
   std::string config_path;         // --config as typed ("" without), for run.json's "paths"
 };
 
-// What run.json holds: label, choices, scenes ("default", "random" or the folder's own name;
-// for a folder also every file's name and FNV-1a 64 digest of its bytes, and for random rooms
-// the generator's knobs), seed, episodes, shard and a digest of the whole effective config.
+// What run.json holds: label, choices, scenes ("default", "random", the folder's own name or
+// "suite <name>"; for a folder also every file's name and FNV-1a 64 digest of its bytes, for
+// random rooms the generator's knobs, for a suite its name, families and the digests of its
+// manifest and scene files), seed, episodes, shard and a digest of the whole effective config.
 // Last, "paths": the scene folder and config file as typed, for the reader only (see
 // comparable_identity). Two folders with equal identities but for the shard are shards of one
 // run; edited scene files make another run, the same files reached by another path do not.

@@ -39,13 +39,26 @@ const std::vector<MetricColumn>& summary_metrics();
 
 // summary.json for `episodes` (sorted by index, as everything derived from them must be, so
 // sums do not depend on completion order). `run` is the run's identity (run.json), `expected`
-// how many episodes the run has in all. Wall-clock figures sit under "timing" only (the last
-// key), so two identical runs have identical summaries apart from it.
+// how many episodes the run has in all. "families" holds the same aggregates per family (the
+// episodes' `family`, in the order first seen: episodes, success rate, oracle_unreachable,
+// metrics, reasons). Wall-clock figures sit under "timing" only (the last key), so two
+// identical runs have identical summaries apart from it.
 nlohmann::ordered_json summarize(const std::vector<EpisodeMetrics>& episodes,
                                  const nlohmann::ordered_json& run, int expected,
                                  double run_wall_time_s);
 
 // One Markdown table of summaries: the header and one row per summary.
 std::string markdown_table(const std::vector<nlohmann::ordered_json>& summaries);
+
+// Does any summary hold more than one family (a suite run)?
+bool has_several_families(const std::vector<nlohmann::ordered_json>& summaries);
+// One row per run label, one column per family (in the order first seen), each cell
+// "success % / mean SPL"; runs with one label share a row (the first run with a family fills
+// its cell), a family a run lacks leaves its cell empty.
+std::string family_table(const std::vector<nlohmann::ordered_json>& summaries);
+// A block of rows per family, one row per run: the columns of markdown_table (no timing).
+std::string family_blocks(const std::vector<nlohmann::ordered_json>& summaries);
+// Both, with a heading line each, as `aif eval` and `aif report` print them.
+std::string by_family_section(const std::vector<nlohmann::ordered_json>& summaries);
 
 }  // namespace aif::eval

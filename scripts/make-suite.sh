@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Regenerates a frozen evaluation suite (docs/evaluation.md#frozen-suites): the scene files
+# <out>/<family>/<family>-<seed>.yaml, each `aif scene random --family F --seed S` with the
+# default knobs and robot, and the manifest <out>/suite.yaml that `aif eval --suite` reads.
+#
+#   scripts/make-suite.sh [VERSION [OUT_DIR [AIF_BINARY]]]   # default: v1 suites/v1 build/aif
+#
+# A version is frozen once committed: tests/suite_test.cpp regenerates v1 and checks that every
+# file equals the repository's byte for byte, so a generator change that alters a room fails
+# there. Such a change gets a new version (a new case below, written to suites/v2), never a
+# silently different v1. The folder is written whole or not at all (built aside, then moved).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+version="${1:-v1}"
+out="${2:-suites/$version}"
+aif="${3:-build/aif}"
+
+case "$version" in
+  v1)
+    # 7 families x 20 scenes x 2 episode seeds = 280 episodes, a few minutes on 2 cores.
+    families="furnished divider zigzag utrap corridor narrow-door house"
+    scene_seeds="$(seq -s ' ' 1 20)"
+    episode_seeds="1 2"
+    ;;
+  *)
+    echo "make-suite.sh: $version: unknown suite version (known: v1)" >&2
+    exit 2
+    ;;
+esac
+[ -x "$aif" ] || { echo "make-suite.sh: $aif: no aif binary (build it first)" >&2; exit 2; }
+
+work="$(mktemp -d "${TMPDIR:-/tmp}/make-suite.XXXXXX")"
+trap 'rm -rf "$work"' EXIT
+list() { echo "$*" | sed 's/ /, /g'; }
+{
+  echo "# aif evaluation suite $version, written by scripts/make-suite.sh: do not edit (a change makes a"
+  echo "# new version). Each scene <family>/<family>-<seed>.yaml is \`aif scene random --family <family>"
+  echo "# --seed <seed>\` with the default knobs and robot; each runs once per episode seed"
+  echo "# (\`aif run --scene <file> --seed <episode seed>\`). Run them all with \`aif eval --suite $version\`."
+  echo "suite: $version"
+  echo "families:"
+  for f in $families; do
+    echo "  - {family: $f, scene_seeds: [$(list $scene_seeds)], episode_seeds: [$(list $episode_seeds)]}"
+  done
+} > "$work/suite.yaml"
+for f in $families; do
+  mkdir -p "$work/$f"
+  for s in $scene_seeds; do
+    "$aif" scene random --family "$f" --seed "$s" --out "$work/$f/$f-$s.yaml"
+  done
+done
+mkdir -p "$(dirname "$out")"
+rm -rf "$out.old"
+[ ! -e "$out" ] || mv "$out" "$out.old"
+chmod 755 "$work"
+mv "$work" "$out"
+rm -rf "$out.old"
+trap - EXIT
+echo "make-suite.sh: suite $version in $out ($(echo $families | wc -w) families, $(find "$out" -name '*-*.yaml' | wc -l) scenes)"
