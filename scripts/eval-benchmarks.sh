@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The evaluation benchmarks of docs/evaluation.md, "Results (measured)": throughput (1,000 random
 # rooms, --jobs 2), quality on 500 random rooms of default difficulty and on 100 seeds of the
-# default room for the paper's agent, the baselines and every single-voice ablation, and a clutter
+# default room for the paper's agent, the baselines and every single-voice ablation, the same on
+# the frozen suite v1 (every room family: the table of variants x families), and a clutter
 # sweep for the plots. Writes out/bench/ (one run folder per variant) and out/bench/report*/
 # (aif report).
 #
@@ -41,6 +42,8 @@ for v in "${variants[@]}"; do
   "$aif" eval --quiet --episodes 500 --scenes random --seed 1 --jobs "$jobs" $args --out "$out/random/$name"
   # shellcheck disable=SC2086
   "$aif" eval --quiet --episodes 100 --scenes default --seed 0 --jobs "$jobs" $args --out "$out/default/$name"
+  # shellcheck disable=SC2086
+  "$aif" eval --quiet --suite v1 --jobs "$jobs" $args --out "$out/suite/$name"
 done
 for name in aif reactive random; do
   args=""
@@ -56,4 +59,8 @@ for set in random default; do
   for v in "${variants[@]}"; do folders+=("$out/$set/${v%%|*}"); done
 done
 "$aif" report "${folders[@]}" --no-plots --out "$out/report"
+# The suite: a row per variant, a column per room family (success / SPL), then a block per family.
+suite_folders=()
+for v in "${variants[@]}"; do suite_folders+=("$out/suite/${v%%|*}"); done
+"$aif" report "${suite_folders[@]}" --no-plots --out "$out/report-suite"
 "$aif" report "$out/clutter/aif" "$out/clutter/reactive" "$out/clutter/random" --out "$out/report-clutter"
