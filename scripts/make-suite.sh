@@ -4,16 +4,18 @@
 # default knobs and robot, and the manifest <out>/suite.yaml that `aif eval --suite` reads.
 #
 #   scripts/make-suite.sh [VERSION [OUT_DIR [AIF_BINARY]]]   # default: v1 suites/v1 build/aif
+#                                                            # (of the repository)
 #
 # A version is frozen once committed: tests/suite_test.cpp regenerates v1 and checks that every
 # file equals the repository's byte for byte, so a generator change that alters a room fails
 # there. Such a change gets a new version (a new case below, written to suites/v2), never a
-# silently different v1. The folder is written whole or not at all (built aside, then moved).
+# silently different v1; an existing folder is never overwritten. The folder is written whole or
+# not at all (built aside, then moved).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+root="$(cd "$(dirname "$0")/.." && pwd)"
 version="${1:-v1}"
-out="${2:-suites/$version}"
-aif="${3:-build/aif}"
+out="${2:-$root/suites/$version}"
+aif="${3:-$root/build/aif}"
 
 case "$version" in
   v1)
@@ -28,8 +30,16 @@ case "$version" in
     ;;
 esac
 [ -x "$aif" ] || { echo "make-suite.sh: $aif: no aif binary (build it first)" >&2; exit 2; }
+# A made suite is frozen: never overwritten (remove the folder by hand to make it anew before it
+# is committed; compare against a committed one by writing elsewhere).
+if [ -e "$out" ]; then
+  echo "make-suite.sh: $out exists: a suite is frozen once made; write to another folder to compare" >&2
+  exit 2
+fi
 
-work="$(mktemp -d "${TMPDIR:-/tmp}/make-suite.XXXXXX")"
+# Built beside the target (one filesystem), so the final move is one rename.
+mkdir -p "$(dirname "$out")"
+work="$(mktemp -d "$(dirname "$out")/.make-suite.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 list() { echo "$*" | sed 's/ /, /g'; }
 {
@@ -49,11 +59,7 @@ for f in $families; do
     "$aif" scene random --family "$f" --seed "$s" --out "$work/$f/$f-$s.yaml"
   done
 done
-mkdir -p "$(dirname "$out")"
-rm -rf "$out.old"
-[ ! -e "$out" ] || mv "$out" "$out.old"
 chmod 755 "$work"
 mv "$work" "$out"
-rm -rf "$out.old"
 trap - EXIT
 echo "make-suite.sh: suite $version in $out ($(echo $families | wc -w) families, $(find "$out" -name '*-*.yaml' | wc -l) scenes)"

@@ -74,6 +74,10 @@ TEST_F(Suites, V1IsWhatTheGeneratorMakesByteForByte) {
 TEST_F(Suites, V1HoldsEveryFamilyWithItsSeeds) {
   const Suite s = load_suite(kV1.string(), Config{});
   EXPECT_EQ(s.name, "v1");
+  // Pinned: regenerated files that replaced the committed ones would still equal the generator's,
+  // so the contents are held here too. Never change these; make a new version instead.
+  EXPECT_EQ(s.manifest_digest, "91fee75103f2fca4");
+  EXPECT_EQ(s.scenes_digest, "bf304d7c6359a18e");
   std::vector<std::string> names;
   for (const SuiteFamily& f : s.families) names.push_back(f.name);
   EXPECT_EQ(names, (std::vector<std::string>{kRoomFamilyWords.begin(), kRoomFamilyWords.end()}));
