@@ -362,9 +362,10 @@ EpisodeMetrics run_episode(const EvalSpec& spec, int index) {
     case SceneSet::Kind::kFiles: m.scene = set.names[static_cast<size_t>(index) % set.names.size()]; break;
     case SceneSet::Kind::kSuite: {
       // Its file in the suite and the room seed it was made from, for replaying it by hand.
-      const SuiteScene& s = set.suite.scenes[static_cast<size_t>(set.suite.episodes[static_cast<size_t>(index)].scene)];
-      m.scene = s.file;
-      m.scene_seed = s.seed;
+      const SuiteEpisode& e = set.suite.episodes[static_cast<size_t>(index)];
+      const SuiteScene& file = set.suite.scenes[static_cast<size_t>(e.scene)];
+      m.scene = file.file;
+      m.scene_seed = file.seed;
       break;
     }
   }
