@@ -47,7 +47,7 @@ using Accessor = std::function<T*(Config&)>;
 using Field = std::variant<Accessor<double>, Accessor<int>, Accessor<bool>,
                            Accessor<std::array<double, 2>>, Accessor<Names>,
                            Accessor<CollisionMode>, Accessor<ControllerKind>,
-                           Accessor<GoalDistance>>;
+                           Accessor<GoalDistance>, Accessor<RoomFamily>>;
 
 struct Entry {
   std::string key;  // dotted YAML path, e.g. "plant.a_v"
