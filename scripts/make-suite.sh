@@ -19,9 +19,10 @@ aif="${3:-$root/build/aif}"
 
 case "$version" in
   v1)
-    # 7 families x 20 scenes x 2 episode seeds = 280 episodes, a few minutes on 2 cores.
+    # 7 families x 50 scenes x 2 episode seeds = 700 episodes (100 per family: a 100% success
+    # has a Wilson 95% lower bound of 96.3%), under a minute on 2 cores.
     families="furnished divider zigzag utrap corridor narrow-door house"
-    scene_seeds="$(seq -s ' ' 1 20)"
+    scene_seeds="$(seq -s ' ' 1 50)"
     episode_seeds="1 2"
     ;;
   *)

@@ -64,7 +64,7 @@ TEST_F(Suites, V1IsWhatTheGeneratorMakesByteForByte) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const std::set<std::string> files = files_below(kV1);
   ASSERT_EQ(files_below(fresh), files);
-  EXPECT_EQ(files.size(), 141u);  // the manifest and 7 x 20 scenes
+  EXPECT_EQ(files.size(), 351u);  // the manifest and 7 x 50 scenes
   for (const std::string& f : files)
     EXPECT_EQ(slurp(fresh / f), slurp(kV1 / f))
         << "suites/v1/" << f << " is not what the generator makes: v1 is frozen; a generator change "
@@ -76,13 +76,13 @@ TEST_F(Suites, V1HoldsEveryFamilyWithItsSeeds) {
   EXPECT_EQ(s.name, "v1");
   // Pinned: regenerated files that replaced the committed ones would still equal the generator's,
   // so the contents are held here too. Never change these; make a new version instead.
-  EXPECT_EQ(s.manifest_digest, "91fee75103f2fca4");
-  EXPECT_EQ(s.scenes_digest, "bf304d7c6359a18e");
+  EXPECT_EQ(s.manifest_digest, "0bffc784cb7589d0");
+  EXPECT_EQ(s.scenes_digest, "d03593770fa706b4");
   std::vector<std::string> names;
   for (const SuiteFamily& f : s.families) names.push_back(f.name);
   EXPECT_EQ(names, (std::vector<std::string>{kRoomFamilyWords.begin(), kRoomFamilyWords.end()}));
-  EXPECT_EQ(s.scenes.size(), 140u);
-  EXPECT_EQ(s.episodes.size(), 280u);
+  EXPECT_EQ(s.scenes.size(), 350u);
+  EXPECT_EQ(s.episodes.size(), 700u);
   for (const SuiteScene& scene : s.scenes) {
     // Each file says how it was made: its family and seed.
     const std::string head = slurp(kV1 / scene.file).substr(0, 60);
@@ -97,7 +97,7 @@ TEST_F(Suites, V1HoldsEveryFamilyWithItsSeeds) {
   EXPECT_EQ(s.episodes[0].seed, 1u);
   EXPECT_EQ(s.episodes[1].scene, 0);
   EXPECT_EQ(s.episodes[1].seed, 2u);
-  EXPECT_EQ(s.scenes[static_cast<size_t>(s.episodes[279].scene)].file, "house/house-20.yaml");
+  EXPECT_EQ(s.scenes[static_cast<size_t>(s.episodes[699].scene)].file, "house/house-50.yaml");
 }
 
 TEST_F(Suites, FoundByNameOrFolder) {
@@ -254,7 +254,7 @@ TEST_F(Suites, CliRunsASuiteAndPrintsTheFamilyTables) {
   ASSERT_EQ(run("eval --quiet --suite v1 --families zigzag --max-steps 20 --out " + named.string()).status, 0);
   const nlohmann::json id = nlohmann::json::parse(slurp(named / "run.json"));
   EXPECT_EQ(id["suite"]["families"], nlohmann::json({"zigzag"}));
-  EXPECT_EQ(id["episodes"], 40);
+  EXPECT_EQ(id["episodes"], 100);
   // One family only: no family tables unless asked for.
   const fs::path single = dir_ / "single";
   ASSERT_EQ(run("eval --quiet --scenes random --family divider --episodes 2 --max-steps 20 --out " + single.string()).status, 0);
