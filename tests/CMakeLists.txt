@@ -33,3 +33,5 @@ set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_executable(aif_core_only ${CMAKE_CURRENT_SOURCE_DIR}/layers/core_episode.cpp)
 target_link_libraries(aif_core_only PRIVATE aif_core)
 add_test(NAME Layers.CoreRunsAnEpisodeAlone COMMAND aif_core_only)
+# ... and as include rules: a layer's sources include no header of a layer above it.
+add_test(NAME Layers.IncludeRules COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-layers.sh)

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The library's layers (CMakeLists.txt, docs/architecture.md) as include rules: a layer's sources
+# include only its own headers and those of the layers below it.
+#   core   src/{world,agent,planner,voices,routines,controllers,episode}: no io, eval or render
+#   io     src/io, and the procedural rooms (src/world/random_scene.cpp, src/world/families/,
+#          built with aif_io: they read their knobs through the config's checks): no eval or render
+#   eval   src/eval: no render
+# The io layer's public headers are listed here (the others in include/aif/ are the core's, and
+# include/aif/eval/, include/aif/render/ are their layers'). Run by ctest (Layers.IncludeRules).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+io_headers='config_io|scene_io|outputs|run_log|topdown|files|recorded_episode|presets|additions|random_scene|suite'
+status=0
+check() {  # layer, forbidden include pattern, folders...
+  local layer=$1 pattern=$2
+  shift 2
+  local hits
+  hits=$(grep -rnE "#include \"aif/(${pattern})" "$@" --include='*.cpp' --include='*.hpp' --include='*.inl' || true)
+  if [ -n "$hits" ]; then
+    echo "layer $layer includes a header of a layer above it:"
+    echo "$hits"
+    status=1
+  fi
+}
+core_dirs=(src/agent src/planner src/voices src/routines src/controllers src/episode)
+for f in src/world/*.cpp src/world/*.hpp; do
+  [ "$f" = src/world/random_scene.cpp ] || core_dirs+=("$f")
+done
+core_headers=()
+for f in include/aif/*.hpp include/aif/*.inl include/aif/controllers/*.hpp include/aif/routines/*.hpp; do
+  base=$(basename "$f"); base=${base%.*}
+  [[ "$base" =~ ^(${io_headers})$ ]] || core_headers+=("$f")
+done
+check core "(${io_headers})\.hpp|eval/|render/" "${core_dirs[@]}" "${core_headers[@]}"
+check io "eval/|render/" src/io src/world/random_scene.cpp src/world/families
+check eval "render/" src/eval include/aif/eval
+# Every io header named above exists (a renamed one would silently leave the rules).
+for h in ${io_headers//|/ }; do
+  [ -f "include/aif/$h.hpp" ] || { echo "io header include/aif/$h.hpp listed but missing"; status=1; }
+done
+[ $status -eq 0 ] && echo "layers: include rules hold"
+exit $status
