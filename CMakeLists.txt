@@ -40,6 +40,9 @@ file(GLOB AIF_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
 file(GLOB AIF_SCENE_GENERATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/world/random_scene.cpp
      ${CMAKE_SOURCE_DIR}/src/world/families/*.cpp)
 list(REMOVE_ITEM AIF_CORE_SOURCES ${AIF_SCENE_GENERATOR_SOURCES})
+# Each family's file keeps its own constants (kThicknessMin, ...) in an anonymous namespace:
+# compiled one by one even in a unity build (the sanitizer stage's), where they would clash.
+set_source_files_properties(${AIF_SCENE_GENERATOR_SOURCES} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 list(APPEND AIF_IO_SOURCES ${AIF_SCENE_GENERATOR_SOURCES})
 file(GLOB AIF_EVAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/eval/*.cpp)
 
