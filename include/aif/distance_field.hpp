@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "aif/belief.hpp"
@@ -87,7 +88,9 @@ class DistanceField {
     int di, dj;
     double length;
   };
-  double cell_cost(const Belief& b, int k) const;
+  double cell_cost(int k) const;
+  std::pair<int, double> nearest_reached(Vec2 p) const;
+  int count_sources() const;
   bool passable(int k) const;
   double edge(int u, int v, int n) const;  // w(u, v) for neighbour offset n of u; inf if none
   double edge_at(int u, int iu, int ju, int v, int n) const;  // the same, u = (iu, ju)

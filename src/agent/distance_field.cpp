@@ -48,7 +48,7 @@ DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams
   mark_.assign(n, 0);
 }
 
-double DistanceField::cell_cost(const Belief&, int k) const {
+double DistanceField::cell_cost(int k) const {
   const auto i = static_cast<size_t>(k);
   if (edge_near_[i] == 2 || near_lethal_[i] > 0) return kInf;
   const double base = class_[i] == CellClass::kUnknown ? params_.unknown_cost : 1.0;
@@ -154,6 +154,16 @@ void DistanceField::propagate(std::vector<int> seeds) {
 
 void DistanceField::set_goal(Vec2 goal) { goal_ = goal; }
 
+// Sources lie within goal_reach of the goal: only that square of cells is looked at.
+int DistanceField::count_sources() const {
+  const int i0 = grid_.col(goal_.x - params_.goal_reach), i1 = grid_.col(goal_.x + params_.goal_reach);
+  const int j0 = grid_.row(goal_.y - params_.goal_reach), j1 = grid_.row(goal_.y + params_.goal_reach);
+  int n = 0;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) n += source_value(grid_.index(i, j)) < kInf;
+  return n;
+}
+
 void DistanceField::recompute(const Belief& b) {
   const auto n = static_cast<size_t>(grid_.size());
   for (size_t k = 0; k < n; ++k) class_[k] = cell_class(b, k);
@@ -168,7 +178,7 @@ void DistanceField::recompute(const Belief& b) {
         ++(o.lethal ? near_lethal_ : near_inflated_)[k];
       }
     }
-  for (size_t k = 0; k < n; ++k) cost_[k] = cell_cost(b, static_cast<int>(k));
+  for (size_t k = 0; k < n; ++k) cost_[k] = cell_cost(static_cast<int>(k));
   std::fill(d_.begin(), d_.end(), kInf);
   std::fill(parent_.begin(), parent_.end(), -1);
   std::vector<int> seeds;
@@ -180,7 +190,7 @@ void DistanceField::recompute(const Belief& b) {
       seeds.push_back(k);
     }
   }
-  sources_ = static_cast<int>(seeds.size());
+  sources_ = static_cast<int>(seeds.size());  // = count_sources()
   last_touched_ = 0;
   ++full_count_;
   propagate(std::move(seeds));
@@ -215,7 +225,7 @@ void DistanceField::refresh_costs(const Belief& b, std::vector<int>& raised,
   }
   for (int k : touched) {
     mark_[static_cast<size_t>(k)] = 0;
-    const double now = cell_cost(b, k), before = cost_[static_cast<size_t>(k)];
+    const double now = cell_cost(k), before = cost_[static_cast<size_t>(k)];
     if (now > before) raised.push_back(k);
     if (now < before) lowered.push_back(k);
     cost_[static_cast<size_t>(k)] = now;
@@ -294,45 +304,39 @@ void DistanceField::repair() {
   for (int v : invalid) mark_[static_cast<size_t>(v)] = 0;
   last_touched_ += static_cast<int>(invalid.size());
   propagate(std::move(seeds));
-  sources_ = 0;
-  for (int k = 0; k < grid_.size(); ++k) sources_ += parent_[static_cast<size_t>(k)] == -2;
+  sources_ = count_sources();
 }
 
-double DistanceField::distance(Vec2 p) const {
+// The cell around p's (3 x 3) that reaches the goal cheapest from p, with that cost:
+// D(n) + |p - centre(n)|; cell -1 and +inf when none reaches it.
+std::pair<int, double> DistanceField::nearest_reached(Vec2 p) const {
   const int i = grid_.col(p.x), j = grid_.row(p.y);
   double best = kInf;
-  for (int dj = -1; dj <= 1; ++dj)
-    for (int di = -1; di <= 1; ++di) {
-      if (!grid_.inside(i + di, j + dj)) continue;
-      const double dn = d_[static_cast<size_t>(grid_.index(i + di, j + dj))];
-      if (!(dn < kInf)) continue;
-      const double cand =
-          dn + std::hypot(p.x - grid_.center_x(i + di), p.y - grid_.center_y(j + dj));
-      if (cand < best) best = cand;
-    }
-  return best;
-}
-
-Vec2 DistanceField::descent(Vec2 p, int lookahead) const {
-  auto toward = [&](Vec2 target) {
-    const double dx = target.x - p.x, dy = target.y - p.y, r = std::hypot(dx, dy);
-    return r > 1e-9 ? Vec2{dx / r, dy / r} : Vec2{1.0, 0.0};
-  };
-  const int i = grid_.col(p.x), j = grid_.row(p.y);
-  double best = kInf;
-  int start = -1;
+  int cell = -1;
   for (int dj = -1; dj <= 1; ++dj)
     for (int di = -1; di <= 1; ++di) {
       if (!grid_.inside(i + di, j + dj)) continue;
       const int n = grid_.index(i + di, j + dj);
       const double dn = d_[static_cast<size_t>(n)];
       if (!(dn < kInf)) continue;
-      const double cand = dn + std::hypot(p.x - grid_.center_x(i + di), p.y - grid_.center_y(j + dj));
+      const double cand =
+          dn + std::hypot(p.x - grid_.center_x(i + di), p.y - grid_.center_y(j + dj));
       if (cand < best) {
         best = cand;
-        start = n;
+        cell = n;
       }
     }
+  return {cell, best};
+}
+
+double DistanceField::distance(Vec2 p) const { return nearest_reached(p).second; }
+
+Vec2 DistanceField::descent(Vec2 p, int lookahead) const {
+  auto toward = [&](Vec2 target) {
+    const double dx = target.x - p.x, dy = target.y - p.y, r = std::hypot(dx, dy);
+    return r > 1e-9 ? Vec2{dx / r, dy / r} : Vec2{1.0, 0.0};
+  };
+  const int start = nearest_reached(p).first;
   if (start < 0) return toward(goal_);
   int k = start;
   for (int s = 0; s < lookahead; ++s) {
