@@ -338,9 +338,13 @@ Vec2 DistanceField::descent(Vec2 p, int lookahead) const {
   };
   const int start = nearest_reached(p).first;
   if (start < 0) return toward(goal_);
+  // Each step down takes the neighbour that gives the cell its value (the first in neighbour
+  // order among equals), found from the values, not from the search's parent pointers: those
+  // depend on the order the search met the cells, the values and this choice do not.
   int k = start;
   for (int s = 0; s < lookahead; ++s) {
-    const int next = parent_[static_cast<size_t>(k)];
+    int next = -1;
+    best_from_neighbours(k, next);
     if (next < 0) return toward(goal_);  // k is a source: the goal is next
     k = next;
   }
