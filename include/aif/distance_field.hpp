@@ -72,7 +72,8 @@ class DistanceField {
 
   // Does any path lead from anywhere to the goal?
   bool has_sources() const { return sources_ > 0; }
-  // Can the robot's centre be at p (its cell not blocked)?
+  // Can the robot's centre be at p (its cell not blocked)? Always current (follow()); the
+  // values and descent() see the map as of the last repair().
   bool passable_at(Vec2 p) const { return passable(grid_.cell_index(p.x, p.y)); }
 
   const GridGeometry& grid() const { return grid_; }
@@ -91,7 +92,8 @@ class DistanceField {
   double cell_cost(int k) const;
   std::pair<int, double> nearest_reached(Vec2 p) const;
   int count_sources() const;
-  bool passable(int k) const;
+  bool passable(int k) const;         // now
+  bool search_passable(int k) const;  // as of the last repair
   double edge(int u, int v, int n) const;  // w(u, v) for neighbour offset n of u; inf if none
   double edge_at(int u, int iu, int ju, int v, int n) const;  // the same, u = (iu, ju)
   double source_value(int k) const;        // |centre(k) - goal| when k is a source, else inf
@@ -113,7 +115,8 @@ class DistanceField {
   std::vector<int> near_lethal_;        // occupied cells within the lethal radius
   std::vector<int> near_inflated_;      // occupied cells within the inflation radius
   std::vector<CellClass> class_;        // as the field last saw the belief
-  std::vector<double> cost_;
+  std::vector<double> cost_;         // now (follow())
+  std::vector<double> search_cost_;  // as the values last saw them (repair(), recompute())
   std::vector<double> d_;
   std::vector<int> parent_;             // next cell toward the goal; -1 none, -2 a source
   std::vector<uint8_t> mark_;           // scratch

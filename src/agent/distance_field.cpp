@@ -43,6 +43,7 @@ DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams
   min_edge_ = std::min(cw, ch);
   class_.assign(n, CellClass::kUnknown);
   cost_.assign(n, kInf);
+  search_cost_.assign(n, kInf);
   d_.assign(n, kInf);
   parent_.assign(n, -1);
   mark_.assign(n, 0);
@@ -56,18 +57,21 @@ double DistanceField::cell_cost(int k) const {
 }
 
 bool DistanceField::passable(int k) const { return cost_[static_cast<size_t>(k)] < kInf; }
+bool DistanceField::search_passable(int k) const {
+  return search_cost_[static_cast<size_t>(k)] < kInf;
+}
 
 double DistanceField::edge(int u, int v, int n) const {
   return edge_at(u, u % grid_.nx, u / grid_.nx, v, n);
 }
 
 double DistanceField::edge_at(int u, int iu, int ju, int v, int n) const {
-  const double cu = cost_[static_cast<size_t>(u)], cv = cost_[static_cast<size_t>(v)];
+  const double cu = search_cost_[static_cast<size_t>(u)], cv = search_cost_[static_cast<size_t>(v)];
   if (!(cu < kInf) || !(cv < kInf)) return kInf;
   const Neighbour& nb = neighbours_[static_cast<size_t>(n)];
   if (nb.di != 0 && nb.dj != 0) {
     // A diagonal step passes the corner of the two cells beside it: both must be passable.
-    if (!passable(grid_.index(iu + nb.di, ju)) || !passable(grid_.index(iu, ju + nb.dj)))
+    if (!search_passable(grid_.index(iu + nb.di, ju)) || !search_passable(grid_.index(iu, ju + nb.dj)))
       return kInf;
   }
   // Symmetric in u and v, so relaxing either way gives the same number.
@@ -78,7 +82,7 @@ double DistanceField::source_value(int k) const {
   const double dx = grid_.center_x(k % grid_.nx) - goal_.x;
   const double dy = grid_.center_y(k / grid_.nx) - goal_.y;
   // Most cells are far from the goal: no square root for them.
-  if (std::abs(dx) > params_.goal_reach || std::abs(dy) > params_.goal_reach || !passable(k))
+  if (std::abs(dx) > params_.goal_reach || std::abs(dy) > params_.goal_reach || !search_passable(k))
     return kInf;
   const double r = std::sqrt(dx * dx + dy * dy);
   return r <= params_.goal_reach ? r : kInf;
@@ -179,6 +183,7 @@ void DistanceField::recompute(const Belief& b) {
       }
     }
   for (size_t k = 0; k < n; ++k) cost_[k] = cell_cost(static_cast<int>(k));
+  search_cost_ = cost_;
   std::fill(d_.begin(), d_.end(), kInf);
   std::fill(parent_.begin(), parent_.end(), -1);
   std::vector<int> seeds;
@@ -257,6 +262,8 @@ void DistanceField::repair() {
   raised.swap(pending_raised_);
   lowered.swap(pending_lowered_);
   if (raised.empty() && lowered.empty()) return;
+  for (int x : raised) search_cost_[static_cast<size_t>(x)] = cost_[static_cast<size_t>(x)];
+  for (int x : lowered) search_cost_[static_cast<size_t>(x)] = cost_[static_cast<size_t>(x)];
 
   // A raised cell changes its own edges and the diagonals past its corners: every cell whose
   // path to the goal starts through one of them (the subtree below it in the shortest-path
