@@ -1,9 +1,11 @@
 // The navigator's distance field (include/aif/distance_field.hpp): against a brute-force
 // Bellman-Ford reference of the same metric on random maps (exact equality), the optimistic
 // cost of unknown cells by hand, and the incremental repair against a full recomputation after
-// random map edits (exact equality).
+// random map edits (exact equality), and the lazy search's answers against a complete search's
+// (exact equality).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -206,6 +208,89 @@ TEST(DistanceField, IncrementalRepairEqualsFullRecomputation) {
     EXPECT_EQ(incremental.full_recomputations(), 1);
     expect_same(incremental.values(), reference_field(b, p, goal), "after the edits vs reference");
   }
+}
+
+// The lazy search answers every question as a complete search does, to the last bit: a robot
+// walks about a map that keeps changing (repaired every few steps, as the episode does), the
+// field is aimed at it, and its answers near the robot and far from it are compared with those
+// of a field that has finished its search over the map as of the last repair.
+TEST(DistanceField, LazyAnswersEqualACompleteSearch) {
+  Rng rng(23);
+  for (int trial = 0; trial < 6; ++trial) {
+    const GridGeometry g{60, 48, 6.0, 4.8};
+    Belief b = random_belief(g, rng, 0.02, 0.7);
+    DistanceFieldParams p;
+    p.lethal = 0.1 + 0.1 * rng.uniform01();
+    p.inflation = p.lethal + 0.25 * rng.uniform01();
+    p.inflation_cost = 1.0 + 2.0 * rng.uniform01();
+    p.unknown_cost = 1.0 + rng.uniform01();
+    Vec2 goal{rng.uniform(0.5, 5.5), rng.uniform(0.5, 4.3)};
+    Vec2 robot{rng.uniform(0.5, 5.5), rng.uniform(0.5, 4.3)};
+    DistanceField lazy(g, p);
+    lazy.update(b, goal);
+    Belief repaired = b;  // the map as the lazy field's values see it
+    for (int step = 0; step < 120; ++step) {
+      robot.x = std::clamp(robot.x + rng.uniform(-0.08, 0.08), 0.1, 5.9);
+      robot.y = std::clamp(robot.y + rng.uniform(-0.08, 0.08), 0.1, 4.7);
+      if (step % 40 == 39) goal = {rng.uniform(0.5, 5.5), rng.uniform(0.5, 4.3)};  // a new goal
+      // A scan's worth of edits around the robot.
+      const int ci = g.col(robot.x), cj = g.row(robot.y);
+      for (int e = static_cast<int>(rng.next_u64() % 12); e > 0; --e) {
+        const int i = std::clamp(ci + static_cast<int>(rng.next_u64() % 15) - 7, 0, g.nx - 1);
+        const int j = std::clamp(cj + static_cast<int>(rng.next_u64() % 15) - 7, 0, g.ny - 1);
+        const double u = rng.uniform01();
+        set_class(b, g.index(i, j), u < 0.25 ? CellClass::kOccupied
+                                    : u < 0.3 ? CellClass::kUnknown
+                                              : CellClass::kFree);
+      }
+      const bool moved_goal = step % 40 == 39;
+      if (lazy.follow(b, goal) && step % 3 == 0) lazy.repair();
+      if (moved_goal || !lazy.repair_pending()) repaired = b;
+      lazy.aim(robot, 0.3);
+      DistanceField complete(g, p);
+      Belief copy = repaired;
+      complete.update(copy, lazy.goal());
+      (void)complete.values();  // finishes its search
+      for (int q = 0; q < 12; ++q) {
+        const double r = q < 9 ? 0.35 : 3.0;  // mostly where the field is aimed, some far away
+        const Vec2 at{std::clamp(robot.x + rng.uniform(-r, r), 0.0, 6.0),
+                      std::clamp(robot.y + rng.uniform(-r, r), 0.0, 4.8)};
+        const DistanceField::Answer a = lazy.query(at, 4), want = complete.query(at, 4);
+        EXPECT_TRUE(a.distance == want.distance ||
+                    (std::isinf(a.distance) && std::isinf(want.distance)))
+            << "trial " << trial << " step " << step << ": " << a.distance << " vs " << want.distance;
+        EXPECT_EQ(a.direction.x, want.direction.x) << "trial " << trial << " step " << step;
+        EXPECT_EQ(a.direction.y, want.direction.y) << "trial " << trial << " step " << step;
+        EXPECT_EQ(lazy.distance(at), a.distance);
+        if (::testing::Test::HasFailure()) return;
+      }
+    }
+    // And once finished, every value is the complete search's.
+    lazy.repair();
+    Belief copy = b;
+    DistanceField complete(g, p);
+    complete.update(copy, lazy.goal());
+    expect_same(lazy.values(), complete.values(), "lazy, finished, vs complete");
+  }
+}
+
+// The point of the laziness: with the goal and the robot close together in a large open room,
+// answering about the robot expands a small part of what a complete search does.
+TEST(DistanceField, ALazySearchExpandsOnlyWhatTheQuestionsNeed) {
+  const GridGeometry g{144, 144, 12.0, 12.0};
+  Belief b = make_belief(g);
+  DistanceFieldParams p;
+  DistanceField lazy(g, p);
+  lazy.update(b, {6.0, 6.0});
+  lazy.aim({7.0, 6.0}, 0.3);
+  const double d = lazy.distance({7.0, 6.0});
+  EXPECT_NEAR(d, 1.0 * p.unknown_cost, 0.1);
+  DistanceField complete(g, p);
+  complete.update(b, {6.0, 6.0});
+  (void)complete.values();
+  EXPECT_EQ(complete.distance({7.0, 6.0}), d);
+  EXPECT_GT(complete.expanded_cells(), 10000);
+  EXPECT_LT(lazy.expanded_cells(), complete.expanded_cells() / 20);
 }
 
 TEST(DistanceField, TheJournalRecordsClassChangesOfTheScan) {

@@ -13,16 +13,26 @@
 //                    cells beside it are passable (no cutting past a blocked corner).
 //   sources:         passable cells whose centre lies within `goal_reach` of the goal, at
 //                    their Euclidean distance to it.
-//   field D(k):      min over paths of the sums of w from a source (Dijkstra).
+//   field D(k):      min over paths of the sums of w from a source.
 //
-// The field follows the map incrementally: a cell whose class changes (the belief's journal)
-// changes its own cost and, through the inflation, its neighbours'. Cells whose cost rose cut
-// the shortest-path tree: their subtrees are invalidated and refilled from their boundary;
-// cells whose cost fell are relaxed from their neighbours; one Dijkstra pass repairs both.
-// The result equals a full recomputation exactly (tests/distance_field_test.cpp).
+// How it is computed, and why it is cheap (the answers do not depend on any of this; tests/
+// distance_field_test.cpp checks them against a brute-force reference and a full computation):
+//   - A search from the goal that stops early. The planner only asks about the few cells its
+//     rollouts reach around the robot, so the search is steered there, A* style, by a
+//     heuristic toward a box of cells around the robot (aim()), and runs only as far as the
+//     questions need: distance() and descent() advance it until their answer is final. The
+//     search's open list stays between steps, so what was not needed yet waits, D* Lite style.
+//   - Incremental repair of map changes: a cell whose class changes (the belief's journal)
+//     changes its own cost and, through the inflation, its neighbours'. Cells whose cost rose
+//     cut the search tree: their subtrees are invalidated, and the cells with values around
+//     them go back into the open list to refill them; cells whose cost fell go back with their
+//     neighbours. Nothing is expanded until a question needs it.
+//   - A bucket queue (Dial) instead of a heap, and a grid padded by one blocked cell on every
+//     side, so the inner loop has neither bounds checks nor divisions.
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -45,89 +55,138 @@ class DistanceField {
   DistanceField(const GridGeometry& grid, const DistanceFieldParams& params);
 
   // Brings the field up to date with `belief` (taking and emptying its class_changes journal)
-  // and `goal`: a full computation at the first call or when the goal moved by at least
+  // and `goal`: a fresh search at the first call or when the goal moved by at least
   // `goal_move` (m), otherwise an incremental repair of what changed.
   void update(Belief& belief, Vec2 goal, double goal_move = 0.05);
 
   // update() in two halves, so the values can follow the map less often than the costs: follow()
   // takes the journal into the costs at once (passable_at() is current) and keeps what changed;
-  // repair() brings the values up to date. follow() returns whether a repair is pending (false
-  // after a full computation).
+  // repair() brings the search up to date with it. follow() returns whether a repair is
+  // pending (false after a fresh search).
   bool follow(Belief& belief, Vec2 goal, double goal_move = 0.05);
   void repair();
   bool repair_pending() const { return !pending_raised_.empty() || !pending_lowered_.empty(); }
 
-  // Recomputes everything from the belief and goal last given (the reference the incremental
-  // repair must equal).
+  // Takes the costs afresh from the belief and starts the search afresh toward the goal last
+  // given (the reference the incremental repair must equal).
   void recompute(const Belief& belief);
+
+  // Where questions will come from: cells within `radius` of p. Steers the search there; the
+  // answers are the same wherever it aims (only the work differs). Until the first call the
+  // search is plain Dijkstra.
+  void aim(Vec2 p, double radius);
 
   // Cost-to-go (m) from the point p: min over the cells n around p's cell (3 x 3) of
   // D(n) + |p - centre(n)|, continuous in p. +inf when none of them reaches the goal.
+  // Advances the search as far as this answer needs (so it is not thread-safe).
   double distance(Vec2 p) const;
 
   // The direction to follow from p: toward the cell `lookahead` steps further along the best
-  // path from the cell distance() used (or toward the goal once the path reaches it). A unit
-  // vector; the straight direction to the goal when p reaches nothing.
+  // path from the cell distance() used (or toward the goal once the path reaches it), each step
+  // to the neighbour that gives the cell its value (the first in neighbour order among
+  // equals). A unit vector; the straight direction to the goal when p reaches nothing.
   Vec2 descent(Vec2 p, int lookahead = 4) const;
+
+  // Both at once (one search, one look at p's cells): what distance() and descent() return.
+  struct Answer {
+    double distance;
+    Vec2 direction;
+  };
+  Answer query(Vec2 p, int lookahead = 4) const;
 
   // Does any path lead from anywhere to the goal?
   bool has_sources() const { return sources_ > 0; }
   // Can the robot's centre be at p (its cell not blocked)? Always current (follow()); the
   // values and descent() see the map as of the last repair().
-  bool passable_at(Vec2 p) const { return passable(grid_.cell_index(p.x, p.y)); }
+  bool passable_at(Vec2 p) const { return passable(pad(grid_.col(p.x), grid_.row(p.y))); }
 
   const GridGeometry& grid() const { return grid_; }
-  const std::vector<double>& values() const { return d_; }  // D(k), +inf unreachable
-  const std::vector<double>& costs() const { return cost_; }
+  // Finishes the search (every value final) and returns D(k) per grid cell, +inf where
+  // unreachable: for tests, figures and benchmarks.
+  std::vector<double> values() const;
+  std::vector<double> costs() const;  // c(k) per grid cell
   Vec2 goal() const { return goal_; }
-  // Cells whose value the last update() touched (for benchmarks and tests).
-  int last_update_cells() const { return last_touched_; }
-  int full_recomputations() const { return full_count_; }
+  // Cells the search has expanded since it was made (for benchmarks and tests).
+  long long expanded_cells() const { return expanded_; }
+  int full_recomputations() const { return full_count_; }  // searches started afresh
 
  private:
-  struct Neighbour {
-    int di, dj;
-    double length;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  struct Entry {  // one open-list entry: a padded cell index and its grid column and row
+    int cell;
+    int i, j;
   };
-  double cell_cost(int k) const;
-  std::pair<int, double> nearest_reached(Vec2 p) const;
-  int count_sources() const;
-  bool passable(int k) const;         // now
-  bool search_passable(int k) const;  // as of the last repair
-  double edge(int u, int v, int n) const;  // w(u, v) for neighbour offset n of u; inf if none
-  double edge_at(int u, int iu, int ju, int v, int n) const;  // the same, u = (iu, ju)
-  double source_value(int k) const;        // |centre(k) - goal| when k is a source, else inf
-  // min(source value, min over neighbours u of D(u) + w(u, v)); sets parent.
-  double best_from_neighbours(int v, int& parent) const;
+  int pad(int i, int j) const { return (j + 1) * stride_ + i + 1; }
+  bool passable(int c) const { return cost_[static_cast<size_t>(c)] < kInf; }  // now
+  bool search_passable(int c) const { return search_cost_[static_cast<size_t>(c)] < kInf; }
+  double source_value(int c) const;  // |centre - goal| when c is a source, else inf
+  // min(source value, min over neighbours u of D(u) + w(u, v)) and the u giving it (-2: the
+  // source value, -1: none), from the values as they stand.
+  double best_from_neighbours(int v, int& from) const;
+  double heuristic(int i, int j) const;  // a lower bound of the cost from (i, j) to the aim box
+  size_t bucket_of(double value, int i, int j) const;  // the bucket of key D + h + modifier
+  void schedule(int c, int i, int j) const;  // (re)queues c at its current value
+  bool expand_lowest_bucket() const;  // false when the open list is empty
+  // Advances the search until the 3 x 3 cells around p answer final; returns the cell that
+  // reaches the goal cheapest from p and that cost (-1 and +inf when none does).
+  std::pair<int, double> settle_around(Vec2 p) const;
+  bool open_below(double key) const;  // an open-list entry in a bucket up to key's?
   void set_goal(Vec2 goal);
+  int count_sources() const;
   void refresh_costs(const Belief& b, std::vector<int>& raised, std::vector<int>& lowered);
-  void propagate(std::vector<int> seeds);  // Dijkstra from the seeds' current values
+  double cell_cost(int k) const;  // from the class and the occupied counts of grid cell k
+  void restart_search();          // the sources alone in the open list
+  void requeue_all() const;       // every key afresh, with the modifier back at 0
 
   GridGeometry grid_;
   DistanceFieldParams params_;
-  std::vector<Neighbour> neighbours_;  // the 8 offsets
+  int stride_ = 0;  // padded row length, nx + 2
+  struct Neighbour {
+    int di, dj;
+    int offset;            // padded index offset
+    int side_a, side_b;    // for a diagonal, the two cells beside it (offsets); else 0
+    double length;
+  };
+  Neighbour neighbours_[8];
   struct Offset {
     int di, dj;
     bool lethal;  // within the lethal radius (else only within the inflation radius)
   };
   std::vector<Offset> stencil_;         // cell offsets within the inflation radius
+  // Grid-indexed bookkeeping of the costs.
   std::vector<uint8_t> edge_near_;      // centre near the room's edge: 2 lethal, 1 inflated
   std::vector<int> near_lethal_;        // occupied cells within the lethal radius
   std::vector<int> near_inflated_;      // occupied cells within the inflation radius
   std::vector<CellClass> class_;        // as the field last saw the belief
+  // Padded-indexed: the border ring is blocked (cost inf) and never reached.
   std::vector<double> cost_;         // now (follow())
-  std::vector<double> search_cost_;  // as the values last saw them (repair(), recompute())
-  std::vector<double> d_;
-  std::vector<int> parent_;             // next cell toward the goal; -1 none, -2 a source
-  std::vector<uint8_t> mark_;           // scratch
+  std::vector<double> search_cost_;  // as the search sees them: as of the last repair()
+  std::vector<double> source_;          // source values near the goal, inf elsewhere
+  std::vector<int> source_cells_;       // where source_ is finite
   std::vector<int> pending_raised_, pending_lowered_;  // cost changes not yet repaired
-  double min_edge_ = 1.0;                 // the bucket queue's width (m)
-  std::vector<std::vector<int>> buckets_;  // its buckets, by value / width (kept to reuse)
+  double diag_ = 0.0;      // diagonal length of a cell
+  double min_cost_ = 1.0;  // the cheapest cell cost (the heuristic's scale)
+  double width_ = 1.0;     // the bucket queue's width (m)
+  double inv_width_ = 1.0;
+  // The aim box [i0, i1] x [j0, j1], grid cells.
+  int aim_i0_ = 0, aim_i1_ = 0, aim_j0_ = 0, aim_j1_ = 0;
+  bool aimed_ = false;  // until aim(), the box is the whole grid
   Vec2 goal_{0.0, 0.0};
   bool initialised_ = false;
   int sources_ = 0;
-  int last_touched_ = 0;
   int full_count_ = 0;
+
+  // The search's state. Questions advance the search without changing any answer, so they
+  // are const and these are mutable.
+  mutable std::vector<double> d_;       // current values: final where the search has settled
+  mutable std::vector<int> parent_;     // the cell a value came from (-1 none, -2 a source)
+  mutable std::vector<int> queued_;     // the bucket of a cell's live open-list entry, or -1
+  mutable std::vector<std::vector<Entry>> buckets_;  // the open list, by key / width
+  mutable size_t current_ = 0;          // no entry lies in a bucket below this one
+  mutable double key_modifier_ = 0.0;   // D* Lite's k_m: how far the aim box has moved (m)
+  mutable bool expanding_ = false;
+  mutable long long expanded_ = 0;
+  std::vector<uint8_t> mark_;           // scratch (padded)
 };
 
 }  // namespace aif

@@ -1,24 +1,35 @@
 #include "aif/distance_field.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
-#include <queue>
 #include <utility>
 
 namespace aif {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+// The search stops when the lowest key in the open list exceeds what an answer needs by this
+// much: it absorbs the rounding of the sums, so "final" is never decided by the last bit.
+constexpr double kSettleMargin = 1e-9;
+// aim() moves the box only when the wanted cells leave it, then widens it by this many cells,
+// so the box moves every few steps, not every step.
+constexpr int kAimSlack = 2;
+// Keys are re-based when the key modifier reaches this many buckets.
+constexpr double kRebaseBuckets = 2048.0;
 
 }  // namespace
 
 DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams& params)
-    : grid_(grid), params_(params) {
+    : grid_(grid), params_(params), stride_(grid.nx + 2) {
   const double cw = grid.cell_w(), ch = grid.cell_h();
+  int n = 0;
   for (int dj = -1; dj <= 1; ++dj)
-    for (int di = -1; di <= 1; ++di)
-      if (di != 0 || dj != 0) neighbours_.push_back({di, dj, std::hypot(std::abs(di) * cw, std::abs(dj) * ch)});
+    for (int di = -1; di <= 1; ++di) {
+      if (di == 0 && dj == 0) continue;
+      const bool diagonal = di != 0 && dj != 0;
+      neighbours_[n++] = {di, dj, dj * stride_ + di, diagonal ? di : 0, diagonal ? dj * stride_ : 0,
+                          std::hypot(std::abs(di) * cw, std::abs(dj) * ch)};
+    }
   // Offsets whose centres lie within the inflation (or lethal) radius of a cell's centre.
   const double reach = std::max(params.inflation, params.lethal);
   const int ri = static_cast<int>(std::ceil(reach / cw));
@@ -28,8 +39,8 @@ DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams
       const double r = std::hypot(std::abs(di) * cw, std::abs(dj) * ch);
       if (r <= reach) stencil_.push_back({di, dj, r <= params.lethal});
     }
-  const auto n = static_cast<size_t>(grid.size());
-  edge_near_.assign(n, 0);
+  const auto cells = static_cast<size_t>(grid.size());
+  edge_near_.assign(cells, 0);
   for (int j = 0; j < grid.ny; ++j)
     for (int i = 0; i < grid.nx; ++i) {
       const double x = grid.center_x(i), y = grid.center_y(j);
@@ -37,16 +48,26 @@ DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams
       edge_near_[static_cast<size_t>(grid.index(i, j))] =
           edge < params.lethal ? 2 : (edge < params.inflation ? 1 : 0);
     }
-  near_lethal_.assign(n, 0);
-  near_inflated_.assign(n, 0);
-  // The bucket queue's width is the cheapest edge: cost 1 along the shorter side.
-  min_edge_ = std::min(cw, ch);
-  class_.assign(n, CellClass::kUnknown);
-  cost_.assign(n, kInf);
-  search_cost_.assign(n, kInf);
-  d_.assign(n, kInf);
-  parent_.assign(n, -1);
-  mark_.assign(n, 0);
+  near_lethal_.assign(cells, 0);
+  near_inflated_.assign(cells, 0);
+  class_.assign(cells, CellClass::kUnknown);
+  const auto padded = static_cast<size_t>(stride_ * (grid.ny + 2));
+  cost_.assign(padded, kInf);
+  search_cost_.assign(padded, kInf);
+  source_.assign(padded, kInf);
+  d_.assign(padded, kInf);
+  parent_.assign(padded, -1);
+  queued_.assign(padded, -1);
+  mark_.assign(padded, 0);
+  diag_ = std::hypot(cw, ch);
+  // Every cell costs at least this per metre, so the lattice distance times it never
+  // overestimates a path's cost: the heuristic is admissible and consistent.
+  min_cost_ = std::min(1.0, params.unknown_cost) * std::min(1.0, params.inflation_cost);
+  // The bucket queue's width: the cheapest straight edge at cost 1.
+  width_ = std::min(cw, ch);
+  inv_width_ = 1.0 / width_;
+  aim_i1_ = grid.nx - 1;  // the whole grid: no heuristic until aim()
+  aim_j1_ = grid.ny - 1;
 }
 
 double DistanceField::cell_cost(int k) const {
@@ -56,125 +77,257 @@ double DistanceField::cell_cost(int k) const {
   return edge_near_[i] == 1 || near_inflated_[i] > 0 ? base * params_.inflation_cost : base;
 }
 
-bool DistanceField::passable(int k) const { return cost_[static_cast<size_t>(k)] < kInf; }
-bool DistanceField::search_passable(int k) const {
-  return search_cost_[static_cast<size_t>(k)] < kInf;
+double DistanceField::source_value(int c) const {
+  return search_passable(c) ? source_[static_cast<size_t>(c)] : kInf;
 }
 
-double DistanceField::edge(int u, int v, int n) const {
-  return edge_at(u, u % grid_.nx, u / grid_.nx, v, n);
+// The lattice distance (8-connected steps of cell length) from (i, j) to the aim box, times the
+// cheapest cost per metre: a step of length l changes it by at most l x min_cost, and no edge
+// is cheaper than that, so keys never fall along an edge (a consistent A* heuristic).
+[[gnu::always_inline]] inline double DistanceField::heuristic(int i, int j) const {
+  const int a = std::max(std::max(aim_i0_ - i, i - aim_i1_), 0);
+  const int b = std::max(std::max(aim_j0_ - j, j - aim_j1_), 0);
+  const int m = std::min(a, b);
+  return min_cost_ * ((a - m) * grid_.cell_w() + (b - m) * grid_.cell_h() + m * diag_);
 }
 
-double DistanceField::edge_at(int u, int iu, int ju, int v, int n) const {
-  const double cu = search_cost_[static_cast<size_t>(u)], cv = search_cost_[static_cast<size_t>(v)];
-  if (!(cu < kInf) || !(cv < kInf)) return kInf;
-  const Neighbour& nb = neighbours_[static_cast<size_t>(n)];
-  if (nb.di != 0 && nb.dj != 0) {
-    // A diagonal step passes the corner of the two cells beside it: both must be passable.
-    if (!search_passable(grid_.index(iu + nb.di, ju)) || !search_passable(grid_.index(iu, ju + nb.dj)))
-      return kInf;
-  }
-  // Symmetric in u and v, so relaxing either way gives the same number.
-  return nb.length * 0.5 * (cu + cv);
-}
-
-double DistanceField::source_value(int k) const {
-  const double dx = grid_.center_x(k % grid_.nx) - goal_.x;
-  const double dy = grid_.center_y(k / grid_.nx) - goal_.y;
-  // Most cells are far from the goal: no square root for them.
-  if (std::abs(dx) > params_.goal_reach || std::abs(dy) > params_.goal_reach || !search_passable(k))
-    return kInf;
-  const double r = std::sqrt(dx * dx + dy * dy);
-  return r <= params_.goal_reach ? r : kInf;
-}
-
-double DistanceField::best_from_neighbours(int v, int& parent) const {
+double DistanceField::best_from_neighbours(int v, int& from) const {
   double best = source_value(v);
-  parent = best < kInf ? -2 : -1;
-  const int iv = v % grid_.nx, jv = v / grid_.nx;
-  for (size_t n = 0; n < neighbours_.size(); ++n) {
-    const int iu = iv + neighbours_[n].di, ju = jv + neighbours_[n].dj;
-    if (!grid_.inside(iu, ju)) continue;
-    const int u = grid_.index(iu, ju);
+  from = best < kInf ? -2 : -1;
+  const double cv = search_cost_[static_cast<size_t>(v)];
+  if (!(cv < kInf)) return best;
+  for (const Neighbour& nb : neighbours_) {
+    const int u = v + nb.offset;
     const double du = d_[static_cast<size_t>(u)];
     if (!(du < kInf)) continue;
-    // edge() is symmetric: the same weight propagate() gives the step u -> v.
-    const double w = edge(v, u, static_cast<int>(n));
-    if (!(w < kInf)) continue;
-    const double cand = du + w;
+    const double cu = search_cost_[static_cast<size_t>(u)];
+    if (!(cu < kInf)) continue;
+    // A diagonal step passes the corner of the two cells beside it: both must be passable.
+    if (nb.side_a != 0 && (!search_passable(v + nb.side_a) || !search_passable(v + nb.side_b)))
+      continue;
+    // The same sum the search forms for the step u -> v (the weight is symmetric).
+    const double cand = du + nb.length * 0.5 * (cu + cv);
     if (cand < best) {
       best = cand;
-      parent = u;
+      from = u;
     }
   }
   return best;
 }
 
-// Dijkstra with a bucket queue (Dial's algorithm): buckets `width` wide, no wider than the
-// cheapest edge, so a cell can only improve cells of later buckets and the cells of one bucket
-// can be settled in any order. The values are those of any Dijkstra (the least sums over
-// paths); only the work differs: no heap.
-void DistanceField::propagate(std::vector<int> seeds) {
-  const double width = min_edge_;
-  auto bucket_of = [&](double d) { return static_cast<size_t>(d / width); };
-  auto push = [&](int k, size_t b) {
-    if (b >= buckets_.size()) buckets_.resize(b + 1);
-    buckets_[b].push_back(k);
-  };
-  size_t current = buckets_.size(), last = 0;
-  for (int k : seeds) {
-    const size_t b = bucket_of(d_[static_cast<size_t>(k)]);
-    push(k, b);
-    current = std::min(current, b);
-    last = std::max(last, b);
+[[gnu::always_inline]] inline size_t DistanceField::bucket_of(double d, int i, int j) const {
+  return static_cast<size_t>((d + heuristic(i, j) + key_modifier_) * inv_width_);
+}
+
+// Puts c in the open list at its key D(c) + h(c), unless it is there already no later (its
+// entry then finds the new value when its bucket comes). A key below the bucket being expanded
+// (rounding) joins that bucket; outside expansion the queue's start moves down to it.
+[[gnu::always_inline]] inline void DistanceField::schedule(int c, int i, int j) const {
+  const auto ci = static_cast<size_t>(c);
+  auto b = bucket_of(d_[ci], i, j);
+  if (b < current_) {
+    if (expanding_) b = current_;
+    else current_ = b;
   }
-  for (; current <= last && current < buckets_.size(); ++current) {
-    // Cells pushed into this bucket while it is processed are settled in the same pass.
-    for (size_t q = 0; q < buckets_[current].size(); ++q) {
-      const int k = buckets_[current][q];
-      const double dk = d_[static_cast<size_t>(k)];
-      if (bucket_of(dk) != current) continue;  // superseded by a lower value
-      ++last_touched_;
-      const int ik = k % grid_.nx, jk = k / grid_.nx;
-      for (size_t n = 0; n < neighbours_.size(); ++n) {
-        const int iv = ik + neighbours_[n].di, jv = jk + neighbours_[n].dj;
-        if (!grid_.inside(iv, jv)) continue;
-        const int v = grid_.index(iv, jv);
-        const double w = edge_at(k, ik, jk, v, static_cast<int>(n));
-        if (!(w < kInf)) continue;
-        const double nd = dk + w;
-        if (nd < d_[static_cast<size_t>(v)]) {
-          d_[static_cast<size_t>(v)] = nd;
-          parent_[static_cast<size_t>(v)] = k;
-          const size_t b = bucket_of(nd);
-          push(v, b);
-          last = std::max(last, b);
-        }
+  if (queued_[ci] >= 0 && static_cast<size_t>(queued_[ci]) <= b) return;
+  queued_[ci] = static_cast<int>(b);
+  if (b >= buckets_.size()) buckets_.resize(b + 1);
+  buckets_[b].push_back({c, i, j});
+}
+
+// Dial's algorithm with A* keys: the lowest bucket's cells are expanded in any order; a cell
+// improved while its bucket is open rejoins it and is expanded again, so when the bucket
+// closes every value whose key lies below the next bucket is final.
+bool DistanceField::expand_lowest_bucket() const {
+  while (current_ < buckets_.size() && buckets_[current_].empty()) ++current_;
+  if (current_ >= buckets_.size()) return false;
+  const size_t c = current_;
+  expanding_ = true;
+  for (size_t q = 0; q < buckets_[c].size(); ++q) {
+    const Entry e = buckets_[c][q];  // a copy: pushes may move the buckets
+    const auto ec = static_cast<size_t>(e.cell);
+    if (queued_[ec] != static_cast<int>(c)) continue;  // stale: its live entry is elsewhere
+    const double dk = d_[ec];
+    if (!(dk < kInf)) {  // invalidated since it was queued
+      queued_[ec] = -1;
+      continue;
+    }
+    const size_t b = bucket_of(dk, e.i, e.j);
+    if (b > c) {  // its value rose (a repair) after it was queued: later
+      queued_[ec] = static_cast<int>(b);
+      if (b >= buckets_.size()) buckets_.resize(b + 1);
+      buckets_[b].push_back(e);
+      continue;
+    }
+    queued_[ec] = -1;
+    ++expanded_;
+    const double ck = search_cost_[ec];
+    for (const Neighbour& nb : neighbours_) {
+      const int v = e.cell + nb.offset;
+      const double cv = search_cost_[static_cast<size_t>(v)];
+      if (!(cv < kInf)) continue;  // blocked, or the padding ring
+      if (nb.side_a != 0 &&
+          (!search_passable(e.cell + nb.side_a) || !search_passable(e.cell + nb.side_b)))
+        continue;
+      const double nd = dk + nb.length * 0.5 * (ck + cv);
+      if (nd < d_[static_cast<size_t>(v)]) {
+        d_[static_cast<size_t>(v)] = nd;
+        parent_[static_cast<size_t>(v)] = e.cell;
+        schedule(v, e.i + nb.di, e.j + nb.dj);
       }
     }
-    buckets_[current].clear();
+  }
+  buckets_[c].clear();
+  ++current_;
+  expanding_ = false;
+  return true;
+}
+
+// A cell n not yet final has D(n) + h(n) >= the lowest key k in the open list (less the key
+// modifier), so once k > best + max h over the 3 x 3, no cell still open can beat (or tie) the
+// best, and the cells on the best one's way down have keys below k too: the answer is the
+// full field's. best: min over the cells n around p's cell of D(n) + |p - centre(n)|, the
+// first in row order among equals.
+std::pair<int, double> DistanceField::settle_around(Vec2 p) const {
+  const int i = grid_.col(p.x), j = grid_.row(p.y);
+  int cells[9];
+  double offsets[9];
+  int count = 0;
+  double hmax = 0.0;
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di) {
+      if (!grid_.inside(i + di, j + dj)) continue;
+      const int n = pad(i + di, j + dj);
+      if (!search_passable(n)) continue;  // never reached
+      hmax = std::max(hmax, heuristic(i + di, j + dj));
+      cells[count] = n;
+      offsets[count++] = std::hypot(p.x - grid_.center_x(i + di), p.y - grid_.center_y(j + dj));
+    }
+  for (;;) {
+    double best = kInf;
+    int cell = -1;
+    for (int k = 0; k < count; ++k) {
+      const double cand = d_[static_cast<size_t>(cells[k])] + offsets[k];
+      if (cand < best) {
+        best = cand;
+        cell = cells[k];
+      }
+    }
+    if (count == 0 || !open_below(best + hmax + key_modifier_ + kSettleMargin)) return {cell, best};
+    expand_lowest_bucket();
   }
 }
 
-void DistanceField::set_goal(Vec2 goal) { goal_ = goal; }
+// Is some open-list entry's bucket at or below the one holding `key`? (False when it is empty.)
+bool DistanceField::open_below(double key) const {
+  while (current_ < buckets_.size() && buckets_[current_].empty()) ++current_;
+  return current_ < buckets_.size() && !(static_cast<double>(current_) * width_ > key);
+}
 
-// Sources lie within goal_reach of the goal: only that square of cells is looked at.
-int DistanceField::count_sources() const {
-  const int i0 = grid_.col(goal_.x - params_.goal_reach), i1 = grid_.col(goal_.x + params_.goal_reach);
-  const int j0 = grid_.row(goal_.y - params_.goal_reach), j1 = grid_.row(goal_.y + params_.goal_reach);
-  int n = 0;
+double DistanceField::distance(Vec2 p) const { return settle_around(p).second; }
+
+Vec2 DistanceField::descent(Vec2 p, int lookahead) const { return query(p, lookahead).direction; }
+
+DistanceField::Answer DistanceField::query(Vec2 p, int lookahead) const {
+  auto toward = [&](Vec2 target) {
+    const double dx = target.x - p.x, dy = target.y - p.y, r = std::hypot(dx, dy);
+    return r > 1e-9 ? Vec2{dx / r, dy / r} : Vec2{1.0, 0.0};
+  };
+  const auto [start, value] = settle_around(p);
+  if (start < 0) return {value, toward(goal_)};
+  // Each step down takes the neighbour that gives the cell its value (the first in neighbour
+  // order among equals), found from the values, not from the search's parent pointers: those
+  // depend on the order the search met the cells, the values and this choice do not.
+  int k = start;
+  for (int s = 0; s < lookahead; ++s) {
+    int next = -1;
+    best_from_neighbours(k, next);
+    if (next < 0) return {value, toward(goal_)};  // k is a source: the goal is next
+    k = next;
+  }
+  const int i = k % stride_ - 1, j = k / stride_ - 1;
+  return {value, toward({grid_.center_x(i), grid_.center_y(j)})};
+}
+
+void DistanceField::aim(Vec2 p, double radius) {
+  const int i0 = grid_.col(p.x - radius), i1 = grid_.col(p.x + radius);
+  const int j0 = grid_.row(p.y - radius), j1 = grid_.row(p.y + radius);
+  if (aimed_ && i0 >= aim_i0_ && i1 <= aim_i1_ && j0 >= aim_j0_ && j1 <= aim_j1_) return;
+  const int n0 = std::max(i0 - kAimSlack, 0), n1 = std::min(i1 + kAimSlack, grid_.nx - 1);
+  const int m0 = std::max(j0 - kAimSlack, 0), m1 = std::min(j1 + kAimSlack, grid_.ny - 1);
+  if (!aimed_) {  // the first aim: from the whole grid (no heuristic) to a box, keys afresh
+    aimed_ = true;
+    aim_i0_ = n0;
+    aim_i1_ = n1;
+    aim_j0_ = m0;
+    aim_j1_ = m1;
+    requeue_all();
+    return;
+  }
+  // D* Lite's key modifier: no cell's heuristic falls by more than the lattice distance by
+  // which the new box leaves the old one, so the keys in the open list, computed with the old
+  // box and a smaller modifier, stay lower bounds of the keys computed now. An entry whose key
+  // rose is moved on when its bucket comes (expand_lowest_bucket()).
+  const int a = std::max(std::max(aim_i0_ - n0, n1 - aim_i1_), 0);
+  const int b = std::max(std::max(aim_j0_ - m0, m1 - aim_j1_), 0);
+  const int m = std::min(a, b);
+  key_modifier_ += min_cost_ * ((a - m) * grid_.cell_w() + (b - m) * grid_.cell_h() + m * diag_);
+  aim_i0_ = n0;
+  aim_i1_ = n1;
+  aim_j0_ = m0;
+  aim_j1_ = m1;
+  // The modifier only grows, and the buckets with it: start the keys afresh now and then.
+  if (key_modifier_ * inv_width_ > kRebaseBuckets) requeue_all();
+}
+
+// Every live entry gets its key afresh, with no modifier.
+void DistanceField::requeue_all() const {
+  std::vector<Entry> live;
+  for (size_t b = current_; b < buckets_.size(); ++b) {
+    for (const Entry& e : buckets_[b])
+      if (queued_[static_cast<size_t>(e.cell)] == static_cast<int>(b)) {
+        queued_[static_cast<size_t>(e.cell)] = -1;
+        if (d_[static_cast<size_t>(e.cell)] < kInf) live.push_back(e);
+      }
+    buckets_[b].clear();
+  }
+  key_modifier_ = 0.0;
+  current_ = buckets_.size();
+  for (const Entry& e : live) schedule(e.cell, e.i, e.j);
+}
+
+void DistanceField::set_goal(Vec2 goal) {
+  for (int c : source_cells_) source_[static_cast<size_t>(c)] = kInf;
+  source_cells_.clear();
+  goal_ = goal;
+  // Sources lie within goal_reach of the goal: only that square of cells is looked at.
+  const double reach = params_.goal_reach;
+  const int i0 = grid_.col(goal.x - reach), i1 = grid_.col(goal.x + reach);
+  const int j0 = grid_.row(goal.y - reach), j1 = grid_.row(goal.y + reach);
   for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) n += source_value(grid_.index(i, j)) < kInf;
+    for (int i = i0; i <= i1; ++i) {
+      const double dx = grid_.center_x(i) - goal.x, dy = grid_.center_y(j) - goal.y;
+      if (std::abs(dx) > reach || std::abs(dy) > reach) continue;
+      const double r = std::sqrt(dx * dx + dy * dy);
+      if (r > reach) continue;
+      source_[static_cast<size_t>(pad(i, j))] = r;
+      source_cells_.push_back(pad(i, j));
+    }
+}
+
+int DistanceField::count_sources() const {
+  int n = 0;
+  for (int c : source_cells_) n += search_passable(c);
   return n;
 }
 
 void DistanceField::recompute(const Belief& b) {
-  const auto n = static_cast<size_t>(grid_.size());
-  for (size_t k = 0; k < n; ++k) class_[k] = cell_class(b, k);
+  const int nx = grid_.nx, ny = grid_.ny;
+  for (size_t k = 0; k < class_.size(); ++k) class_[k] = cell_class(b, k);
   std::fill(near_lethal_.begin(), near_lethal_.end(), 0);
   std::fill(near_inflated_.begin(), near_inflated_.end(), 0);
-  for (int j = 0; j < grid_.ny; ++j)
-    for (int i = 0; i < grid_.nx; ++i) {
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
       if (class_[static_cast<size_t>(grid_.index(i, j))] != CellClass::kOccupied) continue;
       for (const Offset& o : stencil_) {
         if (!grid_.inside(i + o.di, j + o.dj)) continue;
@@ -182,34 +335,44 @@ void DistanceField::recompute(const Belief& b) {
         ++(o.lethal ? near_lethal_ : near_inflated_)[k];
       }
     }
-  for (size_t k = 0; k < n; ++k) cost_[k] = cell_cost(static_cast<int>(k));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) cost_[static_cast<size_t>(pad(i, j))] = cell_cost(grid_.index(i, j));
   search_cost_ = cost_;
+  pending_raised_.clear();
+  pending_lowered_.clear();
+  restart_search();
+}
+
+// A fresh search over the costs as they stand: the sources in the open list, nothing else.
+void DistanceField::restart_search() {
   std::fill(d_.begin(), d_.end(), kInf);
   std::fill(parent_.begin(), parent_.end(), -1);
-  std::vector<int> seeds;
-  for (int k = 0; k < grid_.size(); ++k) {
-    const double s = source_value(k);
-    if (s < kInf) {
-      d_[static_cast<size_t>(k)] = s;
-      parent_[static_cast<size_t>(k)] = -2;
-      seeds.push_back(k);
-    }
+  std::fill(queued_.begin(), queued_.end(), -1);
+  for (std::vector<Entry>& bucket : buckets_) bucket.clear();
+  key_modifier_ = 0.0;
+  current_ = buckets_.size();
+  sources_ = 0;
+  for (int c : source_cells_) {
+    const double s = source_value(c);
+    if (!(s < kInf)) continue;
+    d_[static_cast<size_t>(c)] = s;
+    parent_[static_cast<size_t>(c)] = -2;
+    schedule(c, c % stride_ - 1, c / stride_ - 1);
+    ++sources_;
   }
-  sources_ = static_cast<int>(seeds.size());  // = count_sources()
-  last_touched_ = 0;
   ++full_count_;
-  propagate(std::move(seeds));
 }
 
 void DistanceField::refresh_costs(const Belief& b, std::vector<int>& raised,
                                   std::vector<int>& lowered) {
   // Cells whose class changed move the occupied counts of their stencil; every cell those
-  // touch may change its cost. Collect them once each (mark_), then price them.
-  std::vector<int> touched;
-  auto touch = [&](int k) {
-    if (!mark_[static_cast<size_t>(k)]) {
-      mark_[static_cast<size_t>(k)] = 1;
-      touched.push_back(k);
+  // touch may change its cost. Collect them once each (mark_, padded), then price them.
+  std::vector<int> touched;  // grid indices
+  auto touch = [&](int i, int j) {
+    const auto c = static_cast<size_t>(pad(i, j));
+    if (!mark_[c]) {
+      mark_[c] = 1;
+      touched.push_back(grid_.index(i, j));
     }
   };
   for (int x : b.class_changes) {
@@ -217,23 +380,24 @@ void DistanceField::refresh_costs(const Belief& b, std::vector<int>& raised,
     const CellClass now = cell_class(b, xi), before = class_[xi];
     if (now == before) continue;
     class_[xi] = now;
-    touch(x);
+    const int i = x % grid_.nx, j = x / grid_.nx;
+    touch(i, j);
     const int delta = (now == CellClass::kOccupied) - (before == CellClass::kOccupied);
     if (delta == 0) continue;
-    const int i = x % grid_.nx, j = x / grid_.nx;
     for (const Offset& o : stencil_) {
       if (!grid_.inside(i + o.di, j + o.dj)) continue;
       const int k = grid_.index(i + o.di, j + o.dj);
       (o.lethal ? near_lethal_ : near_inflated_)[static_cast<size_t>(k)] += delta;
-      touch(k);
+      touch(i + o.di, j + o.dj);
     }
   }
   for (int k : touched) {
-    mark_[static_cast<size_t>(k)] = 0;
-    const double now = cell_cost(k), before = cost_[static_cast<size_t>(k)];
-    if (now > before) raised.push_back(k);
-    if (now < before) lowered.push_back(k);
-    cost_[static_cast<size_t>(k)] = now;
+    const int c = pad(k % grid_.nx, k / grid_.nx);
+    mark_[static_cast<size_t>(c)] = 0;
+    const double now = cell_cost(k), before = cost_[static_cast<size_t>(c)];
+    if (now > before) raised.push_back(c);
+    if (now < before) lowered.push_back(c);
+    cost_[static_cast<size_t>(c)] = now;
   }
 }
 
@@ -242,120 +406,102 @@ void DistanceField::update(Belief& b, Vec2 goal, double goal_move) {
 }
 
 bool DistanceField::follow(Belief& b, Vec2 goal, double goal_move) {
-  if (!initialised_ || aif::distance(goal, goal_) >= goal_move) {
+  if (!initialised_) {
     initialised_ = true;
     set_goal(goal);
     b.class_changes.clear();
-    pending_raised_.clear();
-    pending_lowered_.clear();
     recompute(b);
     return false;
   }
   refresh_costs(b, pending_raised_, pending_lowered_);
   b.class_changes.clear();
+  if (aif::distance(goal, goal_) >= goal_move) {
+    // The goal moved: the costs are current, the search starts afresh toward the new goal.
+    set_goal(goal);
+    for (int c : pending_raised_) search_cost_[static_cast<size_t>(c)] = cost_[static_cast<size_t>(c)];
+    for (int c : pending_lowered_) search_cost_[static_cast<size_t>(c)] = cost_[static_cast<size_t>(c)];
+    pending_raised_.clear();
+    pending_lowered_.clear();
+    restart_search();
+    return false;
+  }
   return !pending_raised_.empty() || !pending_lowered_.empty();
 }
 
 void DistanceField::repair() {
-  last_touched_ = 0;
   std::vector<int> raised, lowered;
   raised.swap(pending_raised_);
   lowered.swap(pending_lowered_);
   if (raised.empty() && lowered.empty()) return;
-  for (int x : raised) search_cost_[static_cast<size_t>(x)] = cost_[static_cast<size_t>(x)];
-  for (int x : lowered) search_cost_[static_cast<size_t>(x)] = cost_[static_cast<size_t>(x)];
+  // From now on the search sees the map as it is.
+  for (int c : raised) search_cost_[static_cast<size_t>(c)] = cost_[static_cast<size_t>(c)];
+  for (int c : lowered) search_cost_[static_cast<size_t>(c)] = cost_[static_cast<size_t>(c)];
 
   // A raised cell changes its own edges and the diagonals past its corners: every cell whose
-  // path to the goal starts through one of them (the subtree below it in the shortest-path
-  // tree) is invalidated.
+  // path to the goal starts through one of them (the subtree below it in the search tree) is
+  // invalidated. Cells not reached yet have nothing to invalidate.
   std::vector<int> invalid, stack;
-  auto mark = [&](int k) {
-    if (!mark_[static_cast<size_t>(k)]) {
-      mark_[static_cast<size_t>(k)] = 1;
-      stack.push_back(k);
+  auto mark = [&](int c) {
+    if (!mark_[static_cast<size_t>(c)] && d_[static_cast<size_t>(c)] < kInf) {
+      mark_[static_cast<size_t>(c)] = 1;
+      stack.push_back(c);
     }
   };
-  auto around = [&](int x, auto&& f) {
-    const int i = x % grid_.nx, j = x / grid_.nx;
-    f(x);
-    for (const Neighbour& nb : neighbours_)
-      if (grid_.inside(i + nb.di, j + nb.dj)) f(grid_.index(i + nb.di, j + nb.dj));
-  };
-  for (int x : raised) around(x, mark);
+  for (int x : raised) {
+    mark(x);
+    for (const Neighbour& nb : neighbours_) mark(x + nb.offset);
+  }
   while (!stack.empty()) {
     const int v = stack.back();
     stack.pop_back();
     invalid.push_back(v);
-    around(v, [&](int u) {
-      if (parent_[static_cast<size_t>(u)] == v) mark(u);
-    });
+    for (const Neighbour& nb : neighbours_)
+      if (parent_[static_cast<size_t>(v + nb.offset)] == v) mark(v + nb.offset);
   }
   for (int v : invalid) {
     d_[static_cast<size_t>(v)] = kInf;
     parent_[static_cast<size_t>(v)] = -1;
   }
-  // Refill from the boundary: each invalidated cell, and each lowered cell and its neighbours,
-  // takes the best its neighbours (or the goal) now offer.
-  std::vector<int> seeds;
-  auto reseed = [&](int v) {
-    int p = -1;
-    const double best = best_from_neighbours(v, p);
-    if (best < d_[static_cast<size_t>(v)]) {
-      d_[static_cast<size_t>(v)] = best;
-      parent_[static_cast<size_t>(v)] = p;
-      seeds.push_back(v);
+  // Back into the open list, to be expanded when (and if) a question needs them: every cell
+  // with a value next to an invalidated cell (it refills it), and every lowered cell with its
+  // neighbours (their edges got cheaper). A source takes its own value first.
+  auto requeue = [&](int c) {
+    const auto ci = static_cast<size_t>(c);
+    const double s = source_value(c);
+    if (s < d_[ci]) {
+      d_[ci] = s;
+      parent_[ci] = -2;
     }
+    if (d_[ci] < kInf) schedule(c, c % stride_ - 1, c / stride_ - 1);
   };
-  for (int v : invalid) reseed(v);
-  for (int x : lowered) around(x, reseed);
-  for (int v : invalid) mark_[static_cast<size_t>(v)] = 0;
-  last_touched_ += static_cast<int>(invalid.size());
-  propagate(std::move(seeds));
+  for (int v : invalid) {
+    mark_[static_cast<size_t>(v)] = 0;
+    requeue(v);
+    for (const Neighbour& nb : neighbours_) requeue(v + nb.offset);
+  }
+  for (int x : lowered) {
+    requeue(x);
+    for (const Neighbour& nb : neighbours_) requeue(x + nb.offset);
+  }
   sources_ = count_sources();
 }
 
-// The cell around p's (3 x 3) that reaches the goal cheapest from p, with that cost:
-// D(n) + |p - centre(n)|; cell -1 and +inf when none reaches it.
-std::pair<int, double> DistanceField::nearest_reached(Vec2 p) const {
-  const int i = grid_.col(p.x), j = grid_.row(p.y);
-  double best = kInf;
-  int cell = -1;
-  for (int dj = -1; dj <= 1; ++dj)
-    for (int di = -1; di <= 1; ++di) {
-      if (!grid_.inside(i + di, j + dj)) continue;
-      const int n = grid_.index(i + di, j + dj);
-      const double dn = d_[static_cast<size_t>(n)];
-      if (!(dn < kInf)) continue;
-      const double cand =
-          dn + std::hypot(p.x - grid_.center_x(i + di), p.y - grid_.center_y(j + dj));
-      if (cand < best) {
-        best = cand;
-        cell = n;
-      }
-    }
-  return {cell, best};
+std::vector<double> DistanceField::values() const {
+  while (expand_lowest_bucket()) {
+  }
+  std::vector<double> out(static_cast<size_t>(grid_.size()));
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i)
+      out[static_cast<size_t>(grid_.index(i, j))] = d_[static_cast<size_t>(pad(i, j))];
+  return out;
 }
 
-double DistanceField::distance(Vec2 p) const { return nearest_reached(p).second; }
-
-Vec2 DistanceField::descent(Vec2 p, int lookahead) const {
-  auto toward = [&](Vec2 target) {
-    const double dx = target.x - p.x, dy = target.y - p.y, r = std::hypot(dx, dy);
-    return r > 1e-9 ? Vec2{dx / r, dy / r} : Vec2{1.0, 0.0};
-  };
-  const int start = nearest_reached(p).first;
-  if (start < 0) return toward(goal_);
-  // Each step down takes the neighbour that gives the cell its value (the first in neighbour
-  // order among equals), found from the values, not from the search's parent pointers: those
-  // depend on the order the search met the cells, the values and this choice do not.
-  int k = start;
-  for (int s = 0; s < lookahead; ++s) {
-    int next = -1;
-    best_from_neighbours(k, next);
-    if (next < 0) return toward(goal_);  // k is a source: the goal is next
-    k = next;
-  }
-  return toward({grid_.center_x(k % grid_.nx), grid_.center_y(k / grid_.nx)});
+std::vector<double> DistanceField::costs() const {
+  std::vector<double> out(static_cast<size_t>(grid_.size()));
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i)
+      out[static_cast<size_t>(grid_.index(i, j))] = cost_[static_cast<size_t>(pad(i, j))];
+  return out;
 }
 
 }  // namespace aif

@@ -1,7 +1,9 @@
 // Steps 4-6 of sec 14: who acts this step. A scripted routine when one is running or
 // triggers (grasp, sec 12; post-pickup, sec 12; escape, sec 11), otherwise the controller:
 // the active-inference planner (sec 8-10) or a baseline, or an outside controller's choice.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "aif/controllers/reactive.hpp"
@@ -75,10 +77,24 @@ Decision escape(const EpisodeSetup& setup, EpisodeState& s) {
   return d;
 }
 
+// The navigator's field answers the goal voice about the cells the rollouts reach, so its
+// search is aimed there: around the robot, as far as the last step's rollouts went (and two
+// cells more). Only the work depends on this, never an answer (distance_field.hpp).
+void aim_field(DistanceField& field, const Belief& belief, const std::vector<Rollout>& last) {
+  double reach = 0.0;
+  for (const Rollout& r : last)
+    if (!r.states.empty())
+      reach = std::max(reach, distance({r.states.front().x, r.states.front().y},
+                                       {r.states.back().x, r.states.back().y}));
+  const GridGeometry& g = field.grid();
+  field.aim({belief.mu.x, belief.mu.y}, reach + 2.0 * std::hypot(g.cell_w(), g.cell_h()));
+}
+
 // Sec 9-10: every primitive rolled out and scored by the voices; commitment keeps the current
 // choice unless a new best is clearly better or the current one has become unsafe.
 Decision plan(const EpisodeSetup& setup, EpisodeState& s, Planner& planner, Vec2 goal,
               Decision d) {
+  if (s.field) aim_field(*s.field, s.belief, planner.rollouts());
   const PlanningContext ctx{s.belief, s.observation, goal, s.task.blocked_direction,
                             s.field ? &*s.field : nullptr};
   const Evaluation& e = planner.evaluate(ctx, s.model);

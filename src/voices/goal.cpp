@@ -27,14 +27,12 @@ double GoalVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   const double unreached = robot_field_ + kUnreachedPenalty;
   bool collides = false;
   for (const PlanarState& s : r.states) collides = collides || !f.passable_at({s.x, s.y});
-  const auto cost_to_go = [&](const PlanarState& s) {
-    const double d = f.distance({s.x, s.y});
-    return std::isfinite(d) ? d : unreached;
-  };
-  const double start_dist = cost_to_go(first);               // (24) over the map
-  const double end_dist = collides ? unreached : cost_to_go(last);  // (25)
+  const auto or_unreached = [&](double d) { return std::isfinite(d) ? d : unreached; };
+  const DistanceField::Answer at_end = f.query({last.x, last.y}, lookahead_);
+  const double start_dist = or_unreached(f.distance({first.x, first.y}));  // (24) over the map
+  const double end_dist = collides ? unreached : or_unreached(at_end.distance);  // (25)
   const double progress = start_dist - end_dist;  // (26)
-  const Vec2 way = f.descent({last.x, last.y}, lookahead_);
+  const Vec2 way = at_end.direction;
   const double heading_error = std::abs(wrap_angle(std::atan2(way.y, way.x) - last.theta));
   return end_dist - params_.progress_gain * progress + params_.heading_gain * heading_error;
 }
