@@ -98,7 +98,7 @@ class DistanceField {
   bool has_sources() const { return sources_ > 0; }
   // Can the robot's centre be at p (its cell not blocked)? Always current (follow()); the
   // values and descent() see the map as of the last repair().
-  bool passable_at(Vec2 p) const { return passable(pad(grid_.col(p.x), grid_.row(p.y))); }
+  bool passable_at(Vec2 p) const { return passable(pad(col(p.x), row(p.y))); }
 
   const GridGeometry& grid() const { return grid_; }
   // Finishes the search (every value final) and returns D(k) per grid cell, +inf where
@@ -117,6 +117,12 @@ class DistanceField {
     int i, j;
   };
   int pad(int i, int j) const { return (j + 1) * stride_ + i + 1; }
+  // GridGeometry's col(), row(), center_x(), center_y(), the same numbers without dividing the
+  // room's size each time.
+  int col(double x) const { return GridGeometry::clamp_index(GridGeometry::floor_to_int(x / cw_), grid_.nx); }
+  int row(double y) const { return GridGeometry::clamp_index(GridGeometry::floor_to_int(y / ch_), grid_.ny); }
+  double center_x(int i) const { return (i + 0.5) * cw_; }
+  double center_y(int j) const { return (j + 0.5) * ch_; }
   bool passable(int c) const { return cost_[static_cast<size_t>(c)] < kInf; }  // now
   bool search_passable(int c) const { return search_cost_[static_cast<size_t>(c)] < kInf; }
   double source_value(int c) const;  // |centre - goal| when c is a source, else inf
@@ -141,6 +147,7 @@ class DistanceField {
   GridGeometry grid_;
   DistanceFieldParams params_;
   int stride_ = 0;  // padded row length, nx + 2
+  double cw_ = 1.0, ch_ = 1.0;  // cell width and height (m)
   struct Neighbour {
     int di, dj;
     int offset;            // padded index offset
@@ -165,7 +172,8 @@ class DistanceField {
   std::vector<int> source_cells_;       // where source_ is finite
   std::vector<int> pending_raised_, pending_lowered_;  // cost changes not yet repaired
   double diag_ = 0.0;      // diagonal length of a cell
-  double min_cost_ = 1.0;  // the cheapest cell cost (the heuristic's scale)
+  // The heuristic's lattice steps, times the cheapest cell cost.
+  double h_straight_x_ = 0.0, h_straight_y_ = 0.0, h_diagonal_ = 0.0;
   double width_ = 1.0;     // the bucket queue's width (m)
   double inv_width_ = 1.0;
   // The aim box [i0, i1] x [j0, j1], grid cells.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace aif {
@@ -20,7 +21,7 @@ constexpr double kRebaseBuckets = 2048.0;
 }  // namespace
 
 DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams& params)
-    : grid_(grid), params_(params), stride_(grid.nx + 2) {
+    : grid_(grid), params_(params), stride_(grid.nx + 2), cw_(grid.cell_w()), ch_(grid.cell_h()) {
   const double cw = grid.cell_w(), ch = grid.cell_h();
   int n = 0;
   for (int dj = -1; dj <= 1; ++dj)
@@ -62,7 +63,10 @@ DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams
   diag_ = std::hypot(cw, ch);
   // Every cell costs at least this per metre, so the lattice distance times it never
   // overestimates a path's cost: the heuristic is admissible and consistent.
-  min_cost_ = std::min(1.0, params.unknown_cost) * std::min(1.0, params.inflation_cost);
+  const double min_cost = std::min(1.0, params.unknown_cost) * std::min(1.0, params.inflation_cost);
+  h_straight_x_ = min_cost * cw;
+  h_straight_y_ = min_cost * ch;
+  h_diagonal_ = min_cost * diag_;
   // The bucket queue's width: the cheapest straight edge at cost 1.
   width_ = std::min(cw, ch);
   inv_width_ = 1.0 / width_;
@@ -88,7 +92,7 @@ double DistanceField::source_value(int c) const {
   const int a = std::max(std::max(aim_i0_ - i, i - aim_i1_), 0);
   const int b = std::max(std::max(aim_j0_ - j, j - aim_j1_), 0);
   const int m = std::min(a, b);
-  return min_cost_ * ((a - m) * grid_.cell_w() + (b - m) * grid_.cell_h() + m * diag_);
+  return (a - m) * h_straight_x_ + (b - m) * h_straight_y_ + m * h_diagonal_;
 }
 
 double DistanceField::best_from_neighbours(int v, int& from) const {
@@ -161,17 +165,18 @@ bool DistanceField::expand_lowest_bucket() const {
     }
     queued_[ec] = -1;
     ++expanded_;
-    const double ck = search_cost_[ec];
+    const double* cost = search_cost_.data();
+    double* d = d_.data();
+    const double ck = cost[ec];
     for (const Neighbour& nb : neighbours_) {
       const int v = e.cell + nb.offset;
-      const double cv = search_cost_[static_cast<size_t>(v)];
+      const double cv = cost[v];
       if (!(cv < kInf)) continue;  // blocked, or the padding ring
-      if (nb.side_a != 0 &&
-          (!search_passable(e.cell + nb.side_a) || !search_passable(e.cell + nb.side_b)))
+      if (nb.side_a != 0 && (!(cost[e.cell + nb.side_a] < kInf) || !(cost[e.cell + nb.side_b] < kInf)))
         continue;
       const double nd = dk + nb.length * 0.5 * (ck + cv);
-      if (nd < d_[static_cast<size_t>(v)]) {
-        d_[static_cast<size_t>(v)] = nd;
+      if (nd < d[v]) {
+        d[v] = nd;
         parent_[static_cast<size_t>(v)] = e.cell;
         schedule(v, e.i + nb.di, e.j + nb.dj);
       }
@@ -189,25 +194,33 @@ bool DistanceField::expand_lowest_bucket() const {
 // full field's. best: min over the cells n around p's cell of D(n) + |p - centre(n)|, the
 // first in row order among equals.
 std::pair<int, double> DistanceField::settle_around(Vec2 p) const {
-  const int i = grid_.col(p.x), j = grid_.row(p.y);
+  const int i = col(p.x), j = row(p.y);
   int cells[9];
-  double offsets[9];
+  double offsets[9];  // |p - centre|, computed when first needed (NaN until then)
+  double cx[9], cy[9];
   int count = 0;
   double hmax = 0.0;
+  // Inside the aim box every heuristic is 0 (the usual case: the box is where questions come from).
+  const bool in_box = i - 1 >= aim_i0_ && i + 1 <= aim_i1_ && j - 1 >= aim_j0_ && j + 1 <= aim_j1_;
   for (int dj = -1; dj <= 1; ++dj)
     for (int di = -1; di <= 1; ++di) {
       if (!grid_.inside(i + di, j + dj)) continue;
       const int n = pad(i + di, j + dj);
       if (!search_passable(n)) continue;  // never reached
-      hmax = std::max(hmax, heuristic(i + di, j + dj));
+      if (!in_box) hmax = std::max(hmax, heuristic(i + di, j + dj));
       cells[count] = n;
-      offsets[count++] = std::hypot(p.x - grid_.center_x(i + di), p.y - grid_.center_y(j + dj));
+      cx[count] = center_x(i + di);
+      cy[count] = center_y(j + dj);
+      offsets[count++] = std::numeric_limits<double>::quiet_NaN();
     }
   for (;;) {
     double best = kInf;
     int cell = -1;
     for (int k = 0; k < count; ++k) {
-      const double cand = d_[static_cast<size_t>(cells[k])] + offsets[k];
+      const double dn = d_[static_cast<size_t>(cells[k])];
+      if (!(dn < best)) continue;  // cannot win: the distance added is >= 0
+      if (std::isnan(offsets[k])) offsets[k] = std::hypot(p.x - cx[k], p.y - cy[k]);
+      const double cand = dn + offsets[k];
       if (cand < best) {
         best = cand;
         cell = cells[k];
@@ -246,7 +259,7 @@ DistanceField::Answer DistanceField::query(Vec2 p, int lookahead) const {
     k = next;
   }
   const int i = k % stride_ - 1, j = k / stride_ - 1;
-  return {value, toward({grid_.center_x(i), grid_.center_y(j)})};
+  return {value, toward({center_x(i), center_y(j)})};
 }
 
 void DistanceField::aim(Vec2 p, double radius) {
@@ -271,7 +284,7 @@ void DistanceField::aim(Vec2 p, double radius) {
   const int a = std::max(std::max(aim_i0_ - n0, n1 - aim_i1_), 0);
   const int b = std::max(std::max(aim_j0_ - m0, m1 - aim_j1_), 0);
   const int m = std::min(a, b);
-  key_modifier_ += min_cost_ * ((a - m) * grid_.cell_w() + (b - m) * grid_.cell_h() + m * diag_);
+  key_modifier_ += (a - m) * h_straight_x_ + (b - m) * h_straight_y_ + m * h_diagonal_;
   aim_i0_ = n0;
   aim_i1_ = n1;
   aim_j0_ = m0;
@@ -466,16 +479,22 @@ void DistanceField::repair() {
   // with a value next to an invalidated cell (it refills it), and every lowered cell with its
   // neighbours (their edges got cheaper). A source takes its own value first.
   auto requeue = [&](int c) {
+    if (d_[static_cast<size_t>(c)] < kInf) schedule(c, c % stride_ - 1, c / stride_ - 1);
+  };
+  auto as_source = [&](int c) {  // a source's own value, when its neighbours' is no better
     const auto ci = static_cast<size_t>(c);
     const double s = source_value(c);
     if (s < d_[ci]) {
       d_[ci] = s;
       parent_[ci] = -2;
     }
-    if (d_[ci] < kInf) schedule(c, c % stride_ - 1, c / stride_ - 1);
   };
   for (int v : invalid) {
     mark_[static_cast<size_t>(v)] = 0;
+    as_source(v);
+  }
+  for (int x : lowered) as_source(x);
+  for (int v : invalid) {
     requeue(v);
     for (const Neighbour& nb : neighbours_) requeue(v + nb.offset);
   }
