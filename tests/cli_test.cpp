@@ -52,6 +52,7 @@ TEST_F(Cli, BadInputTable) {
       "walled_off.yaml",
       "room: {width: 6.0, height: 6.0}\nhome: [0.8, 0.8]\nobject: [4.8, 4.8]\n"
       "obstacles:\n  - {center: [3.0, 3.0], size: [9.0, 0.4], height: 0.6, yaw_deg: -45}\n");
+  const fs::path touch_file = write("touch.yaml", "sensing:\n  touch_range: 9.0\n");
   const std::string out = (dir_ / "run").string();
 
   struct Case {
@@ -86,6 +87,16 @@ TEST_F(Cli, BadInputTable) {
       {"config --set task.max_steps=1.5", "task.max_steps"},
       {"scene check " + (dir_ / "nope.yaml").string(), "nope.yaml"},
       {"bench --episodes 0", "episodes"},
+      // --set and --config: integer bounds as integers, the value as typed, the --set to blame
+      // (in a check between two keys, the one a --set gave), else the file.
+      {"run --set task.max_steps=1e7", "--set task.max_steps: expected an integer in [1, 10000000], got 1e7"},
+      {"run --set plant.a_v=[1,2,3]", "--set plant.a_v: expected a number in [0, 1.5], got [1,2,3]"},
+      {"run --set sensing.touch_range=9.00", "--set sensing.touch_range: expected less than sensing.range (4), got 9.00"},
+      {"run --set sensing.range=0.10", "--set sensing.range: expected more than sensing.touch_range (0.24), got 0.10"},
+      {"run --set map.logodds_hit=0.00015", "--set map.logodds_hit: expected a multiple of 0.0001, got 0.00015"},
+      {"run --set model.min.a_v=0.990", "--set model.min.a_v: expected at most model.initial.a_v (0.82), got 0.990"},
+      {"run --set model.initial.a_v=1.40", "--set model.initial.a_v: expected a value in [model.min.a_v, model.max.a_v]"},
+      {"run --config " + touch_file.string(), "touch.yaml: sensing.touch_range: expected less than sensing.range (4), got 9"},
   };
   for (const Case& c : cases) {
     const std::string args = c.args.rfind("run", 0) == 0 ? c.args + " --out " + out : c.args;

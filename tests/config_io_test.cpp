@@ -247,7 +247,7 @@ TEST(ConfigIo, SetEntryNamesItsSource) {
   set_config_entry("random_scene.obstacles", "8", "--obstacles", c);
   EXPECT_EQ(c.random_scene.obstacles, 8);
   EXPECT_EQ(error_of([&] { set_config_entry("random_scene.obstacles", "x", "--obstacles", c); }),
-            "--obstacles: random_scene.obstacles: expected an integer in [0, 200], got \"x\"");
+            "--obstacles: random_scene.obstacles: expected an integer in [0, 200], got x");
   EXPECT_EQ(error_of([&] { set_config_entry("random_scene.nope", "1", "--nope", c); }),
             "--nope: random_scene.nope: unknown key (`aif config` lists them all)");
   EXPECT_EQ(c.random_scene.obstacles, 8);
@@ -275,14 +275,14 @@ TEST(ConfigIo, AListOfNamesPrintsAsAFlowListWithoutMovingTheComments) {
 
 TEST(ConfigIo, BadSetGivesOneLine) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"plant.a_v=abc", "--set plant.a_v: expected a number in [0, 1.5], got \"abc\""},
+      {"plant.a_v=abc", "--set plant.a_v: expected a number in [0, 1.5], got abc"},
       {"plant.a_v=9", "--set plant.a_v: expected a number in [0, 1.5], got 9"},
       {"plant.a_v=", "--set plant.a_v: expected a number in [0, 1.5], got nothing"},
       {"plant.a_v", "--set plant.a_v: expected key=value"},
       {"plant.foo=1", "--set plant.foo: unknown key"},
       {"plant=1", "--set plant: unknown key"},
       {"primitives.forward=[1,", "--set primitives.forward: malformed YAML at line 1"},
-      {"model.adapt=maybe", "--set model.adapt: expected true or false, got \"maybe\""},
+      {"model.adapt=maybe", "--set model.adapt: expected true or false, got maybe"},
   };
   for (const auto& [assignment, expected] : cases) {
     Config c;

@@ -427,7 +427,7 @@ TEST(RandomSceneFamily, FamilyIsAConfigKeyWithItsWords) {
   }
   EXPECT_EQ(message,
             "--family: random_scene.family: expected one of "
-            "furnished|divider|zigzag|utrap|corridor|narrow-door|house, got \"maze\"");
+            "furnished|divider|zigzag|utrap|corridor|narrow-door|house, got maze");
 }
 
 // The rooms of the generator before families existed, as FNV-1a 64 of their YAML for seeds

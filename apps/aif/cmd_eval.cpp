@@ -144,7 +144,7 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
     apply_config_override(a, config);
     label += " " + a;
   }
-  validate_config(config, o.common.config_path.empty() ? "config" : o.common.config_path);
+  validate_config(config, config_source(o.common), o.common.overrides);
   choices["controller"] = to_string(config.controller.kind);
   choices["ablate"] = ablated;
   choices["adapt"] = config.model.adapt;

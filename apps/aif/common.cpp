@@ -35,7 +35,7 @@ Config resolve_config(const CommonOptions& o, const std::function<void(Config&)>
   if (!o.config_path.empty()) load_config_file(o.config_path, c);
   if (shortcuts) shortcuts(c);
   for (const std::string& a : o.overrides) apply_config_override(a, c);
-  validate_config(c, config_source(o));
+  validate_config(c, config_source(o), o.overrides);
   return c;
 }
 

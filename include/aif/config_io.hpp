@@ -32,6 +32,10 @@ void set_config_entry(const std::string& key, const std::string& yaml_value,
 // Every entry's range and type, then the checks between entries (for example logodds_min <
 // logodds_max). Throws InputError "<source>: key: ...".
 void validate_config(const Config& config, const std::string& source = "config");
+// The same for a config the --set options `overrides` ("key=value", as typed) were applied to
+// last: a check between entries blames the key a --set gave, "--set key: ...", with its value as
+// typed (a file's keys are blamed on `source` as above).
+void validate_config(const Config& config, const std::string& source, const std::vector<std::string>& overrides);
 
 // The range and type checks of the entries under `section` only ("random_scene").
 void validate_config_section(const Config& config, std::string_view section,

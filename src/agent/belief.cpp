@@ -1,6 +1,7 @@
 #include "aif/belief.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -22,9 +23,12 @@ LogOddsLattice make_lattice(const MapConfig& cfg) {
     return std::abs(scaled - std::round(scaled)) <= 1e-9 * std::max(1.0, std::abs(scaled));
   };
   for (const auto& e : entries)
-    if (!on_lattice(e.value, LogOddsLattice::kMaxDenominator))
+    if (!on_lattice(e.value, LogOddsLattice::kMaxDenominator)) {
+      char buf[64];  // the shortest text that reads back exactly: "0.00015", not "0.000150"
+      const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, e.value);
       throw InputError(std::string(e.key) + ": expected a multiple of 0.0001, got " +
-                       std::to_string(e.value));
+                       std::string(buf, ec == std::errc() ? end : buf));
+    }
   LogOddsLattice l;
   for (int d = 1; d <= LogOddsLattice::kMaxDenominator; ++d) {
     bool all = true;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <string_view>
 #include <type_traits>
@@ -67,15 +68,20 @@ const T* read_field(const Entry& e, const Config& config) {
 
 bool in_range(double x, const Range& r) { return (r.lo_open ? x > r.lo : x >= r.lo) && x <= r.hi; }
 
+// A bound as people write it: a whole number in digits ("10000000", not "1e+07").
+std::string bound_text(double x) {
+  if (std::isfinite(x) && x == std::floor(x) && std::abs(x) < 1e15) return std::to_string(static_cast<long long>(x));
+  return io::format_short(x);
+}
+
 // "in [lo, hi]", "in (lo, hi]", or without an upper bound ">= lo", "> lo".
 std::string range_text(const Range& r) {
-  using io::format_short;
   // Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
   std::string out = r.lo_open ? (r.hi == kInf ? "> " : "in (") : (r.hi == kInf ? ">= " : "in [");
-  out += format_short(r.lo);
+  out += bound_text(r.lo);
   if (r.hi == kInf) return out;
   out += ", ";
-  out += format_short(r.hi);
+  out += bound_text(r.hi);
   return out += "]";
 }
 
@@ -99,8 +105,7 @@ std::string expected_text(const Entry& e, bool finite = false) {
           return "a list [v_cmd, omega_cmd] of two numbers " + range_text(e.range);
         }
         if constexpr (std::is_same_v<T, Names>) {
-          return "a list of " + io::format_short(e.range.lo) + " to " +
-                 io::format_short(e.range.hi) + " names";
+          return "a list of " + bound_text(e.range.lo) + " to " + bound_text(e.range.hi) + " names";
         }
         if constexpr (kIsChoice<T>) return "one of " + choices_text(T{});
       },
@@ -122,10 +127,13 @@ bool is_name(const YAML::Node& node) {
 
 // ---- assignment from YAML ----
 
-// Reads `node` into the entry's field of `config`, or throws naming the key after `lead`.
-void assign(const Entry& e, const YAML::Node& node, Config& config, const std::string& lead) {
+// Reads `node` into the entry's field of `config`, or throws naming the key after `lead`; the
+// message ends "got <typed>" when the value was typed on the command line, else "got <node>".
+void assign(const Entry& e, const YAML::Node& node, Config& config, const std::string& lead,
+            const std::string& typed = "") {
   const auto reject = [&](bool finite = false) {
-    fail(lead, e.key, "expected " + expected_text(e, finite) + ", got " + io::describe(node));
+    fail(lead, e.key,
+         "expected " + expected_text(e, finite) + ", got " + (typed.empty() ? io::describe(node) : typed));
   };
   std::visit(
       [&](const auto& accessor) {
@@ -264,8 +272,44 @@ void set_entry(const std::string& key, const std::string& yaml_text, const std::
   const Entry* e = find_entry(key);
   if (e == nullptr) fail(lead, key, "unknown key (`aif config` lists them all)");
   const YAML::Node node = io::parse_yaml(yaml_text, lead + key);
-  assign(*e, node, config, lead);
+  assign(*e, node, config, lead, trim(yaml_text));
 }
+
+// Who answers for a check between entries in validate_config: the last --set of a key, with
+// its value as typed ("--set sensing.touch_range: ..., got 9.0"), else the source ("config.yaml:
+// sensing.touch_range: ..., got 9"), with the value as printed.
+class Blame {
+ public:
+  Blame(const std::string& source, const std::vector<std::string>& overrides) : source_(source) {
+    for (const std::string& a : overrides) {
+      const auto eq = a.find('=');
+      if (eq != std::string::npos) typed_[trim(std::string_view(a).substr(0, eq))] = trim(std::string_view(a).substr(eq + 1));
+    }
+  }
+  bool set(std::string_view key) const { return typed_.count(std::string(key)) > 0; }
+  // The value of `key` as typed with --set, else as printed.
+  std::string value(std::string_view key, const std::string& printed) const {
+    const auto it = typed_.find(std::string(key));
+    return it == typed_.end() || it->second.empty() ? printed : it->second;
+  }
+  std::string lead(std::string_view key) const { return set(key) ? "--set " : source_ + ": "; }
+  [[noreturn]] void fail(std::string_view key, const std::string& what) const { aif::fail(lead(key), key, what); }
+  // a `a_rel` b must hold (say "less than"; b `b_rel` a is the same from b's side): the key a
+  // --set gave is blamed, a when both or neither.
+  void order(bool ok, std::string_view a, const std::string& a_value, const char* a_rel, std::string_view b,
+             const std::string& b_value, const char* b_rel) const {
+    if (ok) return;
+    if (!set(a) && set(b))
+      fail(b, std::string("expected ") + b_rel + " " + std::string(a) + " (" + value(a, a_value) + "), got " +
+                  value(b, b_value));
+    fail(a, std::string("expected ") + a_rel + " " + std::string(b) + " (" + value(b, b_value) + "), got " +
+                value(a, a_value));
+  }
+
+ private:
+  std::string source_;
+  std::map<std::string, std::string> typed_;
+};
 
 }  // namespace
 
@@ -298,43 +342,44 @@ void set_config_entry(const std::string& key, const std::string& yaml_value,
 }
 
 void validate_config(const Config& config, const std::string& source) {
+  validate_config(config, source, {});
+}
+
+void validate_config(const Config& config, const std::string& source, const std::vector<std::string>& overrides) {
   const std::string lead = source + ": ";
   // Every entry's own range again, for a Config built in code.
   for (const Entry& e : registry()) check_entry(e, config, lead);
 
+  const Blame blame(source, overrides);
   // Every listed voice exists, once (the planner refuses the list otherwise, too).
   if (const std::string why = builtin_voices().problem(config.planner.voices); !why.empty())
-    fail(lead, "planner.voices", why);
+    blame.fail("planner.voices", why);
 
   using io::format_short;
   // Checks between entries.
-  if (!(config.map.logodds_min < config.map.logodds_max)) {
-    fail(lead, "map.logodds_min",
-         "expected less than map.logodds_max (" + format_short(config.map.logodds_max) + "), got " +
-             format_short(config.map.logodds_min));
-  }
+  blame.order(config.map.logodds_min < config.map.logodds_max, "map.logodds_min", format_short(config.map.logodds_min),
+              "less than", "map.logodds_max", format_short(config.map.logodds_max), "more than");
   // The occupancy map sums log-odds exactly on a lattice of step 1/D (D <= 10000).
   try {
     (void)make_lattice(config.map);
   } catch (const InputError& e) {
-    throw InputError(lead + e.what());
+    // "map.logodds_hit: expected a multiple of 0.0001, got 0.00015": the --set that gave it.
+    const std::string what = e.what();
+    for (const char* key : {"map.logodds_free", "map.logodds_hit", "map.logodds_min", "map.logodds_max"})
+      if (what.rfind(std::string(key) + ":", 0) == 0 && blame.set(key))
+        blame.fail(key, "expected a multiple of 0.0001, got " + blame.value(key, ""));
+    throw InputError(lead + what);
   }
-  if (!(config.sensing.touch_range < config.sensing.range)) {
-    fail(lead, "sensing.touch_range",
-         "expected less than sensing.range (" + format_short(config.sensing.range) + "), got " +
-             format_short(config.sensing.touch_range));
-  }
+  blame.order(config.sensing.touch_range < config.sensing.range, "sensing.touch_range",
+              format_short(config.sensing.touch_range), "less than", "sensing.range",
+              format_short(config.sensing.range), "more than");
   // The open fingers must fit around the cube, or no grasp can ever close on it.
-  if (!(config.grasp.finger_open_gap > config.object.size)) {
-    fail(lead, "grasp.finger_open_gap",
-         "expected more than object.size (" + format_short(config.object.size) + "), got " +
-             format_short(config.grasp.finger_open_gap));
-  }
-  if (!(config.grasp.reach_max_steps >= config.grasp.reach_steps)) {
-    fail(lead, "grasp.reach_max_steps",
-         "expected at least grasp.reach_steps (" + std::to_string(config.grasp.reach_steps) +
-             "), got " + std::to_string(config.grasp.reach_max_steps));
-  }
+  blame.order(config.grasp.finger_open_gap > config.object.size, "grasp.finger_open_gap",
+              format_short(config.grasp.finger_open_gap), "more than", "object.size",
+              format_short(config.object.size), "less than");
+  blame.order(config.grasp.reach_max_steps >= config.grasp.reach_steps, "grasp.reach_max_steps",
+              std::to_string(config.grasp.reach_max_steps), "at least", "grasp.reach_steps",
+              std::to_string(config.grasp.reach_steps), "at most");
   // The learned model starts inside its own bounds, which are a non-empty interval.
   const char* names[] = {"a_v", "b_v", "a_w", "b_w", "d_turn"};
   const auto values = [](const MotionParams& p) {
@@ -344,17 +389,19 @@ void validate_config(const Config& config, const std::string& source) {
   const auto init = values(config.model.initial);
   const auto hi = values(config.model.max);
   for (std::size_t i = 0; i < 5; ++i) {
-    const std::string n = names[i];
-    if (!(lo[i] <= hi[i])) {
-      fail(lead, "model.min." + n,
-           "expected at most model.max." + n + " (" + format_short(hi[i]) + "), got " +
-               format_short(lo[i]));
+    const std::string n = names[i], min = "model.min." + n, max = "model.max." + n, initial = "model.initial." + n;
+    blame.order(lo[i] <= hi[i], min, format_short(lo[i]), "at most", max, format_short(hi[i]), "at least");
+    // A bound given with --set that shuts out the initial value (which was not) is to blame.
+    if (!blame.set(initial)) {
+      blame.order(!blame.set(min) || lo[i] <= init[i], min, format_short(lo[i]), "at most", initial,
+                  format_short(init[i]), "at least");
+      blame.order(!blame.set(max) || init[i] <= hi[i], max, format_short(hi[i]), "at least", initial,
+                  format_short(init[i]), "at most");
     }
     if (!(lo[i] <= init[i] && init[i] <= hi[i])) {
-      fail(lead, "model.initial." + n,
-           "expected a value in [model.min." + n + ", model.max." + n + "] = [" +
-               format_short(lo[i]) + ", " + format_short(hi[i]) + "], got " +
-               format_short(init[i]));
+      blame.fail(initial, "expected a value in [" + min + ", " + max + "] = [" + blame.value(min, format_short(lo[i])) +
+                              ", " + blame.value(max, format_short(hi[i])) + "], got " +
+                              blame.value(initial, format_short(init[i])));
     }
   }
 }
