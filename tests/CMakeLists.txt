@@ -12,6 +12,8 @@ target_link_libraries(aif_tests PRIVATE aiflib GTest::gtest GTest::gtest_main Pk
 # render_*_test.cpp: the renderer, EGL and PNG reading (libpng).
 if(AIF_BUILD_RENDER)
   target_link_libraries(aif_tests PRIVATE aifrender)
+  # The CLI has `aif view` and `aif render`: their rows of the bad-input table run.
+  target_compile_definitions(aif_tests PRIVATE AIF_WITH_RENDER=1)
 endif()
 target_include_directories(aif_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(aif_tests SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})

@@ -54,6 +54,8 @@ TEST_F(Cli, BadInputTable) {
       "obstacles:\n  - {center: [3.0, 3.0], size: [9.0, 0.4], height: 0.6, yaw_deg: -45}\n");
   const fs::path touch_file = write("touch.yaml", "sensing:\n  touch_range: 9.0\n");
   const std::string out = (dir_ / "run").string();
+  const std::string max_seed = "18446744073709551615", over_seed = "18446744073709551616";
+  const std::string some_dir = dir_.string();  // a folder that exists (not an output)
 
   struct Case {
     std::string args;
@@ -86,9 +88,35 @@ TEST_F(Cli, BadInputTable) {
       {"run --no-such-flag", "no-such-flag"},
       {"config --set task.max_steps=1.5", "task.max_steps"},
       {"scene check " + (dir_ / "nope.yaml").string(), "nope.yaml"},
-      {"bench --episodes 0", "episodes"},
-      // --set and --config: integer bounds as integers, the value as typed, the --set to blame
-      // (in a check between two keys, the one a --set gave), else the file.
+      {"bench --episodes 0", "--episodes: expected an integer >= 1, got 0"},
+      // Seeds: a negative, one above 2^64 - 1, a sign or an exponent, on every command with one.
+      {"run --seed -1", "--seed: expected a whole number in [0, " + max_seed + "], got -1"},
+      {"run --seed " + over_seed, "--seed: expected a whole number in [0, " + max_seed + "], got " + over_seed},
+      {"run --seed +3", "--seed: expected a whole number"},
+      {"eval --seed -1 --out " + out, "--seed: expected a whole number"},
+      {"eval --seed " + over_seed + " --out " + out, "--seed: expected a whole number"},
+      {"bench --seed -1", "--seed: expected a whole number"},
+      {"bench --seed 1e3", "--seed: expected a whole number"},
+      {"soak --seed " + over_seed, "--seed: expected a whole number"},
+      {"scene random --seed -1 --out " + out + "/room.yaml", "--seed: expected a whole number"},
+      {"scene random --seed " + over_seed, "--seed: expected a whole number"},
+      // --max-steps: the config's range (task.max_steps) in every command, run like eval.
+      {"run --max-steps 0", "--max-steps: task.max_steps: expected an integer in [1, 10000000], got 0"},
+      {"run --max-steps 1e7", "--max-steps: task.max_steps: expected an integer in [1, 10000000], got 1e7"},
+      {"run --max-steps ''", "--max-steps: expected an integer, got nothing"},
+      {"eval --max-steps 0 --out " + out, "--max-steps: task.max_steps: expected an integer in [1, 10000000], got 0"},
+      // Floating options: NaN, infinities and values out of range.
+      {"report --clutter-bin nan " + some_dir, "--clutter-bin: expected a finite number in [0.005, 1], got nan"},
+      {"report --clutter-bin 0 " + some_dir, "--clutter-bin: expected a number in [0.005, 1], got 0"},
+      {"soak --max-growth nan", "--max-growth: expected a finite number > 0, got nan"},
+      {"soak --max-growth inf", "--max-growth: expected a finite number > 0, got inf"},
+      {"soak --max-growth -5", "--max-growth: expected a number > 0, got -5"},
+      {"soak --max-growth 5%", "--max-growth: expected a number > 0, got 5%"},
+      // Readable ranges: integers as integers, the value as typed, the option or --set to blame.
+      {"eval --jobs 0 --out " + out, "--jobs: expected an integer in [1, 256], got 0"},
+      {"eval --jobs 99999999999 --out " + out, "--jobs: expected an integer in [1, 256], got 99999999999"},
+      {"soak --steps 0", "--steps: expected an integer >= 1, got 0"},
+      {"soak --steps 99999999999999999999", "--steps: expected an integer in [1, 9223372036854775807]"},
       {"run --set task.max_steps=1e7", "--set task.max_steps: expected an integer in [1, 10000000], got 1e7"},
       {"run --set plant.a_v=[1,2,3]", "--set plant.a_v: expected a number in [0, 1.5], got [1,2,3]"},
       {"run --set sensing.touch_range=9.00", "--set sensing.touch_range: expected less than sensing.range (4), got 9.00"},
@@ -97,6 +125,19 @@ TEST_F(Cli, BadInputTable) {
       {"run --set model.min.a_v=0.990", "--set model.min.a_v: expected at most model.initial.a_v (0.82), got 0.990"},
       {"run --set model.initial.a_v=1.40", "--set model.initial.a_v: expected a value in [model.min.a_v, model.max.a_v]"},
       {"run --config " + touch_file.string(), "touch.yaml: sensing.touch_range: expected less than sensing.range (4), got 9"},
+      // Nothing to run.
+      {"eval --episodes 0 --out " + out, "--episodes: expected an integer >= 1, got 0"},
+#ifdef AIF_WITH_RENDER
+      // The same in render and view (checked before the window or the EGL context).
+      {"render --seed -1 --out " + out + "/v.mp4", "--seed: expected a whole number"},
+      {"render --hold nan --out " + out + "/v.mp4", "--hold: expected a finite number in [0, 60], got nan"},
+      {"render --hold 61 --out " + out + "/v.mp4", "--hold: expected a number in [0, 60], got 61"},
+      {"render --max-steps 0 --out " + out + "/v.mp4", "--max-steps: task.max_steps: expected an integer in [1, 10000000]"},
+      {"render --samples 9 --out " + out + "/v.mp4", "--samples: expected an integer in [0, 8], got 9"},
+      {"view --seed " + over_seed, "--seed: expected a whole number"},
+      {"view --screenshot " + out + "/v.png --frames 0", "--frames: expected an integer >= 1, got 0"},
+      {"view --width 100", "--width: expected an integer in [320, 7680], got 100"},
+#endif
   };
   for (const Case& c : cases) {
     const std::string args = c.args.rfind("run", 0) == 0 ? c.args + " --out " + out : c.args;

@@ -88,7 +88,7 @@ TEST_F(EvalCli, BadInputTable) {
        "--min-separation 0.5", "no valid room"},
       {"eval --set voices.goal.weight=-1", "voices.goal.weight"},
       {"eval --jobs 0", "jobs"},
-      {"eval --jobs 100000", "--jobs 100000: expected 1 to 256"},
+      {"eval --jobs 100000", "--jobs: expected an integer in [1, 256], got 100000"},
       {"eval --scenes random --clutter 0.4 --obstacles 8 --min-gap 0.7 --episodes 20 --seed 1",
        "--scenes random: episode "},
       {"eval --out " + (dir_ / "afile" / "out").string(), "cannot create the output folder"},

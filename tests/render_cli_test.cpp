@@ -115,14 +115,14 @@ TEST_F(RenderCli, BadInputExitsTwoWithOneLineAndNoOutput) {
     std::string args, env, expect;
   };
   const Case cases[] = {
-      {"--frames 0 --out " + mp4, "", "--frames 0"},
-      {"--frames -3 --frames-dir " + frames, "", "--frames -3"},
+      {"--frames 0 --out " + mp4, "", "--frames: expected an integer >= 1, got 0"},
+      {"--frames -3 --frames-dir " + frames, "", "--frames: expected an integer >= 1, got -3"},
       {"--out /proc/x/y.mp4", "", "--out /proc/x/y.mp4"},
       {"--frames-dir /proc/x/frames", "", "--frames-dir /proc/x/frames"},
       {"--frames-dir " + (dir_ / "file").string(), "", "not a folder"},
       {"--out " + mp4 + " --camera side", "", "--camera side"},
       {"--out " + mp4 + " --width 321", "", "even"},
-      {"--out " + mp4 + " --width 10", "", "--width 10"},
+      {"--out " + mp4 + " --width 10", "", "--width: expected an integer in [64, 7680], got 10"},
       {"--out " + mp4 + " --overlays rays,lasers", "", "--overlays rays,lasers"},
       {"--out " + mp4 + " --overlays ''", "", "--overlays"},
       {"--out " + mp4 + " --map heat", "", "--map heat"},

@@ -2,6 +2,7 @@
 // against the floor set by the 17 Bullet ray tests alone, replayed at the same poses.
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -82,7 +83,7 @@ Action register_bench(CLI::App& app) {
   add_config_options(*cmd, o->common);
   add_scene_options(*cmd, o->common);
   cmd->add_option("--episodes", o->episodes, "episodes to run (seeds seed .. seed+N-1)")->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, std::numeric_limits<int>::max()));
   cmd->add_flag("--json", o->json, "print one JSON object");
   return [o] { return bench(*o); };
 }

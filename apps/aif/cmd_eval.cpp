@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -42,7 +43,7 @@ struct EvalCliOptions {
   std::string ablate;
   bool no_adapt = false;
   bool no_calibrate = false;
-  int max_steps = -1;
+  std::string max_steps;  // --max-steps as typed ("" without)
   std::string label;
   bool quiet = false;
 };
@@ -139,7 +140,7 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
     config.calibration.enabled = false;
     label += " -calibrate";
   }
-  if (o.max_steps >= 0) config.task.max_steps = o.max_steps;
+  apply_max_steps(o.max_steps, config);
   for (const std::string& a : o.common.overrides) {
     apply_config_override(a, config);
     label += " " + a;
@@ -191,15 +192,16 @@ Action register_eval(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "eval", "run many episodes in parallel and write episodes.jsonl and summary.json (means, 95% CIs, SPL)");
   cmd->add_option("--episodes", o->episodes, "episodes in the run (default 100; with a folder: one per file)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_in(1, std::numeric_limits<int>::max()));
   cmd->add_option("--scenes", o->scenes, "default | random | a folder of scene files")->capture_default_str();
   cmd->add_option("--suite", o->suite,
                   "a frozen suite instead of --scenes: its name (v1: suites/v1) or its folder; it fixes the "
                   "episodes and seeds");
   cmd->add_option("--families", o->families, "with --suite: only these of its families, e.g. divider,house");
-  cmd->add_option("--seed", o->seed, "run seed: episode i's seed and room come from it and i alone")
+  add_seed_option(*cmd, o->seed, "run seed: episode i's seed and room come from it and i alone")
       ->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "worker threads, 1 to 256 (default: the number of cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", o->jobs, "worker threads, 1 to " + std::to_string(eval::kMaxJobs) + " (default: the number of cores)")
+      ->check(integer_in(1, eval::kMaxJobs));
   cmd->add_option("--controller", o->controller, "aif (the paper's agent) | reactive | random (default: the config's)");
   cmd->add_option("--out", o->out, "run folder")->capture_default_str();
   cmd->add_option("--shard", o->shard, "run only shard K of N: episodes i with i mod N = K - 1")
@@ -208,7 +210,7 @@ Action register_eval(CLI::App& app) {
   cmd->add_option("--ablate", o->ablate, "voices to switch off, e.g. epistemic,memory");
   cmd->add_flag("--no-adapt", o->no_adapt, "no online model adaptation (sec 7.1)");
   cmd->add_flag("--no-calibrate", o->no_calibrate, "no calibration phase (sec 7.2)");
-  cmd->add_option("--max-steps", o->max_steps, "step cap (overrides task.max_steps)")->check(CLI::NonNegativeNumber);
+  add_max_steps_option(*cmd, o->max_steps);
   cmd->add_option("--label", o->label, "name of the run in tables and plots (default from the choices)");
   cmd->add_flag("--quiet", o->quiet, "no progress bar and no summary table");
   add_config_options(*cmd, o->common);

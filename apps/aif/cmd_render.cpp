@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -38,7 +39,7 @@ struct RenderOptions {
   std::string camera = "follow";
   std::string map = "none";
   std::string overlays = render::kDefaultOverlays;
-  int max_steps = -1;
+  std::string max_steps;  // --max-steps as typed ("" without)
   int max_frames = -1;  // with frames_given: at least 1
   bool frames_given = false;
   double hold_s = 1.0;
@@ -68,12 +69,8 @@ int render_episode(const RenderOptions& o) {
   if (o.out.empty() && o.frames_dir.empty())
     throw InputError("render: give --out FILE.mp4 and/or --frames-dir DIR");
   const std::string size = "--width " + std::to_string(o.width) + " --height " + std::to_string(o.height);
-  if (o.width < 64 || o.height < 64 || o.width > 7680 || o.height > 4320)
-    throw InputError(size + ": expected 64..7680 x 64..4320 pixels");
   if (!o.out.empty() && (o.width % 2 || o.height % 2))
     throw InputError(size + ": the video (--out) needs even sizes");
-  if (o.frames_given && o.max_frames < 1)
-    throw InputError("--frames " + std::to_string(o.max_frames) + ": expected at least 1 frame");
   const auto camera_mode = render::parse_camera_mode(o.camera);
   if (!camera_mode) throw InputError("--camera " + o.camera + ": expected follow, orbit or top");
   const auto parsed_overlays = render::parse_overlays(o.overlays);
@@ -85,8 +82,7 @@ int render_episode(const RenderOptions& o) {
   if (!map) throw InputError("--map " + o.map + ": expected none, occupancy, uncertainty or visits");
   overlays.map = *map;
 
-  Config config = resolve_config(o.common);
-  if (o.max_steps >= 0) config.task.max_steps = o.max_steps;
+  Config config = resolve_config(o.common, [&](Config& c) { apply_max_steps(o.max_steps, c); });
   if (o.no_calibrate) config.calibration.enabled = false;
   const Scene scene = resolve_scene(o.common, config);
   if (!o.out.empty()) {
@@ -199,22 +195,22 @@ Action register_render(CLI::App& app) {
   add_scene_options(*cmd, o->common);
   cmd->add_option("--out", o->out, "video file (.mp4), one frame per control step at 30 fps");
   cmd->add_option("--frames-dir", o->frames_dir, "write PNG frames frame_00000.png ... here");
-  cmd->add_option("--width", o->width, "frame width (px)")->capture_default_str();
-  cmd->add_option("--height", o->height, "frame height (px)")->capture_default_str();
+  cmd->add_option("--width", o->width, "frame width (px)")->capture_default_str()->check(integer_in(64, 7680));
+  cmd->add_option("--height", o->height, "frame height (px)")->capture_default_str()->check(integer_in(64, 4320));
   cmd->add_option("--camera", o->camera, "follow | orbit | top")->capture_default_str();
   cmd->add_option("--map", o->map, "belief map on the floor: none | occupancy | uncertainty | visits")
       ->capture_default_str();
   cmd->add_option("--overlays", o->overlays,
                   "comma-separated: rays (with hit points), rollouts (the candidates), trail; or none")
       ->capture_default_str();
-  cmd->add_option("--max-steps", o->max_steps, "step cap (overrides task.max_steps)")
-      ->check(CLI::NonNegativeNumber);
-  CLI::Option* frames = cmd->add_option("--frames", o->max_frames, "stop after this many frames (at least 1)");
+  add_max_steps_option(*cmd, o->max_steps);
+  CLI::Option* frames = cmd->add_option("--frames", o->max_frames, "stop after this many frames (at least 1)")
+                            ->check(integer_in(1, std::numeric_limits<int>::max()));
   cmd->add_option("--hold", o->hold_s, "seconds the final state is held at the end")
-      ->check(CLI::Range(0.0, 60.0))
+      ->check(number_in(0.0, 60.0))
       ->capture_default_str();
   cmd->add_option("--samples", o->samples, "multisample anti-aliasing samples (0 = off)")
-      ->check(CLI::Range(0, 8))
+      ->check(integer_in(0, 8))
       ->capture_default_str();
   cmd->add_flag("--no-panel", o->no_panel, "the 3D view only, without the side panel");
   cmd->add_flag("--no-calibrate", o->no_calibrate, "skip the calibration phase (sec 7.2)");

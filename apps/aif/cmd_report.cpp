@@ -7,6 +7,7 @@
 
 #include "aif/eval/report.hpp"
 #include "commands.hpp"
+#include "common.hpp"
 
 namespace aif::cli {
 
@@ -53,7 +54,7 @@ Action register_report(CLI::App& app) {
   cmd->add_flag("--by-family", o->by_family,
                 "also the tables by room family (runs x families; printed anyway when a run has several)");
   cmd->add_option("--clutter-bin", o->clutter_bin, "bin width of the clutter axis")
-      ->check(CLI::Range(0.005, 1.0))
+      ->check(number_in(0.005, 1.0))
       ->capture_default_str();
   return [o] { return run(*o); };
 }

@@ -21,7 +21,7 @@ namespace {
 
 struct RunOptions {
   CommonOptions common;
-  int max_steps = -1;
+  std::string max_steps;  // --max-steps as typed ("" without)
   std::string out = "out";
   bool no_calibrate = false;
   bool quiet = false;
@@ -29,8 +29,7 @@ struct RunOptions {
 };
 
 int run(const RunOptions& o) {
-  Config config = resolve_config(o.common);
-  if (o.max_steps >= 0) config.task.max_steps = o.max_steps;
+  Config config = resolve_config(o.common, [&](Config& c) { apply_max_steps(o.max_steps, c); });
   if (o.no_calibrate) config.calibration.enabled = false;
   const Scene scene = resolve_scene(o.common, config);
   ensure_output_dir(o.out);
@@ -77,8 +76,7 @@ Action register_run(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "run one episode headless and write its logs");
   add_config_options(*cmd, o->common);
   add_scene_options(*cmd, o->common);
-  cmd->add_option("--max-steps", o->max_steps, "step cap (overrides task.max_steps)")
-      ->check(CLI::NonNegativeNumber);
+  add_max_steps_option(*cmd, o->max_steps);
   cmd->add_option("--out", o->out, "output folder (created if missing)")->capture_default_str();
   cmd->add_flag("--no-calibrate", o->no_calibrate, "skip the calibration phase (sec 7.2)");
   cmd->add_flag("--quiet", o->quiet, "no progress and no summary on the terminal");

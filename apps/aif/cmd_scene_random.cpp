@@ -69,7 +69,7 @@ Action register_scene_random(CLI::App& scene) {
   CLI::App* cmd = scene.add_subcommand(
       "random", "print a procedural room (furniture of random size, place and yaw; home and object apart, "
                 "joined by a collision-free path)");
-  cmd->add_option("--seed", o->seed, "room seed: the same seed always gives the same room");
+  add_seed_option(*cmd, o->seed, "room seed: the same seed always gives the same room");
   cmd->add_option("--out", o->out, "write the scene to this file instead of stdout");
   add_random_scene_options(*cmd, o->room);
   add_config_options(*cmd, o->common);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -93,10 +94,13 @@ Action register_soak(CLI::App& app) {
       "soak", "run episodes back to back for N steps and report resident-memory growth");
   add_config_options(*cmd, o->common);
   add_scene_options(*cmd, o->common);
-  cmd->add_option("--steps", o->steps, "agent steps in total")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--steps", o->steps, "agent steps in total")
+      ->capture_default_str()
+      ->check(integer_in(1, std::numeric_limits<long long>::max()));
   cmd->add_option("--max-growth", o->max_growth_percent,
                   "exit 1 if memory grows by this many percent or more")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(number_in(0.0, std::numeric_limits<double>::infinity(), true));
   cmd->add_flag("--json", o->json, "print one JSON object");
   return [o] { return soak(*o); };
 }

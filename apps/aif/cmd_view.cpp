@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -119,10 +120,8 @@ struct GlfwSession {
 };
 
 int view(const ViewOptions& o) {
-  if (o.width < 320 || o.height < 240) throw InputError("--width/--height: expected at least 320 x 240");
   const auto camera_mode = render::parse_camera_mode(o.camera);
   if (!camera_mode) throw InputError("--camera " + o.camera + ": expected follow, orbit or top");
-  if (!o.screenshot.empty() && o.frames < 1) throw InputError("--frames: expected at least 1");
   const auto map = render::parse_floor_map(o.map);
   if (!map) throw InputError("--map " + o.map + ": expected none, occupancy, uncertainty or visits");
   Config config = resolve_config(o.common);
@@ -300,9 +299,11 @@ Action register_view(CLI::App& app) {
   add_scene_options(*cmd, o->common);
   cmd->add_option("--screenshot", o->screenshot,
                   "render --frames frames (one control step each), save the last as PNG and exit");
-  cmd->add_option("--frames", o->frames, "frames before the screenshot")->capture_default_str();
-  cmd->add_option("--width", o->width, "window width")->capture_default_str();
-  cmd->add_option("--height", o->height, "window height")->capture_default_str();
+  cmd->add_option("--frames", o->frames, "frames before the screenshot")
+      ->capture_default_str()
+      ->check(integer_in(1, std::numeric_limits<int>::max()));
+  cmd->add_option("--width", o->width, "window width")->capture_default_str()->check(integer_in(320, 7680));
+  cmd->add_option("--height", o->height, "window height")->capture_default_str()->check(integer_in(240, 4320));
   cmd->add_option("--camera", o->camera, "follow | orbit | top")->capture_default_str();
   cmd->add_option("--map", o->map, "belief map on the floor: none | occupancy | uncertainty | visits")
       ->capture_default_str();

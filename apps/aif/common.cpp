@@ -1,8 +1,14 @@
 #include "common.hpp"
 
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
 
 #include "aif/config_io.hpp"
+#include "aif/outputs.hpp"
 #include "aif/presets.hpp"
 #include "aif/run_log.hpp"
 #include "aif/scene_io.hpp"
@@ -21,7 +27,92 @@ void add_config_options(CLI::App& cmd, CommonOptions& o) {
 
 void add_scene_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--scene", o.scene_path, "scene YAML file (default: the built-in room)");
-  cmd.add_option("--seed", o.seed, "episode seed (jitter of home/object, start heading)");
+  add_seed_option(cmd, o.seed, "episode seed (jitter of home/object, start heading)");
+}
+
+namespace {
+
+// A bound as people write it: integers in digits ("10000000", not "1e+07").
+std::string bound_text(double x) {
+  if (std::isfinite(x) && x == std::floor(x) && std::abs(x) < 1e15) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", x);
+    return buf;
+  }
+  return format_double(x);
+}
+
+// "in [lo, hi]", "in (lo, hi]", or ">= lo" when hi is no bound.
+std::string range_text(const std::string& lo, const std::string& hi, bool lo_open, bool unbounded) {
+  if (unbounded) return (lo_open ? "> " : ">= ") + lo;
+  return (lo_open ? "in (" : "in [") + lo + ", " + hi + "]";
+}
+
+}  // namespace
+
+CLI::Validator integer_in(long long lo, long long hi) {
+  const bool unbounded = hi == std::numeric_limits<long long>::max() || hi == std::numeric_limits<int>::max();
+  const std::string range = range_text(std::to_string(lo), std::to_string(hi), false, unbounded);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        std::string_view s = text;
+        if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+        long long x = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+        const bool integer = !s.empty() && end == s.data() + s.size() && ec != std::errc::invalid_argument;
+        if (!integer || (ec == std::errc() && x < lo)) return "expected an integer " + range + ", got " + text;
+        // Above the type's maximum: the bound is said after all.
+        if (ec == std::errc::result_out_of_range || x > hi)
+          return "expected an integer " + range_text(std::to_string(lo), std::to_string(hi), false, false) +
+                 ", got " + text;
+        return "";
+      },
+      range, "INTEGER");
+}
+
+CLI::Validator seed_value() {
+  const std::string range = "in [0, " + std::to_string(std::numeric_limits<uint64_t>::max()) + "]";
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        uint64_t x = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+        // from_chars takes no sign for an unsigned type: "-1" and "+1" end at the first character.
+        if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+          return "expected a whole number " + range + ", got " + text;
+        return "";
+      },
+      "", "SEED");
+}
+
+CLI::Validator number_in(double lo, double hi, bool lo_open) {
+  const std::string range = range_text(bound_text(lo), bound_text(hi), lo_open, std::isinf(hi));
+  return CLI::Validator(
+      [lo, hi, lo_open, range](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(text.c_str(), &end);
+        if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())) ||
+            end != text.c_str() + text.size())
+          return "expected a number " + range + ", got " + text;
+        if (!std::isfinite(x)) return "expected a finite number " + range + ", got " + text;
+        if ((lo_open ? !(x > lo) : !(x >= lo)) || !(x <= hi))
+          return "expected a number " + range + ", got " + text;
+        return "";
+      },
+      range, "NUMBER");
+}
+
+void add_max_steps_option(CLI::App& cmd, std::string& max_steps) {
+  cmd.add_option("--max-steps", max_steps, "step cap (sets task.max_steps, before --set)")
+      ->type_name("INT")
+      ->check(CLI::Validator([](std::string& t) { return t.empty() ? "expected an integer, got nothing" : ""; }, ""));
+}
+
+void apply_max_steps(const std::string& max_steps, Config& config) {
+  if (!max_steps.empty()) set_config_entry("task.max_steps", max_steps, "--max-steps", config);
+}
+
+CLI::Option* add_seed_option(CLI::App& cmd, uint64_t& seed, const std::string& help) {
+  return cmd.add_option("--seed", seed, help)->check(seed_value());
 }
 
 void ensure_parent_folder(const std::string& file, const std::string& what) {

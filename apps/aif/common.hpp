@@ -24,6 +24,23 @@ struct CommonOptions {
 void add_config_options(CLI::App& cmd, CommonOptions& o);  // --config, --set
 void add_scene_options(CLI::App& cmd, CommonOptions& o);   // --scene, --seed
 
+// The checks of every number on the command line, run by CLI11 on the text as typed (before
+// it is converted), so that a bad value reads "--jobs: expected an integer >= 1, got 0" (main
+// puts "aif: " before it) and nothing out of range, negative or not a number gets through.
+// An integer: decimal digits with an optional sign, in [lo, hi] (hi at the type's maximum:
+// the message says ">= lo").
+CLI::Validator integer_in(long long lo, long long hi);
+// A seed: decimal digits, no sign, 0 to 2^64 - 1.
+CLI::Validator seed_value();
+// A finite number in [lo, hi], or (lo, hi] with lo_open.
+CLI::Validator number_in(double lo, double hi, bool lo_open = false);
+// --max-steps N, a shortcut for --set task.max_steps=N applied before the --set options
+// (apply_max_steps; "" when not given): the config's range checks it.
+void add_max_steps_option(CLI::App& cmd, std::string& max_steps);
+void apply_max_steps(const std::string& max_steps, Config& config);
+// --seed on `cmd`, into `seed`, checked by seed_value().
+CLI::Option* add_seed_option(CLI::App& cmd, uint64_t& seed, const std::string& help);
+
 // The folder an output file `file` goes into (given as `what`, e.g. "--out") exists, made if
 // missing, and is writable; else InputError. aif::ensure_output_dir does the checking.
 void ensure_parent_folder(const std::string& file, const std::string& what);

@@ -38,6 +38,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::ValidationError& e) {
+    // A value our checks refused (common.hpp): the message names the option, "--jobs: ...".
+    std::fprintf(stderr, "aif: %s\n", e.what());
+    return 2;
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "aif: command line: %s\n", e.what());
     return 2;

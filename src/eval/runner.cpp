@@ -40,7 +40,6 @@ namespace {
 
 constexpr uint64_t kEpisodeStream = 0xE9150DE5EED00001ull;   // episode i's seed from the run seed
 constexpr uint64_t kRoomSeedStream = 0x5CE4E5EED0000002ull;  // episode i's room seed from it
-constexpr int kMaxJobs = 256;
 
 nlohmann::ordered_json random_params_json(const RandomSceneConfig& p) {
   nlohmann::ordered_json j;

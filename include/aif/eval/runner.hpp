@@ -49,6 +49,9 @@ SceneSet load_suite_set(const std::string& suite, const std::vector<std::string>
 // random_scene.family for random rooms, "default" for the default room, "files" for a folder.
 std::string episode_family(const SceneSet& set, const Config& config, int index);
 
+// Worker threads at most (--jobs).
+inline constexpr int kMaxJobs = 256;
+
 // Episode i belongs to shard (i mod count) + 1.
 struct Shard {
   int index = 1;
