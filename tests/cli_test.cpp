@@ -137,6 +137,12 @@ TEST_F(Cli, BadInputTable) {
       {"view --seed " + over_seed, "--seed: expected a whole number"},
       {"view --screenshot " + out + "/v.png --frames 0", "--frames: expected an integer >= 1, got 0"},
       {"view --width 100", "--width: expected an integer in [320, 7680], got 100"},
+      // Output names are checked before any work: the format the file is written in, not a folder.
+      {"render --out " + out + "/v.avi", "--out " + out + "/v.avi: expected a file name ending in .mp4"},
+      {"render --out " + out + "/v", "expected a file name ending in .mp4"},
+      {"render --out " + some_dir, "--out " + some_dir + ": is a folder, not a file"},
+      {"view --screenshot " + out + "/v.jpg", "--screenshot " + out + "/v.jpg: expected a file name ending in .png"},
+      {"view --screenshot " + some_dir, "--screenshot " + some_dir + ": is a folder, not a file"},
 #endif
   };
   for (const Case& c : cases) {

@@ -68,6 +68,7 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 int render_episode(const RenderOptions& o) {
   if (o.out.empty() && o.frames_dir.empty())
     throw InputError("render: give --out FILE.mp4 and/or --frames-dir DIR");
+  if (!o.out.empty()) check_output_name(o.out, "--out", ".mp4", "MP4 video");
   const std::string size = "--width " + std::to_string(o.width) + " --height " + std::to_string(o.height);
   if (!o.out.empty() && (o.width % 2 || o.height % 2))
     throw InputError(size + ": the video (--out) needs even sizes");
@@ -88,7 +89,6 @@ int render_episode(const RenderOptions& o) {
   if (!o.out.empty()) {
     if (render::find_ffmpeg().empty())
       throw InputError("--out " + o.out + ": ffmpeg is missing, it encodes the video (Debian package ffmpeg)");
-    if (std::filesystem::is_directory(o.out)) throw InputError("--out " + o.out + ": is a folder, not a file");
     ensure_parent_folder(o.out, "--out");
   }
   if (!o.frames_dir.empty()) check_frames_dir(o.frames_dir);

@@ -120,6 +120,8 @@ struct GlfwSession {
 };
 
 int view(const ViewOptions& o) {
+  // Everything the command line can get wrong is checked before the window opens.
+  if (!o.screenshot.empty()) check_output_name(o.screenshot, "--screenshot", ".png", "PNG");
   const auto camera_mode = render::parse_camera_mode(o.camera);
   if (!camera_mode) throw InputError("--camera " + o.camera + ": expected follow, orbit or top");
   const auto map = render::parse_floor_map(o.map);

@@ -1,5 +1,6 @@
 #include "common.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <limits>
 
 #include "aif/config_io.hpp"
+#include "aif/error.hpp"
 #include "aif/outputs.hpp"
 #include "aif/presets.hpp"
 #include "aif/run_log.hpp"
@@ -118,6 +120,17 @@ CLI::Option* add_seed_option(CLI::App& cmd, uint64_t& seed, const std::string& h
 void ensure_parent_folder(const std::string& file, const std::string& what) {
   const std::filesystem::path parent = std::filesystem::path(file).parent_path();
   ensure_output_dir(parent.empty() ? "." : parent.string(), what + " " + file + ": folder");
+}
+
+void check_output_name(const std::string& file, const std::string& option, const std::string& extension,
+                       const std::string& format) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw InputError(option + " " + file + ": is a folder, not a file");
+  std::string ext = std::filesystem::path(file).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != extension || std::filesystem::path(file).stem().empty())
+    throw InputError(option + " " + file + ": expected a file name ending in " + extension + " (it is written as " +
+                     format + ")");
 }
 
 Config resolve_config(const CommonOptions& o, const std::function<void(Config&)>& shortcuts) {

@@ -45,6 +45,12 @@ CLI::Option* add_seed_option(CLI::App& cmd, uint64_t& seed, const std::string& h
 // missing, and is writable; else InputError. aif::ensure_output_dir does the checking.
 void ensure_parent_folder(const std::string& file, const std::string& what);
 
+// An output file named by `option` (e.g. "--out"), checked before any work: not a folder, and
+// its name ends in `extension` (".mp4", any case), the format it is written in (`format`, e.g.
+// "MP4 video"). Throws InputError "--out x.avi: ...".
+void check_output_name(const std::string& file, const std::string& option, const std::string& extension,
+                       const std::string& format);
+
 // Defaults <- --config file <- `shortcuts` (options that set config keys, such as --obstacles)
 // <- each --set, then cross-checks. Throws InputError.
 Config resolve_config(const CommonOptions& o, const std::function<void(Config&)>& shortcuts = {});
