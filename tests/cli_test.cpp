@@ -150,8 +150,10 @@ TEST_F(Cli, BadInputTable) {
     const CliResult r = run(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << args << "\n" << r.err;
-    // Exactly one line.
+    // Exactly one line, "aif: <where>: <what>" (docs/outputs.md), short enough to read.
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("aif: ", 0), 0u) << args << "\n" << r.err;
+    EXPECT_LT(r.err.size(), 240u) << args << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << args;
     EXPECT_FALSE(fs::exists(out)) << args << ": wrote output despite bad input";
   }

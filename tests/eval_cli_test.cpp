@@ -158,7 +158,7 @@ TEST_F(EvalCli, RuntimeFailuresEndWithOneLineAndStatusOne) {
   };
   const auto some = limited("1000000", "4500000", dir_ / "some");
   EXPECT_EQ(some.first, 0) << some.second;
-  EXPECT_EQ(some.second.rfind("aif eval: warning: started ", 0), 0u) << some.second;
+  EXPECT_EQ(some.second.rfind("aif: warning: --jobs 256: started ", 0), 0u) << some.second;
   EXPECT_EQ(std::count(some.second.begin(), some.second.end(), '\n'), 1) << some.second;
   EXPECT_EQ(outcome_lines(dir_ / "some" / "episodes.jsonl").size(), 256u);
   const auto none = limited("4000000", "3000000", dir_ / "none");

@@ -179,7 +179,7 @@ int render_episode(const RenderOptions& o) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "aif render: %s\n", e.what());
+    std::fprintf(stderr, "aif: %s\n", e.what());
     return 1;
   }
   return 0;

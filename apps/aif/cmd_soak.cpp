@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aif/episode.hpp"
+#include "aif/outputs.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 
@@ -79,8 +80,8 @@ int soak(const SoakOptions& o) {
                 after_first, end, peak, growth);
   }
   if (growth >= o.max_growth_percent) {
-    std::fprintf(stderr, "aif soak: resident memory grew %.2f%% (limit %.2f%%)\n", growth,
-                 o.max_growth_percent);
+    std::fprintf(stderr, "aif: resident memory: grew %.2f%%, at or above --max-growth %s\n", growth,
+                 format_double(o.max_growth_percent).c_str());
     return 1;
   }
   return 0;

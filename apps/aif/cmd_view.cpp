@@ -285,7 +285,7 @@ int view(const ViewOptions& o) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "aif view: %s\n", e.what());
+    std::fprintf(stderr, "aif: %s\n", e.what());
     return 1;
   }
   return 0;

@@ -1,7 +1,8 @@
 // aif: the hybrid active-inference collect-and-return robot on Bullet.
 // Bad input of any kind ends with one line on stderr and exit status 2; any other failure
 // (a figure cairo cannot draw, a full disk) with one line and exit status 1, never an uncaught
-// exception (which would abort with a core dump and no clear message).
+// exception (which would abort with a core dump and no clear message). Every such line reads
+// "aif: <where>: <what>" (a warning "aif: warning: <where>: <what>"), see docs/outputs.md.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>

@@ -126,7 +126,7 @@ void cut_partial_line(const std::string& path, const EpisodeLines& lines) {
 
 void warn(const EvalOptions& options, const std::string& message) {
   if (options.warn) options.warn(message);
-  else std::fprintf(stderr, "aif eval: warning: %s\n", message.c_str());
+  else std::fprintf(stderr, "aif: warning: %s\n", message.c_str());
 }
 
 }  // namespace
@@ -554,8 +554,8 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
         running -= wanted - started;
       }
       if (started == 0) throw std::runtime_error("cannot start a worker thread: " + refused);
-      warn(options, "started " + std::to_string(started) + " of " + std::to_string(wanted) +
-                        " worker threads: " + refused);
+      warn(options, "--jobs " + std::to_string(options.jobs) + ": started " + std::to_string(started) + " of " +
+                        std::to_string(wanted) + " worker threads: " + refused);
     }
   }
   {
