@@ -194,6 +194,21 @@ TEST_F(Cli, RunWritesEveryOutput) {
   EXPECT_EQ(pgm.size(), std::string("P5\n72 72\n255\n").size() + 72u * 72u);
 }
 
+// A shard that holds none of the run's episodes (more shards than episodes) is not bad input:
+// one line says so, nothing is written, exit 0; the other shards hold the whole run.
+TEST_F(Cli, EmptyShardSaysSoAndWritesNothing) {
+  const fs::path out = dir_ / "shard";
+  const CliResult r = run("eval --episodes 3 --shard 5/8 --max-steps 1 --out " + out.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "aif: warning: --shard 5/8: holds none of the run's 3 episodes; nothing to run or report\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(out));
+  // Shard 3 of 8 holds episode 2.
+  const CliResult last = run("eval --quiet --episodes 3 --shard 3/8 --max-steps 1 --no-calibrate --out " + out.string());
+  EXPECT_EQ(last.status, 0) << last.err;
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
 TEST_F(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "run", "config", "scene", "bench"}) {
     const CliResult r = run(std::string(sub) + " --help");

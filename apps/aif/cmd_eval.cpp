@@ -164,6 +164,16 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
                                                                       : 100;
   spec.seed = o.seed;
   spec.shard = eval::parse_shard(o.shard);
+  if (spec.episodes < 1)
+    throw InputError((o.suite.empty() ? "--scenes " + o.scenes : "--suite " + o.suite) + ": no episodes to run");
+  // Shard K holds episodes K-1, K-1+N, ...: none when K exceeds the episodes (more shards than
+  // episodes, as in a fixed Slurm array over a small run). Not bad input, as the run's other
+  // shards hold all its episodes: said, nothing run, nothing written, exit 0.
+  if (spec.shard.index > spec.episodes) {
+    std::fprintf(stderr, "aif: warning: --shard %s: holds none of the run's %d episodes; nothing to run or report\n",
+                 o.shard.c_str(), spec.episodes);
+    return 0;
+  }
   spec.label = o.label.empty() ? label : o.label;
   spec.choices = choices;
   spec.config_path = o.common.config_path;

@@ -205,6 +205,8 @@ namespace {
 
 // "95.0% [89.1, 98.2]" of a summary or family block.
 std::string success_cell(const nlohmann::ordered_json& s) {
+  // No episode has finished (a run killed before its first): no rate to give, not "0.0%".
+  if (s.contains("episodes") && s["episodes"].is_number() && s["episodes"].get<int>() == 0) return "no episodes";
   const auto& sr = s["success_rate"];
   return fmt("%.1f%%", 100.0 * sr["value"].get<double>()) + " [" +
          fmt("%.1f", 100.0 * sr["ci95"][0].get<double>()) + ", " +
