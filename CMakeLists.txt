@@ -77,7 +77,17 @@ inline constexpr std::pair<std::string_view, std::string_view> kPresets[] = {
 }  // namespace aif::generated
 ")
 
+# The version and the source commit (include/aif/version.hpp): the commit is read from git at
+# configure time and again at every build; the generated file changes only with the commit.
+set(AIF_VERSION_SOURCE ${CMAKE_BINARY_DIR}/generated/version.cpp)
+set(AIF_VERSION_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${AIF_VERSION_SOURCE}
+    -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/source_commit.cmake)
+execute_process(COMMAND ${AIF_VERSION_COMMAND})
+add_custom_target(aif_source_commit COMMAND ${AIF_VERSION_COMMAND} BYPRODUCTS ${AIF_VERSION_SOURCE} VERBATIM)
+list(APPEND AIF_IO_SOURCES ${AIF_VERSION_SOURCE})
+
 add_library(aif_io STATIC ${AIF_IO_SOURCES})
+add_dependencies(aif_io aif_source_commit)
 target_include_directories(aif_io PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 # outputs.hpp hands out nlohmann::json; yaml-cpp and cairo stay inside.
 target_link_libraries(aif_io PUBLIC aif_core nlohmann_json::nlohmann_json

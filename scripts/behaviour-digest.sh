@@ -7,7 +7,7 @@
 # It runs a 600-episode evaluation on random rooms (--seed 1), a 100-seed evaluation of the
 # default room, and `aif run` with candidates.csv for seeds 0-4 of the default room, and prints
 # one sha256 per output file. Left out: the wall-clock fields (wall_time_s, steps_per_second,
-# summary.json's timing) and run.json (it carries a digest of the whole effective config, which
+# summary.json's timing), the build (aif_version, aif_commit: before and after differ) and run.json (it carries a digest of the whole effective config, which
 # changes whenever a config key is added; summary.json's copy of it too). Set AIF_DIGEST_KEEP=DIR
 # to keep the outputs there.
 set -euo pipefail
@@ -26,7 +26,8 @@ eval_digest() {  # name, aif eval arguments...
   "$aif" eval --quiet --jobs 2 --out "$work/$name" "$@" >/dev/null
   jq -c 'del(.wall_time_s)' "$work/$name/episodes.jsonl" | jq -s -c 'sort_by(.index)[]' |
     digest "$name/episodes.jsonl"
-  jq -S 'del(.timing, .run.config_digest)' "$work/$name/summary.json" | digest "$name/summary.json"
+  jq -S 'del(.timing, .run.config_digest, .run.aif_version, .run.aif_commit)' "$work/$name/summary.json" |
+    digest "$name/summary.json"
 }
 
 eval_digest random600 --episodes 600 --scenes random --seed 1
@@ -39,5 +40,6 @@ for seed in 0 1 2 3 4; do
   for f in steps.csv candidates.csv map.pgm map.yaml uncertainty.pgm visits.pgm topdown.svg; do
     digest "run$seed/$f" < "$out/$f"
   done
-  jq -S 'del(.wall_time_s, .steps_per_second)' "$out/summary.json" | digest "run$seed/summary.json"
+  jq -S 'del(.wall_time_s, .steps_per_second, .aif_version, .aif_commit)' "$out/summary.json" |
+    digest "run$seed/summary.json"
 done

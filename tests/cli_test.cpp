@@ -8,11 +8,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "aif/version.hpp"
 #include "cli_fixture.hpp"
 
 namespace {
@@ -182,8 +184,10 @@ TEST_F(Cli, RunWritesEveryOutput) {
   for (const char* k : {"success", "reason", "steps", "sim_time_s", "pickup_step", "home_step",
                         "path_length_m", "blocked_steps", "escapes", "grasp_attempts", "seed",
                         "wall_time_s", "steps_per_second", "plant", "model_initial",
-                        "model_calibrated", "model_final", "map"})
+                        "model_calibrated", "model_final", "map", "aif_version", "aif_commit"})
     EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["aif_version"], aif::version());
+  EXPECT_EQ(j["aif_commit"], aif::source_commit());
   EXPECT_TRUE(j["map"].contains("precision"));
   EXPECT_TRUE(j["map"].contains("recall"));
   // 40 data rows and a header.
@@ -192,6 +196,17 @@ TEST_F(Cli, RunWritesEveryOutput) {
   const std::string pgm = slurp(out / "map.pgm");
   EXPECT_EQ(pgm.rfind("P5\n72 72\n255\n", 0), 0u);
   EXPECT_EQ(pgm.size(), std::string("P5\n72 72\n255\n").size() + 72u * 72u);
+}
+
+// `aif --version` names the version and the commit the build was made from (40 hex digits,
+// perhaps "-dirty"; "unknown" outside a git checkout), as summary.json and run.json do.
+TEST_F(Cli, VersionNamesTheSourceCommit) {
+  const CliResult r = run("--version");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, std::string("aif ") + aif::version() + " (commit " + aif::source_commit() + ")\n");
+  const std::string commit = aif::source_commit();
+  EXPECT_TRUE(commit == "unknown" || std::regex_match(commit, std::regex("[0-9a-f]{40}(-dirty)?"))) << commit;
+  EXPECT_FALSE(std::string(aif::version()).empty());
 }
 
 // A shard that holds none of the run's episodes (more shards than episodes) is not bad input:
@@ -206,7 +221,9 @@ TEST_F(Cli, EmptyShardSaysSoAndWritesNothing) {
   // Shard 3 of 8 holds episode 2.
   const CliResult last = run("eval --quiet --episodes 3 --shard 3/8 --max-steps 1 --no-calibrate --out " + out.string());
   EXPECT_EQ(last.status, 0) << last.err;
-  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  const auto id = nlohmann::json::parse(slurp(out / "run.json"));
+  EXPECT_EQ(id["aif_version"], aif::version());
+  EXPECT_EQ(id["aif_commit"], aif::source_commit());
 }
 
 TEST_F(Cli, HelpOnEverySubcommand) {

@@ -10,11 +10,14 @@
 #include <string>
 
 #include "aif/error.hpp"
+#include "aif/version.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"aif: a hybrid active-inference agent in a 3D (Bullet) physical world"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("aif ") + aif::version() + " (commit " + aif::source_commit() + ")",
+                       "print the version and the source commit, and exit");
   std::map<CLI::App*, aif::cli::Action> actions;
   auto add = [&](aif::cli::Action (*reg)(CLI::App&)) {
     const size_t before = app.get_subcommands({}).size();
@@ -38,6 +41,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ValidationError& e) {
     // A value our checks refused (common.hpp): the message names the option, "--jobs: ...".

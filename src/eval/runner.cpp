@@ -31,6 +31,7 @@
 #include "aif/random_scene.hpp"
 #include "aif/rng.hpp"
 #include "aif/scene_io.hpp"
+#include "aif/version.hpp"
 
 namespace aif::eval {
 
@@ -236,6 +237,9 @@ nlohmann::ordered_json run_identity(const EvalSpec& spec) {
   nlohmann::ordered_json j;
   j["format"] = 2;
   j["label"] = spec.label;
+  // The build that made the run, for the reader (not compared, see comparable_identity).
+  j["aif_version"] = version();
+  j["aif_commit"] = source_commit();
   j["choices"] = spec.choices.is_null() ? nlohmann::ordered_json::object() : spec.choices;
   j["scenes"] = set.kind == SceneSet::Kind::kFiles   ? folder_name(set.spec)
                 : set.kind == SceneSet::Kind::kSuite ? "suite " + set.suite.name
@@ -270,7 +274,8 @@ nlohmann::ordered_json run_identity(const EvalSpec& spec) {
 }
 
 nlohmann::json comparable_identity(nlohmann::json identity) {
-  if (identity.is_object()) identity.erase("paths");
+  if (identity.is_object())
+    for (const char* informational : {"paths", "aif_version", "aif_commit"}) identity.erase(informational);
   return identity;
 }
 

@@ -8,6 +8,7 @@
 
 #include "aif/error.hpp"
 #include "aif/model.hpp"
+#include "aif/version.hpp"
 
 namespace aif {
 
@@ -198,6 +199,9 @@ nlohmann::ordered_json summary_to_json(const EpisodeSummary& s, double wall_time
     j["placed_object"] = {{"x", o.x}, {"y", o.y}, {"z", o.z},
                           {"distance_to_home", distance({o.x, o.y}, s.home)}};
   }
+  // The build that made it (constant within a build, so the file stays deterministic).
+  j["aif_version"] = version();
+  j["aif_commit"] = source_commit();
   return j;
 }
 

@@ -71,15 +71,17 @@ struct EvalSpec {
   std::string config_path;         // --config as typed ("" without), for run.json's "paths"
 };
 
-// What run.json holds: label, choices, scenes ("default", "random", the folder's own name or
-// "suite <name>"; for a folder also every file's name and FNV-1a 64 digest of its bytes, for
-// random rooms the generator's knobs, for a suite its name, families and the digests of its
-// manifest and scene files), seed, episodes, shard and a digest of the whole effective config.
-// Last, "paths": the scene folder and config file as typed, for the reader only (see
-// comparable_identity). Two folders with equal identities but for the shard are shards of one
-// run; edited scene files make another run, the same files reached by another path do not.
+// What run.json holds: label, the build (aif_version, aif_commit), choices, scenes ("default",
+// "random", the folder's own name or "suite <name>"; for a folder also every file's name and
+// FNV-1a 64 digest of its bytes, for random rooms the generator's knobs, for a suite its name,
+// families and the digests of its manifest and scene files), seed, episodes, shard and a digest
+// of the whole effective config. Last, "paths": the scene folder and config file as typed. The
+// build and the paths are for the reader only (see comparable_identity): a run resumed or
+// sharded across builds is one run. Two folders with equal identities but for the shard are
+// shards of one run; edited scene files make another run, the same files reached by another
+// path do not.
 nlohmann::ordered_json run_identity(const EvalSpec& spec);
-// The identity as compared (for --resume and by aif report): without "paths".
+// The identity as compared (for --resume and by aif report): without "paths" and the build.
 nlohmann::json comparable_identity(nlohmann::json identity);
 std::string config_digest(const Config& config);
 
