@@ -8,11 +8,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "aif/version.hpp"
 #include "cli_fixture.hpp"
 
 namespace {
@@ -52,7 +54,10 @@ TEST_F(Cli, BadInputTable) {
       "walled_off.yaml",
       "room: {width: 6.0, height: 6.0}\nhome: [0.8, 0.8]\nobject: [4.8, 4.8]\n"
       "obstacles:\n  - {center: [3.0, 3.0], size: [9.0, 0.4], height: 0.6, yaw_deg: -45}\n");
+  const fs::path touch_file = write("touch.yaml", "sensing:\n  touch_range: 9.0\n");
   const std::string out = (dir_ / "run").string();
+  const std::string max_seed = "18446744073709551615", over_seed = "18446744073709551616";
+  const std::string some_dir = dir_.string();  // a folder that exists (not an output)
 
   struct Case {
     std::string args;
@@ -85,15 +90,72 @@ TEST_F(Cli, BadInputTable) {
       {"run --no-such-flag", "no-such-flag"},
       {"config --set task.max_steps=1.5", "task.max_steps"},
       {"scene check " + (dir_ / "nope.yaml").string(), "nope.yaml"},
-      {"bench --episodes 0", "episodes"},
+      {"bench --episodes 0", "--episodes: expected an integer >= 1, got 0"},
+      // Seeds: a negative, one above 2^64 - 1, a sign or an exponent, on every command with one.
+      {"run --seed -1", "--seed: expected a whole number in [0, " + max_seed + "], got -1"},
+      {"run --seed " + over_seed, "--seed: expected a whole number in [0, " + max_seed + "], got " + over_seed},
+      {"run --seed +3", "--seed: expected a whole number"},
+      {"eval --seed -1 --out " + out, "--seed: expected a whole number"},
+      {"eval --seed " + over_seed + " --out " + out, "--seed: expected a whole number"},
+      {"bench --seed -1", "--seed: expected a whole number"},
+      {"bench --seed 1e3", "--seed: expected a whole number"},
+      {"soak --seed " + over_seed, "--seed: expected a whole number"},
+      {"scene random --seed -1 --out " + out + "/room.yaml", "--seed: expected a whole number"},
+      {"scene random --seed " + over_seed, "--seed: expected a whole number"},
+      // --max-steps: the config's range (task.max_steps) in every command, run like eval.
+      {"run --max-steps 0", "--max-steps: task.max_steps: expected an integer in [1, 10000000], got 0"},
+      {"run --max-steps 1e7", "--max-steps: task.max_steps: expected an integer in [1, 10000000], got 1e7"},
+      {"run --max-steps ''", "--max-steps: expected an integer, got nothing"},
+      {"eval --max-steps 0 --out " + out, "--max-steps: task.max_steps: expected an integer in [1, 10000000], got 0"},
+      // Floating options: NaN, infinities and values out of range.
+      {"report --clutter-bin nan " + some_dir, "--clutter-bin: expected a finite number in [0.005, 1], got nan"},
+      {"report --clutter-bin 0 " + some_dir, "--clutter-bin: expected a number in [0.005, 1], got 0"},
+      {"soak --max-growth nan", "--max-growth: expected a finite number > 0, got nan"},
+      {"soak --max-growth inf", "--max-growth: expected a finite number > 0, got inf"},
+      {"soak --max-growth -5", "--max-growth: expected a number > 0, got -5"},
+      {"soak --max-growth 5%", "--max-growth: expected a number > 0, got 5%"},
+      // Readable ranges: integers as integers, the value as typed, the option or --set to blame.
+      {"eval --jobs 0 --out " + out, "--jobs: expected an integer in [1, 256], got 0"},
+      {"eval --jobs 99999999999 --out " + out, "--jobs: expected an integer in [1, 256], got 99999999999"},
+      {"soak --steps 0", "--steps: expected an integer >= 1, got 0"},
+      {"soak --steps 99999999999999999999", "--steps: expected an integer in [1, 9223372036854775807]"},
+      {"run --set task.max_steps=1e7", "--set task.max_steps: expected an integer in [1, 10000000], got 1e7"},
+      {"run --set plant.a_v=[1,2,3]", "--set plant.a_v: expected a number in [0, 1.5], got [1,2,3]"},
+      {"run --set sensing.touch_range=9.00", "--set sensing.touch_range: expected less than sensing.range (4), got 9.00"},
+      {"run --set sensing.range=0.10", "--set sensing.range: expected more than sensing.touch_range (0.24), got 0.10"},
+      {"run --set map.logodds_hit=0.00015", "--set map.logodds_hit: expected a multiple of 0.0001, got 0.00015"},
+      {"run --set model.min.a_v=0.990", "--set model.min.a_v: expected at most model.initial.a_v (0.82), got 0.990"},
+      {"run --set model.initial.a_v=1.40", "--set model.initial.a_v: expected a value in [model.min.a_v, model.max.a_v]"},
+      {"run --config " + touch_file.string(), "touch.yaml: sensing.touch_range: expected less than sensing.range (4), got 9"},
+      // Nothing to run.
+      {"eval --episodes 0 --out " + out, "--episodes: expected an integer >= 1, got 0"},
+#ifdef AIF_WITH_RENDER
+      // The same in render and view (checked before the window or the EGL context).
+      {"render --seed -1 --out " + out + "/v.mp4", "--seed: expected a whole number"},
+      {"render --hold nan --out " + out + "/v.mp4", "--hold: expected a finite number in [0, 60], got nan"},
+      {"render --hold 61 --out " + out + "/v.mp4", "--hold: expected a number in [0, 60], got 61"},
+      {"render --max-steps 0 --out " + out + "/v.mp4", "--max-steps: task.max_steps: expected an integer in [1, 10000000]"},
+      {"render --samples 9 --out " + out + "/v.mp4", "--samples: expected an integer in [0, 8], got 9"},
+      {"view --seed " + over_seed, "--seed: expected a whole number"},
+      {"view --screenshot " + out + "/v.png --frames 0", "--frames: expected an integer >= 1, got 0"},
+      {"view --width 100", "--width: expected an integer in [320, 7680], got 100"},
+      // Output names are checked before any work: the format the file is written in, not a folder.
+      {"render --out " + out + "/v.avi", "--out " + out + "/v.avi: expected a file name ending in .mp4"},
+      {"render --out " + out + "/v", "expected a file name ending in .mp4"},
+      {"render --out " + some_dir, "--out " + some_dir + ": is a folder, not a file"},
+      {"view --screenshot " + out + "/v.jpg", "--screenshot " + out + "/v.jpg: expected a file name ending in .png"},
+      {"view --screenshot " + some_dir, "--screenshot " + some_dir + ": is a folder, not a file"},
+#endif
   };
   for (const Case& c : cases) {
     const std::string args = c.args.rfind("run", 0) == 0 ? c.args + " --out " + out : c.args;
     const CliResult r = run(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << args << "\n" << r.err;
-    // Exactly one line.
+    // Exactly one line, "aif: <where>: <what>" (docs/outputs.md), short enough to read.
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("aif: ", 0), 0u) << args << "\n" << r.err;
+    EXPECT_LT(r.err.size(), 240u) << args << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << args;
     EXPECT_FALSE(fs::exists(out)) << args << ": wrote output despite bad input";
   }
@@ -122,8 +184,10 @@ TEST_F(Cli, RunWritesEveryOutput) {
   for (const char* k : {"success", "reason", "steps", "sim_time_s", "pickup_step", "home_step",
                         "path_length_m", "blocked_steps", "escapes", "grasp_attempts", "seed",
                         "wall_time_s", "steps_per_second", "plant", "model_initial",
-                        "model_calibrated", "model_final", "map"})
+                        "model_calibrated", "model_final", "map", "aif_version", "aif_commit"})
     EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["aif_version"], aif::version());
+  EXPECT_EQ(j["aif_commit"], aif::source_commit());
   EXPECT_TRUE(j["map"].contains("precision"));
   EXPECT_TRUE(j["map"].contains("recall"));
   // 40 data rows and a header.
@@ -132,6 +196,34 @@ TEST_F(Cli, RunWritesEveryOutput) {
   const std::string pgm = slurp(out / "map.pgm");
   EXPECT_EQ(pgm.rfind("P5\n72 72\n255\n", 0), 0u);
   EXPECT_EQ(pgm.size(), std::string("P5\n72 72\n255\n").size() + 72u * 72u);
+}
+
+// `aif --version` names the version and the commit the build was made from (40 hex digits,
+// perhaps "-dirty"; "unknown" outside a git checkout), as summary.json and run.json do.
+TEST_F(Cli, VersionNamesTheSourceCommit) {
+  const CliResult r = run("--version");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, std::string("aif ") + aif::version() + " (commit " + aif::source_commit() + ")\n");
+  const std::string commit = aif::source_commit();
+  EXPECT_TRUE(commit == "unknown" || std::regex_match(commit, std::regex("[0-9a-f]{40}(-dirty)?"))) << commit;
+  EXPECT_FALSE(std::string(aif::version()).empty());
+}
+
+// A shard that holds none of the run's episodes (more shards than episodes) is not bad input:
+// one line says so, nothing is written, exit 0; the other shards hold the whole run.
+TEST_F(Cli, EmptyShardSaysSoAndWritesNothing) {
+  const fs::path out = dir_ / "shard";
+  const CliResult r = run("eval --episodes 3 --shard 5/8 --max-steps 1 --out " + out.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "aif: warning: --shard 5/8: holds none of the run's 3 episodes; nothing to run or report\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(out));
+  // Shard 3 of 8 holds episode 2.
+  const CliResult last = run("eval --quiet --episodes 3 --shard 3/8 --max-steps 1 --no-calibrate --out " + out.string());
+  EXPECT_EQ(last.status, 0) << last.err;
+  const auto id = nlohmann::json::parse(slurp(out / "run.json"));
+  EXPECT_EQ(id["aif_version"], aif::version());
+  EXPECT_EQ(id["aif_commit"], aif::source_commit());
 }
 
 TEST_F(Cli, HelpOnEverySubcommand) {

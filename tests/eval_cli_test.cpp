@@ -88,7 +88,7 @@ TEST_F(EvalCli, BadInputTable) {
        "--min-separation 0.5", "no valid room"},
       {"eval --set voices.goal.weight=-1", "voices.goal.weight"},
       {"eval --jobs 0", "jobs"},
-      {"eval --jobs 100000", "--jobs 100000: expected 1 to 256"},
+      {"eval --jobs 100000", "--jobs: expected an integer in [1, 256], got 100000"},
       {"eval --scenes random --clutter 0.4 --obstacles 8 --min-gap 0.7 --episodes 20 --seed 1",
        "--scenes random: episode "},
       {"eval --out " + (dir_ / "afile" / "out").string(), "cannot create the output folder"},
@@ -158,7 +158,7 @@ TEST_F(EvalCli, RuntimeFailuresEndWithOneLineAndStatusOne) {
   };
   const auto some = limited("1000000", "4500000", dir_ / "some");
   EXPECT_EQ(some.first, 0) << some.second;
-  EXPECT_EQ(some.second.rfind("aif eval: warning: started ", 0), 0u) << some.second;
+  EXPECT_EQ(some.second.rfind("aif: warning: --jobs 256: started ", 0), 0u) << some.second;
   EXPECT_EQ(std::count(some.second.begin(), some.second.end(), '\n'), 1) << some.second;
   EXPECT_EQ(outcome_lines(dir_ / "some" / "episodes.jsonl").size(), 256u);
   const auto none = limited("4000000", "3000000", dir_ / "none");

@@ -7,6 +7,7 @@
 
 #include "aif/eval/report.hpp"
 #include "commands.hpp"
+#include "common.hpp"
 
 namespace aif::cli {
 
@@ -32,7 +33,7 @@ int run(const ReportCliOptions& o) {
   std::fputs(md.c_str(), stdout);
   for (const eval::RunGroup& g : groups)
     if (!g.conflicts.empty())
-      std::fprintf(stderr, "aif report: warning: %s: %zu episodes differ between copies\n", g.label.c_str(),
+      std::fprintf(stderr, "aif: warning: %s: %zu episodes differ between copies\n", g.label.c_str(),
                    g.conflicts.size());
   if (!o.out.empty())
     std::printf("\nreport in %s/ (report.md, summary.json, episodes/*.jsonl%s)\n", o.out.c_str(),
@@ -53,7 +54,7 @@ Action register_report(CLI::App& app) {
   cmd->add_flag("--by-family", o->by_family,
                 "also the tables by room family (runs x families; printed anyway when a run has several)");
   cmd->add_option("--clutter-bin", o->clutter_bin, "bin width of the clutter axis")
-      ->check(CLI::Range(0.005, 1.0))
+      ->check(number_in(0.005, 1.0))
       ->capture_default_str();
   return [o] { return run(*o); };
 }

@@ -1,7 +1,8 @@
 // aif: the hybrid active-inference collect-and-return robot on Bullet.
 // Bad input of any kind ends with one line on stderr and exit status 2; any other failure
 // (a figure cairo cannot draw, a full disk) with one line and exit status 1, never an uncaught
-// exception (which would abort with a core dump and no clear message).
+// exception (which would abort with a core dump and no clear message). Every such line reads
+// "aif: <where>: <what>" (a warning "aif: warning: <where>: <what>"), see docs/outputs.md.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -9,11 +10,14 @@
 #include <string>
 
 #include "aif/error.hpp"
+#include "aif/version.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"aif: a hybrid active-inference agent in a 3D (Bullet) physical world"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("aif ") + aif::version() + " (commit " + aif::source_commit() + ")",
+                       "print the version and the source commit, and exit");
   std::map<CLI::App*, aif::cli::Action> actions;
   auto add = [&](aif::cli::Action (*reg)(CLI::App&)) {
     const size_t before = app.get_subcommands({}).size();
@@ -38,6 +42,12 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ValidationError& e) {
+    // A value our checks refused (common.hpp): the message names the option, "--jobs: ...".
+    std::fprintf(stderr, "aif: %s\n", e.what());
+    return 2;
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "aif: command line: %s\n", e.what());
     return 2;

@@ -31,6 +31,7 @@
 #include "aif/random_scene.hpp"
 #include "aif/rng.hpp"
 #include "aif/scene_io.hpp"
+#include "aif/version.hpp"
 
 namespace aif::eval {
 
@@ -40,7 +41,6 @@ namespace {
 
 constexpr uint64_t kEpisodeStream = 0xE9150DE5EED00001ull;   // episode i's seed from the run seed
 constexpr uint64_t kRoomSeedStream = 0x5CE4E5EED0000002ull;  // episode i's room seed from it
-constexpr int kMaxJobs = 256;
 
 nlohmann::ordered_json random_params_json(const RandomSceneConfig& p) {
   nlohmann::ordered_json j;
@@ -127,7 +127,7 @@ void cut_partial_line(const std::string& path, const EpisodeLines& lines) {
 
 void warn(const EvalOptions& options, const std::string& message) {
   if (options.warn) options.warn(message);
-  else std::fprintf(stderr, "aif eval: warning: %s\n", message.c_str());
+  else std::fprintf(stderr, "aif: warning: %s\n", message.c_str());
 }
 
 }  // namespace
@@ -237,6 +237,9 @@ nlohmann::ordered_json run_identity(const EvalSpec& spec) {
   nlohmann::ordered_json j;
   j["format"] = 2;
   j["label"] = spec.label;
+  // The build that made the run, for the reader (not compared, see comparable_identity).
+  j["aif_version"] = version();
+  j["aif_commit"] = source_commit();
   j["choices"] = spec.choices.is_null() ? nlohmann::ordered_json::object() : spec.choices;
   j["scenes"] = set.kind == SceneSet::Kind::kFiles   ? folder_name(set.spec)
                 : set.kind == SceneSet::Kind::kSuite ? "suite " + set.suite.name
@@ -271,7 +274,8 @@ nlohmann::ordered_json run_identity(const EvalSpec& spec) {
 }
 
 nlohmann::json comparable_identity(nlohmann::json identity) {
-  if (identity.is_object()) identity.erase("paths");
+  if (identity.is_object())
+    for (const char* informational : {"paths", "aif_version", "aif_commit"}) identity.erase(informational);
   return identity;
 }
 
@@ -555,8 +559,8 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
         running -= wanted - started;
       }
       if (started == 0) throw std::runtime_error("cannot start a worker thread: " + refused);
-      warn(options, "started " + std::to_string(started) + " of " + std::to_string(wanted) +
-                        " worker threads: " + refused);
+      warn(options, "--jobs " + std::to_string(options.jobs) + ": started " + std::to_string(started) + " of " +
+                        std::to_string(wanted) + " worker threads: " + refused);
     }
   }
   {
