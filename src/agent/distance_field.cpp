@@ -478,9 +478,6 @@ void DistanceField::repair() {
   // Back into the open list, to be expanded when (and if) a question needs them: every cell
   // with a value next to an invalidated cell (it refills it), and every lowered cell with its
   // neighbours (their edges got cheaper). A source takes its own value first.
-  auto requeue = [&](int c) {
-    if (d_[static_cast<size_t>(c)] < kInf) schedule(c, c % stride_ - 1, c / stride_ - 1);
-  };
   auto as_source = [&](int c) {  // a source's own value, when its neighbours' is no better
     const auto ci = static_cast<size_t>(c);
     const double s = source_value(c);
@@ -494,13 +491,24 @@ void DistanceField::repair() {
     as_source(v);
   }
   for (int x : lowered) as_source(x);
-  for (int v : invalid) {
-    requeue(v);
-    for (const Neighbour& nb : neighbours_) requeue(v + nb.offset);
-  }
-  for (int x : lowered) {
-    requeue(x);
-    for (const Neighbour& nb : neighbours_) requeue(x + nb.offset);
+  // Each cell once (mark_), those with a value only.
+  std::vector<int>& again = invalid;  // reused: the invalidated cells are done with
+  auto requeue_around = [&](int x) {
+    auto take = [&](int c) {
+      if (!mark_[static_cast<size_t>(c)] && d_[static_cast<size_t>(c)] < kInf) {
+        mark_[static_cast<size_t>(c)] = 1;
+        stack.push_back(c);
+      }
+    };
+    take(x);
+    for (const Neighbour& nb : neighbours_) take(x + nb.offset);
+  };
+  stack.clear();
+  for (int v : again) requeue_around(v);
+  for (int x : lowered) requeue_around(x);
+  for (int c : stack) {
+    mark_[static_cast<size_t>(c)] = 0;
+    schedule(c, c % stride_ - 1, c / stride_ - 1);
   }
   sources_ = count_sources();
 }
