@@ -15,8 +15,6 @@ namespace aif::families {
 
 namespace {
 
-constexpr double kFlushTol = 1e-9;  // a box this close to a wall is flush against it (m)
-
 class Furnished {
  public:
   explicit Furnished(RoomDraw& d) : d_(d), p_(d.p) {}

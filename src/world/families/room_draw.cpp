@@ -8,12 +8,6 @@
 
 namespace aif::families {
 
-namespace {
-
-constexpr double kFlushTol = 1e-9;  // a box this close to a wall is flush against it (m)
-
-}  // namespace
-
 double round_to(double x, double per_unit) { return std::round(x * per_unit) / per_unit; }
 
 RoomDraw::RoomDraw(const Config& c, Rng& r, double width, double height)

@@ -21,6 +21,9 @@ namespace aif::families {
 double round_to(double x, double per_unit);
 inline double mm(double x) { return round_to(x, 1000.0); }
 
+// A box this close to a wall is flush against it (m).
+constexpr double kFlushTol = 1e-9;
+
 // A box with the group it belongs to: the boxes of one group (a wall with its doors, a U) touch
 // each other on purpose and are not held to min_gap among themselves.
 struct Placed {
