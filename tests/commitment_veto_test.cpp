@@ -10,6 +10,7 @@
 #include "aif/belief.hpp"
 #include "aif/commitment.hpp"
 #include "aif/planner.hpp"
+#include "planner_fixture.hpp"
 
 namespace aif {
 namespace {
@@ -29,20 +30,11 @@ class BanVoice final : public ParamVoice<VoiceParams> {
   const std::set<int>* banned_;
 };
 
-struct VetoFixture {
-  Config cfg;
-  Planner planner{cfg, make_primitives(cfg.primitives)};
-  Belief belief = make_belief(GridGeometry{72, 72, 6.0, 6.0});
-  Observation obs;
+struct VetoFixture : testing_fixtures::PlannerFixture {
   std::set<int> banned;
   VetoFixture() {
-    belief.mu = {1.0, 1.0, 0.0, 0.0, 0.0};
-    obs.min_range = 4.0;  // nothing near: the safety voice vetoes nothing
     cfg.commitment.margin = 1e9;  // only a veto may end a commitment early
     planner.add_voice(std::make_unique<BanVoice>(&banned));
-  }
-  const Evaluation& evaluate() {
-    return planner.evaluate(PlanningContext{belief, obs, {5.0, 1.0}}, cfg.model.initial);
   }
 };
 

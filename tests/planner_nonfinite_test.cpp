@@ -10,6 +10,7 @@
 #include "aif/belief.hpp"
 #include "aif/commitment.hpp"
 #include "aif/planner.hpp"
+#include "planner_fixture.hpp"
 
 namespace aif {
 namespace {
@@ -34,22 +35,16 @@ class FixedVoice final : public ParamVoice<VoiceParams> {
   bool vetoing_;
 };
 
-struct ScoredPlanner {
-  Config cfg;
-  Planner planner{cfg, make_primitives(cfg.primitives)};
-  Belief belief = make_belief(GridGeometry{72, 72, 6.0, 6.0});
-  Observation obs;
+struct ScoredPlanner : testing_fixtures::PlannerFixture {
   std::vector<double> scores;
   explicit ScoredPlanner(bool vetoing = false) {
-    belief.mu = {1.0, 1.0, 0.0, 0.0, 0.0};
-    obs.min_range = 4.0;
     // Only the fixed voice counts, so its scores alone decide.
     for (const auto& v : planner.voices()) v->set_enabled(false);
     planner.add_voice(std::make_unique<FixedVoice>(&scores, vetoing));
   }
   const Evaluation& evaluate(std::vector<double> s) {
     scores = std::move(s);
-    return planner.evaluate(PlanningContext{belief, obs, {5.0, 1.0}}, cfg.model.initial);
+    return PlannerFixture::evaluate();
   }
 };
 

@@ -13,6 +13,7 @@
 #include "aif/oracle.hpp"
 #include "aif/random_scene.hpp"
 #include "aif/scene_io.hpp"
+#include "scene_checks.hpp"
 
 namespace aif {
 namespace {
@@ -26,15 +27,7 @@ void expect_valid(const Config& c, uint64_t seed) {
   const Vec2 home{s.home[0], s.home[1]}, object{s.object[0], s.object[1]};
   EXPECT_GE(distance(home, object), p.min_separation);
   // Reachable for the robot grown by the clearance, from every corner of the jitter squares.
-  const Oracle oracle(s, c.robot.radius + p.clearance);
-  const double j = c.task.jitter;
-  for (double dx : {-j, j})
-    for (double dy : {-j, j}) {
-      const Vec2 h{home.x + dx, home.y + dy}, o{object.x - dy, object.y + dx};
-      EXPECT_TRUE(oracle.free(h));
-      EXPECT_TRUE(oracle.free(o));
-      EXPECT_TRUE(oracle.shortest_path(h, o).reachable);
-    }
+  testing_checks::expect_reachable_from_jitter_corners(c, s, p.clearance);
   // Every box inside the room; every opening at least min_gap unless flush (or a dead end's own
   // touching walls, or a deliberate narrow gap).
   for (const Obstacle& o : s.obstacles)
@@ -44,14 +37,7 @@ void expect_valid(const Config& c, uint64_t seed) {
       for (size_t b = a + 1; b < s.obstacles.size(); ++b)
         EXPECT_GE(footprint_distance(s.obstacles[a], s.obstacles[b]), p.min_gap - 1e-9);
   // The YAML round trip is exact.
-  const Scene back = parse_scene_yaml(scene_to_yaml(s), "yaml");
-  EXPECT_EQ(scene_to_yaml(back), scene_to_yaml(s));
-  ASSERT_EQ(back.obstacles.size(), s.obstacles.size());
-  for (size_t k = 0; k < s.obstacles.size(); ++k) {
-    EXPECT_EQ(back.obstacles[k].center, s.obstacles[k].center);
-    EXPECT_EQ(back.obstacles[k].size, s.obstacles[k].size);
-    EXPECT_EQ(back.obstacles[k].yaw_deg, s.obstacles[k].yaw_deg);
-  }
+  testing_checks::expect_exact_yaml_round_trip(s);
 }
 
 TEST(RandomScene, DefaultKnobsAlwaysGiveValidReachableRooms) {

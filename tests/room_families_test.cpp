@@ -19,6 +19,7 @@
 #include "aif/oracle.hpp"
 #include "aif/random_scene.hpp"
 #include "aif/scene_io.hpp"
+#include "scene_checks.hpp"
 #include "world/families/family.hpp"
 
 namespace aif {
@@ -91,15 +92,7 @@ void expect_valid(const Config& c, const Scene& s) {
   EXPECT_DOUBLE_EQ(margin, f == RoomFamily::kNarrowDoor ? 0.25 * (0.6 - 0.4)
                            : f == RoomFamily::kHouse    ? 0.25 * (0.75 - 0.4)
                                                         : 0.1);
-  const Oracle oracle(s, c.robot.radius + margin);
-  const double j = c.task.jitter;
-  for (double dx : {-j, j})
-    for (double dy : {-j, j}) {
-      const Vec2 h{home.x + dx, home.y + dy}, o{object.x - dy, object.y + dx};
-      EXPECT_TRUE(oracle.free(h));
-      EXPECT_TRUE(oracle.free(o));
-      EXPECT_TRUE(oracle.shortest_path(h, o).reachable);
-    }
+  testing_checks::expect_reachable_from_jitter_corners(c, s, margin);
   // Furniture keeps min_gap from every wall piece and every other box unless flush.
   for (size_t a = 0; a < s.obstacles.size(); ++a) {
     if (is_wall(s.obstacles[a])) continue;
@@ -108,8 +101,7 @@ void expect_valid(const Config& c, const Scene& s) {
       if (b != a && (is_wall(s.obstacles[b]) || b > a))
         EXPECT_GE(footprint_distance(s.obstacles[a], s.obstacles[b]), c.random_scene.min_gap - 1e-9);
   }
-  const std::string yaml = scene_to_yaml(s);
-  EXPECT_EQ(scene_to_yaml(parse_scene_yaml(yaml, "yaml")), yaml);
+  testing_checks::expect_exact_yaml_round_trip(s);
 }
 
 // A wall with one door across the room: divider and narrow-door.
