@@ -158,8 +158,11 @@ class DistanceField {
   struct Offset {
     int di, dj;
     bool lethal;  // within the lethal radius (else only within the inflation radius)
+    int grid_offset, padded_offset;  // the same offset as index differences
   };
   std::vector<Offset> stencil_;         // cell offsets within the inflation radius
+  int stencil_reach_i_ = 0, stencil_reach_j_ = 0;  // its half-widths (cells)
+  std::vector<std::pair<int, int>> touched_;       // refresh_costs()'s scratch
   // Grid-indexed bookkeeping of the costs.
   std::vector<uint8_t> edge_near_;      // centre near the room's edge: 2 lethal, 1 inflated
   std::vector<int> near_lethal_;        // occupied cells within the lethal radius

@@ -38,8 +38,11 @@ DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams
   for (int dj = -rj; dj <= rj; ++dj)
     for (int di = -ri; di <= ri; ++di) {
       const double r = std::hypot(std::abs(di) * cw, std::abs(dj) * ch);
-      if (r <= reach) stencil_.push_back({di, dj, r <= params.lethal});
+      if (r <= reach)
+        stencil_.push_back({di, dj, r <= params.lethal, dj * grid.nx + di, dj * stride_ + di});
     }
+  stencil_reach_i_ = ri;
+  stencil_reach_j_ = rj;
   const auto cells = static_cast<size_t>(grid.size());
   edge_near_.assign(cells, 0);
   for (int j = 0; j < grid.ny; ++j)
@@ -380,12 +383,12 @@ void DistanceField::refresh_costs(const Belief& b, std::vector<int>& raised,
                                   std::vector<int>& lowered) {
   // Cells whose class changed move the occupied counts of their stencil; every cell those
   // touch may change its cost. Collect them once each (mark_, padded), then price them.
-  std::vector<int> touched;  // grid indices
-  auto touch = [&](int i, int j) {
-    const auto c = static_cast<size_t>(pad(i, j));
-    if (!mark_[c]) {
-      mark_[c] = 1;
-      touched.push_back(grid_.index(i, j));
+  std::vector<std::pair<int, int>>& touched = touched_;  // (grid index, padded index)
+  touched.clear();
+  auto touch = [&](int k, int c) {
+    if (!mark_[static_cast<size_t>(c)]) {
+      mark_[static_cast<size_t>(c)] = 1;
+      touched.emplace_back(k, c);
     }
   };
   for (int x : b.class_changes) {
@@ -394,18 +397,21 @@ void DistanceField::refresh_costs(const Belief& b, std::vector<int>& raised,
     if (now == before) continue;
     class_[xi] = now;
     const int i = x % grid_.nx, j = x / grid_.nx;
-    touch(i, j);
+    const int c = pad(i, j);
+    touch(x, c);
     const int delta = (now == CellClass::kOccupied) - (before == CellClass::kOccupied);
     if (delta == 0) continue;
+    // The whole stencil inside the grid (the usual case): no bounds to check.
+    const bool inside = i - stencil_reach_i_ >= 0 && i + stencil_reach_i_ < grid_.nx &&
+                        j - stencil_reach_j_ >= 0 && j + stencil_reach_j_ < grid_.ny;
     for (const Offset& o : stencil_) {
-      if (!grid_.inside(i + o.di, j + o.dj)) continue;
-      const int k = grid_.index(i + o.di, j + o.dj);
+      if (!inside && !grid_.inside(i + o.di, j + o.dj)) continue;
+      const int k = x + o.grid_offset;
       (o.lethal ? near_lethal_ : near_inflated_)[static_cast<size_t>(k)] += delta;
-      touch(i + o.di, j + o.dj);
+      touch(k, c + o.padded_offset);
     }
   }
-  for (int k : touched) {
-    const int c = pad(k % grid_.nx, k / grid_.nx);
+  for (const auto& [k, c] : touched) {
     mark_[static_cast<size_t>(c)] = 0;
     const double now = cell_cost(k), before = cost_[static_cast<size_t>(c)];
     if (now > before) raised.push_back(c);
