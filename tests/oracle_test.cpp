@@ -185,6 +185,77 @@ TEST(Oracle, NearestFreeWithTouchingAndOverlappingBoxes) {
   }
 }
 
+// Strictly inside the convex CCW polygon by more than 1e-7 (the oracle's own tolerance), tested
+// against every polygon: what the oracle's grid of cells must agree with.
+bool inside_any(const Oracle& oracle, Vec2 p) {
+  for (const auto& poly : oracle.polygons()) {
+    bool inside = true;
+    for (size_t i = 0; i < poly.size() && inside; ++i) {
+      const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+      inside = ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)) / distance(a, b) > 1e-7;
+    }
+    if (inside) return true;
+  }
+  return false;
+}
+
+// A room of many boxes of every size (long thin walls across it too), to check the grid the
+// oracle files them in: it must find every box near a point or a path, however it is filed.
+Scene crowded_room(Rng& rng, int boxes) {
+  Scene s = empty_room();
+  s.width = 20.0;
+  s.height = 14.0;
+  for (int k = 0; k < boxes; ++k) {
+    const bool wall = k % 10 == 0;
+    s.obstacles.push_back({{rng.uniform(-1.0, 21.0), rng.uniform(-1.0, 15.0)},
+                           {wall ? rng.uniform(5.0, 18.0) : rng.uniform(0.05, 0.8),
+                            wall ? 0.1 : rng.uniform(0.05, 0.8)},
+                           0.5, rng.uniform(-180.0, 180.0)});
+  }
+  return s;
+}
+
+TEST(Oracle, TheGridOfCellsMissesNoBox) {
+  Rng rng(11);
+  for (int t = 0; t < 4; ++t) {
+    const Scene s = crowded_room(rng, 150);
+    const Oracle oracle(s, 0.2);
+    for (int i = 0; i < 20000; ++i) {
+      const Vec2 p{rng.uniform(0.2, 19.8), rng.uniform(0.2, 13.8)};
+      ASSERT_EQ(oracle.free(p), !inside_any(oracle, p)) << "room " << t << " at (" << p.x << ", " << p.y << ")";
+    }
+    // Every leg of a path found among them keeps out of every grown box (sampled every 5 mm).
+    for (int i = 0; i < 10; ++i) {
+      const OraclePath path = oracle.shortest_path({rng.uniform(0.2, 19.8), rng.uniform(0.2, 13.8)},
+                                                   {rng.uniform(0.2, 19.8), rng.uniform(0.2, 13.8)});
+      for (size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
+        const Vec2 a = path.waypoints[k], b = path.waypoints[k + 1];
+        const int samples = 1 + static_cast<int>(distance(a, b) / 0.005);
+        for (int j = 1; j < samples; ++j) {
+          const double u = static_cast<double>(j) / samples;
+          const Vec2 q{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)};
+          ASSERT_FALSE(inside_any(oracle, q)) << "room " << t << " path " << i << " leg " << k;
+        }
+      }
+    }
+  }
+}
+
+TEST(Oracle, BoxesGivenTwiceChangeNothing) {
+  Rng rng(12);
+  const Scene once = crowded_room(rng, 60);
+  Scene twice = once;
+  twice.obstacles.insert(twice.obstacles.end(), once.obstacles.begin(), once.obstacles.end());
+  const Oracle a(once, 0.2), b(twice, 0.2);
+  EXPECT_EQ(b.polygons().size(), a.polygons().size());
+  for (int i = 0; i < 10; ++i) {
+    const Vec2 from{rng.uniform(0.2, 19.8), rng.uniform(0.2, 13.8)}, to{rng.uniform(0.2, 19.8), rng.uniform(0.2, 13.8)};
+    const OraclePath p = a.shortest_path(from, to), q = b.shortest_path(from, to);
+    EXPECT_EQ(p.reachable, q.reachable);
+    EXPECT_EQ(p.length, q.length);
+  }
+}
+
 TEST(Oracle, LineClearOfFurniture) {
   Scene s = empty_room();
   s.obstacles = {{{3.0, 3.0}, {0.4, 0.05}, 0.5, 0.0}};

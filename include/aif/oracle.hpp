@@ -75,10 +75,37 @@ class Oracle {
   struct Box {
     double x0, y0, x1, y1;
   };
+  // Edge i of a polygon, from its vertex i: the outward unit normal and the length.
+  struct Edge {
+    Vec2 normal;
+    double length;
+  };
+  bool strictly_inside(size_t polygon, Vec2 p) const;
+  bool crosses(size_t polygon, Vec2 a, Vec2 b) const;
+  std::pair<double, double> clip(size_t polygon, Vec2 a, Vec2 b, double shrink) const;
+
+  // The broad phase: a uniform grid over the polygons' bounds, each cell listing the polygons
+  // whose bounds overlap it, so a point or a segment is tested only against the polygons near
+  // it (validating a scene of many boxes stays near linear in their number).
+  void build_grid();
+  int column(double x) const;
+  int row(double y) const;
+  const int* cell_begin(int i, int j) const;
+  const int* cell_end(int i, int j) const;
+  // Calls hit(k) for every polygon k listed in a cell that the segment a-b passes through (a
+  // polygon may come more than once); stops at, and returns true for, the first hit(k) true.
+  template <class Hit>
+  bool any_along(Vec2 a, Vec2 b, Hit&& hit) const;
+
   double x0_, y0_, x1_, y1_;  // the room shrunk by the radius
   std::vector<std::vector<Vec2>> polygons_;
+  std::vector<std::vector<Edge>> edges_;  // per polygon
   std::vector<Box> bounds_;   // per polygon
   std::vector<Node> vertices_;  // polygon vertices in free space
+  double grid_x0_ = 0.0, grid_y0_ = 0.0, cell_ = 1.0;
+  int columns_ = 0, rows_ = 0;  // 0 without polygons
+  std::vector<int> cell_start_;  // cell c = j * columns_ + i lists cell_items_[start[c], start[c+1])
+  std::vector<int> cell_items_;
 };
 
 }  // namespace aif

@@ -1,5 +1,6 @@
 #include "aif/map_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "aif/math.hpp"
@@ -37,13 +38,29 @@ bool cell_overlaps_obstacle(const Obstacle& o, double x0, double y0, double x1, 
 std::vector<uint8_t> true_occupancy(const Scene& scene, const GridGeometry& g) {
   std::vector<uint8_t> t(static_cast<size_t>(g.size()), 0);
   for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) {
-      uint8_t occ = (i == 0 || j == 0 || i == g.nx - 1 || j == g.ny - 1) ? 1 : 0;
-      const double x0 = i * g.cell_w(), y0 = j * g.cell_h();
-      for (size_t k = 0; !occ && k < scene.obstacles.size(); ++k)
-        occ = cell_overlaps_obstacle(scene.obstacles[k], x0, y0, x0 + g.cell_w(), y0 + g.cell_h());
-      t[static_cast<size_t>(g.index(i, j))] = occ;
-    }
+    for (int i = 0; i < g.nx; ++i)
+      if (i == 0 || j == 0 || i == g.nx - 1 || j == g.ny - 1) t[static_cast<size_t>(g.index(i, j))] = 1;
+  // Each box only against the cells under its bounding square (and one more each side for
+  // the rounding), so many boxes cost their area, not boxes x cells.
+  const auto cell = [](double v, double size, int n) {
+    // Clamped in double first: a box far outside the room cannot overflow the int.
+    return static_cast<int>(std::fmin(std::fmax(std::floor(v / size), -1.0), static_cast<double>(n)));
+  };
+  for (const Obstacle& o : scene.obstacles) {
+    const double yaw = deg_to_rad(o.yaw_deg);
+    const double ex = 0.5 * (std::abs(std::cos(yaw)) * o.size[0] + std::abs(std::sin(yaw)) * o.size[1]);
+    const double ey = 0.5 * (std::abs(std::sin(yaw)) * o.size[0] + std::abs(std::cos(yaw)) * o.size[1]);
+    const int i0 = std::max(0, cell(o.center[0] - ex, g.cell_w(), g.nx) - 1);
+    const int i1 = std::min(g.nx - 1, cell(o.center[0] + ex, g.cell_w(), g.nx) + 1);
+    const int j0 = std::max(0, cell(o.center[1] - ey, g.cell_h(), g.ny) - 1);
+    const int j1 = std::min(g.ny - 1, cell(o.center[1] + ey, g.cell_h(), g.ny) + 1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        uint8_t& occ = t[static_cast<size_t>(g.index(i, j))];
+        const double x0 = i * g.cell_w(), y0 = j * g.cell_h();
+        if (!occ && cell_overlaps_obstacle(o, x0, y0, x0 + g.cell_w(), y0 + g.cell_h())) occ = 1;
+      }
+  }
   return t;
 }
 
