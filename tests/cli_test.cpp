@@ -52,6 +52,18 @@ TEST_F(Cli, BadInputTable) {
       "walled_off.yaml",
       "room: {width: 6.0, height: 6.0}\nhome: [0.8, 0.8]\nobject: [4.8, 4.8]\n"
       "obstacles:\n  - {center: [3.0, 3.0], size: [9.0, 0.4], height: 0.6, yaw_deg: -45}\n");
+  const std::string room_head = "home: [0.8, 0.8]\nobject: [4.8, 4.8]\n";
+  const fs::path huge_room = write(
+      "huge_room.yaml", "room: {width: 1e12, height: 1e12}\n" + room_head + "obstacles: []\n");
+  const fs::path huge_box = write("huge_box.yaml",
+                                  "room: {width: 6, height: 6}\n" + room_head +
+                                      "obstacles:\n  - {center: [3, 3], size: [1e12, 0.2]}\n");
+  const fs::path spun_box = write(
+      "spun_box.yaml", "room: {width: 6, height: 6}\n" + room_head +
+                           "obstacles:\n  - {center: [2, 3], size: [1, 1], yaw_deg: 1e300}\n");
+  std::string boxes = "room: {width: 6, height: 6}\n" + room_head + "obstacles:\n";
+  for (int i = 0; i < 1001; ++i) boxes += "  - {center: [3, 3], size: [0.5, 0.5]}\n";
+  const fs::path many_boxes = write("many_boxes.yaml", boxes);
   const std::string out = (dir_ / "run").string();
 
   struct Case {
@@ -86,6 +98,12 @@ TEST_F(Cli, BadInputTable) {
       {"config --set task.max_steps=1.5", "task.max_steps"},
       {"scene check " + (dir_ / "nope.yaml").string(), "nope.yaml"},
       {"bench --episodes 0", "episodes"},
+      // Scene sizes and coordinates beyond docs/scenes.md "Limits", and too many boxes.
+      {"scene check " + huge_room.string(), "huge_room.yaml: room.width: expected a length from"},
+      {"run --scene " + huge_room.string(), "huge_room.yaml: room.width"},
+      {"run --scene " + huge_box.string(), "huge_box.yaml: obstacles[0].size"},
+      {"run --scene " + spun_box.string(), "spun_box.yaml: obstacles[0].yaw_deg"},
+      {"scene check " + many_boxes.string(), "many_boxes.yaml: obstacles: 1001 boxes"},
   };
   for (const Case& c : cases) {
     const std::string args = c.args.rfind("run", 0) == 0 ? c.args + " --out " + out : c.args;

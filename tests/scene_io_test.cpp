@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <deque>
 #include <fstream>
@@ -14,6 +15,7 @@
 
 #include "aif/error.hpp"
 #include "aif/math.hpp"
+#include "aif/rng.hpp"
 #include "aif/scene.hpp"
 #include "cli_fixture.hpp"
 
@@ -261,6 +263,12 @@ TEST(SceneIo, BadScenesGiveOneLineNamingTheKey) {
        "scene.yaml: home: expected two numbers [x, y], got 1"},
       {"", "scene.yaml: expected a scene map"},
       {"room: {width: 6, height: 6\nhome: [1, 1]\n", "scene.yaml: malformed YAML at line"},
+      {head + "obstacles:\n" + [&] {
+         std::string many;
+         for (int i = 0; i < 1001; ++i) many += box;
+         return many;
+       }(),
+       "scene.yaml: obstacles: 1001 boxes; a scene holds at most 1000"},
   };
   for (const auto& [yaml, expected] : cases) {
     const std::string message = error_of([&] { parse_scene_yaml(yaml, "scene.yaml"); });
@@ -310,6 +318,28 @@ TEST(SceneIo, ValidateChecksGeometry) {
        },
        "scene.yaml: obstacles[1].height: 0.1 is not above robot.sensor_height (0.1): the rays "
        "would not see it"},
+      // Every size and coordinate within SceneLimits (docs/scenes.md, "Limits").
+      {[](Scene& s) { s.width = 1e12; },
+       "scene.yaml: room.width: expected a length from 0.001 to 100 m, got 1e+12"},
+      {[](Scene& s) { s.height = 100.5; },
+       "scene.yaml: room.height: expected a length from 0.001 to 100 m, got 100.5"},
+      {[](Scene& s) { s.wall_thickness = 1e-9; },
+       "scene.yaml: room.wall_thickness: expected a length from 0.001 to 10 m, got 1e-09"},
+      {[](Scene& s) { s.wall_height = 1e300; },
+       "scene.yaml: room.wall_height: expected a length from 0.001 to 10 m, got 1e+300"},
+      {[](Scene& s) { s.wall_height = 0.08; },
+       "scene.yaml: room.wall_height: 0.08 is not above robot.sensor_height (0.1): the rays "
+       "would not see the walls"},
+      {[](Scene& s) { s.obstacles[0].size = {1e12, 0.5}; },
+       "scene.yaml: obstacles[0].size: expected two lengths from 0.001 to 200 m, got (1e+12, 0.5)"},
+      {[](Scene& s) { s.obstacles[1].size = {0.5, 1e-6}; },
+       "scene.yaml: obstacles[1].size: expected two lengths from 0.001 to 200 m, got (0.5, 1e-06)"},
+      {[](Scene& s) { s.obstacles[1].height = 1e6; },
+       "scene.yaml: obstacles[1].height: expected a length from 0.001 to 10 m, got 1e+06"},
+      {[](Scene& s) { s.obstacles[0].yaw_deg = 1e300; },
+       "scene.yaml: obstacles[0].yaw_deg: expected an angle from -360 to 360 degrees, got 1e+300"},
+      {[](Scene& s) { s.obstacles.resize(1001, s.obstacles[0]); },
+       "scene.yaml: obstacles: 1001 boxes; a scene holds at most 1000"},
   };
   for (const auto& [change, expected] : cases) {
     Scene s;
@@ -324,6 +354,29 @@ TEST(SceneIo, ValidateChecksGeometry) {
   s.obstacles = {box};
   s.object = {2.0, 2.55};
   EXPECT_NO_THROW(validate_scene(s, Config{}, "scene.yaml"));
+}
+
+// The checks must not grow with the square of the boxes: 1000 (the limit) stacked on one spot
+// (no vertex strictly inside another: the worst case of the oracle's vertex test, 2.2 s before
+// it skipped repeated boxes) and 1000 spread over a large room each validate in well under 2 s.
+TEST(SceneIo, AThousandBoxesValidateQuickly) {
+  Rng rng(5);
+  Scene stacked, spread;
+  stacked.obstacles.assign(SceneLimits::kMaxObstacles, Obstacle{{3.0, 3.0}, {0.5, 0.5}, 0.6, 0.0});
+  spread.width = spread.height = 40.0;
+  spread.object = {39.0, 39.0};
+  while (spread.obstacles.size() < static_cast<size_t>(SceneLimits::kMaxObstacles)) {
+    const Obstacle o{{rng.uniform(2.0, 38.0), rng.uniform(2.0, 38.0)},
+                     {rng.uniform(0.1, 0.6), rng.uniform(0.1, 0.6)}, 0.6, rng.uniform(-90.0, 90.0)};
+    spread.obstacles.push_back(o);
+  }
+  for (const Scene* s : {&stacked, &spread}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_NO_THROW(validate_scene(*s, Config{}, "many.yaml"));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // 0.001 s and 0.3 s in a release build.
+    EXPECT_LT(seconds, 2.0) << (s == &stacked ? "stacked" : "spread");
+  }
 }
 
 // The scenes of the review (tests/data/scenes): valid ones must pass, closed ones must not.

@@ -8,14 +8,29 @@
 
 namespace aif {
 
+// What a scene may hold (docs/scenes.md, "Limits"): beyond these the Bullet world (single
+// precision), the maps and the top-down figure (at most 2000 px across the room) no longer
+// work as they should, so validate_scene refuses them. Lengths in metres.
+struct SceneLimits {
+  static constexpr double kMinLength = 0.001;    // every size: room sides, walls, boxes
+  static constexpr double kMaxRoomSide = 100.0;  // room.width, room.height
+  static constexpr double kMaxWall = 10.0;       // room.wall_thickness, room.wall_height
+  static constexpr double kMaxBoxSide = 200.0;   // obstacles[i].size (each side)
+  static constexpr double kMaxHeight = 10.0;     // obstacles[i].height
+  static constexpr double kMaxYawDeg = 360.0;    // |obstacles[i].yaw_deg|
+  static constexpr int kMaxObstacles = 1000;     // boxes in a file (random rooms draw <= 200)
+};
+
 // Parses a scene file; throws InputError naming the file and key on any problem.
 Scene load_scene_file(const std::string& path);
 
 // Parses scene YAML text; `source` names it in error messages.
 Scene parse_scene_yaml(const std::string& text, const std::string& source);
 
-// Geometry checks against the robot: home and object inside the room (by the robot radius /
-// object half-size) and not inside an obstacle. Throws InputError.
+// Value checks (every size and coordinate within SceneLimits, box centres within the room's
+// larger side of it) and geometry checks against the robot: home and object inside the room
+// (by the robot radius / object half-size) and not inside an obstacle, the object reachable.
+// Throws InputError.
 void validate_scene(const Scene& scene, const Config& config, const std::string& source);
 
 std::string scene_to_yaml(const Scene& scene);

@@ -114,6 +114,11 @@ std::string point_text(std::array<double, 2> p) {
   return out += ")";
 }
 
+std::string obstacle_count_text(std::size_t n) {
+  return std::to_string(n) + " boxes; a scene holds at most " +
+         std::to_string(SceneLimits::kMaxObstacles);
+}
+
 }  // namespace
 
 Scene load_scene_file(const std::string& path) {
@@ -147,6 +152,9 @@ Scene parse_scene_yaml(const std::string& text, const std::string& source) {
   const YAML::Node obstacles = top["obstacles"];
   if (obstacles.IsDefined() && !obstacles.IsNull()) {
     if (!obstacles.IsSequence()) top.expected("obstacles", "a list of boxes");
+    // Refused before the boxes are read: the checks and the world cost grows with their number.
+    if (obstacles.size() > static_cast<std::size_t>(SceneLimits::kMaxObstacles))
+      top.fail("obstacles", obstacle_count_text(obstacles.size()));
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       scene.obstacles.push_back(
           read_obstacle(obstacles[i], source, "obstacles[" + std::to_string(i) + "]"));
@@ -165,18 +173,34 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
   };
   using io::format_short;
 
-  // The same value checks as the parser, for scenes built in code.
-  if (!positive(scene.width))
-    fail("room.width", "expected a positive number, got " + format_short(scene.width));
-  if (!positive(scene.height))
-    fail("room.height", "expected a positive number, got " + format_short(scene.height));
-  if (!positive(scene.wall_thickness)) {
-    fail("room.wall_thickness",
-         "expected a positive number, got " + format_short(scene.wall_thickness));
+  // Every length within SceneLimits: a 1e12 m room would pass the geometry checks and then
+  // overflow the world and the figure.
+  const auto length_text = [&](double hi) {
+    return "expected a length from " + format_short(SceneLimits::kMinLength) + " to " +
+           format_short(hi) + " m, got ";
+  };
+  const auto in_limits = [](double x, double hi) {
+    return x >= SceneLimits::kMinLength && x <= hi;  // false for NaN
+  };
+  const auto length = [&](const std::string& key, double x, double hi) {
+    if (!positive(x)) fail(key, "expected a positive number, got " + format_short(x));
+    if (!in_limits(x, hi)) fail(key, length_text(hi) + format_short(x));
+  };
+
+  // The same value checks as the parser, for scenes built in code, and the limits.
+  length("room.width", scene.width, SceneLimits::kMaxRoomSide);
+  length("room.height", scene.height, SceneLimits::kMaxRoomSide);
+  length("room.wall_thickness", scene.wall_thickness, SceneLimits::kMaxWall);
+  length("room.wall_height", scene.wall_height, SceneLimits::kMaxWall);
+  // Walls no taller than the ray fan would be invisible to the rays, as a box would be.
+  if (scene.wall_height <= config.robot.sensor_height) {
+    fail("room.wall_height", format_short(scene.wall_height) +
+                                 " is not above robot.sensor_height (" +
+                                 format_short(config.robot.sensor_height) +
+                                 "): the rays would not see the walls");
   }
-  if (!positive(scene.wall_height)) {
-    fail("room.wall_height", "expected a positive number, got " + format_short(scene.wall_height));
-  }
+  if (scene.obstacles.size() > static_cast<std::size_t>(SceneLimits::kMaxObstacles))
+    fail("obstacles", obstacle_count_text(scene.obstacles.size()));
   for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
     const Obstacle& o = scene.obstacles[i];
     const std::string key = "obstacles[" + std::to_string(i) + "]";
@@ -193,8 +217,13 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
     if (!positive(o.size[0]) || !positive(o.size[1])) {
       fail(key + ".size", "expected two positive numbers, got " + point_text(o.size));
     }
-    if (!positive(o.height))
-      fail(key + ".height", "expected a positive number, got " + format_short(o.height));
+    if (!in_limits(o.size[0], SceneLimits::kMaxBoxSide) ||
+        !in_limits(o.size[1], SceneLimits::kMaxBoxSide)) {
+      fail(key + ".size", "expected two lengths from " + format_short(SceneLimits::kMinLength) +
+                              " to " + format_short(SceneLimits::kMaxBoxSide) + " m, got " +
+                              point_text(o.size));
+    }
+    length(key + ".height", o.height, SceneLimits::kMaxHeight);
     // A box no taller than the ray fan blocks the footprint sweep but no ray sees it.
     if (o.height <= config.robot.sensor_height) {
       fail(key + ".height", format_short(o.height) + " is not above robot.sensor_height (" +
@@ -202,6 +231,11 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
     }
     if (!std::isfinite(o.yaw_deg))
       fail(key + ".yaw_deg", "expected a number, got " + format_short(o.yaw_deg));
+    if (std::abs(o.yaw_deg) > SceneLimits::kMaxYawDeg) {
+      fail(key + ".yaw_deg", "expected an angle from -" + format_short(SceneLimits::kMaxYawDeg) +
+                                 " to " + format_short(SceneLimits::kMaxYawDeg) +
+                                 " degrees, got " + format_short(o.yaw_deg));
+    }
   }
 
   // Home and object: inside the room with the robot's clearance from the walls, and outside
