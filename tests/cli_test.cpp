@@ -1,10 +1,14 @@
 // The command line end to end: bad input of every kind gives one line on stderr naming what is
 // wrong, exit status 2, and no output folder; good runs write their files.
 #include <gtest/gtest.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using aif::testing::CliResult;
+using aif::testing::file_names;
 using aif::testing::slurp;
 
 class Cli : public aif::testing::CliFixture {
@@ -64,6 +69,12 @@ TEST_F(Cli, BadInputTable) {
   std::string boxes = "room: {width: 6, height: 6}\n" + room_head + "obstacles:\n";
   for (int i = 0; i < 1001; ++i) boxes += "  - {center: [3, 3], size: [0.5, 0.5]}\n";
   const fs::path many_boxes = write("many_boxes.yaml", boxes);
+  const fs::path not_a_run = dir_ / "not_a_run", notes = dir_ / "notes";
+  fs::create_directories(not_a_run / "topdown.png");
+  write("not_a_run/steps.csv", "step\n");
+  fs::create_directories(notes);
+  write("notes/notes.txt", "mine\n");
+  write("afile", "x");
   const std::string out = (dir_ / "run").string();
 
   struct Case {
@@ -104,9 +115,15 @@ TEST_F(Cli, BadInputTable) {
       {"run --scene " + huge_box.string(), "huge_box.yaml: obstacles[0].size"},
       {"run --scene " + spun_box.string(), "spun_box.yaml: obstacles[0].yaw_deg"},
       {"scene check " + many_boxes.string(), "many_boxes.yaml: obstacles: 1001 boxes"},
+      // An output folder that is not a run's (its own --out): refused before the episode.
+      {"run --out " + not_a_run.string(), "not_a_run: holds the folder topdown.png, which is not"},
+      {"run --out " + notes.string(), "notes: holds notes.txt, which is not a file aif run writes"},
+      {"run --out " + (dir_ / "afile").string(), "afile: exists and is not a folder"},
+      {"eval --episodes 1 --out " + notes.string(), "notes: holds notes.txt, which is not a file aif eval"},
   };
   for (const Case& c : cases) {
-    const std::string args = c.args.rfind("run", 0) == 0 ? c.args + " --out " + out : c.args;
+    const bool own_out = c.args.find("--out") != std::string::npos;
+    const std::string args = c.args.rfind("run", 0) == 0 && !own_out ? c.args + " --out " + out : c.args;
     const CliResult r = run(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << args << "\n" << r.err;
@@ -115,6 +132,11 @@ TEST_F(Cli, BadInputTable) {
     EXPECT_TRUE(r.out.empty()) << args;
     EXPECT_FALSE(fs::exists(out)) << args << ": wrote output despite bad input";
   }
+  // The folders of the rows with their own --out are as they were, with nothing beside them.
+  EXPECT_EQ(file_names(not_a_run), (std::vector<std::string>{"steps.csv", "topdown.png"}));
+  EXPECT_EQ(file_names(notes), std::vector<std::string>{"notes.txt"});
+  for (const std::string& name : file_names(dir_))
+    EXPECT_EQ(name.find(".aif-tmp-"), std::string::npos) << name;
 }
 
 TEST_F(Cli, UnwritableOutputFolder) {
@@ -150,6 +172,91 @@ TEST_F(Cli, RunWritesEveryOutput) {
   const std::string pgm = slurp(out / "map.pgm");
   EXPECT_EQ(pgm.rfind("P5\n72 72\n255\n", 0), 0u);
   EXPECT_EQ(pgm.size(), std::string("P5\n72 72\n255\n").size() + 72u * 72u);
+}
+
+// A run into the folder of an earlier one replaces it whole: no candidates.csv of the first run
+// beside the second's summary, no temporary folder left beside it.
+TEST_F(Cli, RunReplacesAnEarlierRunWhole) {
+  const fs::path out = dir_ / "run";
+  ASSERT_EQ(run("run --quiet --seed 1 --max-steps 5 --log-candidates --out " + out.string()).status, 0);
+  ASSERT_TRUE(fs::exists(out / "candidates.csv"));
+  const CliResult again = run("run --quiet --seed 2 --max-steps 7 --out " + out.string());
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(file_names(out), (std::vector<std::string>{"map.pgm", "map.yaml", "steps.csv", "summary.json",
+                                                       "topdown.png", "topdown.svg", "uncertainty.pgm",
+                                                       "visits.pgm"}));
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(j["seed"], 2);
+  EXPECT_EQ(j["steps"], 7);
+  for (const std::string& name : file_names(dir_))
+    EXPECT_EQ(name.find(".aif-"), std::string::npos) << "left beside the output: " << name;
+  // A missing parent is made, and a path through a symbolic link replaces the folder it names.
+  fs::create_directory_symlink(out, dir_ / "link");
+  ASSERT_EQ(run("run --quiet --max-steps 3 --log-candidates --out " + (dir_ / "link").string()).status, 0);
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link"));
+  EXPECT_TRUE(fs::exists(out / "candidates.csv"));
+  ASSERT_EQ(run("run --quiet --max-steps 3 --out " + (dir_ / "a" / "b" / "run").string()).status, 0);
+  EXPECT_TRUE(fs::exists(dir_ / "a" / "b" / "run" / "summary.json"));
+}
+
+// A small tmpfs as a full disk (Linux, as root; skipped otherwise). A full disk is a failure of
+// the system, not bad input: one line, exit status 1, and nothing of the run left behind (an
+// earlier run in the folder stays as it was).
+class FullDisk : public aif::testing::CliFixture {
+ protected:
+  FullDisk() : CliFixture("aif_full_disk_") {}
+  void SetUp() override {
+    CliFixture::SetUp();
+    disk_ = dir_ / "disk";
+    fs::create_directories(disk_);
+    if (::geteuid() != 0) GTEST_SKIP() << "mounting a tmpfs needs root";
+    if (::mount("tmpfs", disk_.c_str(), "tmpfs", 0, "size=256k") != 0)
+      GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
+    mounted_ = true;
+  }
+  void TearDown() override {
+    if (mounted_) ::umount2(disk_.c_str(), MNT_DETACH);
+    CliFixture::TearDown();
+  }
+  // Fills the disk but for about `keep` bytes.
+  void fill(size_t keep) {
+    std::ofstream f(disk_ / "filler", std::ios::binary);
+    const std::string block(4096, 'x');
+    while (f.write(block.data(), static_cast<std::streamsize>(block.size())) && f.flush()) {}
+    f.close();
+    fs::resize_file(disk_ / "filler", fs::file_size(disk_ / "filler") - keep);
+  }
+  void expect_failure(const CliResult& r, const std::string& args) {
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  fs::path disk_;
+  bool mounted_ = false;
+};
+
+TEST_F(FullDisk, RunExitsOneAndLeavesNothing) {
+  const fs::path out = disk_ / "run";
+  const std::string args = "run --quiet --max-steps 40 --out " + out.string();
+  ASSERT_EQ(run(args).status, 0);  // there is room for one run
+  const std::string summary = slurp(out / "summary.json");
+  fill(16 * 1024);  // not for a second one
+  const CliResult r = run("run --quiet --seed 1 --max-steps 40 --out " + out.string());
+  expect_failure(r, args);
+  EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;  // the folder, not the temporary one
+  EXPECT_EQ(slurp(out / "summary.json"), summary);                   // the earlier run, untouched
+  EXPECT_EQ(file_names(disk_), (std::vector<std::string>{"filler", "run"}));
+  const CliResult fresh = run("run --quiet --max-steps 40 --out " + (disk_ / "new").string());
+  expect_failure(fresh, "run into a new folder");
+  EXPECT_EQ(file_names(disk_), (std::vector<std::string>{"filler", "run"}));
+}
+
+TEST_F(FullDisk, EvalExitsOne) {
+  fill(8 * 1024);  // run.json fits, config.yaml (18 kB) does not
+  const fs::path out = disk_ / "eval";
+  const CliResult r = run("eval --episodes 2 --max-steps 20 --quiet --out " + out.string());
+  expect_failure(r, "eval");
+  EXPECT_FALSE(fs::exists(out));  // a new run that wrote no episode takes its files away
 }
 
 TEST_F(Cli, HelpOnEverySubcommand) {

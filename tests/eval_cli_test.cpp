@@ -92,7 +92,7 @@ TEST_F(EvalCli, BadInputTable) {
       {"eval --scenes random --clutter 0.4 --obstacles 8 --min-gap 0.7 --episodes 20 --seed 1",
        "--scenes random: episode "},
       {"eval --out " + (dir_ / "afile" / "out").string(), "cannot create the output folder"},
-      {"eval --out /proc/self", "episodes.jsonl: cannot write"},
+      {"eval --out /proc/self", "--out /proc/self: holds "},  // not an aif eval folder
       {"eval --episodes -3", "episodes"},
       {"scene random --clutter 2", "clutter"},
       {"scene random --dead-ends 9", "dead_ends"},

@@ -33,7 +33,7 @@ int run(const RunOptions& o) {
   if (o.max_steps >= 0) config.task.max_steps = o.max_steps;
   if (o.no_calibrate) config.calibration.enabled = false;
   const Scene scene = resolve_scene(o.common, config);
-  ensure_output_dir(o.out);
+  RecordedEpisode::check_output_folder(o.out);  // written at the end, all or nothing
 
   const bool live = !o.quiet && ::isatty(STDERR_FILENO);
   RecordedEpisode run(config, config_source(o.common), scene, scene_source(o.common),

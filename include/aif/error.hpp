@@ -1,5 +1,7 @@
 // Bad input (config, scene, command line) is reported as one InputError whose message is the
 // single line the CLI prints before exiting with status 2: "<where>: <key>: <what was expected>".
+// A failure of the system while writing (a full disk, an I/O error) is an IoError: one line too,
+// but exit status 1, since nothing the user typed was wrong.
 #pragma once
 
 #include <stdexcept>
@@ -10,6 +12,11 @@ namespace aif {
 class InputError : public std::runtime_error {
  public:
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+class IoError : public std::runtime_error {
+ public:
+  explicit IoError(const std::string& message) : std::runtime_error(message) {}
 };
 
 }  // namespace aif

@@ -17,7 +17,8 @@ namespace aif {
 std::string format_double(double x);
 
 // A file written as `<path>.tmp` and renamed to `<path>` by commit(); removed if never
-// committed. Throws InputError when the file cannot be opened.
+// committed. Throws InputError when the path is wrong (no such folder, a folder in the way,
+// no permission), IoError when the system fails (a full disk), see throw_file_error.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);

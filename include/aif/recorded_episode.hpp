@@ -43,9 +43,17 @@ class RecordedEpisode {
   double wall_time() const;
 
   // What `aif run --out dir` writes: steps.csv and the figures when logging steps,
-  // candidates.csv when logging candidates, the maps and summary.json always. `what` names the
-  // folder in the error when it cannot be made ("--out", "write_outputs").
+  // candidates.csv when logging candidates, the maps and summary.json always. All of them are
+  // written into a temporary folder beside `dir` that then replaces it (StagedFolder), so they
+  // appear together or not at all, and a folder of an earlier run is replaced whole; a folder
+  // holding anything else is refused (InputError), as is a path that cannot be a folder. A
+  // failure of the system (a full disk) is an IoError and leaves nothing. `what` names the
+  // folder in errors ("--out", "write_outputs").
   void write(const std::string& dir, const std::string& what = "--out") const;
+
+  // The checks of write() on `dir`, writing nothing: run them before the episode, so a folder
+  // that will be refused is refused before the work. InputError.
+  static void check_output_folder(const std::string& dir, const std::string& what = "--out");
 
   bool logging() const { return log_.options().steps || log_.options().candidates; }
 

@@ -3,6 +3,7 @@
 // the Python bindings share this, so the same config and seed give the same files from either.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "aif/episode.hpp"
@@ -12,6 +13,10 @@ namespace aif {
 
 // Creates `dir` (and parents) or throws InputError "<what> <dir>: cannot create ...".
 void ensure_output_dir(const std::string& dir, const std::string& what = "--out");
+
+// The files a run's folder holds (steps.csv ... topdown.svg, and a "<name>.tmp" an older aif
+// left behind), which a new run into the folder replaces whole: regular files of these names.
+bool is_run_output(const std::filesystem::directory_entry& entry);
 
 class RunLog {
  public:

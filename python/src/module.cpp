@@ -1,6 +1,7 @@
 // aif._aif: the compiled half of the Python package `aif`. Everything here is a thin front end
 // on libaif; bad input (config, scene, primitive names) is the library's InputError with its
-// one-line message, raised as ValueError.
+// one-line message, raised as ValueError; a failure of the system while writing (IoError: a
+// full disk) is raised as OSError.
 #include <pybind11/stl.h>
 
 #include "aif/error.hpp"
@@ -59,6 +60,8 @@ PYBIND11_MODULE(_aif, m) {
       if (p) std::rethrow_exception(p);
     } catch (const aif::InputError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const aif::IoError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());  // a full disk, an I/O error
     }
   });
   ab::bind_config(m);

@@ -61,6 +61,15 @@ nlohmann::ordered_json random_params_json(const RandomSceneConfig& p) {
   return j;
 }
 
+// The files of a run folder (and the "<name>.tmp" of one being written).
+bool is_eval_output(const fs::directory_entry& e) {
+  std::error_code ec;
+  if (!e.is_regular_file(ec) || e.is_symlink(ec)) return false;
+  std::string name = e.path().filename().string();
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0) name.resize(name.size() - 4);
+  return name == "run.json" || name == "config.yaml" || name == "episodes.jsonl" || name == "summary.json";
+}
+
 void put_atomic(const fs::path& p, const std::string& text) {
   AtomicFile f(p.string());
   f.write(text);
@@ -121,8 +130,10 @@ EpisodeLines parse_episode_lines(const std::string& text, const std::string& pat
 void cut_partial_line(const std::string& path, const EpisodeLines& lines) {
   if (lines.complete == lines.size) return;
   // A run killed in the middle of a line: drop the fragment so appending starts clean.
-  if (::truncate(path.c_str(), static_cast<off_t>(lines.complete)) != 0)
-    throw InputError(path + ": cannot cut off the partial last line: " + std::strerror(errno));
+  if (::truncate(path.c_str(), static_cast<off_t>(lines.complete)) != 0) {
+    const int err = errno;
+    throw_file_error(path + ": cannot cut off the partial last line", err);
+  }
 }
 
 void warn(const EvalOptions& options, const std::string& message) {
@@ -424,7 +435,10 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
   } close_on_exit{fd};
   if (fs::exists(episodes_path, ec)) {
     fd = ::open(episodes_path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-    if (fd < 0) throw InputError(episodes_file + ": cannot write: " + std::strerror(errno));
+    if (fd < 0) {
+      const int err = errno;
+      throw_file_error(episodes_file + ": cannot write", err);
+    }
     lock_run_file(fd, episodes_file, options);
   }
   const EpisodeLines found = fd >= 0 ? parse_episode_lines(read_file(episodes_file), episodes_file)
@@ -473,14 +487,44 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
   // A knob combination that cannot give some episode's room fails here, not halfway through
   // the run (drawing a room costs a fraction of a millisecond).
   validate_room_seeds(spec, todo);
+  // A new run goes into a new or empty folder, or one of an earlier run without episodes:
+  // never beside other files (whose summary.json it would remove).
+  const bool fresh = !has_episodes && !(has_run && options.resume);
+  if (fresh && fs::is_directory(dir, ec)) {
+    for (const fs::directory_entry& e : list_folder(dir.string())) {
+      if (is_eval_output(e)) continue;
+      throw InputError("--out " + options.out + ": holds " + e.path().filename().string() +
+                       ", which is not a file aif eval writes; name a new or empty folder");
+    }
+  }
+
+  // From here on files are written. A new run that fails before its first episode (a full
+  // disk, no worker thread) takes them away again, and the folder if it made it; once an
+  // episode is in episodes.jsonl the folder stays, for --resume.
+  const bool made_dir = !fs::exists(dir, ec);
+  bool wrote_episode = false;
+  struct UndoFresh {
+    const bool& wrote_episode;
+    bool fresh, made_dir;
+    fs::path dir;
+    ~UndoFresh() {
+      if (!fresh || wrote_episode || std::uncaught_exceptions() == 0) return;
+      std::error_code ec;
+      for (const char* name : {"episodes.jsonl", "run.json", "config.yaml", "summary.json"})
+        fs::remove(dir / name, ec);
+      if (made_dir) fs::remove(dir, ec);  // only if empty
+    }
+  } undo_fresh{wrote_episode, fresh, made_dir, dir};
 
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw InputError("--out " + options.out + ": cannot create the output folder" +
-                     (ec ? ": " + ec.message() : std::string()));
+  if (ec) throw_file_error("--out " + options.out + ": cannot create the output folder", ec.value());
+  if (!fs::is_directory(dir)) throw InputError("--out " + options.out + ": cannot create the output folder");
   if (fd < 0) {
     fd = ::open(episodes_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd < 0) throw InputError(episodes_file + ": cannot write: " + std::strerror(errno));
+    if (fd < 0) {
+      const int err = errno;
+      throw_file_error(episodes_file + ": cannot write", err);
+    }
     lock_run_file(fd, episodes_file, options);
     // Another run may have created it since the check above and finished.
     struct stat st {};
@@ -519,8 +563,14 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
         while (written < line.size()) {
           const ssize_t w = ::write(fd, line.data() + written, line.size() - written);
           if (w < 0 && errno == EINTR) continue;
-          if (w <= 0) throw InputError(episodes_file + ": write failed: " + std::strerror(errno));
+          // A full disk is a failure of the system (exit 1), not bad input.
+          if (w < 0) {
+            const int err = errno;
+            throw_file_error(episodes_file + ": write failed", err);
+          }
+          if (w == 0) throw IoError(episodes_file + ": write failed: nothing written");
           written += static_cast<size_t>(w);
+          wrote_episode = true;  // (a partial line is cut off by --resume)
         }
         results.push_back(m);
         ++progress.done;

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "aif/error.hpp"
+#include "aif/files.hpp"
 #include "aif/model.hpp"
 
 namespace aif {
@@ -42,7 +43,10 @@ void append_int(std::string& out, long long x) {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
   file_ = std::fopen(tmp_.c_str(), "wb");
-  if (!file_) throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+  if (!file_) {
+    const int err = errno;
+    throw_file_error(path_ + ": cannot write", err);
+  }
 }
 
 AtomicFile::~AtomicFile() {
@@ -53,19 +57,23 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::write(const char* data, size_t size) {
-  if (size && std::fwrite(data, 1, size, file_) != size)
-    throw InputError(path_ + ": write failed: " + std::strerror(errno));
+  if (size && std::fwrite(data, 1, size, file_) != size) {
+    const int err = errno;
+    throw_file_error(path_ + ": write failed", err);
+  }
 }
 
 void AtomicFile::write(const std::string& text) { write(text.data(), text.size()); }
 
 void AtomicFile::commit() {
-  const bool ok = std::fflush(file_) == 0;
-  std::fclose(file_);
+  // A full disk often shows only here, when the buffered bytes are flushed or closed.
+  int err = std::fflush(file_) == 0 ? 0 : errno;
+  if (std::fclose(file_) != 0 && err == 0) err = errno;
   file_ = nullptr;
-  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+  if (err == 0 && std::rename(tmp_.c_str(), path_.c_str()) != 0) err = errno;
+  if (err != 0) {
     std::remove(tmp_.c_str());
-    throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+    throw_file_error(path_ + ": cannot write", err);
   }
 }
 

@@ -1,6 +1,8 @@
 #include "aif/recorded_episode.hpp"
 
 #include "aif/config_io.hpp"
+#include "aif/error.hpp"
+#include "aif/files.hpp"
 #include "aif/outputs.hpp"
 #include "aif/scene_io.hpp"
 
@@ -68,9 +70,26 @@ double RecordedEpisode::wall_time() const {
   return wall_ ? *wall_ : std::chrono::duration<double>(Clock::now() - t0_).count();
 }
 
+namespace {
+const StagedFolder::Contents kRunFolder{is_run_output, "a file aif run writes"};
+}  // namespace
+
+void RecordedEpisode::check_output_folder(const std::string& dir, const std::string& what) {
+  StagedFolder::check(dir, what, kRunFolder);
+}
+
 void RecordedEpisode::write(const std::string& dir, const std::string& what) const {
-  ensure_output_dir(dir, what);
-  log_.write(dir, episode_, wall_time());
+  // Every file into a folder beside `dir`, which then replaces it: the outputs appear all
+  // together or not at all, and never beside those of an earlier run.
+  StagedFolder folder(dir, what, kRunFolder);
+  try {
+    log_.write(folder.path(), episode_, wall_time());
+  } catch (const IoError& e) {
+    throw IoError(folder.as_target(e.what()));
+  } catch (const InputError& e) {
+    throw InputError(folder.as_target(e.what()));
+  }
+  folder.commit();
 }
 
 }  // namespace aif

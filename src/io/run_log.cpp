@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <system_error>
 
 #include "aif/error.hpp"
@@ -19,6 +21,17 @@ void ensure_output_dir(const std::string& dir, const std::string& what) {
                      (ec ? ": " + ec.message() : std::string()));
   if (::access(dir.c_str(), W_OK) != 0)
     throw InputError(what + " " + dir + ": the output folder is not writable");
+}
+
+bool is_run_output(const std::filesystem::directory_entry& entry) {
+  static const char* const kNames[] = {"steps.csv", "candidates.csv", "summary.json",
+                                       "map.pgm", "map.yaml", "uncertainty.pgm", "visits.pgm",
+                                       "topdown.png", "topdown.svg"};
+  std::error_code ec;
+  if (!entry.is_regular_file(ec) || entry.is_symlink(ec)) return false;
+  std::string name = entry.path().filename().string();
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0) name.resize(name.size() - 4);
+  return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
 }
 
 void RunLog::record(const StepRecord& r, const Planner& planner) {
