@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "aif/belief.hpp"
@@ -93,6 +95,27 @@ TEST(PlannerNonFinite, NaNFromAVetoingVoiceCountsAsUnsafe) {
   const CommitmentDecision d = commit(st, e, cfg);
   EXPECT_EQ(d.reason, CommitmentReason::kUnsafe);
   EXPECT_EQ(d.primitive, 1);
+}
+
+// A finite score too large for the sum (1e308 times a weight of 2) would turn every total inf
+// and leave the choice to chance: an error naming the voice and the primitive instead.
+TEST(PlannerNonFinite, AScoreThatOverflowsTheTotalIsAnError) {
+  ScoredPlanner s;
+  s.planner.find_voice("fixed")->set_weight(2.0);
+  try {
+    s.evaluate({1, 1e308, 2, 3, 4, 5, 6, 7, 8});
+    ADD_FAILURE() << "no error";
+  } catch (const std::overflow_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("voice \"fixed\": score 1e+308 for primitive \"" +
+                                              s.planner.primitives()[1].name + "\", times its weight 2, "
+                                              "overflows the total J to inf",
+                                          0),
+              0u)
+        << e.what();
+  }
+  // Large but summable scores are fine, and so is an inf (handled as above).
+  EXPECT_NO_THROW(s.evaluate({1, 1e300, 2, 3, 4, 5, 6, 7, 8}));
+  EXPECT_EQ(s.evaluate({1, kInf, 2, 3, 4, 5, 6, 7, 8}).best, 0);
 }
 
 }  // namespace

@@ -37,6 +37,12 @@ void validate_config(const Config& config, const std::string& source = "config")
 void validate_config_section(const Config& config, std::string_view section,
                              const std::string& source);
 
+// The range check of a voice's weight, as `--set voices.<voice>.weight=` would apply it, for
+// weights set outside a Config (from Python): a built-in voice's key and range; a voice added
+// from Python has no key, and takes any finite weight >= 0. InputError "<source>:
+// voices.<voice>.weight: expected ..., got ..." (without "<source>: " when `source` is empty).
+void check_voice_weight(const std::string& voice, double weight, const std::string& source = "");
+
 // The complete effective config as commented YAML (units and paper section per entry).
 std::string config_to_yaml(const Config& config);
 

@@ -3,11 +3,13 @@
 // and seed give the same files from either side.
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "aif/config_io.hpp"
 #include "aif/episode.hpp"
@@ -73,6 +75,37 @@ decltype(auto) stepping(const py::object& self, const char* what, F&& f) {
   return f(h);
 }
 
+// A step of an episode that has ended would do nothing (Episode::step): say so instead.
+void refuse_if_ended(const Episode& e, const char* what) {
+  if (!e.done()) return;
+  throw std::runtime_error(std::string("aif.") + what + ": the episode has ended (" + e.reason() +
+                           ") after " + std::to_string(e.steps_taken()) +
+                           " steps; make a new aif.Episode to run again");
+}
+
+// Calibration adapts the model before the first step, once (Episode::calibrate would quietly
+// do nothing otherwise).
+void refuse_late_calibration(const Episode& e) {
+  refuse_if_ended(e, "Episode.calibrate");
+  if (e.steps_taken() > 0) {
+    throw std::runtime_error("aif.Episode.calibrate: the episode has taken " +
+                             std::to_string(e.steps_taken()) +
+                             " steps; calibrate before the first step (as aif run does)");
+  }
+  if (e.state().summary.calibrated)
+    throw std::runtime_error("aif.Episode.calibrate: the episode is calibrated already");
+}
+
+// v and omega of step_with: finite numbers (the plant would integrate a NaN into the pose).
+void check_command(double v, double omega) {
+  for (const auto& [name, x] : {std::pair<const char*, double>{"v", v}, {"omega", omega}}) {
+    if (!std::isfinite(x)) {
+      throw InputError(std::string("Episode.step_with: ") + name + ": expected a finite number, got " +
+                       py::repr(py::float_(x)).cast<std::string>());
+    }
+  }
+}
+
 py::array grid_view(const py::object& self, std::vector<double> Belief::*map) {
   const Belief& b = ep(self).belief();
   return readonly_matrix((b.*map).data(), static_cast<size_t>(b.grid.ny),
@@ -109,34 +142,44 @@ driven by one thread at a time: see run.)doc")
            py::arg("log") = false, py::arg("log_candidates") = false)
       .def("calibrate",
            [](py::object self) {
-             stepping(self, "Episode.calibrate", [](EpisodeHandle& h) { h.episode().calibrate(); });
+             stepping(self, "Episode.calibrate", [](EpisodeHandle& h) {
+               refuse_late_calibration(h.episode());
+               h.episode().calibrate();
+             });
            },
-           "Sec 7.2: adapts the model on short imagined rollouts checked against the world.")
+           "Sec 7.2: adapts the model on short imagined rollouts checked against the world. Once, "
+           "before the first step: RuntimeError after a step, a second time or after the end.")
       .def("step",
            [](py::object self) -> const StepRecord& {
              return stepping(self, "Episode.step", [](EpisodeHandle& h) -> const StepRecord& {
+               refuse_if_ended(h.episode(), "Episode.step");
                return h.recorded().step();
              });
            },
            py::return_value_policy::copy, R"doc(
-One control step decided by the agent; its StepRecord. Once done, does nothing. A step that
-raises (a Python voice's exception, a non-finite score) ends the episode: done becomes True,
-reason "error: <message>" (in summary() too), and the exception propagates; later steps do
-nothing, so the half-done step is never applied twice.)doc")
+One control step decided by the agent; its StepRecord. Once done (success, the step cap, an
+error), stepping again raises RuntimeError. A step that raises (a Python voice's exception, a
+non-finite score) ends the episode: done becomes True, reason "error: <message>" (in summary()
+too), and the exception propagates; later steps raise, so the half-done step is never applied
+twice.)doc")
       .def(
           "step_with",
           [](py::object self, double v, double omega, bool routines) -> const StepRecord& {
             return stepping(self, "Episode.step_with", [&](EpisodeHandle& h) -> const StepRecord& {
+              refuse_if_ended(h.episode(), "Episode.step_with");
+              check_command(v, omega);  // before the step: a refused command ends nothing
               return h.recorded().step_with(Command{v, omega}, routines);
             });
           },
           py::arg("v"), py::arg("omega"), py::arg("routines") = true, py::return_value_policy::copy,
           "One step with your command (clipped to plant.v_cmd_max / omega_cmd_max) through the same "
-          "plant, Bullet world, sensing and belief.")
+          "plant, Bullet world, sensing and belief. ValueError for a NaN or infinite v or omega "
+          "(the episode goes on); RuntimeError once done.")
       .def(
           "step_primitive",
           [](py::object self, const std::string& name, bool routines) -> const StepRecord& {
             return stepping(self, "Episode.step_primitive", [&](EpisodeHandle& h) -> const StepRecord& {
+              refuse_if_ended(h.episode(), "Episode.step_primitive");
               return h.recorded().step_primitive(name, routines);
             });
           },
@@ -144,13 +187,15 @@ nothing, so the half-done step is never applied twice.)doc")
           "One step with the named primitive; ValueError for an unknown name.")
       .def("run", [](py::object self) {
              stepping(self, "Episode.run", [](EpisodeHandle& h) {
+               refuse_if_ended(h.episode(), "Episode.run");
                // Other threads may run Python (other episodes) meanwhile; Python voices take
                // the GIL back when called. The guard is released after the GIL is retaken.
                py::gil_scoped_release nogil;
                h.recorded().run();
              });
            }, R"doc(
-Calibrates (if calibration.enabled) and steps until done. Releases the GIL while it runs, so
+Calibrates (if calibration.enabled and no step was taken) and steps until done (RuntimeError
+if it is done already). Releases the GIL while it runs, so
 episodes can run on several threads; the same episode cannot: while it steps, calling its
 step*/run/calibrate, planner.add_voice, or (from another thread) summary(), reason, ... raises
 RuntimeError. Views read from another thread meanwhile see values mid-update.)doc")
@@ -160,10 +205,23 @@ RuntimeError. Views read from another thread meanwhile see values mid-update.)do
            }, "The dict of summary.json (wall_time_s from construction to the end).")
       .def("write_outputs",
            [](py::object self, const std::string& dir) {
-             reading(self, "Episode.write_outputs").recorded().write(dir, "write_outputs");
+             const EpisodeHandle& h = reading(self, "Episode.write_outputs");
+             // Checked before anything is written: without a log there is no steps.csv and no
+             // figure, so the folder would not be what `aif run` writes.
+             if (!h.recorded().logging()) {
+               throw std::runtime_error(
+                   "aif.Episode.write_outputs: the episode was made without a log (log=False, "
+                   "log_candidates=False), so it has no steps.csv and no figures to write; make it "
+                   "with aif.Episode(..., log=True)");
+             }
+             h.recorded().write(dir, "write_outputs");
            },
-           py::arg("out"),
-           "Writes what `aif run --out` writes (steps.csv / candidates.csv only when logged).")
+           py::arg("out"), R"doc(
+Writes what `aif run --out` writes (candidates.csv only with log_candidates=True) into the
+folder `out`, all files together or none: into a temporary folder beside it, renamed into
+place. A folder of an earlier run is replaced whole; a folder holding other files raises
+ValueError, as does a bad path; a full disk raises OSError, and nothing is left. RuntimeError,
+writing nothing, for an episode made with neither log=True nor log_candidates=True.)doc")
       .def("current_rays",
            [](py::object self) { return reading(self, "Episode.current_rays").current_rays(); },
            "Fresh ranges from the current pose (copy); the belief is not touched.")

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "aif/config_io.hpp"
 #include "aif/planner.hpp"
 #include "bindings.hpp"
 
@@ -64,6 +65,8 @@ int positional_arity(const py::object& fn) {
     return 2;  // builtins without a signature: (rollout, belief)
   }
 }
+
+constexpr double kMaxScore = 1e300;  // |score| a Python voice may return
 
 // Its weight and switch live in its VoiceParams block, like a built-in voice's in its config block.
 class PyVoice final : public ParamVoice<VoiceParams> {
@@ -138,6 +141,10 @@ class PyVoice final : public ParamVoice<VoiceParams> {
       throw py::type_error(where + "; expected a float");
     }
     if (!std::isfinite(s)) throw py::value_error(where + "; expected a finite float");
+    // Weights reach 100 and the other voices add theirs: a larger score would overflow the
+    // total J to inf (or drown every other voice) without an error.
+    if (std::abs(s) > kMaxScore)
+      throw py::value_error(where + "; expected a float of magnitude at most 1e+300");
     return s;
   }
 
@@ -218,7 +225,15 @@ callable that takes three, and to prepare()). Copies of that step's values, safe
   py::class_<Voice, std::unique_ptr<Voice, py::nodelete>>(m, "Voice", R"doc(
 One term of the polyphonic objective J = sum_m w_m J_m (sec 9). Owned by the planner.)doc")
       .def_property_readonly("name", &Voice::name)
-      .def_property("weight", &Voice::weight, &Voice::set_weight)
+      .def_property("weight", &Voice::weight,
+                    [](Voice& v, double w) {
+                      // The config's range (as --set voices.<name>.weight=... checks it).
+                      check_voice_weight(v.name(), w);
+                      v.set_weight(w);
+                    },
+                    "The weight w_m: for a built-in voice a number in the range of "
+                    "voices.<name>.weight, for a Python voice a finite number >= 0 (ValueError "
+                    "otherwise).")
       .def_property("enabled", &Voice::enabled, &Voice::set_enabled)
       .def("vetoes", &Voice::vetoes, py::arg("score"),
            "True when this raw score makes a candidate unacceptable (safety: above "
@@ -277,6 +292,7 @@ by every voice. Reach it as episode.planner.)doc")
               throw py::value_error("add_voice: name \"" + name + "\": a voice of that name exists");
             if (!PyCallable_Check(fn.ptr()))
               throw py::type_error("add_voice: fn must be callable as fn(rollout, belief[, context])");
+            check_voice_weight(name, weight, "add_voice");  // finite, >= 0
             auto voice = std::make_unique<PyVoice>(name, weight, enabled, std::move(fn), &p);
             Voice& ref = *voice;
             p.add_voice(std::move(voice));
@@ -296,9 +312,10 @@ and between steps (RuntimeError while the episode steps).
 The rollout and context are copies, safe to keep. The belief is the episode's live one: it
 and views of its maps keep the episode alive. A voice that keeps them in its own state makes
 a reference cycle through C++ that the garbage collector cannot break (the episode then lives
-as long as the voice): copy what you keep. fn must return a finite float: NaN or inf raises
-ValueError, a non-number TypeError, both naming the voice and the primitive; like any
-exception from fn they end the episode (reason "error: ...", see Episode.step).)doc")
+as long as the voice): copy what you keep. fn must return a finite float of magnitude at most
+1e300: NaN, inf or a larger number raises ValueError, a non-number TypeError, both naming the
+voice and the primitive; like any exception from fn they end the episode (reason "error: ...",
+see Episode.step). `weight` must be a finite number >= 0, or ValueError.)doc")
       .def(
           "voice",
           [](Planner& p, const std::string& name) -> Voice& {

@@ -137,14 +137,15 @@ def test_voice_errors(planned_step):
     with pytest.raises(RuntimeError, match="boom"):
         planned_step(ep)
     # The failed step had already fed the belief without counting itself: the episode ends
-    # there, and stepping on does nothing rather than apply that step a second time.
+    # there, and stepping on raises rather than apply that step a second time.
     assert ep.done and not ep.success
     assert ep.reason == "error: RuntimeError: boom"
     assert ep.summary()["reason"] == "error: RuntimeError: boom"
     steps, visits, uncertainty = ep.steps, ep.visits.copy(), ep.uncertainty.copy()
     ep.planner.voice("broken").enabled = False  # even once the voice would work
-    ep.step()
-    ep.step_with(0.5, 0.0)
+    for call in (ep.step, lambda: ep.step_with(0.5, 0.0), lambda: ep.step_primitive("forward"), ep.run):
+        with pytest.raises(RuntimeError, match=r"the episode has ended \(error: RuntimeError: boom\)"):
+            call()
     assert ep.steps == steps
     assert np.array_equal(ep.visits, visits) and np.array_equal(ep.uncertainty, uncertainty)
 

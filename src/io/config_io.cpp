@@ -413,6 +413,20 @@ std::string config_to_yaml(const Config& config) {
   return out;
 }
 
+void check_voice_weight(const std::string& voice, double weight, const std::string& source) {
+  const std::string key = "voices." + voice + ".weight";
+  const std::string lead = source.empty() ? "" : source + ": ";
+  // A voice added from Python has no key of its own, and its scores the scale its author
+  // chose: any finite weight >= 0 (a NaN or a negative weight would silently turn the planner
+  // against the voice or decide nothing).
+  const Entry python{key, config_table::Accessor<double>([](Config& c) { return &c.voices.goal.weight; }),
+                     config_table::Range{0.0, config_table::kInf, false}, ""};
+  const Entry* builtin = find_entry(key);
+  Config scratch;
+  assign(builtin ? *builtin : python, io::parse_yaml(io::format_yaml_number(weight), lead + key),
+         scratch, lead);
+}
+
 std::vector<std::string> config_keys() {
   std::vector<std::string> keys;
   for (const Entry& e : registry()) keys.push_back(e.key);

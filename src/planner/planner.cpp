@@ -1,7 +1,10 @@
 #include "aif/planner.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace aif {
 
@@ -32,6 +35,18 @@ Voice* Planner::find_voice(const std::string& name) {
   return nullptr;
 }
 
+namespace {
+
+std::string overflow_message(const Voice& v, double raw, const std::string& primitive) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "score %g for primitive \"%s\", times its weight %g, overflows", raw,
+                primitive.c_str(), v.weight());
+  return "voice \"" + v.name() + "\": " + buf +
+         " the total J to inf; scores must stay far below 1e300 in magnitude";
+}
+
+}  // namespace
+
 const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionParams& model) {
   const size_t nk = primitives_.size(), nm = voices_.size();
   Evaluation& e = evaluation_;
@@ -45,9 +60,15 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
       const Voice& v = *voices_[m];
       if (!v.enabled()) continue;
       const double raw = v.score(r, ctx);
+      const double before = e.total[k];
       e.raw_scores[k * nm + m] = raw;
       e.weighted_scores[k * nm + m] = v.weight() * raw;
       e.total[k] += v.weight() * raw;
+      // A finite score too large for the sum would make every total inf and the choice
+      // arbitrary, without a word: an error naming the voice (a NaN or inf score is not one,
+      // see below).
+      if (std::isfinite(raw) && std::isfinite(before) && !std::isfinite(e.total[k]))
+        throw std::overflow_error(overflow_message(v, raw, primitives_[k].name));
       if (v.vetoes(raw)) e.vetoed[k] = 1;
     }
     // A NaN compares false with everything, so it would win the argmin at k = 0 and never be
