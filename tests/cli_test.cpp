@@ -206,11 +206,19 @@ class FullDisk : public aif::testing::CliFixture {
  protected:
   FullDisk() : CliFixture("aif_full_disk_") {}
   void SetUp() override {
+    // A test that died with its disk mounted left it behind: unmounted first.
+    if (::geteuid() == 0) {
+      const fs::path stale = fs::temp_directory_path() /
+                             ("aif_full_disk_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())) /
+                             "disk";
+      ::umount2(stale.c_str(), MNT_DETACH);
+    }
     CliFixture::SetUp();
     disk_ = dir_ / "disk";
     fs::create_directories(disk_);
     if (::geteuid() != 0) GTEST_SKIP() << "mounting a tmpfs needs root";
-    if (::mount("tmpfs", disk_.c_str(), "tmpfs", 0, "size=256k") != 0)
+    // Room for a run's files (about 200 kB) and more, filled up by the tests.
+    if (::mount("tmpfs", disk_.c_str(), "tmpfs", 0, "size=2m") != 0)
       GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
     mounted_ = true;
   }
