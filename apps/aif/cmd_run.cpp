@@ -32,7 +32,7 @@ int run(const RunOptions& o) {
   Config config = resolve_config(o.common, [&](Config& c) { apply_max_steps(o.max_steps, c); });
   if (o.no_calibrate) config.calibration.enabled = false;
   const Scene scene = resolve_scene(o.common, config);
-  ensure_output_dir(o.out);
+  RecordedEpisode::check_output_folder(o.out);  // written at the end, all or nothing
 
   const bool live = !o.quiet && ::isatty(STDERR_FILENO);
   RecordedEpisode run(config, config_source(o.common), scene, scene_source(o.common),
