@@ -12,9 +12,6 @@ namespace {
 // The search stops when the lowest key in the open list exceeds what an answer needs by this
 // much: it absorbs the rounding of the sums, so "final" is never decided by the last bit.
 constexpr double kSettleMargin = 1e-9;
-// aim() moves the box only when the wanted cells leave it, then widens it by this many cells,
-// so the box moves every few steps, not every step.
-constexpr int kAimSlack = 2;
 // Keys are re-based when the key modifier reaches this many buckets.
 constexpr double kRebaseBuckets = 2048.0;
 
@@ -266,34 +263,27 @@ DistanceField::Answer DistanceField::query(Vec2 p, int lookahead) const {
 }
 
 void DistanceField::aim(Vec2 p, double radius) {
-  const int i0 = grid_.col(p.x - radius), i1 = grid_.col(p.x + radius);
-  const int j0 = grid_.row(p.y - radius), j1 = grid_.row(p.y + radius);
+  // The box: the cells within `radius` of p. It moves only when they leave it (a wider box
+  // would move less often, but widen the search more than that saves: measured).
+  const int i0 = col(p.x - radius), i1 = col(p.x + radius);
+  const int j0 = row(p.y - radius), j1 = row(p.y + radius);
   if (aimed_ && i0 >= aim_i0_ && i1 <= aim_i1_ && j0 >= aim_j0_ && j1 <= aim_j1_) return;
-  const int n0 = std::max(i0 - kAimSlack, 0), n1 = std::min(i1 + kAimSlack, grid_.nx - 1);
-  const int m0 = std::max(j0 - kAimSlack, 0), m1 = std::min(j1 + kAimSlack, grid_.ny - 1);
-  if (!aimed_) {  // the first aim: from the whole grid (no heuristic) to a box, keys afresh
-    aimed_ = true;
-    aim_i0_ = n0;
-    aim_i1_ = n1;
-    aim_j0_ = m0;
-    aim_j1_ = m1;
-    requeue_all();
-    return;
-  }
   // D* Lite's key modifier: no cell's heuristic falls by more than the lattice distance by
   // which the new box leaves the old one, so the keys in the open list, computed with the old
   // box and a smaller modifier, stay lower bounds of the keys computed now. An entry whose key
-  // rose is moved on when its bucket comes (expand_lowest_bucket()).
-  const int a = std::max(std::max(aim_i0_ - n0, n1 - aim_i1_), 0);
-  const int b = std::max(std::max(aim_j0_ - m0, m1 - aim_j1_), 0);
+  // rose is moved on when its bucket comes (expand_lowest_bucket()). The first aim, from the
+  // whole grid, keys everything afresh.
+  const int a = std::max(std::max(aim_i0_ - i0, i1 - aim_i1_), 0);
+  const int b = std::max(std::max(aim_j0_ - j0, j1 - aim_j1_), 0);
   const int m = std::min(a, b);
   key_modifier_ += (a - m) * h_straight_x_ + (b - m) * h_straight_y_ + m * h_diagonal_;
-  aim_i0_ = n0;
-  aim_i1_ = n1;
-  aim_j0_ = m0;
-  aim_j1_ = m1;
+  aim_i0_ = i0;
+  aim_i1_ = i1;
+  aim_j0_ = j0;
+  aim_j1_ = j1;
   // The modifier only grows, and the buckets with it: start the keys afresh now and then.
-  if (key_modifier_ * inv_width_ > kRebaseBuckets) requeue_all();
+  if (!aimed_ || key_modifier_ * inv_width_ > kRebaseBuckets) requeue_all();
+  aimed_ = true;
 }
 
 // Every live entry gets its key afresh, with no modifier.

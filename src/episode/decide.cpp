@@ -78,16 +78,15 @@ Decision escape(const EpisodeSetup& setup, EpisodeState& s) {
 }
 
 // The navigator's field answers the goal voice about the cells the rollouts reach, so its
-// search is aimed there: around the robot, as far as the last step's rollouts went (and two
-// cells more). Only the work depends on this, never an answer (distance_field.hpp).
+// search is aimed there: around the robot, as far as the last step's rollouts went. Only the
+// work depends on this, never an answer (distance_field.hpp).
 void aim_field(DistanceField& field, const Belief& belief, const std::vector<Rollout>& last) {
   double reach = 0.0;
   for (const Rollout& r : last)
     if (!r.states.empty())
       reach = std::max(reach, distance({r.states.front().x, r.states.front().y},
                                        {r.states.back().x, r.states.back().y}));
-  const GridGeometry& g = field.grid();
-  field.aim({belief.mu.x, belief.mu.y}, reach + 2.0 * std::hypot(g.cell_w(), g.cell_h()));
+  field.aim({belief.mu.x, belief.mu.y}, reach);
 }
 
 // Sec 9-10: every primitive rolled out and scored by the voices; commitment keeps the current
