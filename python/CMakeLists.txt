@@ -16,8 +16,19 @@ endif()
 message(STATUS "aif: Python module for ${Python_EXECUTABLE} (${Python_VERSION})")
 
 file(GLOB AIF_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(NOT TARGET aifrender)
+  list(REMOVE_ITEM AIF_PY_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/render.cpp)
+endif()
 pybind11_add_module(aif_python MODULE ${AIF_PY_SOURCES})
 target_link_libraries(aif_python PRIVATE aif_io)
+if(TARGET aifrender)
+  # aif.Renderer (render_mode="rgb_array" of aif.gym): the renderer of `aif render`, linked
+  # into the module, so its static library is position-independent too.
+  set_target_properties(aifrender PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(aif_python PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(aif_python PRIVATE aifrender)
+  target_compile_definitions(aif_python PRIVATE AIF_PY_WITH_RENDER=1)
+endif()
 target_compile_options(aif_python PRIVATE -Wall -Wextra)
 set(AIF_PY_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/aif)
 set_target_properties(aif_python PROPERTIES

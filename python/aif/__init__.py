@@ -8,7 +8,8 @@ World" (C++ on Bullet), driven, inspected and extended from Python.
 
 The classes are thin bindings of the C++ library (libaif): the same config checks, the same
 episode loop and the same summary as the `aif` command line. Bad input raises ValueError with
-the CLI's one-line message. See aif.gym for a Gymnasium-style environment.
+the CLI's one-line message. See aif.gym for a Gymnasium-style environment, aif.Renderer for
+frames of the offscreen renderer.
 """
 
 from ._aif import (  # noqa: F401
@@ -30,8 +31,11 @@ from ._aif import (  # noqa: F401
     Voice,
 )
 
+if hasattr(_aif, "Renderer"):  # built with the renderer (AIF_BUILD_RENDER)
+    from ._aif import Renderer  # noqa: F401
+
 __all__ = [
     "Belief", "Command", "Config", "Episode", "Evaluation", "MODEL_FIELDS", "MotionParams",
     "Observation", "PlanarState", "Planner", "PlanningContext", "Rollout", "STATE_FIELDS",
     "Scene", "StepRecord", "Voice",
-]
+] + (["Renderer"] if hasattr(_aif, "Renderer") else [])

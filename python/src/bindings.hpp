@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aif/config.hpp"
+#include "aif/episode.hpp"
 #include "aif/scene.hpp"
 
 #include "aif/planner.hpp"
@@ -72,6 +73,10 @@ class Stepping {
   const Planner* planner_;
 };
 
+// The C++ episode of the aif.Episode `episode`, for a call (`what`, e.g. "Renderer.render") that
+// reads it: TypeError for anything else, RuntimeError while another thread steps it (Stepping).
+const Episode& read_episode(const py::handle& episode, const char* what);
+
 // JSON (summary.json's document) as plain Python objects, key order kept.
 py::object json_to_python(const nlohmann::ordered_json& j);
 
@@ -84,5 +89,6 @@ void bind_scene(py::module_& m);
 void bind_state(py::module_& m);
 void bind_planner(py::module_& m);
 void bind_episode(py::module_& m);
+void bind_render(py::module_& m);  // only with the renderer (AIF_PY_WITH_RENDER)
 
 }  // namespace aif::py_bindings

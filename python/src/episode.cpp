@@ -114,6 +114,16 @@ py::array grid_view(const py::object& self, std::vector<double> Belief::*map) {
 
 }  // namespace
 
+const Episode& read_episode(const py::handle& episode, const char* what) {
+  if (!py::isinstance<EpisodeHandle>(episode)) {
+    throw py::type_error(std::string("aif.") + what + ": expected an aif.Episode, got " +
+                         py::str(py::type::handle_of(episode).attr("__name__")).cast<std::string>());
+  }
+  const auto& h = episode.cast<const EpisodeHandle&>();
+  Stepping::check(h.episode().planner(), Stepping::Access::kRead, what);
+  return h.episode();
+}
+
 void bind_episode(py::module_& m) {
   py::class_<EpisodeHandle>(m, "Episode", R"doc(
 One collect-and-return episode (the loop of sec 14) in the Bullet world.
