@@ -1,24 +1,34 @@
-"""A Gymnasium-style environment around aif.Episode, written to Gymnasium's conventions without
-depending on the package.
+"""A Gymnasium environment around aif.Episode: with the ``gymnasium`` package importable it is a
+real ``gymnasium.Env`` with ``gymnasium.spaces``, registered as ``aif/CollectReturn-v0``;
+without it the same class runs on small stand-ins written to Gymnasium's rules (aif._gymlike).
 
-    from aif.gym import CollectReturnEnv
-    env = CollectReturnEnv()                      # discrete: the nine primitives
+    import gymnasium, aif.gym                     # importing aif.gym registers the id
+    env = gymnasium.make("aif/CollectReturn-v0")  # or aif.gym.CollectReturnEnv(...)
     obs, info = env.reset(seed=3)
     while True:
         obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
         if terminated or truncated:
             break
 
+Routines act, not always the action: with ``routines=True`` (the default) the scripted grasp,
+post-pickup and escape routines of the paper take over when they trigger, and the action of
+that step is ignored. For a random policy that is a large share of the steps (1,271 of 3,000
+steps of uniformly random primitives after reset(seed=0), all of them escape);
+``info["routine"]`` says whether a routine acted this step (``info["policy"]`` names its stage,
+e.g. ``"escape:reverse"``) and ``info["routine_steps"]`` counts them so far this episode.
+With ``routines=False`` the action always acts; the object is then only captured by the grasp
+routine, so a fully external controller cannot pick it up.
+
 Actions: ``action_type="discrete"`` (default) takes an index into the nine motor primitives of
-sec 8 (``env.action_space.names``); ``action_type="continuous"`` takes ``(v_cmd, omega_cmd)``,
+sec 8 (``env.primitive_names``); ``action_type="continuous"`` takes ``(v_cmd, omega_cmd)``,
 clipped by the plant to ``plant.v_cmd_max`` / ``plant.omega_cmd_max``.
 
-Observation (a dict of float64 / int8 NumPy arrays, fresh copies at every step):
+Observation (a dict of float64 / int8 NumPy arrays, keys sorted, fresh copies at every step):
 
-- ``rays``: the range of every ray from the current pose (m), shape ``(sensing.rays,)``
-- ``goal_distance``, ``goal_bearing``: to the current goal (the object, then home), shape (1,)
-- ``velocities``: measured ``[v, omega]`` (m/s, rad/s)
+- ``goal_bearing``, ``goal_distance``: to the current goal (the object, then home), shape (1,)
 - ``has_object``: ``[1]`` once the object is held, else ``[0]``
+- ``rays``: the range of every ray from the current pose (m), shape ``(sensing.rays,)``
+- ``velocities``: measured ``[v, omega]`` (m/s, rad/s)
 
 Default reward per step (weights in ``reward_weights``, see ``REWARD_WEIGHTS``):
 ``progress * (d_before - d_after)`` with d the distance to the goal in effect at the start of
@@ -27,10 +37,8 @@ is captured, ``+ home`` on the step the episode succeeds, ``- blocked`` on a ste
 refused. ``terminated`` is success (home with the object); ``truncated`` the step cap
 (``task.max_steps``).
 
-The scripted grasp, post-pickup and escape routines of the paper stay on (``routines=True``):
-when they trigger they act instead of the action, and ``info["policy"]`` names the routine
-stage (e.g. ``"grasp:reach"``). With ``routines=False`` the action always acts; the object is
-then only captured by the grasp routine, so a fully external controller cannot pick it up.
+``render_mode="rgb_array"``: ``render()`` returns the current state as a (height, width, 3)
+uint8 frame from the offscreen renderer of ``aif render`` (aif.Renderer: EGL, no display).
 """
 
 import math
@@ -39,128 +47,35 @@ import numpy as np
 
 from . import _aif
 
+try:
+    import gymnasium as _gymnasium
+except ImportError:
+    _gymnasium = None
+
+if _gymnasium is not None:
+    from gymnasium import spaces
+    Env = _gymnasium.Env
+else:
+    from . import _gymlike as spaces
+    Env = spaces.Env
+
+HAVE_GYMNASIUM = _gymnasium is not None
+"""True when the env is a gymnasium.Env with gymnasium.spaces (the package is importable)."""
+
+Space, Discrete, Box, MultiBinary, Dict = (spaces.Space, spaces.Discrete, spaces.Box,
+                                           spaces.MultiBinary, spaces.Dict)
+
+ENV_ID = "aif/CollectReturn-v0"
+"""The id of CollectReturnEnv for gymnasium.make (registered when aif.gym is imported)."""
+
+RENDER_MODES = ["rgb_array"] if hasattr(_aif, "Renderer") else []
+
 REWARD_WEIGHTS = {
     "progress": 1.0,  # per metre of progress toward the current goal
     "pickup": 5.0,    # once, on the step the object is captured
     "home": 10.0,     # once, on the step the robot is home with the object
     "blocked": 0.1,   # per step the plant refused the motion
 }
-
-
-class Space:
-    """Base of the small Gymnasium-like spaces: shape, dtype, sample(), contains(), seed()."""
-
-    def __init__(self, shape, dtype, seed=None):
-        self.shape = tuple(shape) if shape is not None else None
-        self.dtype = np.dtype(dtype) if dtype is not None else None
-        self._np_random = None
-        if seed is not None:
-            self.seed(seed)
-
-    @property
-    def np_random(self):
-        if self._np_random is None:
-            self.seed()
-        return self._np_random
-
-    def seed(self, seed=None):
-        self._np_random = np.random.default_rng(seed)
-        return [seed]
-
-    def __contains__(self, x):
-        return self.contains(x)
-
-
-class Discrete(Space):
-    """{start, ..., start + n - 1}; ``names`` labels the elements."""
-
-    def __init__(self, n, start=0, names=None, seed=None):
-        super().__init__((), np.int64, seed)
-        self.n = int(n)
-        self.start = int(start)
-        self.names = list(names) if names is not None else None
-
-    def sample(self):
-        return int(self.start + self.np_random.integers(self.n))
-
-    def contains(self, x):
-        if isinstance(x, (int, np.integer)) or (isinstance(x, np.ndarray) and x.shape == () and
-                                                 np.issubdtype(x.dtype, np.integer)):
-            return self.start <= int(x) < self.start + self.n
-        return False
-
-    def __repr__(self):
-        return f"Discrete({self.n})"
-
-
-class Box(Space):
-    """Boxes [low, high] of a fixed shape."""
-
-    def __init__(self, low, high, shape=None, dtype=np.float64, seed=None):
-        low = np.asarray(low, dtype=dtype)
-        high = np.asarray(high, dtype=dtype)
-        shape = tuple(shape) if shape is not None else np.broadcast(low, high).shape
-        super().__init__(shape, dtype, seed)
-        self.low = np.broadcast_to(low, shape).copy()
-        self.high = np.broadcast_to(high, shape).copy()
-
-    def sample(self):
-        low = np.where(np.isfinite(self.low), self.low, -1.0)
-        high = np.where(np.isfinite(self.high), self.high, 1.0)
-        if np.issubdtype(self.dtype, np.integer):
-            return self.np_random.integers(low, high + 1, size=self.shape).astype(self.dtype)
-        return self.np_random.uniform(low, high, size=self.shape).astype(self.dtype)
-
-    def contains(self, x):
-        x = np.asarray(x)
-        return (x.shape == self.shape and bool(np.all(x >= self.low)) and
-                bool(np.all(x <= self.high)))
-
-    def __repr__(self):
-        return f"Box({self.low}, {self.high}, {self.shape}, {self.dtype})"
-
-
-class MultiBinary(Box):
-    """n flags in {0, 1} (int8)."""
-
-    def __init__(self, n, seed=None):
-        super().__init__(0, 1, (int(n),), np.int8, seed)
-        self.n = int(n)
-
-    def __repr__(self):
-        return f"MultiBinary({self.n})"
-
-
-class Dict(Space):
-    """A dict of named spaces."""
-
-    def __init__(self, spaces, seed=None):
-        super().__init__(None, None, None)
-        self.spaces = dict(spaces)
-        if seed is not None:
-            self.seed(seed)
-
-    def seed(self, seed=None):
-        seeds = np.random.SeedSequence(seed).spawn(len(self.spaces))
-        for space, s in zip(self.spaces.values(), seeds):
-            space.seed(int(s.generate_state(1)[0]))
-        return [seed]
-
-    def sample(self):
-        return {k: s.sample() for k, s in self.spaces.items()}
-
-    def contains(self, x):
-        return (isinstance(x, dict) and x.keys() == self.spaces.keys() and
-                all(self.spaces[k].contains(v) for k, v in x.items()))
-
-    def __getitem__(self, key):
-        return self.spaces[key]
-
-    def keys(self):
-        return self.spaces.keys()
-
-    def __repr__(self):
-        return "Dict(" + ", ".join(f"{k}: {v}" for k, v in self.spaces.items()) + ")"
 
 
 def _wrap(a):
@@ -173,24 +88,36 @@ def _wrap(a):
     return a - math.pi
 
 
-class CollectReturnEnv:
+class CollectReturnEnv(Env):
     """Find the object, grasp it, bring it home: one aif.Episode per reset().
 
     config: aif.Config (default config if None); scene: aif.Scene (the default room if None);
     action_type: "discrete" (the nine primitives) or "continuous" ((v_cmd, omega_cmd));
-    routines: the scripted grasp / post-pickup / escape routines take over when they trigger;
+    routines: the scripted grasp / post-pickup / escape routines take over when they trigger
+    (the step's action is then ignored: info["routine"], info["routine_steps"]);
     calibrate: run the calibration routine at reset when the config enables it;
-    reward_weights: overrides of REWARD_WEIGHTS; max_steps: overrides task.max_steps.
+    reward_weights: overrides of REWARD_WEIGHTS; max_steps: overrides task.max_steps;
+    render_mode: None or "rgb_array" (frames of aif.Renderer); render_size: (width, height) of
+    the frames; render_camera: "follow", "orbit" or "top"; render_panel: the side panel of
+    `aif render` in the frame.
     """
 
-    metadata = {"render_modes": []}
-    render_mode = None
-    spec = None
+    metadata = {"render_modes": RENDER_MODES, "render_fps": 30}
 
     def __init__(self, config=None, scene=None, action_type="discrete", routines=True,
-                 calibrate=True, reward_weights=None, max_steps=None):
+                 calibrate=True, reward_weights=None, max_steps=None, render_mode=None,
+                 render_size=(640, 480), render_camera="follow", render_panel=False):
         if action_type not in ("discrete", "continuous"):
             raise ValueError(f'action_type: expected "discrete" or "continuous", got "{action_type}"')
+        if render_mode is not None and render_mode not in RENDER_MODES:
+            if render_mode == "rgb_array":
+                raise ValueError('render_mode "rgb_array": this aif was built without the renderer '
+                                 "(AIF_BUILD_RENDER=OFF), so it has no aif.Renderer")
+            raise ValueError(f"render_mode: expected None or one of {RENDER_MODES}, got {render_mode!r}")
+        self.render_mode = render_mode
+        self.render_size = (int(render_size[0]), int(render_size[1]))
+        self.render_camera = render_camera
+        self.render_panel = bool(render_panel)
         self.config = config.copy() if config is not None else _aif.Config()
         if max_steps is not None:
             self.config.set("task.max_steps", int(max_steps))
@@ -210,46 +137,41 @@ class CollectReturnEnv:
         probe = _aif.Episode(self.config, self.scene, 0)
         self.primitive_names = list(probe.planner.primitive_names)
         n_rays = probe.ray_angles.shape[0]
+        self.metadata = {**type(self).metadata, "render_fps": round(1.0 / probe.dt)}
         cfg = self.config.to_dict()
         v_max, w_max = cfg["plant"]["v_cmd_max"], cfg["plant"]["omega_cmd_max"]
         rng = cfg["sensing"]["range"]
         del probe
 
         if action_type == "discrete":
-            self.action_space = Discrete(len(self.primitive_names), names=self.primitive_names)
+            self.action_space = Discrete(len(self.primitive_names))
+            self.action_space.names = list(self.primitive_names)  # as primitive_names
         else:
-            self.action_space = Box([-v_max, -w_max], [v_max, w_max], (2,))
+            self.action_space = Box(np.array([-v_max, -w_max]), np.array([v_max, w_max]), (2,),
+                                    dtype=np.float64)
         inf = np.inf
+        f64 = np.float64
         self.observation_space = Dict({
-            "rays": Box(0.0, rng, (n_rays,)),
-            "goal_distance": Box(0.0, inf, (1,)),
-            "goal_bearing": Box(-math.pi, math.pi, (1,)),
-            "velocities": Box(-inf, inf, (2,)),
+            "goal_bearing": Box(-math.pi, math.pi, (1,), dtype=f64),
+            "goal_distance": Box(0.0, inf, (1,), dtype=f64),
             "has_object": MultiBinary(1),
+            "rays": Box(0.0, rng, (n_rays,), dtype=f64),
+            "velocities": Box(-inf, inf, (2,), dtype=f64),
         })
         self.episode = None
-        self._np_random = None
+        self._renderer = None
         self._seed = None
+        self._routine_steps = 0
 
     # -- Gymnasium API -------------------------------------------------------------------------
 
-    @property
-    def np_random(self):
-        if self._np_random is None:
-            self._np_random = np.random.default_rng()
-        return self._np_random
-
-    @property
-    def unwrapped(self):
-        return self
-
-    def reset(self, seed=None, options=None):
+    def reset(self, *, seed=None, options=None):
         """Starts a new episode. With `seed` the episode (home/object jitter, start heading)
         and the env's generator are seeded from it; without, the next seed comes from the
         generator (seeded once from entropy), so a reset(seed=s) makes what follows repeat.
         options: {"calibrate": bool} overrides the constructor's choice for this episode."""
+        super().reset(seed=seed)
         if seed is not None:
-            self._np_random = np.random.default_rng(seed)
             episode_seed = int(seed)
         else:
             episode_seed = int(self.np_random.integers(2**63 - 1))
@@ -261,6 +183,14 @@ class CollectReturnEnv:
         self.episode = _aif.Episode(self.config, self.scene, episode_seed)
         if calibrate and self.config.get("calibration.enabled"):
             self.episode.calibrate()
+        self._routine_steps = 0
+        if self.render_mode == "rgb_array":
+            if self._renderer is None:
+                width, height = self.render_size
+                self._renderer = _aif.Renderer(self.episode, width=width, height=height,
+                                               camera=self.render_camera, panel=self.render_panel)
+            else:
+                self._renderer.reset(self.episode)
         return self._observe(), self._info(None)
 
     def step(self, action):
@@ -279,7 +209,11 @@ class CollectReturnEnv:
             if a.shape != (2,) or not np.all(np.isfinite(a)):
                 raise ValueError(f"step: expected a finite (v_cmd, omega_cmd), got {action!r}")
             record = ep.step_with(float(a[0]), float(a[1]), self.routines)
+        if self._renderer is not None:
+            self._renderer.record(record)
         d_after = math.hypot(goal[0] - ep.plant_state[0], goal[1] - ep.plant_state[1])
+        if ":" in record.policy:  # "<routine>:<stage>": a routine acted, not the action
+            self._routine_steps += 1
 
         w = self.reward_weights
         reward = w["progress"] * (d_before - d_after)
@@ -294,17 +228,17 @@ class CollectReturnEnv:
         return self._observe(), float(reward), terminated, truncated, self._info(record)
 
     def render(self):
-        return None
+        """render_mode "rgb_array": the episode as it is now, a (height, width, 3) uint8 frame
+        of the offscreen renderer (the view of `aif render`). None without a render_mode."""
+        if self.render_mode is None:
+            return None
+        if self._renderer is None:
+            raise RuntimeError("CollectReturnEnv.render: call reset() first")
+        return self._renderer.render()
 
     def close(self):
+        self._renderer = None
         self.episode = None
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
 
     # -- helpers -------------------------------------------------------------------------------
 
@@ -314,17 +248,17 @@ class CollectReturnEnv:
         goal = ep.goal
         dx, dy = goal[0] - s[0], goal[1] - s[1]
         return {
-            "rays": ep.current_rays(),
-            "goal_distance": np.array([math.hypot(dx, dy)]),
             "goal_bearing": np.array([_wrap(math.atan2(dy, dx) - s[2])]),
-            "velocities": np.array([s[3], s[4]]),
+            "goal_distance": np.array([math.hypot(dx, dy)]),
             "has_object": np.array([1 if ep.has_object else 0], dtype=np.int8),
+            "rays": ep.current_rays(),
+            "velocities": np.array([s[3], s[4]]),
         }
 
     def _info(self, record):
         ep = self.episode
         info = {"seed": self._seed, "steps": ep.steps, "reason": ep.reason, "goal": ep.goal,
-                "home": ep.home}
+                "home": ep.home, "routine_steps": self._routine_steps}
         if record is not None:
             info.update(policy=record.policy, phase=record.phase, blocked=record.blocked,
                         routine=":" in record.policy)
@@ -332,3 +266,7 @@ class CollectReturnEnv:
 
     def __repr__(self):
         return f"<CollectReturnEnv {self.action_type} routines={self.routines}>"
+
+
+if _gymnasium is not None and ENV_ID not in _gymnasium.registry:
+    _gymnasium.register(id=ENV_ID, entry_point="aif.gym:CollectReturnEnv")

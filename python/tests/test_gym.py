@@ -109,3 +109,35 @@ def test_reset_without_seed_follows_the_first_seed():
     env.reset(seed=5)
     s2 = env.reset()[1]["seed"]
     assert s1 == s2
+
+
+def test_routines_replacing_actions_are_counted():
+    """A random policy's actions are often replaced by the escape routine: info says which
+    steps, and counts them."""
+    env = CollectReturnEnv(max_steps=1500)
+    obs, info = env.reset(seed=0)
+    env.action_space.seed(0)
+    assert info["routine_steps"] == 0
+    replaced = 0
+    for _ in range(1500):
+        action = env.action_space.sample()
+        obs, reward, terminated, truncated, info = env.step(action)
+        if info["routine"]:
+            replaced += 1
+            assert ":" in info["policy"]  # "<routine>:<stage>", e.g. "escape:reverse"
+        else:
+            assert info["policy"] == env.primitive_names[int(action)]
+        assert info["routine_steps"] == replaced
+        if terminated or truncated:
+            break
+    assert replaced > 100  # a large share (1,271 of 3,000 from seed 0: aif/gym.py)
+    assert env.reset(seed=1)[1]["routine_steps"] == 0
+    # Without routines the action always acts.
+    env = CollectReturnEnv(routines=False, max_steps=300)
+    env.reset(seed=0)
+    for _ in range(300):
+        *_, terminated, truncated, info = env.step(env.action_space.sample())
+        assert not info["routine"]
+        if terminated or truncated:
+            break
+    assert info["routine_steps"] == 0
