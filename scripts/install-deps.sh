@@ -6,8 +6,10 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
-  # Python module and its tests (issue 6), for the system python3
+  # Python module and its tests (issue 6), for the system python3; `pip install
+  # --no-build-isolation .` into a venv and its test (issue 11)
   pybind11-dev python3-dev python3-numpy python3-pytest
+  python3-venv python3-pip python3-setuptools python3-wheel
   # renderer, viewer, video and figures (issue 3): OpenGL/EGL through GLVND and Mesa (llvmpipe),
   # GLFW + Dear ImGui, cairo, libpng, ffmpeg; Xvfb for the viewer's screenshot test
   libgl-dev libopengl-dev libegl-dev libgles-dev libegl1-mesa-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0

@@ -39,3 +39,9 @@ def _planned_step(ep, limit=200):
 def planned_step():
     """planned_step(ep): steps ep until the planner decides a step (not a routine); its record."""
     return _planned_step
+
+
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "slow: builds the module with CMake (test_install.py; ~100 s from scratch "
+        "on 2 cores); -m 'not slow' leaves it out")
