@@ -148,6 +148,8 @@ TEST(ConfigTable, ChoicesHaveOneWordEach) {
   EXPECT_EQ(parse_choice<ControllerKind>("random"), ControllerKind::kRandom);
   EXPECT_EQ(parse_choice<CollisionMode>("ray"), CollisionMode::kRay);
   EXPECT_EQ(parse_choice<CollisionMode>("laser"), std::nullopt);
+  EXPECT_STREQ(to_string(RayBackend::kBullet), "bullet");
+  EXPECT_EQ(parse_choice<RayBackend>("exact"), RayBackend::kExact);
   EXPECT_EQ(parse_choice<ControllerKind>("Random"), std::nullopt);
   EXPECT_STREQ(to_string(static_cast<CollisionMode>(9)), "?");
 }

@@ -21,6 +21,13 @@ enum class CollisionMode {
   kRay,    // "ray": the paper's thin centre ray
 };
 
+// Which implementation answers the range rays, the grasp's line of sight and the centre-ray
+// motion check against walls and furniture (src/world/world.cpp).
+enum class RayBackend {
+  kBullet,  // "bullet": Bullet's ray test on the boxes' triangles, in float (the reference)
+  kExact,   // "exact": ray against box in double, src/world/exact_rays.hpp
+};
+
 // Which decision rule acts when no scripted routine does (sec 14, step 6).
 enum class ControllerKind {
   kActiveInference,  // "aif": the paper's planner with its voices
@@ -48,9 +55,11 @@ enum class RoomFamily {
 // The words of each choice in YAML, CSV, JSON and Python, in enumerator order. Strings exist
 // only at those edges; inside the library the enums are used.
 inline constexpr std::array<const char*, 2> kCollisionModeWords = {"sweep", "ray"};
+inline constexpr std::array<const char*, 2> kRayBackendWords = {"bullet", "exact"};
 inline constexpr std::array<const char*, 3> kControllerKindWords = {"aif", "reactive", "random"};
 inline constexpr std::array<const char*, 2> kGoalDistanceWords = {"euclidean", "field"};
 constexpr const auto& choice_words(CollisionMode) { return kCollisionModeWords; }
+constexpr const auto& choice_words(RayBackend) { return kRayBackendWords; }
 constexpr const auto& choice_words(ControllerKind) { return kControllerKindWords; }
 constexpr const auto& choice_words(GoalDistance) { return kGoalDistanceWords; }
 inline constexpr std::array<const char*, 7> kRoomFamilyWords = {
@@ -65,6 +74,7 @@ constexpr const char* choice_word(E e) {
   return i < words.size() ? words[i] : "?";
 }
 inline const char* to_string(CollisionMode m) { return choice_word(m); }
+inline const char* to_string(RayBackend b) { return choice_word(b); }
 inline const char* to_string(ControllerKind k) { return choice_word(k); }
 inline const char* to_string(GoalDistance d) { return choice_word(d); }
 inline const char* to_string(RoomFamily f) { return choice_word(f); }

@@ -46,7 +46,7 @@ template <class T>
 using Accessor = std::function<T*(Config&)>;
 using Field = std::variant<Accessor<double>, Accessor<int>, Accessor<bool>,
                            Accessor<std::array<double, 2>>, Accessor<Names>,
-                           Accessor<CollisionMode>, Accessor<ControllerKind>,
+                           Accessor<CollisionMode>, Accessor<RayBackend>, Accessor<ControllerKind>,
                            Accessor<GoalDistance>, Accessor<RoomFamily>>;
 
 struct Entry {

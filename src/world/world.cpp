@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "world/exact_rays.hpp"
 #include "world/object_containment.hpp"
 #include "world/static_queries.hpp"
 
@@ -165,6 +166,7 @@ struct World::Impl {
   double tip_offset;
   double reach;       // farthest any robot body gets from the base centre (m)
   bool sweep_motion;  // plant.collision == CollisionMode::kSweep
+  RayBackend ray_backend;  // world.rays
   ArmGeometry arm;
 
   // Bullet pipeline; declared before the bodies, which ~Impl removes from the world first.
@@ -178,7 +180,8 @@ struct World::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;  // floor first
   std::vector<std::unique_ptr<world_detail::BoxRayProxy>> ray_proxies;
-  world_detail::StaticQueries ray_targets;    // walls and furniture as triangles
+  world_detail::StaticQueries ray_targets;    // walls and furniture as triangles (bullet)
+  world_detail::ExactRayTargets exact_rays;   // walls and furniture as boxes (exact)
   world_detail::StaticQueries sweep_targets;  // walls and furniture as boxes
   // The motion check's footprint: a vertical capsule of robot.radius whose straight part spans
   // the body's height less kFootprintClearance at each end. Against floor-standing boxes it acts
@@ -217,6 +220,9 @@ struct World::Impl {
   void contain_object();
   void readd_object(int mask);
   bool dynamics_idle() const;
+  // Fraction of the horizontal segment from -> to at height z to its first wall or furniture
+  // hit (1 when none), from the backend world.rays selects.
+  double ray_fraction(Vec2 from, Vec2 to, double z) const;
 };
 
 World::Impl::Impl(const Scene& scene, const Config& config, Vec2 object_start)
@@ -229,6 +235,7 @@ World::Impl::Impl(const Scene& scene, const Config& config, Vec2 object_start)
             std::hypot(0.5 * config.grasp.finger_open_gap + ArmGeometry{}.finger_thickness,
                        config.robot.radius)),
       sweep_motion(config.plant.collision == CollisionMode::kSweep),
+      ray_backend(config.world.rays),
       footprint(btScalar(config.robot.radius),
                 btScalar(std::max(config.robot.height - 2.0 * kFootprintClearance,
                                   0.5 * config.robot.height))),
@@ -306,11 +313,20 @@ void World::Impl::add_static_box(double cx, double cy, double z0, double sx, dou
   // The queries see exactly what the query group may hit.
   if (mask & kGroupQuery) {
     sweep_targets.add(body.get());
-    ray_proxies.push_back(std::make_unique<world_detail::BoxRayProxy>(*body));
-    ray_targets.add(&ray_proxies.back()->object);
+    if (ray_backend == RayBackend::kExact) {
+      exact_rays.add_box(cx, cy, z0, sx, sy, sz, yaw);
+    } else {
+      ray_proxies.push_back(std::make_unique<world_detail::BoxRayProxy>(*body));
+      ray_targets.add(&ray_proxies.back()->object);
+    }
   }
   static_shapes.push_back(std::move(shape));
   static_bodies.push_back(std::move(body));
+}
+
+double World::Impl::ray_fraction(Vec2 from, Vec2 to, double z) const {
+  if (ray_backend == RayBackend::kExact) return exact_rays.ray_fraction(from, to, z);
+  return double(ray_targets.ray_fraction(vec(from.x, from.y, z), vec(to.x, to.y, z)));
 }
 
 void World::Impl::place_robot(const RobotPlacement& p, bool teleport) {
@@ -387,20 +403,33 @@ void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles
                       std::span<double> ranges_out) const {
   const std::size_t n = std::min(relative_angles.size(), ranges_out.size());
   const double z = impl_->robot.sensor_height;
-  const btVector3 from = vec(pose.x, pose.y, z);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!(range > 0.0)) {
-      ranges_out[i] = 0.0;
-      continue;
-    }
-    const double a = pose.theta + relative_angles[i];
-    const btVector3 to = vec(pose.x + range * std::cos(a), pose.y + range * std::sin(a), z);
-    ranges_out[i] = double(impl_->ray_targets.ray_fraction(from, to)) * range;
+  const Vec2 from{pose.x, pose.y};
+  if (!(range > 0.0)) {
+    std::fill_n(ranges_out.begin(), n, 0.0);
+    return;
   }
+  const auto end = [&](std::size_t i) {
+    const double a = pose.theta + relative_angles[i];
+    return Vec2{pose.x + range * std::cos(a), pose.y + range * std::sin(a)};
+  };
+  if (impl_->ray_backend == RayBackend::kExact) {
+    // The whole fan at once, in chunks that keep the ends on the stack.
+    constexpr std::size_t kChunk = 32;
+    Vec2 to[kChunk];
+    for (std::size_t first = 0; first < n; first += kChunk) {
+      const std::size_t m = std::min(kChunk, n - first);
+      for (std::size_t i = 0; i < m; ++i) to[i] = end(first + i);
+      const std::span<double> out = ranges_out.subspan(first, m);
+      impl_->exact_rays.fan_fractions(from, std::span<const Vec2>(to, m), z, out);
+      for (double& r : out) r *= range;
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) ranges_out[i] = impl_->ray_fraction(from, end(i), z) * range;
 }
 
 bool World::line_of_sight(Vec2 from, Vec2 to, double z) const {
-  return impl_->ray_targets.ray_fraction(vec(from.x, from.y, z), vec(to.x, to.y, z)) >= btScalar(1);
+  return impl_->ray_fraction(from, to, z) >= 1.0;
 }
 
 bool World::motion_blocked(const Pose2& from, const Pose2& to) const {
@@ -413,11 +442,10 @@ World::MotionCheck World::check_motion(const Pose2& from, const Pose2& to) const
   if (length < kMinMotion) return {};
   if (!impl_->sweep_motion) {
     // The paper's thin ray between the two centres (sec 4.2).
-    const double z = impl_->robot.sensor_height;
-    const btScalar f =
-        impl_->ray_targets.ray_fraction(vec(from.x, from.y, z), vec(to.x, to.y, z));
-    if (!(f < btScalar(1))) return {};
-    return {true, {from.x + double(f) * dx, from.y + double(f) * dy}};
+    const double f = impl_->ray_fraction({from.x, from.y}, {to.x, to.y},
+                                         impl_->robot.sensor_height);
+    if (!(f < 1.0)) return {};
+    return {true, {from.x + f * dx, from.y + f * dy}};
   }
   const double z = impl_->footprint_z;
   const btTransform a = translation(from.x, from.y, z);

@@ -1,0 +1,166 @@
+#include "world/exact_rays.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace aif::world_detail {
+
+namespace {
+
+// A NaN with every bit set: "no hit" for a face, and a select against it is a bitwise or.
+const double kNoHit = std::bit_cast<double>(~0ull);
+
+// A box as one ray start sees it: the start in the box's frame, and the offsets from it to the
+// face lines along each axis (the numerators of the crossing fractions). A fan shares them.
+struct StartInBox {
+  double px, py;    // the start, box frame
+  double nx0, nx1;  // -hx - px, hx - px
+  double ny0, ny1;  // -hy - py, hy - py
+};
+
+StartInBox start_in_box(const ExactRayTargets::Box& b, Vec2 from) {
+  const double ox = from.x - b.cx, oy = from.y - b.cy;
+  StartInBox s;
+  s.px = b.c * ox + b.s * oy;
+  s.py = b.c * oy - b.s * ox;
+  s.nx0 = -b.hx - s.px;
+  s.nx1 = b.hx - s.px;
+  s.ny0 = -b.hy - s.py;
+  s.ny1 = b.hy - s.py;
+  return s;
+}
+
+// Does a ray at height z meet the box at all? (Its height is the same all along.)
+bool spans_height(const ExactRayTargets::Box& b, double z) {
+  return std::abs(z - b.cz) <= b.hz_grown;
+}
+
+// The segment's crossing t = n / q_u with a face line u = const, if it lies ahead of the start
+// (t > 0) and on the face grown by the tolerance (|v| <= v_limit there, v = p_v + t q_v);
+// kNoHit otherwise. A segment parallel to the face (q_u = 0, inv = +-inf) gives t = +-inf or
+// NaN and v = +-inf or NaN, which fail the tests: Bullet skips a plane the ray does not cross.
+inline double face_crossing(double n, double inv, double slope, double p_v, double v_limit) {
+  const double t = n * inv;
+  const double v = p_v + n * slope;
+  const bool miss = (t <= 0.0) | !(std::abs(v) <= v_limit);
+  return miss ? kNoHit : t;
+}
+
+// t if it is nearer than best, else best (also for t = NaN): SSE2's minpd.
+inline double nearer(double t, double best) { return t < best ? t : best; }
+
+// The nearest fraction below `best` at which the segment along the world displacement
+// (dx, dy) from the start meets the box, or `best`. Every face line the segment crosses is
+// tested, as Bullet tests every triangle, and the nearest crossing wins: from outside the box
+// that is where the ray enters (or grazes a face's tolerance zone), from inside where it
+// leaves. No branches.
+inline double box_fraction(const ExactRayTargets::Box& b, const StartInBox& s, double dx,
+                           double dy, double best) {
+  const double qx = b.c * dx + b.s * dy, qy = b.c * dy - b.s * dx;  // displacement, box frame
+  const double inv_x = 1.0 / qx, inv_y = 1.0 / qy;
+  const double slope_x = qy * inv_x, slope_y = qx * inv_y;  // dv/du along each face's normal
+  best = nearer(face_crossing(s.nx0, inv_x, slope_x, s.py, b.hy_grown), best);
+  best = nearer(face_crossing(s.nx1, inv_x, slope_x, s.py, b.hy_grown), best);
+  best = nearer(face_crossing(s.ny0, inv_y, slope_y, s.px, b.hx_grown), best);
+  return nearer(face_crossing(s.ny1, inv_y, slope_y, s.px, b.hx_grown), best);
+}
+
+// box_fraction for rays i = 0 .. m-1 of a fan. With SSE2 two rays go side by side through the
+// very same operations (the same IEEE results: the compiler does not fuse or reorder them), as
+// the compiler does not find minpd and the or-select by itself.
+void fan_box_fractions(const ExactRayTargets::Box& b, const StartInBox& s, const double* dx,
+                       const double* dy, double* best, std::size_t m) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128d c = _mm_set1_pd(b.c), sn = _mm_set1_pd(b.s);
+  const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
+  const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffll));
+  const __m128d px = _mm_set1_pd(s.px), py = _mm_set1_pd(s.py);
+  const __m128d lim_x = _mm_set1_pd(b.hx_grown), lim_y = _mm_set1_pd(b.hy_grown);
+  const __m128d nx0 = _mm_set1_pd(s.nx0), nx1 = _mm_set1_pd(s.nx1);
+  const __m128d ny0 = _mm_set1_pd(s.ny0), ny1 = _mm_set1_pd(s.ny1);
+  const auto crossing = [&](__m128d n, __m128d inv, __m128d slope, __m128d p_v, __m128d v_limit,
+                            __m128d nearest) {
+    const __m128d t = _mm_mul_pd(n, inv);
+    const __m128d v = _mm_add_pd(p_v, _mm_mul_pd(n, slope));
+    const __m128d miss =
+        _mm_or_pd(_mm_cmple_pd(t, zero), _mm_cmpnle_pd(_mm_and_pd(v, magnitude), v_limit));
+    return _mm_min_pd(_mm_or_pd(t, miss), nearest);  // minpd returns `nearest` for a NaN
+  };
+  for (; i + 2 <= m; i += 2) {
+    const __m128d x = _mm_loadu_pd(dx + i), y = _mm_loadu_pd(dy + i);
+    const __m128d qx = _mm_add_pd(_mm_mul_pd(c, x), _mm_mul_pd(sn, y));
+    const __m128d qy = _mm_sub_pd(_mm_mul_pd(c, y), _mm_mul_pd(sn, x));
+    const __m128d inv_x = _mm_div_pd(one, qx), inv_y = _mm_div_pd(one, qy);
+    const __m128d slope_x = _mm_mul_pd(qy, inv_x), slope_y = _mm_mul_pd(qx, inv_y);
+    __m128d nearest = _mm_loadu_pd(best + i);
+    nearest = crossing(nx0, inv_x, slope_x, py, lim_y, nearest);
+    nearest = crossing(nx1, inv_x, slope_x, py, lim_y, nearest);
+    nearest = crossing(ny0, inv_y, slope_y, px, lim_x, nearest);
+    nearest = crossing(ny1, inv_y, slope_y, px, lim_x, nearest);
+    _mm_storeu_pd(best + i, nearest);
+  }
+#endif
+  for (; i < m; ++i) best[i] = box_fraction(b, s, dx[i], dy[i], best[i]);
+}
+
+bool too_short(double dx, double dy) {
+  return !(dx * dx + dy * dy >= kMinRayLength * kMinRayLength);
+}
+
+}  // namespace
+
+void ExactRayTargets::add_box(double cx, double cy, double z0, double sx, double sy, double sz,
+                              double yaw) {
+  Box b;
+  b.cx = cx;
+  b.cy = cy;
+  b.c = std::cos(yaw);
+  b.s = std::sin(yaw);
+  b.hx = 0.5 * sx;
+  b.hy = 0.5 * sy;
+  b.hx_grown = b.hx * (1.0 + kBulletEdgeTolerance);
+  b.hy_grown = b.hy * (1.0 + kBulletEdgeTolerance);
+  b.cz = z0 + 0.5 * sz;
+  b.hz_grown = 0.5 * sz * (1.0 + kBulletEdgeTolerance);
+  boxes_.push_back(b);
+}
+
+double ExactRayTargets::ray_fraction(Vec2 from, Vec2 to, double z) const {
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  if (too_short(dx, dy)) return 1.0;
+  double best = 1.0;
+  for (const Box& b : boxes_)
+    if (spans_height(b, z)) best = box_fraction(b, start_in_box(b, from), dx, dy, best);
+  return best;
+}
+
+void ExactRayTargets::fan_fractions(Vec2 from, std::span<const Vec2> to, double z,
+                                    std::span<double> fractions_out) const {
+  const std::size_t n = std::min(to.size(), fractions_out.size());
+  // Chunks of a fixed size keep the displacements on the stack, one array per coordinate. An
+  // odd chunk gets a zero displacement as its last lane, so that the rays go in pairs (the
+  // tests fail for it without a trap: IEEE infinities and NaNs).
+  constexpr std::size_t kChunk = 32;
+  double dx[kChunk], dy[kChunk], best[kChunk];
+  for (std::size_t first = 0; first < n; first += kChunk) {
+    const std::size_t m = std::min(kChunk, n - first), lanes = (m + 1) & ~std::size_t{1};
+    for (std::size_t i = 0; i < lanes; ++i) {
+      dx[i] = i < m ? to[first + i].x - from.x : 0.0;
+      dy[i] = i < m ? to[first + i].y - from.y : 0.0;
+      best[i] = 1.0;
+    }
+    for (const Box& b : boxes_)
+      if (spans_height(b, z)) fan_box_fractions(b, start_in_box(b, from), dx, dy, best, lanes);
+    for (std::size_t i = 0; i < m; ++i)
+      fractions_out[first + i] = too_short(dx[i], dy[i]) ? 1.0 : best[i];
+  }
+}
+
+}  // namespace aif::world_detail
