@@ -1,0 +1,389 @@
+// The exact ray backend (world.rays: exact) against Bullet's ray test, the reference: the same
+// rules on hand-made cases, the same answers on 10^5 random rays in rooms of every family and
+// in rooms of random rotated boxes, and the sensor's fan equal to single rays.
+//
+// Agreement to 1e-6 m is not reachable for every ray, because Bullet works in float
+// (docs/benchmarks.md, "Ray backends"). Each ray whose ranges differ by more than 1e-6 m must
+// belong to one of three classes, each checked here on its own terms:
+//   float     Bullet's hit point lies within kFloatSurface of the exact hit's face: Bullet's
+//             float geometry and arithmetic put its surfaces up to ~1.6e-6 m off the true ones,
+//             and a ray meeting a face at incidence a shows that as a range error / sin(a);
+//   start     the ray starts within kFloatSurface of a face: which side of it the start lies
+//             is decided by rounding, and the answers are "right here" and "the far side";
+//   corner    the ray passes a box's vertical edge within Bullet's edge tolerance (2e-4 of the
+//             face's half extent) or float resolution: Bullet's quantised bounding-box tree cuts
+//             its triangles' tolerance by an amount that depends on the box's size.
+#include "world/exact_rays.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "aif/config.hpp"
+#include "aif/random_scene.hpp"
+#include "aif/scene.hpp"
+#include "aif/world.hpp"
+
+namespace aif {
+namespace {
+
+using Rng = std::mt19937_64;
+
+constexpr double kAgree = 1e-6;  // (m), what the issue asks for
+
+double uniform(Rng& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+bool coin(Rng& rng) { return uniform(rng, 0.0, 1.0) < 0.5; }
+
+// The spacing of floats at x: Bullet's resolution for coordinates of that size.
+double float_ulp(double x) {
+  const float f = static_cast<float>(std::abs(x));
+  return double(std::nextafter(f, std::numeric_limits<float>::infinity())) - double(f);
+}
+
+// A static box as the world builds it (walls included), and the geometry the checks need.
+struct Box {
+  double cx, cy, hx, hy, yaw;
+  Vec2 at(double lx, double ly) const {
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    return {cx + c * lx - s * ly, cy + s * lx + c * ly};
+  }
+};
+
+std::vector<Box> boxes_of(const Scene& s) {
+  const double t = s.wall_thickness, w = s.width, h = s.height;
+  std::vector<Box> out{{0.5 * w, -0.5 * t, 0.5 * w + t, 0.5 * t, 0.0},
+                       {0.5 * w, h + 0.5 * t, 0.5 * w + t, 0.5 * t, 0.0},
+                       {-0.5 * t, 0.5 * h, 0.5 * t, 0.5 * h, 0.0},
+                       {w + 0.5 * t, 0.5 * h, 0.5 * t, 0.5 * h, 0.0}};
+  for (const Obstacle& o : s.obstacles)
+    out.push_back({o.center[0], o.center[1], 0.5 * o.size[0], 0.5 * o.size[1],
+                   deg_to_rad(o.yaw_deg)});
+  return out;
+}
+
+// The face of any box nearest to p: its distance from p, and |sin| of the angle between it and
+// the unit direction u.
+struct NearFace {
+  double distance = std::numeric_limits<double>::infinity();
+  double sin = 0.0;
+};
+
+NearFace nearest_face(const std::vector<Box>& boxes, Vec2 p, Vec2 u) {
+  NearFace best;
+  for (const Box& b : boxes) {
+    const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+    const double ox = p.x - b.cx, oy = p.y - b.cy;
+    const double lx = c * ox + s * oy, ly = c * oy - s * ox;
+    const double ux = c * u.x + s * u.y, uy = c * u.y - s * u.x;
+    const double to_x_face = std::hypot(std::abs(lx) - b.hx, std::max(0.0, std::abs(ly) - b.hy));
+    const double to_y_face = std::hypot(std::abs(ly) - b.hy, std::max(0.0, std::abs(lx) - b.hx));
+    if (to_x_face < best.distance) best = {to_x_face, std::abs(ux)};
+    if (to_y_face < best.distance) best = {to_y_face, std::abs(uy)};
+  }
+  return best;
+}
+
+// Does the segment from + [0, m] u pass a box corner within `slack` plus Bullet's edge
+// tolerance of that box (2e-4 of its larger half extent)?
+bool passes_corner(const std::vector<Box>& boxes, Vec2 from, Vec2 u, double m, double slack) {
+  for (const Box& b : boxes)
+    for (double ex : {-b.hx, b.hx})
+      for (double ey : {-b.hy, b.hy}) {
+        const Vec2 k = b.at(ex, ey);
+        const double t = std::clamp((k.x - from.x) * u.x + (k.y - from.y) * u.y, 0.0, m);
+        const double d = std::hypot(k.x - from.x - t * u.x, k.y - from.y - t * u.y);
+        if (d <= 1.01 * world_detail::kBulletEdgeTolerance * std::max(b.hx, b.hy) + slack)
+          return true;
+      }
+  return false;
+}
+
+// A room of random rotated boxes, overlapping each other and the walls.
+Scene rotated_boxes_scene(Rng& rng, double side) {
+  Scene s;
+  s.width = side;
+  s.height = side * uniform(rng, 0.7, 1.0);
+  const int n = 6 + static_cast<int>(uniform(rng, 0.0, 10.0));
+  for (int i = 0; i < n; ++i) {
+    Obstacle o;
+    o.center = {uniform(rng, 0.0, s.width), uniform(rng, 0.0, s.height)};
+    o.size = {uniform(rng, 0.05, 2.0), uniform(rng, 0.05, 2.0)};
+    o.height = uniform(rng, 0.3, 1.0);
+    o.yaw_deg = uniform(rng, 0.0, 360.0);
+    s.obstacles.push_back(o);
+  }
+  return s;
+}
+
+// Every family (six rooms each), the default room, and rooms of rotated boxes 6 m and 12 m
+// across.
+std::vector<Scene> test_scenes() {
+  std::vector<Scene> scenes{default_scene()};
+  for (std::size_t f = 0; f < kRoomFamilyWords.size(); ++f) {
+    Config c;
+    c.random_scene.family = static_cast<RoomFamily>(f);
+    for (uint64_t seed = 0; seed < 6; ++seed) scenes.push_back(random_scene(c, seed).scene);
+  }
+  Rng rng(12);
+  for (int i = 0; i < 16; ++i) scenes.push_back(rotated_boxes_scene(rng, i < 12 ? 6.0 : 12.0));
+  return scenes;
+}
+
+struct Ray {
+  Vec2 from;
+  double heading, length;
+  Vec2 to() const {
+    return {from.x + length * std::cos(heading), from.y + length * std::sin(heading)};
+  }
+};
+
+enum Kind { kRoom, kInside, kOnFace, kAlongFace, kAtEdge, kBesideEdge, kKinds };
+const char* const kKindNames[kKinds] = {"room", "inside", "on-face", "along-face", "at-edge",
+                                        "beside-edge"};
+
+Ray draw_ray(Rng& rng, const Scene& s, const std::vector<Box>& boxes, Kind kind) {
+  const Box& b = boxes[static_cast<std::size_t>(uniform(rng, 0.0, double(boxes.size())))];
+  const double a = uniform(rng, -kPi, kPi);
+  switch (kind) {
+    case kRoom:  // anywhere in the room (some start inside furniture), any way
+      return {{uniform(rng, 0.0, s.width), uniform(rng, 0.0, s.height)}, a,
+              uniform(rng, 0.01, 6.0)};
+    case kInside:
+      return {b.at(uniform(rng, -b.hx, b.hx), uniform(rng, -b.hy, b.hy)), a,
+              uniform(rng, 0.01, 4.0)};
+    case kOnFace: {
+      const double sign = coin(rng) ? -1.0 : 1.0;
+      const Vec2 p = coin(rng) ? b.at(sign * b.hx, uniform(rng, -b.hy, b.hy))
+                               : b.at(uniform(rng, -b.hx, b.hx), sign * b.hy);
+      return {p, a, uniform(rng, 0.01, 4.0)};
+    }
+    case kAlongFace: {  // in a face's plane, from outside the box, toward it
+      const bool x_face = coin(rng);
+      const double sign = coin(rng) ? -1.0 : 1.0, end = coin(rng) ? -1.0 : 1.0;
+      const double back = uniform(rng, 0.05, 3.0);
+      const Vec2 p = x_face ? b.at(sign * b.hx, end * (b.hy + back))
+                            : b.at(end * (b.hx + back), sign * b.hy);
+      const Vec2 q = x_face ? b.at(sign * b.hx, 0.0) : b.at(0.0, sign * b.hy);
+      return {p, std::atan2(q.y - p.y, q.x - p.x), uniform(rng, 0.01, 6.0)};
+    }
+    default: {  // at a vertical edge, or beside it by 1e-7 .. 1e-2 m either side
+      const Vec2 corner = b.at(coin(rng) ? -b.hx : b.hx, coin(rng) ? -b.hy : b.hy);
+      const double r = uniform(rng, 0.2, 4.0);
+      const Vec2 p{corner.x + r * std::cos(a), corner.y + r * std::sin(a)};
+      double heading = std::atan2(corner.y - p.y, corner.x - p.x);
+      if (kind == kBesideEdge)
+        heading += std::pow(10.0, uniform(rng, -7.0, -2.0)) * (coin(rng) ? -1.0 : 1.0) / r;
+      return {p, heading, r * uniform(rng, 0.5, 2.0)};
+    }
+  }
+}
+
+double cast(const World& w, const Ray& r) {
+  const double zero = 0.0;
+  double out = -1.0;
+  w.cast_rays({r.from.x, r.from.y, r.heading}, std::span<const double>(&zero, 1), r.length,
+              std::span<double>(&out, 1));
+  return out;
+}
+
+// The distance to where the centre-ray motion check stops the move from -> to (its length
+// when it is not blocked), checked against line_of_sight on the same world.
+double motion_stop(const World& w, const Ray& r, double sensor_height) {
+  const Vec2 to = r.to();
+  const World::MotionCheck m = w.check_motion({r.from.x, r.from.y, 0.0}, {to.x, to.y, 0.0});
+  EXPECT_EQ(w.line_of_sight(r.from, to, sensor_height), !m.blocked);
+  return m.blocked ? distance(r.from, m.contact) : r.length;
+}
+
+enum Verdict { kAgrees, kStart, kCorner, kFloat, kUnexplained, kVerdicts };
+const char* const kVerdictNames[kVerdicts] = {"<= 1e-6", "start", "corner", "float",
+                                              "unexplained"};
+
+struct Tally {
+  long count[kVerdicts] = {};
+  double worst[kVerdicts] = {};
+  double worst_perpendicular = 0.0;  // of Bullet's hit point from the exact face, class float
+  double worst_steep = 0.0;          // |difference| in class float, incidence 30 deg or more
+  void add(Verdict v, double d) {
+    ++count[v];
+    worst[v] = std::max(worst[v], d);
+  }
+};
+
+// Which class explains the difference between Bullet's distance rb and the exact one re along
+// the ray (each the ray's length when nothing is hit).
+Verdict judge(const std::vector<Box>& boxes, const Ray& r, double rb, double re, double surface,
+              Tally& tally, std::string* why) {
+  const double d = std::abs(rb - re);
+  if (d <= kAgree) return kAgrees;
+  const Vec2 u{std::cos(r.heading), std::sin(r.heading)};
+  if (nearest_face(boxes, r.from, u).distance <= surface) return kStart;
+  if (passes_corner(boxes, r.from, u, std::max(rb, re), surface)) return kCorner;
+  // The face the exact ray hits, or when it hits nothing, the face nearest Bullet's hit.
+  const double at = re < r.length ? re : rb;
+  const NearFace hit = nearest_face(boxes, {r.from.x + at * u.x, r.from.y + at * u.y}, u);
+  const double perpendicular = d * hit.sin;
+  if (perpendicular <= surface) {
+    tally.worst_perpendicular = std::max(tally.worst_perpendicular, perpendicular);
+    if (hit.sin >= 0.5) tally.worst_steep = std::max(tally.worst_steep, d);
+    return kFloat;
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "from (%.17g, %.17g) heading %.17g length %.17g: bullet %.9g exact %.9g", r.from.x,
+                r.from.y, r.heading, r.length, rb, re);
+  *why = buf;
+  return kUnexplained;
+}
+
+TEST(ExactRays, AgreeWithBulletOnRandomRays) {
+  const std::vector<Scene> scenes = test_scenes();
+  Config bullet_config;
+  bullet_config.plant.collision = CollisionMode::kRay;  // check_motion is the centre ray
+  Config exact_config = bullet_config;
+  exact_config.world.rays = RayBackend::kExact;
+  const double z = bullet_config.robot.sensor_height;
+
+  Rng rng(12);
+  Tally rays[kKinds], motion;
+  const int per_scene = 100000 / static_cast<int>(scenes.size()) + 1;
+  long total = 0;
+  for (std::size_t k = 0; k < scenes.size(); ++k) {
+    const Scene& s = scenes[k];
+    SCOPED_TRACE("scene " + std::to_string(k));
+    const World bullet(s, bullet_config, {s.object[0], s.object[1]});
+    const World exact(s, exact_config, {s.object[0], s.object[1]});
+    const std::vector<Box> boxes = boxes_of(s);
+    // Three float spacings of the room's largest coordinate: Bullet's surfaces were measured
+    // up to 1.14e-6 m off in rooms of 6 m (3 x 4.8e-7 m), 1.6e-6 m in rooms of 12 m.
+    const double surface = 3.0 * float_ulp(std::max(s.width, s.height) + s.wall_thickness);
+    for (int i = 0; i < per_scene; ++i, ++total) {
+      const Kind kind = static_cast<Kind>(i % kKinds);
+      const Ray r = draw_ray(rng, s, boxes, kind);
+      std::string why;
+      const double rb = cast(bullet, r), re = cast(exact, r);
+      const Verdict v = judge(boxes, r, rb, re, surface, rays[kind], &why);
+      rays[kind].add(v, std::abs(rb - re));
+      EXPECT_NE(v, kUnexplained) << kKindNames[kind] << " ray " << why;
+      const double mb = motion_stop(bullet, r, z), me = motion_stop(exact, r, z);
+      const Verdict vm = judge(boxes, r, mb, me, surface, motion, &why);
+      motion.add(vm, std::abs(mb - me));
+      EXPECT_NE(vm, kUnexplained) << kKindNames[kind] << " motion " << why;
+    }
+  }
+  EXPECT_GE(total, 100000);
+
+  // The report: rays per class and the largest difference in each.
+  std::printf("%-12s", "rays");
+  for (const char* name : kVerdictNames) std::printf(" %22s", name);
+  std::printf("   float: worst perpendicular, worst at >= 30 deg\n");
+  const auto print = [](const char* name, const Tally& t) {
+    std::printf("%-12s", name);
+    for (int v = 0; v < kVerdicts; ++v)
+      std::printf(" %9ld (max %8.2e)", t.count[v], t.worst[v]);
+    std::printf("   %.2e m, %.2e m\n", t.worst_perpendicular, t.worst_steep);
+  };
+  for (int kind = 0; kind < kKinds; ++kind) print(kKindNames[kind], rays[kind]);
+  print("motion", motion);
+
+  // Rays from anywhere in the room are almost all within 1e-6 m; the rest are float.
+  const Tally& room = rays[kRoom];
+  EXPECT_GE(room.count[kAgrees], 0.98 * (room.count[kAgrees] + room.count[kFloat]));
+  EXPECT_EQ(room.count[kStart] + room.count[kCorner], 0);
+  for (const Tally& t : rays) EXPECT_LE(t.worst_steep, 4e-6);
+}
+
+// Hand-made cases in a 4 m room with a 1 m box at (2, 2) (faces at 1.5 and 2.5): Bullet's rules,
+// which the exact backend follows.
+TEST(ExactRays, FollowBulletsRules) {
+  Scene s;
+  s.width = 4.0;
+  s.height = 4.0;
+  s.obstacles = {{{2.0, 2.0}, {1.0, 1.0}, 0.6, 0.0}};
+  Config bullet_config;
+  Config exact_config;
+  exact_config.world.rays = RayBackend::kExact;
+  const World bullet(s, bullet_config, {0.5, 3.5});
+  const World exact(s, exact_config, {0.5, 3.5});
+  const double tol = world_detail::kBulletEdgeTolerance * 0.5;  // at a corner of the box (m)
+  // A ray of length 3 m that reaches `p` after 1 m, heading `a`.
+  const auto toward = [](Vec2 p, double a) {
+    return Ray{{p.x - std::cos(a), p.y - std::sin(a)}, a, 3.0};
+  };
+  struct Case {
+    const char* what;
+    Ray ray;
+    double expected;
+  };
+  const Case cases[] = {
+      {"a face from outside", {{0.5, 2.2}, 0.0, 3.0}, 1.0},
+      {"out of reach", {{0.5, 2.2}, 0.0, 0.9}, 0.9},
+      {"inside: where it leaves", {{1.8, 2.2}, 0.0, 3.0}, 0.7},
+      {"inside, out the back", {{1.8, 2.2}, kPi, 3.0}, 0.3},
+      {"just outside a face, leaving it", {{1.4999, 2.2}, kPi, 3.0}, 1.4999},
+      {"just inside a face, leaving it", {{1.5001, 2.2}, kPi, 3.0}, 0.0001},
+      {"along a face: hits the end face's edge", {{0.5, 1.5}, 0.0, 3.0}, 1.0},
+      {"at a corner", {{1.0, 1.0}, kPi / 4, 3.0}, std::sqrt(0.5)},
+      // Crossing the plane x = 1.5 just beyond the corner (1.5, 2.5), coming down at 0.2 rad:
+      // within the tolerance the face counts; beyond it the ray goes on to the top face.
+      {"beside a corner, in the tolerance", toward({1.5, 2.5 + 0.5 * tol}, -0.2), 1.0},
+      {"beside a corner, beyond the tolerance", toward({1.5, 2.5 + 2.0 * tol}, -0.2),
+       1.0 + 2.0 * tol / std::sin(0.2)},
+      {"level, beyond the tolerance", {{0.5, 2.5 + 2.0 * tol}, 0.0, 3.0}, 3.0},
+      {"a wall", {{1.0, 3.0}, kPi / 2, 3.0}, 1.0},
+      {"shorter than a float epsilon, inside the box", {{2.0, 2.0}, 0.0, 1e-8}, 1e-8},
+  };
+  for (const Case& c : cases) {
+    EXPECT_NEAR(cast(exact, c.ray), c.expected, 1e-12) << c.what;
+    EXPECT_NEAR(cast(bullet, c.ray), c.expected, 1e-6) << c.what;
+  }
+  // Exactly on a face (both backends skip the face the ray starts on; only the exact backend
+  // has the face where the double says).
+  EXPECT_NEAR(cast(exact, {{1.5, 2.2}, kPi, 3.0}), 1.5, 1e-12);  // leaving: the wall
+  EXPECT_NEAR(cast(exact, {{1.5, 2.2}, 0.0, 3.0}), 1.0, 1e-12);  // entering: the far face
+
+  // Above the box, at the height of the walls' tops and beyond.
+  for (const double h : {0.61, 2.0}) {
+    Config high_bullet = bullet_config, high_exact = exact_config;
+    high_bullet.robot.sensor_height = high_exact.robot.sensor_height = h;
+    const World wb(s, high_bullet, {0.5, 3.5}), we(s, high_exact, {0.5, 3.5});
+    EXPECT_EQ(cast(we, {{0.5, 2.2}, 0.0, 3.0}), 3.0) << h;
+    EXPECT_EQ(cast(wb, {{0.5, 2.2}, 0.0, 3.0}), 3.0) << h;
+  }
+  // A range of zero gives zero, as before.
+  EXPECT_EQ(cast(exact, {{0.5, 2.2}, 0.0, 0.0}), 0.0);
+  EXPECT_EQ(cast(bullet, {{0.5, 2.2}, 0.0, 0.0}), 0.0);
+}
+
+// The fan (cast_rays) gives exactly the single rays' answers, fans of every size.
+TEST(ExactRays, FanEqualsSingleRays) {
+  Rng rng(5);
+  for (const Scene& s : test_scenes()) {
+    world_detail::ExactRayTargets targets;
+    for (const Box& b : boxes_of(s)) targets.add_box(b.cx, b.cy, 0.0, 2 * b.hx, 2 * b.hy, 0.5, b.yaw);
+    for (int fan = 0; fan < 20; ++fan) {
+      const Vec2 from{uniform(rng, 0.0, s.width), uniform(rng, 0.0, s.height)};
+      std::vector<Vec2> to(1 + static_cast<std::size_t>(uniform(rng, 0.0, 70.0)));
+      for (Vec2& p : to) {
+        const double a = uniform(rng, -kPi, kPi), r = coin(rng) ? uniform(rng, 0.0, 5.0) : 1e-8;
+        p = {from.x + r * std::cos(a), from.y + r * std::sin(a)};
+      }
+      std::vector<double> got(to.size());
+      targets.fan_fractions(from, to, 0.1, got);
+      for (std::size_t i = 0; i < to.size(); ++i)
+        ASSERT_EQ(got[i], targets.ray_fraction(from, to[i], 0.1)) << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aif
