@@ -1,5 +1,6 @@
 // aif bench: agent steps per second on the default episode loop (single thread, no logging),
-// against the floor set by the 17 Bullet ray tests alone, replayed at the same poses.
+// against the floor set by the 17 ray tests alone (from the backend world.rays selects),
+// replayed at the same poses.
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -60,11 +61,13 @@ int bench(const BenchOptions& o) {
   const double ray_us = 1e6 * ray_seconds / static_cast<double>(steps);
   const double sps = static_cast<double>(steps) / step_seconds;
   if (o.json) {
-    nlohmann::ordered_json j{{"steps_per_second", sps}, {"ray_floor_us", ray_us},
+    nlohmann::ordered_json j{{"rays", to_string(config.world.rays)},
+                             {"steps_per_second", sps}, {"ray_floor_us", ray_us},
                              {"step_us", step_us}, {"ratio", step_us / ray_us},
                              {"steps", steps}, {"episodes", o.episodes}};
     std::printf("%s\n", j.dump().c_str());
   } else {
+    std::printf("rays backend      %s\n", to_string(config.world.rays));
     std::printf("episodes          %d (%lld steps)\n", o.episodes, steps);
     std::printf("agent steps/s     %.0f\n", sps);
     std::printf("step              %.2f us\n", step_us);
