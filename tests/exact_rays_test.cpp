@@ -5,11 +5,12 @@
 // Agreement to 1e-6 m is not reachable for every ray, because Bullet works in float
 // (docs/benchmarks.md, "Ray backends"). Each ray whose ranges differ by more than 1e-6 m must
 // belong to one of three classes, each checked here on its own terms:
-//   float     Bullet's hit point lies within kFloatSurface of the exact hit's face: Bullet's
-//             float geometry and arithmetic put its surfaces up to ~1.6e-6 m off the true ones,
-//             and a ray meeting a face at incidence a shows that as a range error / sin(a);
-//   start     the ray starts within kFloatSurface of a face: which side of it the start lies
-//             is decided by rounding, and the answers are "right here" and "the far side";
+//   float     Bullet's hit point lies within three float spacings (of the room's size) of the
+//             exact hit's face: Bullet's float geometry and arithmetic put its surfaces up to
+//             ~1.7e-6 m off the true ones, and a ray meeting a face at incidence a shows that as
+//             a range error / sin(a);
+//   start     the ray starts that close to a face: which side of it the start lies is decided
+//             by rounding, and the answers are "right here" and "the far side of the box";
 //   corner    the ray passes a box's vertical edge within Bullet's edge tolerance (2e-4 of the
 //             face's half extent) or float resolution: Bullet's quantised bounding-box tree cuts
 //             its triangles' tolerance by an amount that depends on the box's size.
@@ -264,7 +265,8 @@ TEST(ExactRays, AgreeWithBulletOnRandomRays) {
     const World exact(s, exact_config, {s.object[0], s.object[1]});
     const std::vector<Box> boxes = boxes_of(s);
     // Three float spacings of the room's largest coordinate: Bullet's surfaces were measured
-    // up to 1.14e-6 m off in rooms of 6 m (3 x 4.8e-7 m), 1.6e-6 m in rooms of 12 m.
+    // up to 1.17e-6 m off in rooms up to 8 m (3 x 4.8e-7 m), 1.67e-6 m in rooms of 9-12 m
+    // (3 x 9.5e-7 m).
     const double surface = 3.0 * float_ulp(std::max(s.width, s.height) + s.wall_thickness);
     for (int i = 0; i < per_scene; ++i, ++total) {
       const Kind kind = static_cast<Kind>(i % kKinds);
@@ -369,7 +371,8 @@ TEST(ExactRays, FanEqualsSingleRays) {
   Rng rng(5);
   for (const Scene& s : test_scenes()) {
     world_detail::ExactRayTargets targets;
-    for (const Box& b : boxes_of(s)) targets.add_box(b.cx, b.cy, 0.0, 2 * b.hx, 2 * b.hy, 0.5, b.yaw);
+    for (const Box& b : boxes_of(s))
+      targets.add_box(b.cx, b.cy, 0.0, 2.0 * b.hx, 2.0 * b.hy, 0.5, b.yaw);
     for (int fan = 0; fan < 20; ++fan) {
       const Vec2 from{uniform(rng, 0.0, s.width), uniform(rng, 0.0, s.height)};
       std::vector<Vec2> to(1 + static_cast<std::size_t>(uniform(rng, 0.0, 70.0)));

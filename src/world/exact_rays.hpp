@@ -12,9 +12,12 @@
 // to the nearest hit, 1 when nothing is hit (Bullet's ClosestRayResultCallback).
 //
 // Per box the 2D frame is precomputed (centre, cos and sin of the yaw, half extents); a ray is
-// moved into each box's frame, where the faces are the lines x = +-hx and y = +-hy. There is no
-// allocation and no bounding-volume pass: a room has about ten boxes, and the face test is as
-// cheap as a bounding-box test would be.
+// moved into each box's frame, where the faces are the lines x = +-hx and y = +-hy, and all
+// four are tested without branches. There is no allocation and no bounding-volume pass: a room
+// has about ten boxes, and the face test costs little more than a bounding-box test would. The
+// sensor's fan shares its start, so each box's frame is entered once per fan and the rays go
+// through the box two at a time (docs/benchmarks.md, "Ray backends", has the costs and the
+// agreement with Bullet).
 #pragma once
 
 #include <span>
@@ -28,10 +31,11 @@ namespace aif::world_detail {
 // each edge of a triangle, |n| being twice its area. A box face is two right triangles with the
 // face's sides a, b as legs, so an edge of length a is widened by 1e-4 a b / a = 1e-4 b: the
 // face accepts crossings up to 2e-4 of its own half extent beyond each side, in both of its
-// directions. Matching that keeps the two backends equal for rays that graze a box's vertical
-// edge (0.2 mm beyond the end of a 2 m wall still hits it in both). (Near where a diagonal of a
-// face meets a corner Bullet's two triangles accept a little more; that matters only for a ray
-// within 2e-4 hz of a box's top or bottom, never at the sensor height of the default robot.)
+// directions (0.2 mm beyond the end of a 2 m wall is a hit). Matching that keeps the backends
+// equal for most rays that graze a box's vertical edge; Bullet's quantised bounding-box tree
+// cuts its own tolerance short on most boxes, so some such rays still differ. (Near where a
+// diagonal of a face meets a corner Bullet's two triangles accept a little more; that matters
+// only for a ray within 2e-4 hz of a box's top or bottom, never at the default sensor height.)
 inline constexpr double kBulletEdgeTolerance = 2e-4;
 
 // Bullet skips a ray shorter than its float epsilon (btVector3::fuzzyZero): the fraction is 1.

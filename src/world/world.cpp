@@ -425,7 +425,12 @@ void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles
     }
     return;
   }
-  for (std::size_t i = 0; i < n; ++i) ranges_out[i] = impl_->ray_fraction(from, end(i), z) * range;
+  const btVector3 bullet_from = vec(from.x, from.y, z);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 to = end(i);
+    const btScalar f = impl_->ray_targets.ray_fraction(bullet_from, vec(to.x, to.y, z));
+    ranges_out[i] = double(f) * range;
+  }
 }
 
 bool World::line_of_sight(Vec2 from, Vec2 to, double z) const {
