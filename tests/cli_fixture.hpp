@@ -51,6 +51,24 @@ inline std::vector<std::string> file_names(const fs::path& dir) {
   return names;
 }
 
+// Progress as a command writes it to a file (a Slurm log, CI): at least `min_lines` whole lines,
+// each "<name>: ...", no carriage return and no progress bar.
+inline ::testing::AssertionResult plain_progress(const std::string& err, const std::string& name, int min_lines) {
+  if (err.find('\r') != std::string::npos) return ::testing::AssertionFailure() << "a carriage return in:\n" << err;
+  if (!err.empty() && err.back() != '\n') return ::testing::AssertionFailure() << "an unfinished line in:\n" << err;
+  std::istringstream lines(err);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    if (line.rfind(name + ": ", 0) != 0) return ::testing::AssertionFailure() << "not a progress line: " << line;
+    if (line.find("[#") != std::string::npos || line.find("--]") != std::string::npos)
+      return ::testing::AssertionFailure() << "a progress bar: " << line;
+    ++n;
+  }
+  if (n < min_lines) return ::testing::AssertionFailure() << n << " lines, expected at least " << min_lines << ":\n" << err;
+  return ::testing::AssertionSuccess();
+}
+
 // A fresh folder <tmp>/<prefix><test name> for each test, removed afterwards.
 class ScratchFixture : public ::testing::Test {
  protected:

@@ -266,6 +266,21 @@ TEST_F(Cli, EmptyShardSaysSoAndWritesNothing) {
   EXPECT_EQ(id["aif_commit"], aif::source_commit());
 }
 
+// aif soak with stderr in a file: plain progress lines at the start, every AIF_PROGRESS_SECONDS
+// and at the end; the result on stdout; --quiet: the result alone.
+TEST_F(Cli, SoakProgressInALogIsPlainLines) {
+  const std::string args = "soak --steps 300 --set calibration.enabled=false --set task.max_steps=100 ";
+  const CliResult r = run(args, "AIF_PROGRESS_SECONDS=0");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(aif::testing::plain_progress(r.err, "aif soak", 100)) << "a line per step with the interval 0";
+  EXPECT_NE(r.err.find("aif soak: steps 300/300 (100%) in "), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("steps 300 in "), std::string::npos) << r.out;
+  const CliResult q = run(args + "--quiet --json");
+  ASSERT_EQ(q.status, 0) << q.err;
+  EXPECT_EQ(q.err, "");
+  EXPECT_EQ(nlohmann::json::parse(q.out)["steps"], 300);
+}
+
 // A run into the folder of an earlier one replaces it whole: no candidates.csv of the first run
 // beside the second's summary, no temporary folder left beside it.
 TEST_F(Cli, RunReplacesAnEarlierRunWhole) {

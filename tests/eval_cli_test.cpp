@@ -231,6 +231,28 @@ TEST_F(EvalCli, RoomOptionsAreShortcutsForConfigKeys) {
   EXPECT_EQ(bad.err, "aif: --obstacles: random_scene.obstacles: expected an integer in [0, 200], got 300\n");
 }
 
+// Not a terminal (stderr into a file, as in a Slurm log): plain progress lines, one at the start,
+// then every AIF_PROGRESS_SECONDS (0 here: at every update) and one at the end; --quiet: no
+// progress, and stdout still names the output files in one line.
+TEST_F(EvalCli, ProgressInALogIsPlainLinesAndQuietStillNamesTheOutputs) {
+  const std::string args = "eval --episodes 4 --jobs 2 --max-steps 40 --no-calibrate --out ";
+  const CliResult r = run(args + (dir_ / "a").string(), "AIF_PROGRESS_SECONDS=0");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(aif::testing::plain_progress(r.err, "aif eval", 2));
+  EXPECT_NE(r.err.find("aif eval: 0/4 episodes (0%)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("aif eval: 4/4 episodes (100%)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.rfind("took"), std::string::npos) << r.err;
+  // The default interval (5 s) in a short run: the first line and the last.
+  const CliResult d = run(args + (dir_ / "d").string());
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_TRUE(aif::testing::plain_progress(d.err, "aif eval", 2));
+  const CliResult q = run("eval --quiet --episodes 2 --max-steps 20 --no-calibrate --out " + (dir_ / "q").string());
+  ASSERT_EQ(q.status, 0) << q.err;
+  EXPECT_EQ(q.err, "");
+  const std::string where = (dir_ / "q").string();
+  EXPECT_EQ(q.out, "episodes in " + where + "/episodes.jsonl, summary in " + where + "/summary.json\n");
+}
+
 TEST_F(EvalCli, EvalWritesItsFilesAndAgreesAcrossJobsAndShards) {
   const std::string sweep = "eval --quiet --episodes 6 --scenes random --seed 3 --max-steps 1500 ";
   ASSERT_EQ(run(sweep + "--jobs 1 --out " + (dir_ / "j1").string()).status, 0);

@@ -60,7 +60,23 @@ TEST_F(RenderCli, ShortVideo) {
   EXPECT_GT(fs::file_size(mp4), 1000u);
   EXPECT_EQ(frames_in(dir_ / "sub"), std::vector<std::string>{"v.mp4"}) << "a .tmp or log left behind";
   EXPECT_NE(r.out.find("10 frames at 320x180"), std::string::npos) << r.out;
-  EXPECT_EQ(r.err, "") << "no progress line without a terminal";
+  EXPECT_NE(r.out.find("wrote " + mp4.string() + "\n"), std::string::npos) << r.out;
+  // Not a terminal: plain progress lines (the first and the last at least), no carriage return.
+  EXPECT_TRUE(aif::testing::plain_progress(r.err, "aif render", 2));
+  EXPECT_NE(r.err.find("aif render: frame 10, "), std::string::npos) << r.err;
+}
+
+// --quiet: no progress, and one line naming what was written.
+TEST_F(RenderCli, QuietStillNamesTheOutputs) {
+  const fs::path frames = dir_ / "f";
+  const CliResult r = run(kQuiet + "--frames 3 --frames-dir " + frames.string(), "AIF_PROGRESS_SECONDS=0");
+  expect_egl(r);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.out, "wrote 3 frames to " + frames.string() + "/\n");
+  const CliResult p = run(kFast + kSmall + "--frames 3 --frames-dir " + frames.string(), "AIF_PROGRESS_SECONDS=0");
+  ASSERT_EQ(p.status, 0) << p.err;
+  EXPECT_TRUE(aif::testing::plain_progress(p.err, "aif render", 4)) << "a line per frame with the interval 0";
 }
 
 // With stdin closed the pipe's read end is fd 0; ffmpeg must still get it as its input.

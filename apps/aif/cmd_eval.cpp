@@ -1,8 +1,6 @@
 // aif eval: many episodes in parallel (default room, procedural rooms, a folder of scenes or a
 // frozen suite), for one controller and ablation, sharded and resumable; episodes.jsonl +
 // summary.json.
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <limits>
@@ -21,6 +19,7 @@
 #include "aif/voice_registry.hpp"
 #include "commands.hpp"
 #include "common.hpp"
+#include "progress.hpp"
 #include "random_scene_options.hpp"
 
 namespace aif::cli {
@@ -57,29 +56,29 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
-std::string clock(double s) {
-  if (!(s >= 0.0) || s > 359999.0) return "--:--";
-  const int t = static_cast<int>(s + 0.5);
-  char buf[32];
-  if (t >= 3600) std::snprintf(buf, sizeof buf, "%d:%02d:%02d", t / 3600, t / 60 % 60, t % 60);
-  else std::snprintf(buf, sizeof buf, "%d:%02d", t / 60, t % 60);
-  return buf;
-}
-
-// "[########------] 523/1000  52%  41.3 ep/s  ETA 0:11  success 95.0%", redrawn in place.
-void draw_progress(const eval::Progress& p, bool final) {
-  const int width = 28;
+// The progress of the run: on a terminal
+// "eval [########------] 523/1000  52%  41.3 ep/s  ETA 0:11  success 95.0%", redrawn in place;
+// in a log "aif eval: 523/1000 episodes (52%), 41.3 ep/s, ETA 0:11, success 95.0%".
+std::string progress_text(const eval::Progress& p, bool terminal) {
   const double f = p.total > 0 ? static_cast<double>(p.done) / p.total : 1.0;
-  const int fill = static_cast<int>(f * width);
-  std::string bar(static_cast<size_t>(fill), '#');
-  bar += std::string(static_cast<size_t>(width - fill), '-');
   const int fresh = p.done - p.resumed;
   const double rate = p.elapsed_s > 0.0 ? fresh / p.elapsed_s : 0.0;
   const double eta = rate > 0.0 ? (p.total - p.done) / rate : -1.0;
-  std::fprintf(stderr, "\r  eval [%s] %d/%d %3d%%  %.1f ep/s  %s %s  success %.1f%%   ", bar.c_str(),
-               p.done, p.total, static_cast<int>(100.0 * f), rate, final ? "took" : "ETA",
-               clock(final ? p.elapsed_s : eta).c_str(), p.done > 0 ? 100.0 * p.successes / p.done : 0.0);
-  if (final) std::fprintf(stderr, "\n");
+  const std::string when = std::string(p.finished ? "took " : "ETA ") + clock_text(p.finished ? p.elapsed_s : eta);
+  const double success = p.done > 0 ? 100.0 * p.successes / p.done : 0.0;
+  char buf[256];
+  if (terminal) {
+    const int width = 28;
+    const int fill = static_cast<int>(f * width);
+    std::string bar(static_cast<size_t>(fill), '#');
+    bar += std::string(static_cast<size_t>(width - fill), '-');
+    std::snprintf(buf, sizeof buf, "eval [%s] %d/%d %3d%%  %.1f ep/s  %s  success %.1f%%", bar.c_str(), p.done,
+                  p.total, static_cast<int>(100.0 * f), rate, when.c_str(), success);
+  } else {
+    std::snprintf(buf, sizeof buf, "%d/%d episodes (%d%%), %.1f ep/s, %s, success %.1f%%", p.done, p.total,
+                  static_cast<int>(100.0 * f), rate, when.c_str(), success);
+  }
+  return buf;
 }
 
 // A suite fixes its scenes, episodes and seeds: the options that would choose them are refused.
@@ -182,16 +181,18 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   options.out = o.out;
   options.jobs = o.jobs > 0 ? o.jobs : std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 256);
   options.resume = o.resume;
-  const bool live = !o.quiet && ::isatty(STDERR_FILENO);
-  if (live) {
-    options.progress = [](const eval::Progress& p) { draw_progress(p, p.finished); };
-  }
+  ProgressLine line("aif eval", o.quiet);
+  if (!o.quiet)
+    options.progress = [&line](const eval::Progress& p) {
+      if (p.finished || line.due()) line.update(progress_text(p, line.terminal()), p.finished);
+    };
   const nlohmann::ordered_json summary = eval::run_eval(spec, options);
   if (!o.quiet) {
     std::fputs(eval::markdown_table({summary}).c_str(), stdout);
     if (eval::has_several_families({summary})) std::fputs(eval::by_family_section({summary}).c_str(), stdout);
-    std::printf("episodes in %s/episodes.jsonl, summary in %s/summary.json\n", o.out.c_str(), o.out.c_str());
   }
+  // Even --quiet says where the results went.
+  std::printf("episodes in %s/episodes.jsonl, summary in %s/summary.json\n", o.out.c_str(), o.out.c_str());
   return 0;
 }
 
@@ -222,7 +223,7 @@ Action register_eval(CLI::App& app) {
   cmd->add_flag("--no-calibrate", o->no_calibrate, "no calibration phase (sec 7.2)");
   add_max_steps_option(*cmd, o->max_steps);
   cmd->add_option("--label", o->label, "name of the run in tables and plots (default from the choices)");
-  cmd->add_flag("--quiet", o->quiet, "no progress bar and no summary table");
+  cmd->add_flag("--quiet", o->quiet, "no progress and no summary table: only the line naming the output files");
   add_config_options(*cmd, o->common);
   add_random_scene_options(*cmd, o->room);
   return [o, cmd] { return run(*o, *cmd); };

@@ -23,6 +23,7 @@
 #include "aif/render/video.hpp"
 #include "commands.hpp"
 #include "common.hpp"
+#include "progress.hpp"
 
 namespace aif::cli {
 
@@ -64,6 +65,14 @@ void check_frames_dir(const std::string& dir) {
 }
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// "frame 120, step 119 of at most 3000, 29.5 fps, 4.1 s" (on a terminal, redrawn in place).
+void show_progress(ProgressLine& line, int frames, const Episode& e, double elapsed_s, bool final) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "frame %d, step %d of at most %d, %.1f fps, %.1f s", frames, e.steps_taken(),
+                e.config().task.max_steps, elapsed_s > 0.0 ? frames / elapsed_s : 0.0, elapsed_s);
+  line.update(buf, final);
+}
 
 int render_episode(const RenderOptions& o) {
   if (o.out.empty() && o.frames_dir.empty())
@@ -117,7 +126,7 @@ int render_episode(const RenderOptions& o) {
     int frames = 0, hold = 0;
     const int hold_frames = static_cast<int>(o.hold_s * kFps + 0.5);
     Clock::duration t_step{}, t_draw{}, t_read{}, t_out{};
-    const bool live = !o.quiet && ::isatty(STDERR_FILENO);
+    ProgressLine line("aif render", o.quiet);
     const auto t0 = Clock::now();
     for (;;) {
       if (o.frames_given && frames >= o.max_frames) break;
@@ -152,17 +161,18 @@ int render_episode(const RenderOptions& o) {
       }
       t_out += Clock::now() - b;
       ++frames;
-      if (live && frames % 30 == 0) {
-        const double el = seconds(Clock::now() - t0);
-        std::fprintf(stderr, "\r  frame %5d  step %5d  %5.1f fps", frames, play.episode().steps_taken(),
-                     frames / el);
-      }
+      if (line.due()) show_progress(line, frames, play.episode(), seconds(Clock::now() - t0), false);
     }
     const std::string codec = video ? video->codec() : "";
     if (video) video->finish();
     if (frame_folder) frame_folder->commit();  // after the video: a failed one leaves no frames
     const double wall = seconds(Clock::now() - t0);
-    if (live) std::fprintf(stderr, "\n");
+    show_progress(line, frames, play.episode(), wall, true);
+    // What was written, in one line (--quiet prints this alone).
+    std::string wrote = video ? o.out : "";
+    if (!o.frames_dir.empty())
+      wrote += (wrote.empty() ? "" : " and ") + std::to_string(frames) + " frames to " + o.frames_dir +
+               (o.frames_dir.back() == '/' ? "" : "/");
     if (!o.quiet) {
       const auto ms = [&](Clock::duration d) { return frames ? 1000.0 * seconds(d) / frames : 0.0; };
       const EpisodeSummary s = play.episode().summary();
@@ -173,8 +183,9 @@ int render_episode(const RenderOptions& o) {
       std::printf("  %s\n", egl.description().c_str());
       std::printf("  per frame: step %.2f ms, draw %.2f ms, read %.2f ms, %s %.2f ms\n", ms(t_step),
                   ms(t_draw), ms(t_read), video ? "encode pipe" : "png", ms(t_out));
-      if (video) std::printf("  wrote %s\n", o.out.c_str());
-      if (!o.frames_dir.empty()) std::printf("  wrote %d frames to %s/\n", frames, o.frames_dir.c_str());
+      std::printf("  wrote %s\n", wrote.c_str());
+    } else {
+      std::printf("wrote %s\n", wrote.c_str());
     }
   } catch (const InputError&) {
     throw;
@@ -214,7 +225,7 @@ Action register_render(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-panel", o->no_panel, "the 3D view only, without the side panel");
   cmd->add_flag("--no-calibrate", o->no_calibrate, "skip the calibration phase (sec 7.2)");
-  cmd->add_flag("--quiet", o->quiet, "no progress and no summary");
+  cmd->add_flag("--quiet", o->quiet, "no progress and no summary: only the line naming what was written");
   return [o, frames] {
     o->frames_given = frames->count() > 0;
     return render_episode(*o);

@@ -1,8 +1,6 @@
 // aif soak: many episodes back to back in one process, to show that memory does not grow.
 // Resident memory is sampled after the first episode (when every buffer has reached its working
 // size) and at the end; growth is reported as a percentage of the first sample.
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -16,6 +14,7 @@
 #include "aif/outputs.hpp"
 #include "commands.hpp"
 #include "common.hpp"
+#include "progress.hpp"
 
 namespace aif::cli {
 
@@ -26,6 +25,7 @@ struct SoakOptions {
   long long steps = 1000000;
   double max_growth_percent = 5.0;
   bool json = false;
+  bool quiet = false;
 };
 
 // VmRSS of this process in KiB (Linux /proc); 0 when unavailable.
@@ -50,12 +50,26 @@ int soak(const SoakOptions& o) {
   long long steps = 0;
   int episodes = 0, successes = 0;
   long after_first = 0, peak = 0;
+  ProgressLine line("aif soak", o.quiet);
+  // "steps 120000/1000000 (12%) in 31 episodes, 2400 steps/s, ETA 6:06, resident 52 MiB".
+  const auto show = [&](bool final) {
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double rate = el > 0.0 ? steps / el : 0.0;
+    const double eta = rate > 0.0 ? (o.steps - steps) / rate : -1.0;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "steps %lld/%lld (%d%%) in %d episodes, %.0f steps/s, %s %s, resident %ld MiB",
+                  steps, o.steps, static_cast<int>(100.0 * static_cast<double>(steps) / static_cast<double>(o.steps)),
+                  episodes, rate, final ? "took" : "ETA", clock_text(final ? el : eta).c_str(),
+                  resident_kib() / 1024);
+    line.update(buf, final);
+  };
   while (steps < o.steps) {
     Episode e(config, scene, o.common.seed + static_cast<uint64_t>(episodes));
     if (config.calibration.enabled) e.calibrate();
     while (!e.done() && steps < o.steps) {
       e.step();
       ++steps;
+      if (line.due()) show(false);
     }
     successes += e.success() ? 1 : 0;
     ++episodes;
@@ -63,6 +77,7 @@ int soak(const SoakOptions& o) {
     if (episodes == 1) after_first = rss;
     peak = std::max(peak, rss);
   }
+  show(true);
   const long end = resident_kib();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double growth = after_first > 0 ? 100.0 * (end - after_first) / after_first : 0.0;
@@ -103,6 +118,7 @@ Action register_soak(CLI::App& app) {
       ->capture_default_str()
       ->check(number_in(0.0, std::numeric_limits<double>::infinity(), true));
   cmd->add_flag("--json", o->json, "print one JSON object");
+  cmd->add_flag("--quiet", o->quiet, "no progress on stderr (the result is still printed)");
   return [o] { return soak(*o); };
 }
 

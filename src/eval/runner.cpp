@@ -589,6 +589,7 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
     --running;
     finished.notify_all();
   };
+  if (options.progress) options.progress(progress);  // the start, before any worker
   std::vector<std::thread> threads;
   {
     // Fewer threads than asked (the system refuses more) still give the same results.

@@ -111,7 +111,7 @@ struct EvalOptions {
   std::string out;
   int jobs = 1;  // 1 to 256 worker threads
   bool resume = false;
-  std::function<void(const Progress&)> progress;  // called ~5 times a second and at the end
+  std::function<void(const Progress&)> progress;  // called at the start, ~5 times a second and at the end
   // One-line warnings (the folder cannot be locked, fewer threads than asked); default: stderr.
   std::function<void(const std::string&)> warn;
 };

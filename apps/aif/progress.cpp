@@ -1,0 +1,53 @@
+#include "progress.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace aif::cli {
+
+double progress_interval_seconds() {
+  const char* env = std::getenv("AIF_PROGRESS_SECONDS");
+  if (env == nullptr || *env == '\0') return 5.0;
+  char* end = nullptr;
+  const double s = std::strtod(env, &end);
+  if (end == env || *end != '\0' || !(s >= 0.0 && s <= 3600.0)) return 5.0;
+  return s;
+}
+
+std::string clock_text(double s) {
+  if (!(s >= 0.0) || s > 359999.0) return "--:--";
+  const int t = static_cast<int>(s + 0.5);
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%d:%02d:%02d", t / 3600, t / 60 % 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%d:%02d", t / 60, t % 60);
+  return buf;
+}
+
+ProgressLine::ProgressLine(std::string name, bool quiet)
+    : name_(std::move(name)), enabled_(!quiet), terminal_(::isatty(STDERR_FILENO) != 0) {
+  interval_s_ = terminal_ ? 0.1 : progress_interval_seconds();
+}
+
+bool ProgressLine::due() const {
+  if (!enabled_) return false;
+  if (!started_) return true;
+  return std::chrono::duration<double>(Clock::now() - last_).count() >= interval_s_;
+}
+
+void ProgressLine::update(const std::string& text, bool final) {
+  if (!enabled_ || !(final || due())) return;
+  started_ = true;
+  last_ = Clock::now();
+  if (terminal_) {
+    std::fprintf(stderr, "\r  %s   ", text.c_str());
+    if (final) std::fputc('\n', stderr);
+  } else {
+    std::fprintf(stderr, "%s: %s\n", name_.c_str(), text.c_str());
+  }
+  std::fflush(stderr);
+}
+
+}  // namespace aif::cli
