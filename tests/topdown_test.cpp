@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "aif/palette.hpp"
+#include "io/figure_text.hpp"
 
 namespace {
 
@@ -95,17 +96,73 @@ Belief blank_belief(const Scene& scene, const Config& config) {
   return make_belief(g, config.map);
 }
 
+// The <text> elements of an SVG, as the labels they were made from.
+std::vector<figure::Label> svg_labels(const std::string& svg) {
+  std::vector<figure::Label> out;
+  const auto attr = [](const std::string& tag, const std::string& name) -> std::string {
+    const size_t at = tag.find(" " + name + "=\"");
+    if (at == std::string::npos) return "";
+    const size_t from = at + name.size() + 3;
+    return tag.substr(from, tag.find('"', from) - from);
+  };
+  for (size_t at = svg.find("<text "); at != std::string::npos; at = svg.find("<text ", at + 1)) {
+    const size_t close = svg.find('>', at), end = svg.find("</text>", at);
+    const std::string tag = svg.substr(at, close - at);
+    figure::Label l;
+    l.text = svg.substr(close + 1, end - close - 1);
+    l.x = std::stod(attr(tag, "x"));
+    l.y = std::stod(attr(tag, "y"));
+    l.font.size = std::stod(attr(tag, "font-size"));
+    l.font.bold = attr(tag, "font-weight") == "bold";
+    const std::string anchor = attr(tag, "text-anchor");
+    l.align = anchor == "middle" ? figure::Align::kMiddle : anchor == "end" ? figure::Align::kEnd : figure::Align::kStart;
+    l.halo = !attr(tag, "stroke").empty();
+    l.angle_deg = attr(tag, "transform").empty() ? 0.0 : -90.0;
+    out.push_back(l);
+  }
+  return out;
+}
+
+const figure::Label* find_label(const std::vector<figure::Label>& labels, const std::string& text) {
+  for (const figure::Label& l : labels)
+    if (l.text == text) return &l;
+  return nullptr;
+}
+
+TEST(FigureText, SvgTextIsEscapedAndGoesBeforeTheClosingTag) {
+  figure::FigureText t;
+  figure::Label l;
+  l.text = "a < b & \"c\"";
+  l.x = 10;
+  l.y = 20.5;
+  l.align = figure::Align::kMiddle;
+  l.angle_deg = -90;
+  t.add(l);
+  const std::string svg = t.insert_into_svg("<svg>\n<g/>\n</svg>\n");
+  EXPECT_NE(svg.find(">a &lt; b &amp; &quot;c&quot;</text>"), std::string::npos) << svg;
+  EXPECT_NE(svg.find("text-anchor=\"middle\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("transform=\"rotate(-90 10 20.5)\""), std::string::npos) << svg;
+  EXPECT_LT(svg.find("<g/>"), svg.find("<text"));
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+  // A wider word measures wider; a box holds its text's width and a cap height.
+  const figure::Font f{13.0, false};
+  EXPECT_GT(t.width("pickup", f), t.width("home", f));
+  const figure::Box b = t.box(figure::Label{"home", 0, 0, figure::Align::kStart, f, {}, 0, false});
+  EXPECT_NEAR(b.x1 - b.x0, t.width("home", f), 1e-9);
+  EXPECT_GT(-b.y0, 0.6 * 13.0);
+}
+
 TEST(Topdown, SizeFollowsTheScene) {
   const TopdownSize s = topdown_size(default_scene());
-  EXPECT_EQ(s.width, 948);   // 6 m at 120 px/m, 24 px margins, 180 px legend
-  EXPECT_EQ(s.height, 768);
+  EXPECT_EQ(s.width, 984);   // 6 m at 120 px/m, the y axis (60 px), a 28 px gap, the 176 px legend
+  EXPECT_EQ(s.height, 788);  // 6 m, 16 px above, the x axis (52 px) below
   EXPECT_DOUBLE_EQ(s.pixels_per_metre, 120.0);
 }
 
 TEST(Topdown, HugeRoomsAreDrawnAtASmallerScale) {
   const TopdownSize s = topdown_size(room(300.0, 40.0));
   EXPECT_DOUBLE_EQ(s.pixels_per_metre, 2000.0 / 300.0);
-  EXPECT_LE(s.width, 2000 + 48 + 180);
+  EXPECT_LE(s.width, 2000 + 60 + 28 + 176);
   EXPECT_LE(s.height, 2000);
   // And it draws: no cairo error (a 36000 px wide surface is one).
   const Scene scene = room(300.0, 40.0);
@@ -120,7 +177,7 @@ TEST(Topdown, HugeRoomsAreDrawnAtASmallerScale) {
 }
 
 // A 2 m x 1.5 m room is much shorter than the legend: the figure grows to hold the legend's
-// last entry (the scale bar) and, below it, the whole caption, even a long one.
+// last entry (the map's "never observed") and, below it, the whole caption, even a long one.
 TEST(Topdown, ShortRoomKeepsTheLegendAndTheCaptionBelowIt) {
   const Scene scene = room(2.0, 1.5);
   const Config config;
@@ -135,12 +192,12 @@ TEST(Topdown, ShortRoomKeepsTheLegendAndTheCaptionBelowIt) {
   ASSERT_EQ(a.height, size.height);
   EXPECT_GT(size.height, 1.5 * 120 + 48) << "the figure should be taller than the room";
 
-  // The legend is drawn down to just above the caption's area: its scale bar is there.
+  // The legend is drawn down to just above the caption's area: its last row is there.
   const int legend_x = static_cast<int>(size.legend_x), top = static_cast<int>(size.caption_top);
-  int bar = 0;
-  for (int y = top - 30; y < top; ++y)
-    for (int x = legend_x; x < b.width; ++x) bar += !b.white(x, y);
-  EXPECT_GT(bar, 100) << "the scale bar is missing above the caption";
+  int last_row = 0;
+  for (int y = top - 45; y < top; ++y)
+    for (int x = legend_x; x < b.width; ++x) last_row += !b.white(x, y);
+  EXPECT_GT(last_row, 100) << "the legend's last row is missing above the caption";
 
   // The caption is every pixel that differs: all below the legend, inside the figure, and
   // clear of its right and bottom edges (not cut off).
@@ -197,8 +254,8 @@ TEST(Topdown, EpisodeFigureShowsThePathBetweenHomeAndObject) {
   // little), leaving out home's disc and ring: the ring's green (38,184,89) is near the return
   // path's (26,158,77). The tolerance is tight for the same reason.
   auto to_px = [&](Vec2 p) {
-    return std::pair{size.margin + p.x * size.pixels_per_metre,
-                     size.margin + (scene.height - p.y) * size.pixels_per_metre};
+    return std::pair{size.room_left + p.x * size.pixels_per_metre,
+                     size.room_top + (scene.height - p.y) * size.pixels_per_metre};
   };
   const auto [hx, hy] = to_px(s.home);
   const auto [ox, oy] = to_px(s.object_start);
@@ -227,6 +284,99 @@ TEST(Topdown, EpisodeFigureShowsThePathBetweenHomeAndObject) {
   EXPECT_LT(seek0, 30) << "seek colour without a path";
   EXPECT_LT(ret0, 30) << "return colour without a path";
   fs::remove_all(dir);
+}
+
+// The SVG holds its words as <text> (not cairo's glyph outlines), the same words at the same
+// places as the PNG: metric axes (a tick and its label every metre, "x (m)", "y (m)"), the
+// legend with every phase, the markers' names, the caption.
+TEST(Topdown, SvgTextIsRealTextAndMatchesThePng) {
+  Config config;
+  const Scene scene = default_scene();
+  Episode e(config, scene, 3);
+  e.calibrate();
+  TopdownPath path;
+  while (!e.done()) path.add(e.step());
+  path.finish(e);
+  const EpisodeSummary s = e.summary();
+  const TopdownFigure f{scene, config, e.belief(), s.home, s.object_start, path, "seed 3: success"};
+  const std::string svg = topdown_svg(f);
+  EXPECT_EQ(svg.find("<symbol"), std::string::npos) << "glyph outlines in the SVG";
+  EXPECT_EQ(svg.find("glyph"), std::string::npos);
+  const std::vector<figure::Label> labels = svg_labels(svg);
+  for (const char* word : {"x (m)", "y (m)", "path by phase", "seek", "return", "grasp", "post-pickup", "escape",
+                           "home", "object", "pickup", "true obstacle", "seed 3: success"})
+    EXPECT_NE(find_label(labels, word), nullptr) << word;
+  const TopdownSize size = topdown_size(scene);
+  for (int m = 0; m <= 6; ++m) {
+    int at_x = 0, at_y = 0;  // the tick label under x = m and the one left of y = m
+    for (const figure::Label& l : labels) {
+      if (l.text != std::to_string(m)) continue;
+      if (std::abs(l.x - (size.room_left + m * size.pixels_per_metre)) < 0.01 && l.y > size.room_top + 720) ++at_x;
+      if (l.x < size.room_left && std::abs(l.y - (size.room_top + (6 - m) * size.pixels_per_metre)) < 8) ++at_y;
+    }
+    EXPECT_EQ(at_x, 1) << "x tick label " << m;
+    EXPECT_EQ(at_y, 1) << "y tick label " << m;
+  }
+  // Every word of the SVG is ink in the PNG, at its place.
+  const Pixels img = decode_png(topdown_png(f));
+  const figure::FigureText measure;
+  for (const figure::Label& l : labels) {
+    if (l.angle_deg != 0.0) continue;
+    const figure::Box b = measure.box(l);
+    int ink = 0;
+    for (int y = std::max(0, static_cast<int>(b.y0)); y < std::min(img.height, static_cast<int>(b.y1) + 1); ++y)
+      for (int x = std::max(0, static_cast<int>(b.x0)); x < std::min(img.width, static_cast<int>(b.x1) + 1); ++x) {
+        const uint8_t* p = img.at(x, y);
+        ink += p[0] < 90 && p[1] < 90 && p[2] < 90;
+      }
+    EXPECT_GT(ink, 4 * static_cast<int>(l.text.size())) << "\"" << l.text << "\" not in the PNG at " << l.x << ", " << l.y;
+  }
+}
+
+// Home, the object and the pickup a few centimetres apart, and an object in a corner: their
+// names overlap neither one another nor the markers, and stay inside the room.
+TEST(Topdown, MarkerNamesDoNotCollide) {
+  const Scene scene = room(6.0, 6.0);
+  const Config config;
+  const Belief belief = blank_belief(scene, config);
+  for (const Vec2 object : {Vec2{1.3, 1.2}, Vec2{5.9, 5.9}, Vec2{0.15, 5.85}}) {
+    TopdownPath path;
+    const Vec2 home{1.0, 1.0};
+    for (int k = 0; k <= 20; ++k) {
+      TopdownPoint p;
+      p.position = {home.x + (object.x - 0.08 - home.x) * k / 20.0, home.y + (object.y - 0.05 - home.y) * k / 20.0};
+      p.phase = k >= 18 ? Phase::kGrasp : Phase::kSeek;
+      path.points.push_back(p);
+    }
+    path.pickup = path.points.back().position;
+    path.end = path.pickup;
+    const TopdownFigure f{scene, config, belief, home, object, path, ""};
+    const std::vector<figure::Label> labels = svg_labels(topdown_svg(f));
+    const TopdownSize size = topdown_size(scene);
+    const figure::FigureText measure;
+    std::vector<figure::Box> names;
+    for (const char* word : {"home", "object", "pickup"}) {
+      const figure::Label* l = find_label(labels, word);
+      ASSERT_NE(l, nullptr) << word;
+      EXPECT_TRUE(l->halo) << word;
+      names.push_back(measure.box(*l));
+      const figure::Box& b = names.back();
+      EXPECT_GE(b.x0, size.room_left) << word;
+      EXPECT_GE(b.y0, size.room_top) << word;
+      EXPECT_LE(b.x1, size.room_left + 6.0 * size.pixels_per_metre) << word;
+      EXPECT_LE(b.y1, size.room_top + 6.0 * size.pixels_per_metre) << word;
+    }
+    for (size_t a = 0; a < names.size(); ++a)
+      for (size_t b = a + 1; b < names.size(); ++b)
+        EXPECT_FALSE(names[a].overlaps(names[b])) << a << " and " << b << " at object " << object.x << ", " << object.y;
+    const auto px = [&](Vec2 p) {
+      return std::pair{size.room_left + p.x * size.pixels_per_metre, size.room_top + (6.0 - p.y) * size.pixels_per_metre};
+    };
+    for (const Vec2 m : {object, *path.pickup}) {
+      const auto [x, y] = px(m);
+      for (const figure::Box& b : names) EXPECT_FALSE(b.overlaps(figure::Box{x - 5, y - 5, x + 5, y + 5}));
+    }
+  }
 }
 
 }  // namespace

@@ -28,13 +28,16 @@ inline constexpr Rgb kRayHit{0.92f, 0.12f, 0.16f};
 inline constexpr Rgb kRay{1.00f, 0.30f, 0.25f};
 inline constexpr Rgb kChosen{1.00f, 0.86f, 0.10f};      // chosen rollout
 
-// Trail / path colour of a phase, in the order seek, return, grasp, post_pickup, escape.
+// Trail / path colour of a phase, in the order seek, return, grasp, post_pickup, escape: five
+// of the Okabe-Ito colours (Okabe & Ito 2008, "Color Universal Design"), told apart with every
+// common colour-vision deficiency; the top-down figure gives its markers the other two (sky
+// blue, yellow) and black.
 inline constexpr std::array<Rgb, kPhaseCount> kPhase{{
-    {0.13f, 0.55f, 0.90f},  // seek: sky blue
-    {0.10f, 0.62f, 0.30f},  // return: green
-    {0.80f, 0.20f, 0.72f},  // grasp: magenta
-    {0.55f, 0.36f, 0.85f},  // post_pickup: violet
-    {0.90f, 0.16f, 0.12f},  // escape: red
+    {0.000f, 0.447f, 0.698f},  // seek: blue (0, 114, 178)
+    {0.000f, 0.620f, 0.451f},  // return: bluish green (0, 158, 115)
+    {0.800f, 0.475f, 0.655f},  // grasp: reddish purple (204, 121, 167)
+    {0.902f, 0.624f, 0.000f},  // post_pickup: orange (230, 159, 0)
+    {0.835f, 0.369f, 0.000f},  // escape: vermillion (213, 94, 0)
 }};
 
 // The paper's five voices, by name: a voice has its colour wherever it sits in planner.voices.

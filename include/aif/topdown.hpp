@@ -1,7 +1,9 @@
 // The top-down figure of an episode (topdown.png and topdown.svg of `aif run`), drawn with
-// cairo: the final occupancy map, the true obstacle outlines, home (goal radius), the object's
-// start, the pickup point, the path coloured by phase with blocked steps marked, a legend and
-// a scale bar.
+// cairo: the final occupancy map, the true obstacle outlines (dashed), home (goal radius), the
+// object's start, the pickup point, the path coloured by phase (Okabe-Ito, palette::kPhase) with
+// the grasp on top and blocked steps marked, metric axes (ticks and labels in m), a legend and a
+// caption. The SVG holds its words as <text> (src/io/figure_text.hpp), the PNG the same words at
+// the same places as glyphs.
 #pragma once
 
 #include <optional>
@@ -42,12 +44,14 @@ struct TopdownFigure {
 };
 
 // Pixel size of the PNG for a scene (the SVG has the same size in points): the room at up to
-// 120 px/m (less for rooms longer than about 17 m, so no side passes 2000 px), the legend column
-// to its right, and at least the legend's and the caption's height for short rooms.
+// 120 px/m (less for rooms longer than about 17 m, so no side passes 2000 px) with its axes left
+// of and below it, the legend column to its right, and at least the legend's and the caption's
+// height for short rooms.
 struct TopdownSize {
   int width = 0, height = 0;
   double pixels_per_metre = 0.0;
-  double margin = 0.0;       // left/top/bottom margin around the room (px)
+  double room_left = 0.0;    // the room's left edge, x = 0 m (px)
+  double room_top = 0.0;     // the room's top edge, y = its height (px)
   double legend_x = 0.0;     // left edge of the legend column (px)
   double caption_top = 0.0;  // the caption's area starts here, below the whole legend (px)
 };

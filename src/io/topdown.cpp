@@ -15,6 +15,7 @@
 
 #include "aif/outputs.hpp"
 #include "aif/palette.hpp"
+#include "io/figure_text.hpp"
 
 namespace aif {
 
@@ -37,41 +38,75 @@ void TopdownPath::finish(const Episode& episode) {
 
 namespace {
 
+using figure::Align;
+using figure::Box;
+using figure::FigureText;
+using figure::Font;
+using figure::Label;
+
 constexpr double kPixelsPerMetre = 120.0;  // for rooms up to kMaxRoomPixels / 120 m (16.7 m)
 // The room's longest side in pixels at most: a 300 m room at 120 px/m would pass cairo's
 // 32767 px limit and allocate hundreds of MB; a smaller scale keeps the figure readable.
 constexpr double kMaxRoomPixels = 2000.0;
-constexpr double kMargin = 24.0;
-constexpr double kLegendWidth = 180.0;
-constexpr double kLegendGap = 22.0;  // room edge to legend column
+// Around the room: the y axis (tick labels and "y (m)") on the left, the x axis below.
+constexpr double kRoomLeft = 60.0;
+constexpr double kRoomTop = 16.0;
+constexpr double kBelowRoom = 52.0;
+constexpr double kTickLength = 5.0;
+constexpr double kLegendGap = 28.0;    // room edge to legend column
+constexpr double kLegendWidth = 176.0; // the column, with the right margin
+constexpr double kRightMargin = 8.0;
 
 // The legend's layout (px): draw_legend steps through these, and topdown_size reserves their
 // sum, so a short room still has a figure tall enough for the whole key and the caption.
-constexpr double kLegendTop = 8.0;    // below the margin
 constexpr double kHeadingStep = 22.0; // a bold section heading
 constexpr double kRowStep = 21.0;     // one key row
 constexpr double kGroupGap = 6.0;     // phases | markers
 constexpr double kSectionGap = 8.0;   // path key | map key
-constexpr double kScaleGap = 12.0;    // map key | scale bar
-constexpr double kScaleTick = 6.0;    // half height of the scale bar's end ticks
 constexpr int kMarkerRows = 7;        // blocked, start, end, pickup, object, home, obstacle
 constexpr int kMapRows = 3;           // free, occupied, never observed
-constexpr double kLegendHeight = kLegendTop + kHeadingStep + kPhaseCount * kRowStep + kGroupGap +
-                                 kMarkerRows * kRowStep + kSectionGap + kHeadingStep +
-                                 kMapRows * kRowStep + kScaleGap + kScaleTick;
+constexpr double kLegendHeight = 4.0 + kHeadingStep + kPhaseCount * kRowStep + kGroupGap +
+                                 kMarkerRows * kRowStep + kSectionGap + kHeadingStep + kMapRows * kRowStep;
 // The caption below the legend: up to kCaptionLines lines, wrapped to the column's width.
-constexpr double kCaptionGap = 18.0;
+constexpr double kCaptionGap = 14.0;
 constexpr double kCaptionFont = 12.0;
 constexpr double kCaptionLineStep = 15.0;
 constexpr int kCaptionLines = 3;
-constexpr double kCaptionWidth = kLegendWidth - kLegendGap - 8.0;
+constexpr double kCaptionWidth = kLegendWidth - kRightMargin;
 
-// The scale bar's (and the grid's) step: the smallest of 1, 2, 5, 10, 20, ... m that is at
-// least 40 px long, so a large room drawn at a small scale still has a legible bar.
-double scale_step_metres(double pixels_per_metre) {
-  for (double decade = 1.0;; decade *= 10.0)
+const Font kTickFont{12.0, false};
+const Font kAxisFont{13.0, false};
+const Font kHeadingFont{14.0, true};
+const Font kKeyFont{13.0, false};
+const Font kMarkerFont{13.0, true};
+
+// The figure's own colours beside the phases' (palette::kPhase, Okabe-Ito): the markers take
+// the two Okabe-Ito colours the phases leave (sky blue, yellow) and black, so no marker shares
+// a hue with a phase.
+constexpr palette::Rgb kHomeColour{0.337f, 0.706f, 0.914f};   // sky blue
+constexpr palette::Rgb kObjectColour{0.941f, 0.894f, 0.259f}; // yellow
+constexpr double kInk = 0.1;                                   // text and marker outlines
+constexpr double kGraspWidth = 5.0;                            // the grasp segment, over the rest
+constexpr double kPathWidth = 3.0;
+
+// The axes' (and the grid's) step: the smallest of 0.1, 0.2, 0.5, 1, 2, 5, 10, ... m that is at
+// least 80 px long, so the ticks are neither crowded nor sparse at any scale.
+double tick_step_metres(double pixels_per_metre) {
+  for (double decade = 0.1;; decade *= 10.0)
     for (const double m : {1.0, 2.0, 5.0})
-      if (m * decade * pixels_per_metre >= 40.0 || decade > 1e6) return m * decade;
+      if (m * decade * pixels_per_metre >= 80.0 || decade > 1e6) return m * decade;
+}
+
+std::string tick_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", std::abs(v) < 1e-9 ? 0.0 : v);
+  return buf;
+}
+
+std::string phase_label(size_t k) {
+  std::string s = kPhaseNames[k];
+  std::replace(s.begin(), s.end(), '_', '-');
+  return s;
 }
 
 struct Canvas {
@@ -80,10 +115,27 @@ struct Canvas {
   TopdownSize size;
 
   // Room metres -> figure pixels (y up in the room, down in the image).
-  double px(double x) const { return size.margin + x * size.pixels_per_metre; }
-  double py(double y) const { return size.margin + (f.scene.height - y) * size.pixels_per_metre; }
+  double px(double x) const { return size.room_left + x * size.pixels_per_metre; }
+  double py(double y) const { return size.room_top + (f.scene.height - y) * size.pixels_per_metre; }
+  double room_right() const { return px(f.scene.width); }
+  double room_bottom() const { return py(0.0); }
   void rgb(const palette::Rgb& c, double a = 1.0) const { cairo_set_source_rgba(cr, c[0], c[1], c[2], a); }
+  void ink() const { cairo_set_source_rgb(cr, kInk, kInk, kInk); }
 };
+
+figure::Rgb ink_rgb() { return {kInk, kInk, kInk}; }
+
+// A label whose middle (vertically) is at y.
+Label centred(const FigureText& t, std::string text, double x, double y, Align align, Font font) {
+  Label l;
+  l.text = std::move(text);
+  l.x = x;
+  l.y = y + 0.5 * t.cap_height(font);
+  l.align = align;
+  l.font = font;
+  l.colour = ink_rgb();
+  return l;
+}
 
 void draw_map(const Canvas& c) {
   const Belief& b = c.f.belief;
@@ -119,56 +171,101 @@ void draw_map(const Canvas& c) {
   cairo_surface_destroy(img);
 }
 
-void draw_grid_and_room(const Canvas& c) {
-  cairo_t* cr = c.cr;
-  cairo_set_line_width(cr, 1.0);
-  cairo_set_source_rgba(cr, 0.35, 0.45, 0.6, 0.25);
-  const double step = scale_step_metres(c.size.pixels_per_metre);  // the scale bar's length
-  for (double x = step; x < c.f.scene.width; x += step) {
-    cairo_move_to(cr, c.px(x), c.py(0));
-    cairo_line_to(cr, c.px(x), c.py(c.f.scene.height));
+// A true obstacle's outline: dashed, so it reads apart from the map's black cells and the path.
+void obstacle_path(cairo_t* cr, const Canvas& c, const Obstacle& o) {
+  const double a = deg_to_rad(o.yaw_deg), ca = std::cos(a), sa = std::sin(a);
+  const double hx = 0.5 * o.size[0], hy = 0.5 * o.size[1];
+  const double corners[4][2] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+  for (int k = 0; k < 4; ++k) {
+    const double x = o.center[0] + ca * corners[k][0] - sa * corners[k][1];
+    const double y = o.center[1] + sa * corners[k][0] + ca * corners[k][1];
+    if (k == 0)
+      cairo_move_to(cr, c.px(x), c.py(y));
+    else
+      cairo_line_to(cr, c.px(x), c.py(y));
   }
-  for (double y = step; y < c.f.scene.height; y += step) {
-    cairo_move_to(cr, c.px(0), c.py(y));
-    cairo_line_to(cr, c.px(c.f.scene.width), c.py(y));
-  }
-  cairo_stroke(cr);
-  // True obstacle outlines (the map should agree with them), then the room's walls.
-  cairo_set_line_width(cr, 2.0);
-  for (const Obstacle& o : c.f.scene.obstacles) {
-    const double a = deg_to_rad(o.yaw_deg), ca = std::cos(a), sa = std::sin(a);
-    const double hx = 0.5 * o.size[0], hy = 0.5 * o.size[1];
-    const double corners[4][2] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
-    for (int k = 0; k < 4; ++k) {
-      const double x = o.center[0] + ca * corners[k][0] - sa * corners[k][1];
-      const double y = o.center[1] + sa * corners[k][0] + ca * corners[k][1];
-      if (k == 0)
-        cairo_move_to(cr, c.px(x), c.py(y));
-      else
-        cairo_line_to(cr, c.px(x), c.py(y));
-    }
-    cairo_close_path(cr);
-    cairo_set_source_rgba(cr, 0.80, 0.15, 0.10, 0.9);
-    cairo_stroke(cr);
-  }
-  cairo_set_line_width(cr, 3.0);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  cairo_rectangle(cr, c.px(0), c.py(c.f.scene.height), c.f.scene.width * c.size.pixels_per_metre,
-                  c.f.scene.height * c.size.pixels_per_metre);
-  cairo_stroke(cr);
+  cairo_close_path(cr);
 }
 
-void label(cairo_t* cr, double x, double y, const char* text) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  cairo_set_font_size(cr, 13.0);
-  cairo_new_path(cr);
-  cairo_move_to(cr, x, y);
-  cairo_text_path(cr, text);
-  cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-  cairo_set_line_width(cr, 3.0);
-  cairo_stroke_preserve(cr);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  cairo_fill(cr);
+void obstacle_style(cairo_t* cr) {
+  static const double dash[] = {6.0, 3.0};
+  cairo_set_dash(cr, dash, 2, 0.0);
+  cairo_set_line_width(cr, 1.6);
+  cairo_set_source_rgb(cr, kInk, kInk, kInk);
+}
+
+// The grid, the true obstacles, the room's walls as the axes' frame, the ticks (outwards) and
+// their labels in metres, and the axis titles.
+void draw_room_and_axes(const Canvas& c, FigureText& text) {
+  cairo_t* cr = c.cr;
+  const double step = tick_step_metres(c.size.pixels_per_metre);
+  const double W = c.f.scene.width, H = c.f.scene.height;
+  const auto ticks = [&](double length) {
+    std::vector<double> out;
+    for (int k = 0;; ++k) {
+      const double v = k * step;
+      if (v > length + 1e-9 * step) break;
+      out.push_back(v);
+    }
+    return out;
+  };
+  cairo_set_line_width(cr, 1.0);
+  cairo_set_source_rgba(cr, 0.35, 0.45, 0.6, 0.25);
+  for (const double x : ticks(W)) {
+    if (x <= 0.0 || x >= W) continue;
+    cairo_move_to(cr, c.px(x), c.py(0));
+    cairo_line_to(cr, c.px(x), c.py(H));
+  }
+  for (const double y : ticks(H)) {
+    if (y <= 0.0 || y >= H) continue;
+    cairo_move_to(cr, c.px(0), c.py(y));
+    cairo_line_to(cr, c.px(W), c.py(y));
+  }
+  cairo_stroke(cr);
+  cairo_save(cr);
+  obstacle_style(cr);
+  for (const Obstacle& o : c.f.scene.obstacles) {
+    obstacle_path(cr, c, o);
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+  cairo_set_line_width(cr, 2.5);
+  c.ink();
+  cairo_rectangle(cr, c.px(0), c.py(H), W * c.size.pixels_per_metre, H * c.size.pixels_per_metre);
+  cairo_stroke(cr);
+  cairo_set_line_width(cr, 1.2);
+  for (const double x : ticks(W)) {
+    cairo_move_to(cr, c.px(x), c.room_bottom() + 1.25);
+    cairo_line_to(cr, c.px(x), c.room_bottom() + 1.25 + kTickLength);
+    Label l;
+    l.text = tick_text(x);
+    l.x = c.px(x);
+    l.y = c.room_bottom() + kTickLength + 5.0 + text.cap_height(kTickFont);
+    l.align = Align::kMiddle;
+    l.font = kTickFont;
+    l.colour = ink_rgb();
+    text.add(l);
+  }
+  for (const double y : ticks(H)) {
+    cairo_move_to(cr, c.px(0) - 1.25, c.py(y));
+    cairo_line_to(cr, c.px(0) - 1.25 - kTickLength, c.py(y));
+    text.add(centred(text, tick_text(y), c.px(0) - kTickLength - 6.0, c.py(y), Align::kEnd, kTickFont));
+  }
+  cairo_stroke(cr);
+  Label xl;
+  xl.text = "x (m)";
+  xl.x = 0.5 * (c.px(0) + c.room_right());
+  xl.y = c.room_bottom() + kBelowRoom - 10.0;
+  xl.align = Align::kMiddle;
+  xl.font = kAxisFont;
+  xl.colour = ink_rgb();
+  text.add(xl);
+  Label yl = xl;
+  yl.text = "y (m)";
+  yl.x = c.size.room_left - 42.0;
+  yl.y = 0.5 * (c.py(H) + c.room_bottom());
+  yl.angle_deg = -90.0;
+  text.add(yl);
 }
 
 void diamond(cairo_t* cr, double x, double y, double r) {
@@ -186,86 +283,240 @@ void cross(cairo_t* cr, double x, double y, double r) {
   cairo_line_to(cr, x + r, y - r);
 }
 
-void draw_task(const Canvas& c) {
-  cairo_t* cr = c.cr;
-  const double ppm = c.size.pixels_per_metre;
-  // Home: the goal radius.
-  const double hr = c.f.config.task.goal_radius * ppm;
-  cairo_arc(cr, c.px(c.f.home.x), c.py(c.f.home.y), hr, 0, 2 * kPi);
-  c.rgb(palette::kHome, 0.25);
-  cairo_fill_preserve(cr);
-  c.rgb(palette::kHome, 1.0);
-  cairo_set_line_width(cr, 2.0);
-  cairo_stroke(cr);
-  label(cr, c.px(c.f.home.x) - 18, c.py(c.f.home.y) + hr + 15, "home");
-  // The path, coloured by phase.
-  const auto& pts = c.f.path.points;
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_width(cr, 3.0);
-  for (size_t k = 0; k < pts.size(); ++k) {
-    const Vec2 a = pts[k].position;
-    const std::optional<Vec2> b = k + 1 < pts.size() ? std::optional<Vec2>(pts[k + 1].position) : c.f.path.end;
-    if (!b) break;
-    cairo_move_to(cr, c.px(a.x), c.py(a.y));
-    cairo_line_to(cr, c.px(b->x), c.py(b->y));
-    c.rgb(palette::kPhase[static_cast<size_t>(pts[k].phase)]);
-    cairo_stroke(cr);
-  }
-  // Blocked steps.
-  cairo_set_line_width(cr, 1.6);
-  cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
-  for (const TopdownPoint& p : pts)
-    if (p.blocked) cross(cr, c.px(p.position.x), c.py(p.position.y), 3.5);
-  cairo_stroke(cr);
-  // Start (a circle) and end (a filled dot).
-  if (!pts.empty()) {
-    cairo_arc(cr, c.px(pts.front().position.x), c.py(pts.front().position.y), 5, 0, 2 * kPi);
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    cairo_set_line_width(cr, 2.0);
-    cairo_stroke(cr);
-  }
-  if (c.f.path.end) {
-    cairo_arc(cr, c.px(c.f.path.end->x), c.py(c.f.path.end->y), 4.5, 0, 2 * kPi);
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    cairo_fill(cr);
-  }
-  // The object's start: its footprint, at least a few pixels across.
-  const double os = std::max(c.f.config.object.size * ppm, 9.0);
-  cairo_rectangle(cr, c.px(c.f.object_start.x) - 0.5 * os, c.py(c.f.object_start.y) - 0.5 * os, os, os);
-  c.rgb(palette::kObject);
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  cairo_set_line_width(cr, 1.5);
-  cairo_stroke(cr);
-  label(cr, c.px(c.f.object_start.x) + 9, c.py(c.f.object_start.y) - 8, "object");
-  // Pickup point.
-  if (c.f.path.pickup) {
-    diamond(cr, c.px(c.f.path.pickup->x), c.py(c.f.path.pickup->y), 7.0);
-    c.rgb(palette::kChosen);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    cairo_set_line_width(cr, 1.5);
-    cairo_stroke(cr);
-    label(cr, c.px(c.f.path.pickup->x) - 50, c.py(c.f.path.pickup->y) + 20, "pickup");
-  }
+// The markers, each drawn the same in the room and in the legend.
+void home_marker(const Canvas& c, double x, double y, double r) {
+  cairo_new_path(c.cr);
+  cairo_arc(c.cr, x, y, r, 0, 2 * kPi);
+  c.rgb(kHomeColour, 0.3);
+  cairo_fill_preserve(c.cr);
+  c.rgb(kHomeColour);
+  cairo_set_line_width(c.cr, 2.0);
+  cairo_stroke(c.cr);
+}
+void object_marker(const Canvas& c, double x, double y, double side) {
+  cairo_rectangle(c.cr, x - 0.5 * side, y - 0.5 * side, side, side);
+  c.rgb(kObjectColour);
+  cairo_fill_preserve(c.cr);
+  c.ink();
+  cairo_set_line_width(c.cr, 1.5);
+  cairo_stroke(c.cr);
+}
+// Hollow, so the grasp segment under it stays in sight.
+void pickup_marker(const Canvas& c, double x, double y) {
+  diamond(c.cr, x, y, 8.0);
+  c.ink();
+  cairo_set_line_width(c.cr, 2.0);
+  cairo_stroke(c.cr);
+}
+void start_marker(const Canvas& c, double x, double y) {
+  cairo_new_path(c.cr);
+  cairo_arc(c.cr, x, y, 5, 0, 2 * kPi);
+  cairo_set_source_rgb(c.cr, 1, 1, 1);
+  cairo_fill_preserve(c.cr);
+  c.ink();
+  cairo_set_line_width(c.cr, 2.0);
+  cairo_stroke(c.cr);
+}
+void end_marker(const Canvas& c, double x, double y) {
+  cairo_new_path(c.cr);
+  cairo_arc(c.cr, x, y, 4.5, 0, 2 * kPi);
+  c.ink();
+  cairo_fill(c.cr);
+}
+void blocked_marker(const Canvas& c, double x, double y) {
+  cairo_set_line_width(c.cr, 1.6);
+  cairo_set_source_rgb(c.cr, 0.05, 0.05, 0.05);
+  cross(c.cr, x, y, 3.5);
+  cairo_stroke(c.cr);
 }
 
-// Words of `text` in lines no wider than `width` at the current font (a word wider than that
-// gets a line of its own); at most `max_lines`, the rest joined onto the last.
-std::vector<std::string> wrap(cairo_t* cr, const std::string& text, double width, int max_lines) {
+// One stroke of the path: a white casing under the colour, so crossing and overlapping runs
+// stay apart and the colour reads over the map's black cells too.
+void path_segment(const Canvas& c, Vec2 a, Vec2 b, Phase phase, double width) {
+  cairo_move_to(c.cr, c.px(a.x), c.py(a.y));
+  cairo_line_to(c.cr, c.px(b.x), c.py(b.y));
+  c.rgb(palette::kPhase[static_cast<size_t>(phase)]);
+  cairo_set_line_width(c.cr, width);
+  cairo_stroke(c.cr);
+}
+
+// Places the markers' names (home, object, pickup), each at one of 16 spots around its marker
+// (8 directions, near and a little farther), all three chosen together: the placement that
+// overlaps least, first the room's walls, then the other names and the markers, then the home
+// disc, then the path points under the names; near spots and the right-hand side win ties.
+class LabelPlacer {
+ public:
+  LabelPlacer(const Canvas& c, FigureText& text) : cr_(c.cr), text_(text) {
+    room_ = Box{c.px(0) + 3, c.py(c.f.scene.height) + 3, c.room_right() - 3, c.room_bottom() - 3};
+    for (const TopdownPoint& p : c.f.path.points) path_.push_back({c.px(p.position.x), c.py(p.position.y)});
+  }
+  // Markers no name may cover; `soft`: a name may, at a cost (home's disc, under which the
+  // object may lie).
+  void block(double x, double y, double r, bool soft = false) {
+    (soft ? soft_ : hard_).push_back(Box{x - r, y - r, x + r, y + r});
+  }
+  void add(const std::string& name, double x, double y, double r) { names_.push_back({name, x, y, r}); }
+
+  void place() {
+    std::vector<std::vector<std::pair<Label, double>>> options;  // per name: spots and their costs
+    for (const Name& n : names_) options.push_back(spots(n));
+    std::vector<size_t> pick(names_.size(), 0), best = pick;
+    double best_cost = 1e300;
+    // At most 16^3 = 4096 placements.
+    for (;;) {
+      double cost = 0.0;
+      for (size_t i = 0; i < pick.size(); ++i) {
+        cost += options[i][pick[i]].second;
+        for (size_t j = 0; j < i; ++j)
+          if (text_.box(options[i][pick[i]].first).overlaps(text_.box(options[j][pick[j]].first), 2.0)) cost += 1e4;
+      }
+      if (cost < best_cost) best_cost = cost, best = pick;
+      size_t i = 0;
+      while (i < pick.size() && ++pick[i] == options[i].size()) pick[i++] = 0;
+      if (i == pick.size()) break;
+    }
+    for (size_t i = 0; i < best.size(); ++i) {
+      const Label& l = options[i][best[i]].first;
+      // A name at a far spot gets a thin leader from its marker, so it is not read as the
+      // name of a nearer one.
+      if (best[i] >= 8) leader(names_[i], text_.box(l));
+      text_.add(l);
+    }
+  }
+
+ private:
+  struct Name {
+    std::string text;
+    double x, y, r;
+  };
+
+  // From the marker's edge to 2 px short of the box's nearest point.
+  void leader(const Name& n, const Box& b) const {
+    const double tx = std::clamp(n.x, b.x0, b.x1), ty = std::clamp(n.y, b.y0, b.y1);
+    const double dx = tx - n.x, dy = ty - n.y, d = std::hypot(dx, dy);
+    if (d < n.r + 4.0) return;
+    cairo_move_to(cr_, n.x + dx / d * (n.r + 1.0), n.y + dy / d * (n.r + 1.0));
+    cairo_line_to(cr_, tx - dx / d * 2.0, ty - dy / d * 2.0);
+    cairo_set_source_rgb(cr_, kInk, kInk, kInk);
+    cairo_set_line_width(cr_, 0.9);
+    cairo_stroke(cr_);
+  }
+
+  std::vector<std::pair<Label, double>> spots(const Name& n) const {
+    static constexpr double kDirections[8][2] = {{1, 0},  {0, 1},   {-1, 0}, {0, -1},
+                                                 {1, -1}, {-1, -1}, {1, 1},  {-1, 1}};
+    std::vector<std::pair<Label, double>> out;
+    for (const double extra : {4.0, 14.0})
+      for (int k = 0; k < 8; ++k) {
+        const double dx = kDirections[k][0], dy = kDirections[k][1];
+        const double gap = n.r + extra, diag = dx != 0 && dy != 0 ? 0.7071 : 1.0;
+        Label l = centred(text_, n.text, n.x + dx * gap * diag, n.y + dy * gap * diag,
+                          dx > 0 ? Align::kStart : dx < 0 ? Align::kEnd : Align::kMiddle, kMarkerFont);
+        // Above or below: the whole box clears the spot.
+        const Box b0 = text_.box(l);
+        if (dy != 0) l.y += dy * 0.5 * (b0.y1 - b0.y0);
+        l.halo = true;
+        const Box b = text_.box(l);
+        double cost = k * 0.01 + (extra > 5.0 ? 0.5 : 0.0);
+        if (b.x0 < room_.x0 || b.y0 < room_.y0 || b.x1 > room_.x1 || b.y1 > room_.y1) cost += 1e6;
+        for (const Box& m : hard_)
+          if (b.overlaps(m, 1.0)) cost += 1e4;
+        for (const Box& m : soft_)
+          if (b.overlaps(m)) cost += 20.0;
+        for (const auto& [px, py] : path_)
+          if (px > b.x0 - 2 && px < b.x1 + 2 && py > b.y0 - 2 && py < b.y1 + 2) cost += 1.0;
+        out.emplace_back(l, cost);
+      }
+    return out;
+  }
+
+  cairo_t* cr_;
+  FigureText& text_;
+  Box room_;
+  std::vector<Box> hard_, soft_;
+  std::vector<Name> names_;
+  std::vector<std::pair<double, double>> path_;
+};
+
+void draw_task(const Canvas& c, FigureText& text) {
+  cairo_t* cr = c.cr;
+  const double ppm = c.size.pixels_per_metre;
+  LabelPlacer labels(c, text);
+  // Home: the goal radius.
+  const double hr = c.f.config.task.goal_radius * ppm;
+  const double hx = c.px(c.f.home.x), hy = c.py(c.f.home.y);
+  home_marker(c, hx, hy, hr);
+  // The path, coloured by phase; the grasp segments again at the end, wider and on top of the
+  // markers (the grasp is a few centimetres, at the object).
+  const auto& pts = c.f.path.points;
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  const auto segment_end = [&](size_t k) -> std::optional<Vec2> {
+    return k + 1 < pts.size() ? std::optional<Vec2>(pts[k + 1].position) : c.f.path.end;
+  };
+  for (size_t k = 0; k < pts.size(); ++k) {
+    const std::optional<Vec2> b = segment_end(k);
+    if (!b) break;
+    cairo_move_to(cr, c.px(pts[k].position.x), c.py(pts[k].position.y));
+    cairo_line_to(cr, c.px(b->x), c.py(b->y));
+  }
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.75);
+  cairo_set_line_width(cr, kPathWidth + 2.0);
+  cairo_stroke(cr);
+  for (size_t k = 0; k < pts.size(); ++k) {
+    const std::optional<Vec2> b = segment_end(k);
+    if (!b) break;
+    if (pts[k].phase != Phase::kGrasp) path_segment(c, pts[k].position, *b, pts[k].phase, kPathWidth);
+  }
+  for (const TopdownPoint& p : pts)
+    if (p.blocked) blocked_marker(c, c.px(p.position.x), c.py(p.position.y));
+  // The object's start: its footprint, at least a few pixels across.
+  const double os = std::max(c.f.config.object.size * ppm, 10.0);
+  const double ox = c.px(c.f.object_start.x), oy = c.py(c.f.object_start.y);
+  object_marker(c, ox, oy, os);
+  if (!pts.empty()) start_marker(c, c.px(pts.front().position.x), c.py(pts.front().position.y));
+  if (c.f.path.end) end_marker(c, c.px(c.f.path.end->x), c.py(c.f.path.end->y));
+  if (c.f.path.pickup) pickup_marker(c, c.px(c.f.path.pickup->x), c.py(c.f.path.pickup->y));
+  bool casing = false;
+  for (size_t k = 0; k < pts.size(); ++k) {
+    const std::optional<Vec2> b = segment_end(k);
+    if (!b || pts[k].phase != Phase::kGrasp) continue;
+    cairo_move_to(cr, c.px(pts[k].position.x), c.py(pts[k].position.y));
+    cairo_line_to(cr, c.px(b->x), c.py(b->y));
+    casing = true;
+  }
+  if (casing) {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_set_line_width(cr, kGraspWidth + 2.5);
+    cairo_stroke(cr);
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const std::optional<Vec2> b = segment_end(k);
+      if (b && pts[k].phase == Phase::kGrasp) path_segment(c, pts[k].position, *b, Phase::kGrasp, kGraspWidth);
+    }
+  }
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  // The names, clear of the markers and of one another.
+  labels.block(ox, oy, 0.5 * os + 1.0);
+  if (c.f.path.pickup) labels.block(c.px(c.f.path.pickup->x), c.py(c.f.path.pickup->y), 9.0);
+  if (!pts.empty()) labels.block(c.px(pts.front().position.x), c.py(pts.front().position.y), 6.0);
+  if (c.f.path.end) labels.block(c.px(c.f.path.end->x), c.py(c.f.path.end->y), 5.5);
+  labels.block(hx, hy, hr, true);
+  labels.add("home", hx, hy, hr);
+  labels.add("object", ox, oy, 0.5 * os);
+  if (c.f.path.pickup) labels.add("pickup", c.px(c.f.path.pickup->x), c.py(c.f.path.pickup->y), 8.0);
+  labels.place();
+}
+
+// Words of `text` in lines no wider than `width` in `font` (a word wider than that gets a line
+// of its own); at most `max_lines`, the rest joined onto the last.
+std::vector<std::string> wrap(const FigureText& t, const std::string& text, const Font& font, double width,
+                              int max_lines) {
   std::vector<std::string> lines;
   std::string line, word;
-  auto fits = [&](const std::string& t) {
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, t.c_str(), &e);
-    return e.x_advance <= width;
-  };
   std::istringstream words(text);
   while (words >> word) {
     const std::string longer = line.empty() ? word : line + " " + word;
-    if (line.empty() || fits(longer) || static_cast<int>(lines.size()) + 1 >= max_lines) {
+    if (line.empty() || t.width(longer, font) <= width || static_cast<int>(lines.size()) + 1 >= max_lines) {
       line = longer;
     } else {
       lines.push_back(line);
@@ -278,101 +529,84 @@ std::vector<std::string> wrap(cairo_t* cr, const std::string& text, double width
 
 // The caption below the legend, wrapped to the legend column, the font shrunk where one line
 // (a 20-digit seed, say) would still be wider than the column.
-void draw_caption(const Canvas& c) {
+void draw_caption(const Canvas& c, FigureText& text) {
   if (c.f.caption.empty()) return;
-  cairo_t* cr = c.cr;
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, kCaptionFont);
-  const std::vector<std::string> lines = wrap(cr, c.f.caption, kCaptionWidth, kCaptionLines);
+  Font font{kCaptionFont, false};
+  const std::vector<std::string> lines = wrap(text, c.f.caption, font, kCaptionWidth, kCaptionLines);
   double widest = 0.0;
-  for (const std::string& l : lines) {
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, l.c_str(), &e);
-    widest = std::max(widest, e.x_advance);
-  }
-  if (widest > kCaptionWidth) cairo_set_font_size(cr, kCaptionFont * kCaptionWidth / widest);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  for (const std::string& l : lines) widest = std::max(widest, text.width(l, font));
+  if (widest > kCaptionWidth) font.size = kCaptionFont * kCaptionWidth / widest;
   double y = c.size.caption_top + kCaptionFont;
   for (const std::string& l : lines) {
-    cairo_move_to(cr, c.size.legend_x, y);
-    cairo_show_text(cr, l.c_str());
+    Label label;
+    label.text = l;
+    label.x = c.size.legend_x;
+    label.y = y;
+    label.font = font;
+    label.colour = ink_rgb();
+    text.add(label);
     y += kCaptionLineStep;
   }
-  cairo_new_path(cr);
 }
 
-void draw_legend(const Canvas& c) {
+void draw_legend(const Canvas& c, FigureText& text) {
   cairo_t* cr = c.cr;
   const double x0 = c.size.legend_x;
-  double y = c.size.margin + kLegendTop;
-  // A section heading in bold, then the entries' font.
+  double y = c.size.room_top + 4.0;
+  // A section heading in bold; a row: its swatch (drawn by the caller at y), then its words.
   auto heading = [&](const char* s) {
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-    cairo_set_font_size(cr, 14.0);
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    cairo_move_to(cr, x0, y + 4);
-    cairo_show_text(cr, s);
+    Label l;
+    l.text = s;
+    l.x = x0;
+    l.y = y + 4.0;
+    l.font = kHeadingFont;
+    l.colour = ink_rgb();
+    text.add(l);
     y += kHeadingStep;
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, 13.0);
   };
-  heading("path by phase");
-  auto text = [&](const char* s) {
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    cairo_move_to(cr, x0 + 30, y + 4);
-    cairo_show_text(cr, s);
-    cairo_new_path(cr);  // no current point: the next arc starts fresh
+  auto row = [&](const std::string& s) {
+    text.add(centred(text, s, x0 + 30, y, Align::kStart, kKeyFont));
+    cairo_new_path(cr);
     y += kRowStep;
   };
+  heading("path by phase");
   for (size_t k = 0; k < palette::kPhase.size(); ++k) {
-    cairo_set_line_width(cr, 4.0);
+    const bool grasp = static_cast<Phase>(k) == Phase::kGrasp;
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    if (grasp) {
+      cairo_move_to(cr, x0 + 3, y);
+      cairo_line_to(cr, x0 + 19, y);
+      cairo_set_source_rgb(cr, 1, 1, 1);
+      cairo_set_line_width(cr, kGraspWidth + 2.5);
+      cairo_stroke(cr);
+    }
+    cairo_move_to(cr, x0 + 3, y);
+    cairo_line_to(cr, x0 + 19, y);
     c.rgb(palette::kPhase[k]);
-    cairo_move_to(cr, x0, y);
-    cairo_line_to(cr, x0 + 22, y);
+    cairo_set_line_width(cr, grasp ? kGraspWidth : kPathWidth + 0.5);
     cairo_stroke(cr);
-    text(kPhaseNames[k]);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    row(phase_label(k));
   }
   y += kGroupGap;
-  cairo_set_line_width(cr, 1.6);
-  cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
-  cross(cr, x0 + 11, y, 3.5);
-  cairo_stroke(cr);
-  text("blocked step");
-  cairo_arc(cr, x0 + 11, y, 5, 0, 2 * kPi);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  cairo_set_line_width(cr, 2.0);
-  cairo_stroke(cr);
-  text("start");
-  cairo_arc(cr, x0 + 11, y, 4.5, 0, 2 * kPi);
-  cairo_fill(cr);
-  text("end");
-  diamond(cr, x0 + 11, y, 7);
-  c.rgb(palette::kChosen);
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  cairo_set_line_width(cr, 1.5);
-  cairo_stroke(cr);
-  text("pickup");
-  cairo_rectangle(cr, x0 + 6.5, y - 4.5, 9, 9);
-  c.rgb(palette::kObject);
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  cairo_stroke(cr);
-  text("object start");
-  cairo_arc(cr, x0 + 11, y, 8, 0, 2 * kPi);
-  c.rgb(palette::kHome, 0.25);
-  cairo_fill_preserve(cr);
-  c.rgb(palette::kHome);
-  cairo_set_line_width(cr, 2.0);
-  cairo_stroke(cr);
-  text("home (goal radius)");
-  cairo_set_line_width(cr, 2.0);
-  cairo_set_source_rgba(cr, 0.80, 0.15, 0.10, 0.9);
+  blocked_marker(c, x0 + 11, y);
+  row("blocked step");
+  start_marker(c, x0 + 11, y);
+  row("start");
+  end_marker(c, x0 + 11, y);
+  row("end");
+  pickup_marker(c, x0 + 11, y);
+  row("pickup");
+  object_marker(c, x0 + 11, y, 10.0);
+  row("object start");
+  home_marker(c, x0 + 11, y, 8.0);
+  row("home (goal radius)");
+  cairo_save(cr);
+  obstacle_style(cr);
   cairo_rectangle(cr, x0 + 2, y - 6, 18, 12);
   cairo_stroke(cr);
-  text("true obstacle");
+  cairo_restore(cr);
+  row("true obstacle");
   y += kSectionGap;
   // Map key.
   heading("occupancy map");
@@ -385,36 +619,20 @@ void draw_legend(const Canvas& c) {
     cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
-    text(names[k]);
+    row(names[k]);
   }
-  // Scale bar: the grid's step.
-  y += kScaleGap;
-  const double metres = scale_step_metres(c.size.pixels_per_metre);
-  const double bar = metres * c.size.pixels_per_metre;
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  cairo_set_line_width(cr, 3.0);
-  cairo_move_to(cr, x0, y);
-  cairo_line_to(cr, x0 + bar, y);
-  cairo_move_to(cr, x0, y - kScaleTick);
-  cairo_line_to(cr, x0, y + kScaleTick);
-  cairo_move_to(cr, x0 + bar, y - kScaleTick);
-  cairo_line_to(cr, x0 + bar, y + kScaleTick);
-  cairo_stroke(cr);
-  char scale[32];
-  std::snprintf(scale, sizeof scale, "%g m", metres);
-  cairo_move_to(cr, x0 + 0.5 * bar - 10, y - 10);
-  cairo_show_text(cr, scale);
-  draw_caption(c);
+  draw_caption(c, text);
 }
 
-void draw(cairo_t* cr, const TopdownFigure& f) {
+// The figure's shapes on `cr`, its words into `text` (drawn or written by the caller).
+void draw(cairo_t* cr, const TopdownFigure& f, FigureText& text) {
   const Canvas c{cr, f, topdown_size(f.scene)};
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   draw_map(c);
-  draw_grid_and_room(c);
-  draw_task(c);
-  draw_legend(c);
+  draw_room_and_axes(c, text);
+  draw_task(c, text);
+  draw_legend(c, text);
 }
 
 cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
@@ -428,13 +646,14 @@ TopdownSize topdown_size(const Scene& scene) {
   TopdownSize s;
   const double longest = std::max(scene.width, scene.height);
   s.pixels_per_metre = std::min(kPixelsPerMetre, kMaxRoomPixels / longest);
-  s.margin = kMargin;
+  s.room_left = kRoomLeft;
+  s.room_top = kRoomTop;
   const double room_w = scene.width * s.pixels_per_metre, room_h = scene.height * s.pixels_per_metre;
-  s.legend_x = kMargin + room_w + kLegendGap;
-  s.caption_top = kMargin + kLegendHeight + kCaptionGap;
-  const double legend_h = s.caption_top + kCaptionLines * kCaptionLineStep + kMargin;
-  s.width = static_cast<int>(std::lround(room_w + 2 * kMargin + kLegendWidth));
-  s.height = static_cast<int>(std::ceil(std::max(room_h + 2 * kMargin, legend_h)));
+  s.legend_x = kRoomLeft + room_w + kLegendGap;
+  s.caption_top = kRoomTop + kLegendHeight + kCaptionGap;
+  const double legend_h = s.caption_top + kCaptionLines * kCaptionLineStep + 8.0;
+  s.width = static_cast<int>(std::lround(s.legend_x + kLegendWidth));
+  s.height = static_cast<int>(std::ceil(std::max(kRoomTop + room_h + kBelowRoom, legend_h)));
   return s;
 }
 
@@ -442,7 +661,9 @@ std::string topdown_png(const TopdownFigure& f) {
   const TopdownSize s = topdown_size(f.scene);
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, s.width, s.height);
   cairo_t* cr = cairo_create(surface);
-  draw(cr, f);
+  FigureText text;
+  draw(cr, f, text);
+  text.draw(cr);
   cairo_status_t st = cairo_status(cr);
   cairo_destroy(cr);
   std::string out;
@@ -459,7 +680,8 @@ std::string topdown_svg(const TopdownFigure& f) {
   std::string out;
   cairo_surface_t* surface = cairo_svg_surface_create_for_stream(append, &out, s.width, s.height);
   cairo_t* cr = cairo_create(surface);
-  draw(cr, f);
+  FigureText text;
+  draw(cr, f, text);  // the shapes; the words are written as <text> below
   cairo_status_t st = cairo_status(cr);
   cairo_destroy(cr);
   cairo_surface_finish(surface);
@@ -467,7 +689,7 @@ std::string topdown_svg(const TopdownFigure& f) {
   cairo_surface_destroy(surface);
   if (st != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(std::string("topdown.svg: cairo: ") + cairo_status_to_string(st));
-  return out;
+  return text.insert_into_svg(out);
 }
 
 void write_topdown(const std::string& dir, const TopdownFigure& f) {
