@@ -1,5 +1,6 @@
-// Plots for `aif report` with cairo: one drawing routine, rendered on an image surface (PNG) and
-// an SVG surface.
+// Plots for `aif report` with cairo: one drawing routine for the shapes, rendered on an image
+// surface (PNG) and an SVG surface; the words through io/figure_text (glyphs in the PNG, real
+// <text> in the SVG, at the same places).
 #include "aif/eval/plots.hpp"
 
 #include <cairo-svg.h>
@@ -11,10 +12,17 @@
 #include <functional>
 
 #include "aif/error.hpp"
+#include "aif/outputs.hpp"
+#include "io/figure_text.hpp"
 
 namespace aif::eval {
 
 namespace {
+
+using figure::Align;
+using figure::FigureText;
+using figure::Font;
+using figure::Label;
 
 struct Rgb {
   double r, g, b;
@@ -24,22 +32,38 @@ const Rgb kPalette[] = {{0.0, 0.447, 0.698}, {0.835, 0.369, 0.0}, {0.0, 0.620, 0
                         {0.800, 0.475, 0.655}, {0.337, 0.706, 0.914}, {0.902, 0.624, 0.0},
                         {0.941, 0.894, 0.259}, {0.0, 0.0, 0.0},      {0.5, 0.5, 0.5}};
 
-// About `target` round tick values covering [lo, hi].
-std::vector<double> ticks(double lo, double hi, int target = 6) {
-  std::vector<double> out;
-  if (!(hi > lo)) return {lo};
+const Font kTitleFont{16.0, false};
+const Font kNoteFont{12.0, false};
+const Font kTickFont{12.0, false};
+const Font kAxisFont{13.0, false};
+const Font kLegendFont{12.0, false};
+constexpr double kLegendWidth = 200.0;  // the legend's text, right of the plot
+
+}  // namespace
+
+double tick_step(double lo, double hi, int target) {
+  if (!(hi > lo)) return 1.0;
   const double raw = (hi - lo) / target;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = mag;
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (m * mag >= raw) {
-      step = m * mag;
-      break;
-    }
-  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step)
+  for (const double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * mag >= raw * (1.0 - 1e-9)) return m * mag;
+  return 10.0 * mag;
+}
+
+std::vector<double> plot_ticks(double lo, double hi, int target) {
+  std::vector<double> out;
+  if (!(hi > lo)) return {lo};
+  const double step = tick_step(lo, hi, target);
+  // Whole multiples of the step: 0.05, 0.10, ... exactly as printed, not 0.15000000000000002.
+  for (long long k = static_cast<long long>(std::ceil(lo / step - 1e-9));; ++k) {
+    const double t = static_cast<double>(k) * step;
+    if (t > hi + 1e-9 * step) break;
     out.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
+  }
   return out;
 }
+
+namespace {
 
 std::string tick_text(double v, double step) {
   char buf[32];
@@ -48,61 +72,84 @@ std::string tick_text(double v, double step) {
   return buf;
 }
 
-void text(cairo_t* cr, double x, double y, const std::string& s, double ax, double ay) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  cairo_move_to(cr, x - ax * e.width - e.x_bearing, y + ay * e.height - (e.height + e.y_bearing));
-  cairo_show_text(cr, s.c_str());
+Label text_at(const FigureText& t, const std::string& s, double x, double y_middle, Align align, const Font& font,
+              figure::Rgb colour = {0.0, 0.0, 0.0}) {
+  Label l;
+  l.text = s;
+  l.x = x;
+  l.y = y_middle + 0.5 * t.cap_height(font);
+  l.align = align;
+  l.font = font;
+  l.colour = colour;
+  return l;
 }
 
-void draw(cairo_t* cr, const PlotSpec& spec, const std::vector<PlotSeries>& series) {
+// `label` cut to `width` at `font` ("..." at the end) when it is wider.
+std::string fit(const FigureText& t, const std::string& label, const Font& font, double width) {
+  if (t.width(label, font) <= width) return label;
+  std::string s = label;
+  while (!s.empty() && t.width(s + "...", font) > width) s.pop_back();
+  return s + "...";
+}
+
+void draw(cairo_t* cr, const PlotSpec& spec, const std::vector<PlotSeries>& series, FigureText& text) {
   const double W = spec.width, H = spec.height;
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 
-  const double left = 72, right = W - 230, top = 44, bottom = H - 56;
-  auto px = [&](double x) { return left + (x - spec.x_min) / (spec.x_max - spec.x_min) * (right - left); };
-  auto py = [&](double y) { return bottom - (y - spec.y_min) / (spec.y_max - spec.y_min) * (bottom - top); };
+  const double left = 72, right = W - kLegendWidth - 40, top = spec.note.empty() ? 44 : 62, bottom = H - 56;
+  // The axes run a little past the data's range (x_pad, y_pad of it at each end), so a point,
+  // an interval or a histogram's edge at the range's end (a success rate of 1.0, SPL 1.0) sits
+  // inside the frame, not on it.
+  const double y_span = spec.y_max - spec.y_min;
+  const double y0 = spec.y_min - spec.y_pad * y_span, y1 = spec.y_max + spec.y_pad * y_span;
+  const double x_span = spec.x_max - spec.x_min;
+  const double x0 = spec.x_min - spec.x_pad * x_span, x1 = spec.x_max + spec.x_pad * x_span;
+  const auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * (right - left); };
+  const auto py = [&](double y) { return bottom - (y - y0) / (y1 - y0) * (bottom - top); };
 
-  // Title.
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_font_size(cr, 16);
-  text(cr, 0.5 * (left + right), 24, spec.title, 0.5, 0.5);
+  text.add(text_at(text, spec.title, 0.5 * (left + right), 22, Align::kMiddle, kTitleFont));
+  if (!spec.note.empty())
+    text.add(text_at(text, spec.note, 0.5 * (left + right), 42, Align::kMiddle, kNoteFont, {0.3, 0.3, 0.3}));
 
-  // Grid, ticks and labels.
-  cairo_set_font_size(cr, 12);
+  // Grid, ticks and labels: ticks at whole multiples of 1, 2 or 5 x 10^k inside the data range.
   cairo_set_line_width(cr, 1.0);
-  const auto xt = ticks(spec.x_min, spec.x_max), yt = ticks(spec.y_min, spec.y_max);
-  const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ys = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
-  for (double t : xt) {
+  const auto xt = plot_ticks(spec.x_min, spec.x_max), yt = plot_ticks(spec.y_min, spec.y_max);
+  const double xs = tick_step(spec.x_min, spec.x_max), ys = tick_step(spec.y_min, spec.y_max);
+  for (const double t : xt) {
     cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
     cairo_move_to(cr, px(t), top);
     cairo_line_to(cr, px(t), bottom);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, px(t), bottom + 14, tick_text(t, xs), 0.5, 0.5);
+    cairo_move_to(cr, px(t), bottom);
+    cairo_line_to(cr, px(t), bottom + 5);
+    cairo_stroke(cr);
+    text.add(text_at(text, tick_text(t, xs), px(t), bottom + 16, Align::kMiddle, kTickFont));
   }
-  for (double t : yt) {
+  for (const double t : yt) {
     cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
     cairo_move_to(cr, left, py(t));
     cairo_line_to(cr, right, py(t));
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, left - 8, py(t), tick_text(t, ys), 1.0, 0.5);
+    cairo_move_to(cr, left, py(t));
+    cairo_line_to(cr, left - 5, py(t));
+    cairo_stroke(cr);
+    text.add(text_at(text, tick_text(t, ys), left - 9, py(t), Align::kEnd, kTickFont));
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_rectangle(cr, left, top, right - left, bottom - top);
   cairo_stroke(cr);
-  cairo_set_font_size(cr, 13);
-  text(cr, 0.5 * (left + right), H - 16, spec.x_label, 0.5, 0.5);
-  cairo_save(cr);
-  cairo_translate(cr, 18, 0.5 * (top + bottom));
-  cairo_rotate(cr, -0.5 * M_PI);
-  text(cr, 0, 0, spec.y_label, 0.5, 0.5);
-  cairo_restore(cr);
+  text.add(text_at(text, spec.x_label, 0.5 * (left + right), H - 18, Align::kMiddle, kAxisFont));
+  Label yl = text_at(text, spec.y_label, 0, 0, Align::kMiddle, kAxisFont);
+  yl.x = 22;
+  yl.y = 0.5 * (top + bottom);
+  yl.angle_deg = -90.0;
+  text.add(yl);
 
-  // Series, clipped to the plot area.
+  // Series, clipped to the frame. Point series are drawn side by side, `dodge` px apart, so
+  // intervals at the same x stay apart.
   cairo_save(cr);
   cairo_rectangle(cr, left, top, right - left, bottom - top);
   cairo_clip(cr);
@@ -122,15 +169,17 @@ void draw(cairo_t* cr, const PlotSpec& spec, const std::vector<PlotSeries>& seri
       cairo_stroke(cr);
       continue;
     }
+    const double shift = spec.dodge * (static_cast<double>(k) - 0.5 * static_cast<double>(series.size() - 1));
+    const auto sx = [&](double x) { return px(x) + shift; };
     for (size_t i = 0; i < s.x.size(); ++i) {
-      if (i == 0) cairo_move_to(cr, px(s.x[i]), py(s.y[i]));
-      else cairo_line_to(cr, px(s.x[i]), py(s.y[i]));
+      if (i == 0) cairo_move_to(cr, sx(s.x[i]), py(s.y[i]));
+      else cairo_line_to(cr, sx(s.x[i]), py(s.y[i]));
     }
     cairo_stroke(cr);
     cairo_set_line_width(cr, 1.2);
     for (size_t i = 0; i < s.x.size(); ++i) {
       if (i < s.lo.size() && i < s.hi.size()) {
-        const double x = px(s.x[i]);
+        const double x = sx(s.x[i]);
         cairo_move_to(cr, x, py(s.lo[i]));
         cairo_line_to(cr, x, py(s.hi[i]));
         cairo_move_to(cr, x - 4, py(s.lo[i]));
@@ -139,14 +188,13 @@ void draw(cairo_t* cr, const PlotSpec& spec, const std::vector<PlotSeries>& seri
         cairo_line_to(cr, x + 4, py(s.hi[i]));
         cairo_stroke(cr);
       }
-      cairo_arc(cr, px(s.x[i]), py(s.y[i]), 3.5, 0, 2 * M_PI);
+      cairo_arc(cr, sx(s.x[i]), py(s.y[i]), 3.5, 0, 2 * M_PI);
       cairo_fill(cr);
     }
   }
   cairo_restore(cr);
 
   // Legend, right of the plot.
-  cairo_set_font_size(cr, 12);
   for (size_t k = 0; k < series.size(); ++k) {
     const Rgb c = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
     const double y = top + 10 + 20.0 * static_cast<double>(k);
@@ -155,51 +203,57 @@ void draw(cairo_t* cr, const PlotSpec& spec, const std::vector<PlotSeries>& seri
     cairo_move_to(cr, right + 14, y);
     cairo_line_to(cr, right + 36, y);
     cairo_stroke(cr);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    std::string label = series[k].label;
-    if (label.size() > 30) label = label.substr(0, 29) + "~";
-    text(cr, right + 42, y, label, 0.0, 0.5);
+    if (!spec.steps) {
+      cairo_arc(cr, right + 25, y, 3.5, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+    text.add(text_at(text, fit(text, series[k].label, kLegendFont, W - right - 42 - 6), right + 42, y, Align::kStart,
+                     kLegendFont));
   }
 }
 
-void finish(const std::string& tmp, const std::string& path) {
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write");
-  }
+cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+// Through a temporary file renamed when complete.
+void put(const std::string& path, const std::string& bytes) {
+  AtomicFile f(path);
+  f.write(bytes);
+  f.commit();
 }
 
 }  // namespace
 
 void write_plot(const std::string& stem, const PlotSpec& spec, const std::vector<PlotSeries>& series) {
   {
-    const std::string path = stem + ".png", tmp = path + ".tmp";
+    const std::string path = stem + ".png";
     cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, spec.width, spec.height);
     cairo_t* cr = cairo_create(surface);
-    draw(cr, spec, series);
+    FigureText text;
+    draw(cr, spec, series, text);
+    text.draw(cr);
     cairo_destroy(cr);
-    const cairo_status_t status = cairo_surface_write_to_png(surface, tmp.c_str());
+    std::string bytes;
+    const cairo_status_t status = cairo_surface_write_to_png_stream(surface, append, &bytes);
     cairo_surface_destroy(surface);
-    if (status != CAIRO_STATUS_SUCCESS) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": cannot write: " + cairo_status_to_string(status));
-    }
-    finish(tmp, path);
+    if (status != CAIRO_STATUS_SUCCESS) throw InputError(path + ": cannot write: " + cairo_status_to_string(status));
+    put(path, bytes);
   }
   {
-    const std::string path = stem + ".svg", tmp = path + ".tmp";
-    cairo_surface_t* surface = cairo_svg_surface_create(tmp.c_str(), spec.width, spec.height);
+    const std::string path = stem + ".svg";
+    std::string bytes;
+    cairo_surface_t* surface = cairo_svg_surface_create_for_stream(append, &bytes, spec.width, spec.height);
     cairo_t* cr = cairo_create(surface);
-    draw(cr, spec, series);
+    FigureText text;
+    draw(cr, spec, series, text);  // the shapes; the words are written as <text> below
     cairo_destroy(cr);
     cairo_surface_finish(surface);
     const cairo_status_t status = cairo_surface_status(surface);
     cairo_surface_destroy(surface);
-    if (status != CAIRO_STATUS_SUCCESS) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": cannot write: " + cairo_status_to_string(status));
-    }
-    finish(tmp, path);
+    if (status != CAIRO_STATUS_SUCCESS) throw InputError(path + ": cannot write: " + cairo_status_to_string(status));
+    put(path, text.insert_into_svg(bytes));
   }
 }
 

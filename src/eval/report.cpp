@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "aif/config_io.hpp"
 #include "aif/error.hpp"
 #include "aif/eval/plots.hpp"
 #include "aif/eval/runner.hpp"
@@ -76,6 +77,143 @@ std::string slug_of(const std::string& label) {
   return s.empty() ? "run" : s;
 }
 
+
+// A run identity's entries as "key" -> value text, nested objects flattened ("choices.preset",
+// "random_scene.clutter"), lists joined by commas; what is not a choice of the run (its label,
+// build, shard, paths, the file format, the config's digest: the config itself is compared
+// instead) left out, and the clutter range as one entry ("0.3", or "0.04:0.3" as typed).
+void flatten(const nlohmann::ordered_json& j, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string key = prefix + it.key();
+    const nlohmann::ordered_json& v = it.value();
+    if (v.is_object()) {
+      flatten(v, key + ".", out);
+      continue;
+    }
+    std::string text;
+    if (v.is_string()) text = v.get<std::string>();
+    else if (v.is_number_float()) text = format_double(v.get<double>());
+    else if (v.is_array()) {
+      for (const auto& e : v) (text += text.empty() ? "" : ",") += e.is_string() ? e.get<std::string>() : e.dump();
+      if (text.empty()) text = "none";
+    } else text = v.dump();
+    out.emplace_back(key, text);
+  }
+}
+
+std::vector<std::pair<std::string, std::string>> identity_entries(const nlohmann::ordered_json& identity) {
+  nlohmann::ordered_json id = comparable_identity(identity);
+  for (const char* k : {"format", "label", "shard", "config_digest", "scenes"}) id.erase(k);
+  if (id.contains("choices") && id["choices"].is_object()) id["choices"].erase("config_file_fnv1a64");
+  std::vector<std::pair<std::string, std::string>> out;
+  flatten(id, "", out);
+  std::string lo, hi;
+  for (const auto& [k, v] : out) {
+    if (k == "random_scene.clutter") lo = v;
+    if (k == "random_scene.clutter_max") hi = v;
+  }
+  std::erase_if(out, [](const auto& e) { return e.first == "random_scene.clutter_max"; });
+  for (auto& [k, v] : out)
+    if (k == "random_scene.clutter" && !hi.empty() && hi != lo) v = lo + ":" + hi;
+  return out;
+}
+
+// The effective config of a run (its folder's config.yaml) as key -> value text; empty when
+// the file is missing or does not load.
+std::map<std::string, std::string> config_entries(const std::string& folder) {
+  std::map<std::string, std::string> out;
+  const fs::path file = fs::path(folder) / "config.yaml";
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return out;
+  Config c;
+  try {
+    load_config_file(file.string(), c);
+  } catch (const InputError&) {
+    return out;
+  }
+  for (const std::string& k : config_keys()) out[k] = config_value_yaml(c, k);
+  return out;
+}
+
+// "choices.preset" -> "preset", "random_scene.clutter" -> "clutter": the last part of a key
+// from the run's choices; a config key as it is.
+std::string short_key(const std::string& key) {
+  for (const char* prefix : {"choices.", "random_scene."})
+    if (key.rfind(prefix, 0) == 0) return key.substr(std::string(prefix).size());
+  return key;
+}
+
+// Runs with one label on the same scenes (two seeds, two clutter levels, a config file each)
+// are named by what differs between them: "aif clutter=0.3", "aif seed=2" (the run's choices
+// first, then its effective config); "#2", "#3" only where nothing recorded differs. The legend
+// adds the scenes where one label runs on several; the slug (the file name) follows the name.
+void name_runs(std::vector<RunGroup>& groups) {
+  constexpr size_t kMaxKeys = 3;
+  std::map<std::string, std::vector<size_t>> by_name;  // label + scenes
+  std::map<std::string, int> label_count;
+  for (size_t i = 0; i < groups.size(); ++i) {
+    by_name[groups[i].label + "|" + groups[i].identity.value("scenes", std::string())].push_back(i);
+    ++label_count[groups[i].label];
+  }
+  for (auto& [name, members] : by_name) {
+    if (members.size() < 2) continue;
+    // The keys whose values differ among the members, in the identity's order.
+    std::vector<std::vector<std::pair<std::string, std::string>>> entries;
+    for (size_t i : members) entries.push_back(identity_entries(groups[i].identity));
+    const auto value_of = [](const std::vector<std::pair<std::string, std::string>>& e, const std::string& key) {
+      for (const auto& [k, v] : e)
+        if (k == key) return v;
+      return std::string("-");
+    };
+    std::vector<std::string> keys;
+    for (const auto& e : entries)
+      for (const auto& [k, v] : e) {
+        if (std::find(keys.begin(), keys.end(), k) != keys.end()) continue;
+        for (const auto& other : entries)
+          if (value_of(other, k) != value_of(entries.front(), k)) {
+            keys.push_back(k);
+            break;
+          }
+      }
+    // Nothing in the choices: the effective configs (config files of different content).
+    if (keys.empty()) {
+      std::vector<std::map<std::string, std::string>> configs;
+      for (size_t i : members) configs.push_back(config_entries(groups[i].folders.front()));
+      entries.clear();
+      for (const auto& c : configs) entries.emplace_back(c.begin(), c.end());
+      for (const std::string& k : config_keys())
+        for (const auto& c : entries)
+          if (value_of(c, k) != value_of(entries.front(), k)) {
+            keys.push_back(k);
+            break;
+          }
+    }
+    for (size_t m = 0; m < members.size(); ++m) {
+      std::string label = groups[members[m]].label;
+      for (size_t k = 0; k < std::min(keys.size(), kMaxKeys); ++k)
+        label += " " + short_key(keys[k]) + "=" + value_of(entries[m], keys[k]);
+      if (keys.size() > kMaxKeys) label += " ...";
+      groups[members[m]].label = label;
+    }
+  }
+  std::set<std::string> names, slugs;
+  for (RunGroup& g : groups) {
+    const std::string scenes = g.identity.value("scenes", std::string());
+    const std::string base = g.label;
+    std::string label = base;
+    for (int k = 2; names.count(label + "|" + scenes); ++k) label = base + " #" + std::to_string(k);
+    names.insert(label + "|" + scenes);
+    g.label = label;
+    const std::string original = g.identity["label"].get<std::string>();
+    const bool shared = static_cast<size_t>(label_count[original]) > by_name[original + "|" + scenes].size();
+    g.legend = shared ? label + " (" + scenes + ")" : label;
+    std::string slug = slug_of(shared ? label + " " + scenes : label);
+    for (int k = 2; slugs.count(slug); ++k) slug = slug_of(label) + "-" + std::to_string(k);
+    g.slug = slug;
+    slugs.insert(slug);
+  }
+}
+
 }  // namespace
 
 bool same_outcome(const EpisodeMetrics& a, const EpisodeMetrics& b) {
@@ -112,10 +250,6 @@ std::vector<RunGroup> load_runs(const std::vector<std::string>& paths) {
         g.episodes.push_back(std::move(m));
     }
   }
-  std::set<std::string> labels;  // label + scenes: the table shows both
-  std::set<std::string> slugs;
-  std::map<std::string, int> label_count;
-  for (const RunGroup& g : groups) ++label_count[g.label];
   for (RunGroup& g : groups) {
     // Merge: one episode per index; identical copies (a shard run twice) are dropped.
     std::stable_sort(g.episodes.begin(), g.episodes.end(),
@@ -130,19 +264,8 @@ std::vector<RunGroup> load_runs(const std::vector<std::string>& paths) {
       merged.push_back(std::move(m));
     }
     g.episodes = std::move(merged);
-    // Distinct runs with one label on the same scenes (say two seeds) get "#2", "#3" ...
-    const std::string scenes = g.identity.value("scenes", std::string());
-    std::string label = g.label;
-    for (int k = 2; labels.count(label + "|" + scenes); ++k) label = g.label + " #" + std::to_string(k);
-    const bool shared = label_count[g.label] > 1;
-    g.label = label;
-    labels.insert(label + "|" + scenes);
-    g.legend = shared ? label + " (" + scenes + ")" : label;
-    std::string slug = slug_of(shared ? label + " " + scenes : label);
-    for (int k = 2; slugs.count(slug); ++k) slug = slug_of(label) + "-" + std::to_string(k);
-    g.slug = slug;
-    slugs.insert(slug);
   }
+  name_runs(groups);
   return groups;
 }
 
@@ -156,76 +279,142 @@ nlohmann::ordered_json group_summary(const RunGroup& g) {
 namespace {
 
 struct Bin {
-  double lo = 0.0;
   std::vector<const EpisodeMetrics*> episodes;
 };
 
-// Episodes by clutter bin, for every group (bins with too few episodes dropped).
-std::vector<std::map<int, Bin>> clutter_bins(const std::vector<RunGroup>& groups, const ReportOptions& o) {
-  std::vector<std::map<int, Bin>> out;
+// One point of a clutter plot: the episodes' mean clutter, their success rate (Wilson interval)
+// and their mean SPL (95% CI; none when no episode has an SPL).
+struct ClutterPoint {
+  double clutter = 0.0;
+  Proportion success;
+  bool has_spl = false;
+  Estimate spl;
+};
+
+ClutterPoint clutter_point(const std::vector<const EpisodeMetrics*>& episodes) {
+  ClutterPoint p;
+  int wins = 0;
+  std::vector<double> spls;
+  for (const EpisodeMetrics* m : episodes) {
+    p.clutter += m->clutter;
+    wins += m->success ? 1 : 0;
+    if (std::isfinite(m->spl)) spls.push_back(m->spl);  // undefined without an oracle path
+  }
+  p.clutter /= static_cast<double>(episodes.size());
+  p.success = wilson(wins, static_cast<int>(episodes.size()));
+  p.has_spl = !spls.empty();
+  if (p.has_spl) p.spl = mean_ci(spls);
+  return p;
+}
+
+// The points of every group against clutter, and the note the plots carry. Binned by
+// o.clutter_bin where the episodes' clutter spreads over more than one bin width and some bin
+// keeps at least o.min_bin_episodes episodes (smaller bins are left out, and the note says
+// how many episodes that drops); otherwise, as with default random rooms whose clutter is one
+// value, one point per run over all its episodes, and the note says why.
+std::vector<std::vector<ClutterPoint>> clutter_points(const std::vector<RunGroup>& groups, const ReportOptions& o,
+                                                      std::string& note) {
+  double lo = 1e300, hi = -1e300;
+  int total = 0;
+  for (const RunGroup& g : groups)
+    for (const EpisodeMetrics& m : g.episodes) {
+      lo = std::min(lo, m.clutter);
+      hi = std::max(hi, m.clutter);
+      ++total;
+    }
+  const auto per_run = [&] {
+    std::vector<std::vector<ClutterPoint>> out;
+    for (const RunGroup& g : groups) {
+      std::vector<const EpisodeMetrics*> all;
+      for (const EpisodeMetrics& m : g.episodes) all.push_back(&m);
+      out.push_back(all.empty() ? std::vector<ClutterPoint>{} : std::vector<ClutterPoint>{clutter_point(all)});
+    }
+    return out;
+  };
+  const std::string bin = format_double(o.clutter_bin);
+  if (total == 0) {
+    note = "no episodes";
+    return per_run();
+  }
+  char range[64];
+  std::snprintf(range, sizeof range, "%.3f to %.3f", lo, hi);
+  if (hi - lo < o.clutter_bin) {
+    note = "clutter " + std::string(range) + ": too little spread to bin by " + bin + "; one point per run";
+    return per_run();
+  }
+  std::vector<std::vector<ClutterPoint>> out;
+  int dropped = 0, kept = 0;
   for (const RunGroup& g : groups) {
     std::map<int, Bin> bins;
-    for (const EpisodeMetrics& m : g.episodes) {
-      const int k = static_cast<int>(std::floor(m.clutter / o.clutter_bin + 1e-9));
-      Bin& b = bins[k];
-      b.lo = k * o.clutter_bin;
-      b.episodes.push_back(&m);
+    for (const EpisodeMetrics& m : g.episodes)
+      bins[static_cast<int>(std::floor(m.clutter / o.clutter_bin + 1e-9))].episodes.push_back(&m);
+    std::vector<ClutterPoint> points;
+    for (const auto& [k, b] : bins) {
+      if (static_cast<int>(b.episodes.size()) < o.min_bin_episodes) {
+        dropped += static_cast<int>(b.episodes.size());
+        continue;
+      }
+      kept += static_cast<int>(b.episodes.size());
+      points.push_back(clutter_point(b.episodes));
     }
-    for (auto it = bins.begin(); it != bins.end();)
-      it = static_cast<int>(it->second.episodes.size()) < o.min_bin_episodes ? bins.erase(it) : std::next(it);
-    out.push_back(std::move(bins));
+    out.push_back(std::move(points));
   }
+  const std::string fewer = "fewer than " + std::to_string(o.min_bin_episodes) + " episodes";
+  if (kept == 0) {
+    note = "every bin of " + bin + " holds " + fewer + ": too few to bin; one point per run";
+    return per_run();
+  }
+  if (dropped > 0)
+    note = "bins of " + bin + " with " + fewer + " left out (" + std::to_string(dropped) + " of " +
+           std::to_string(total) + " episodes)";
   return out;
 }
 
 void plot_against_clutter(const std::vector<RunGroup>& groups, const ReportOptions& o) {
-  const auto bins = clutter_bins(groups, o);
-  double x_min = 1.0, x_max = 0.0;
-  for (const auto& b : bins)
-    for (const auto& [k, bin] : b) {
-      double mean = 0.0;
-      for (const EpisodeMetrics* m : bin.episodes) mean += m->clutter;
-      mean /= static_cast<double>(bin.episodes.size());
-      x_min = std::min(x_min, mean);
-      x_max = std::max(x_max, mean);
+  std::string note;
+  const auto points = clutter_points(groups, o, note);
+  double x_min = 1e300, x_max = -1e300;
+  bool binned = false;
+  for (const auto& ps : points) {
+    binned = binned || ps.size() > 1;
+    for (const ClutterPoint& p : ps) {
+      x_min = std::min(x_min, p.clutter);
+      x_max = std::max(x_max, p.clutter);
     }
-  if (x_min > x_max) x_min = 0.0, x_max = 0.3;
-  const double pad = std::max(0.01, 0.08 * (x_max - x_min));
+  }
+  if (x_min > x_max) x_min = 0.1, x_max = 0.1;
+  // The axis: at least 0.1 wide, its ends at multiples of 0.05 (the ticks at 0.05, 0.10, ...).
+  constexpr double kRound = 0.05;
+  double lo = std::floor((x_min - 0.01) / kRound + 1e-9) * kRound, hi = std::ceil((x_max + 0.01) / kRound - 1e-9) * kRound;
+  while (hi - lo < 0.1 - 1e-9) lo -= kRound, hi += kRound;
+  if (lo < 0.0) hi -= lo, lo = 0.0;
   std::vector<PlotSeries> success, spl_series;
   for (size_t gi = 0; gi < groups.size(); ++gi) {
     PlotSeries s{groups[gi].legend, {}, {}, {}, {}}, q = s;
-    for (const auto& [k, bin] : bins[gi]) {
-      double mean_clutter = 0.0;
-      int wins = 0;
-      std::vector<double> spls;
-      for (const EpisodeMetrics* m : bin.episodes) {
-        mean_clutter += m->clutter;
-        wins += m->success ? 1 : 0;
-        if (std::isfinite(m->spl)) spls.push_back(m->spl);  // undefined without an oracle path
-      }
-      mean_clutter /= static_cast<double>(bin.episodes.size());
-      const Proportion p = wilson(wins, static_cast<int>(bin.episodes.size()));
-      s.x.push_back(mean_clutter);
-      s.y.push_back(p.rate);
-      s.lo.push_back(p.lo);
-      s.hi.push_back(p.hi);
-      if (spls.empty()) continue;
-      const Estimate e = mean_ci(spls);
-      q.x.push_back(mean_clutter);
-      q.y.push_back(e.mean);
-      q.lo.push_back(std::max(0.0, e.lo));
-      q.hi.push_back(std::min(1.0, e.hi));
+    for (const ClutterPoint& p : points[gi]) {
+      s.x.push_back(p.clutter);
+      s.y.push_back(p.success.rate);
+      s.lo.push_back(p.success.lo);
+      s.hi.push_back(p.success.hi);
+      if (!p.has_spl) continue;
+      q.x.push_back(p.clutter);
+      q.y.push_back(p.spl.mean);
+      q.lo.push_back(std::max(0.0, p.spl.lo));
+      q.hi.push_back(std::min(1.0, p.spl.hi));
     }
     success.push_back(std::move(s));
     spl_series.push_back(std::move(q));
   }
   PlotSpec spec;
-  spec.x_min = std::max(0.0, x_min - pad);
-  spec.x_max = x_max + pad;
+  spec.x_min = lo;
+  spec.x_max = hi;
   spec.y_min = 0.0;
   spec.y_max = 1.0;
-  spec.x_label = "clutter (floor fraction covered by furniture, binned by " +
-                 format_double(o.clutter_bin) + ")";
+  spec.note = note;
+  spec.dodge = groups.size() > 1 ? std::min(8.0, 40.0 / static_cast<double>(groups.size())) : 0.0;
+  spec.x_label = binned ? "clutter (floor fraction covered by furniture; mean of bins " + format_double(o.clutter_bin) +
+                              " wide)"
+                        : "clutter (floor fraction covered by furniture; mean of the run)";
   spec.title = "Success rate against clutter (95% Wilson intervals)";
   spec.y_label = "success rate";
   write_plot((fs::path(o.out) / "success_vs_clutter").string(), spec, success);
@@ -262,6 +451,7 @@ void plot_spl_distribution(const std::vector<RunGroup>& groups, const ReportOpti
   spec.y_label = "fraction of episodes";
   spec.x_min = 0.0;
   spec.x_max = 1.0;
+  spec.x_pad = 0.02;  // the last bin's right edge, at SPL 1, inside the frame
   spec.y_min = 0.0;
   spec.y_max = std::max(0.05, std::ceil(y_max * 1.1 * 20.0) / 20.0);
   write_plot((fs::path(o.out) / "spl_distribution").string(), spec, series);
