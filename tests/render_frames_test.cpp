@@ -43,7 +43,7 @@ Rgb8 pixel(const std::vector<uint8_t>& img, int x, int y) {
   return {img[i], img[i + 1], img[i + 2]};
 }
 // The lit body colour (0.16, 0.36, 0.86) and the object's orange (0.96, 0.50, 0.06); the
-// tests' tolerances keep the trail's sky blue and the furniture's wood out.
+// tests' tolerances keep the trail's blue (Okabe-Ito, 0 114 178) and the furniture's wood out.
 bool is_robot_blue(Rgb8 c) { return c.b > 150 && c.g < 125 && c.r < 90 && c.b > c.g + 70; }
 bool is_object_orange(Rgb8 c) { return c.r > 170 && c.g > 60 && c.g < 180 && c.b < 90 && c.r > c.g + 50; }
 
@@ -244,6 +244,33 @@ TEST_F(RenderFrames, EachOverlayAndThePanelDraw) {
       panel_colours.insert((uint32_t(p.r) << 16) | (uint32_t(p.g) << 8) | uint32_t(p.b));
     }
   EXPECT_GT(panel_colours.size(), 10u) << "panel looks empty";
+}
+
+// The panel's text stays inside the panel at the sizes `aif render` and `aif view` use (960x540,
+// the default, among them): with the longest seed, through a whole episode (planning, routines,
+// escapes, the final SUCCESS), nothing reaches past its right edge or its bottom (at 640x360 the
+// last parameter plots give way whole).
+TEST_F(RenderFrames, PanelTextStaysInsideThePanel) {
+  Config config;
+  config.task.max_steps = 600;
+  const Scene scene = default_scene();
+  OffscreenImGui imgui;
+  for (const auto& [w, h] : {std::pair{960, 540}, {1280, 720}, {854, 480}, {640, 360}}) {
+    Framebuffer fb(w, h, 0);
+    Playback play(config, scene, 18446744073709551615ull);
+    int frames = 0;
+    for (bool more = true; more; ++frames) {
+      for (int k = 0; k < 3 && more; ++k) more = play.step();
+      fb.bind();
+      imgui.new_frame(w, h, 1.0 / 30.0);
+      const PanelExtent extent = draw_panel({play.episode(), play.history(), play.seed()}, w, h, nullptr);
+      imgui.render();
+      ASSERT_TRUE(extent.fits()) << w << "x" << h << " at step " << play.episode().steps_taken() << ": items reach "
+                                 << extent.used_right << ", " << extent.used_bottom << " in a panel to "
+                                 << extent.right << ", " << extent.bottom;
+    }
+    EXPECT_GT(frames, 20) << w << "x" << h;
+  }
 }
 
 // A tall box between the camera and the robot is drawn see-through (ghosted); the overlays

@@ -1,9 +1,11 @@
 #include "aif/render/panel.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <backends/imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cstdarg>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -39,7 +41,13 @@ namespace {
 ImU32 color(const palette::Rgb& c, float a = 1.0f) {
   return ImGui::GetColorU32(ImVec4(c[0], c[1], c[2], a));
 }
-ImVec4 color4(const palette::Rgb& c) { return ImVec4(c[0], c[1], c[2], 1.0f); }
+
+// A palette colour as text on the dark panel: lifted a third of the way to white, so the darker
+// Okabe-Ito hues (the seek blue, the escape vermillion) read as well as the light ones.
+ImVec4 on_panel(const palette::Rgb& c) {
+  const auto lift = [](float x) { return x + (1.0f - x) / 3.0f; };
+  return ImVec4(lift(c[0]), lift(c[1]), lift(c[2]), 1.0f);
+}
 
 // The primitive's label from the config table (include/aif/config.def), else its name.
 const char* short_name(const std::string& primitive) {
@@ -50,19 +58,54 @@ const char* short_name(const std::string& primitive) {
 
 void section(const char* title) {
   ImGui::Spacing();
+  ImGui::PushTextWrapPos(0.0f);  // a narrow panel wraps the title rather than cut it
   ImGui::TextDisabled("%s", title);
+  ImGui::PopTextWrapPos();
   ImGui::Separator();
+}
+
+// The right edge of the window's content (screen coordinates).
+float content_right() { return ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x; }
+
+// Text that flows: on the line of the item before it (`first`: always a new line) when it fits
+// there, else on a new line; wrapped at the panel's edge when one line cannot hold it. So a long
+// value (a 20-digit seed, an active escape and grasp at once) moves down instead of being cut
+// off at the panel's right edge.
+void flow(const std::string& text, bool first, const ImVec4* colour = nullptr, bool disabled = false) {
+  const float w = ImGui::CalcTextSize(text.c_str()).x;
+  const float gap = 2.0f * ImGui::GetStyle().ItemSpacing.x;
+  if (!first && ImGui::GetItemRectMax().x + gap + w <= content_right()) ImGui::SameLine(0.0f, gap);
+  const ImVec4 c = colour ? *colour : ImGui::GetStyleColorVec4(disabled ? ImGuiCol_TextDisabled : ImGuiCol_Text);
+  ImGui::PushStyleColor(ImGuiCol_Text, c);
+  if (ImGui::GetCursorScreenPos().x + w > content_right()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::PopTextWrapPos();
+  } else {
+    ImGui::TextUnformatted(text.c_str());
+  }
+  ImGui::PopStyleColor();
+}
+
+std::string format(const char* fmt, ...) IM_FMTARGS(1);
+std::string format(const char* fmt, ...) {
+  char buf[256];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, args);
+  va_end(args);
+  return buf;
 }
 
 // Stacked bars: positive weighted terms stacked up from zero, negative ones down; a white tick
 // at each candidate's total; the chosen candidate outlined in yellow.
-void voice_chart(const Episode& e, const StepRecord* last) {
+void voice_chart(const Episode& e, const StepRecord* last, float height) {
   const Evaluation& ev = e.planner().last_evaluation();
   const auto& voices = e.planner().voices();
   const auto& prims = e.planner().primitives();
   const bool fresh = last && last->planned;
   const float width = ImGui::GetContentRegionAvail().x;
-  const float height = 118.0f, label_h = 14.0f;
+  const float label_h = 14.0f;
   const ImVec2 o = ImGui::GetCursorScreenPos();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(o, ImVec2(o.x + width, o.y + height), ImGui::GetColorU32(ImVec4(0.1f, 0.1f, 0.12f, 1.0f)));
@@ -88,7 +131,7 @@ void voice_chart(const Episode& e, const StepRecord* last) {
   for (size_t m = 0; m < std::max(ev.voices, voices.size()); ++m)
     colors.push_back(palette::voice_color(m < voices.size() ? voices[m]->name() : ""));
   for (size_t k = 0; k < ev.candidates; ++k) {
-    const float x0 = o.x + slot * k + 0.18f * slot, x1 = o.x + slot * (k + 1) - 0.18f * slot;
+    const float x0 = o.x + slot * k + 0.12f * slot, x1 = o.x + slot * (k + 1) - 0.12f * slot;
     float up = zero_y, down = zero_y;
     for (size_t m = 0; m < ev.voices; ++m) {
       const float h = static_cast<float>(ev.weighted(k, m)) * px_per_unit;
@@ -113,24 +156,25 @@ void voice_chart(const Episode& e, const StepRecord* last) {
   }
   dl->AddLine(ImVec2(o.x, zero_y), ImVec2(o.x + width, zero_y), ImGui::GetColorU32(ImVec4(0.6f, 0.6f, 0.6f, 1)));
   ImGui::Dummy(ImVec2(width, height + label_h));
-  // Legend.
+  // Legend: a swatch as wide as a short word and the voice's whole name, flowing onto a second
+  // line when the panel is narrow.
+  const float sw = 16.0f, sh = ImGui::GetTextLineHeight() - 3.0f;
   for (size_t m = 0; m < voices.size(); ++m) {
-    if (m > 0) ImGui::SameLine(0.0f, 6.0f);
-    const ImVec2 p = ImGui::GetCursorScreenPos();
-    const float s = ImGui::GetTextLineHeight() - 3.0f;
-    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + 2), ImVec2(p.x + s, p.y + 2 + s),
-                                              color(colors[m]));
-    ImGui::Dummy(ImVec2(s, s));
-    ImGui::SameLine(0.0f, 2.0f);
     const std::string& n = voices[m]->name();
-    ImGui::TextUnformatted(n.substr(0, std::min<size_t>(n.size(), 4)).c_str());
+    const float w = sw + 3.0f + ImGui::CalcTextSize(n.c_str()).x;
+    if (m > 0 && ImGui::GetItemRectMax().x + 10.0f + w <= content_right()) ImGui::SameLine(0.0f, 10.0f);
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + 2), ImVec2(p.x + sw, p.y + 2 + sh), color(colors[m]));
+    ImGui::Dummy(ImVec2(sw, sh));
+    ImGui::SameLine(0.0f, 3.0f);
+    ImGui::TextUnformatted(n.c_str());
   }
 }
 
 // One learned parameter over the steps so far against the true plant's (dashed), both as
 // series: a faults.plant_change moves the plant mid-episode, and the plot shows the model
 // following it.
-void param_plot(const char* name, const History& h, double MotionParams::*field) {
+void param_plot(const char* name, const History& h, double MotionParams::*field, float height) {
   const auto& steps = h.steps();
   // Index 0 is the start (before any step), i > 0 the state after step i - 1.
   const size_t n = steps.size() + 1;
@@ -139,7 +183,8 @@ void param_plot(const char* name, const History& h, double MotionParams::*field)
   ImGui::Text("%-6s %.3f", name, model(n - 1));
   ImGui::SameLine();
   ImGui::TextDisabled("plant %.3f", plant(n - 1));
-  const float width = ImGui::GetContentRegionAvail().x, height = 22.0f;
+  if (height <= 0.0f) return;  // no room for the plot: the values alone
+  const float width = ImGui::GetContentRegionAvail().x;
   const ImVec2 o = ImGui::GetCursorScreenPos();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(o, ImVec2(o.x + width, o.y + height), ImGui::GetColorU32(ImVec4(0.1f, 0.1f, 0.12f, 1)));
@@ -192,7 +237,7 @@ void apply_panel_style() {
   s.Colors[ImGuiCol_WindowBg] = ImVec4(0.13f, 0.14f, 0.16f, 1.0f);
 }
 
-void draw_panel(const PanelInput& in, int width, int height, PanelControls* controls) {
+PanelExtent draw_panel(const PanelInput& in, int width, int height, PanelControls* controls) {
   const Episode& e = in.episode;
   const History& h = in.history;
   const StepRecord* last = h.last() ? &*h.last() : nullptr;
@@ -201,42 +246,48 @@ void draw_panel(const PanelInput& in, int width, int height, PanelControls* cont
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(pw), static_cast<float>(height)));
   ImGui::Begin("aif", nullptr,
                ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
-                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar);
 
-  // Status.
+  // Status: short items that flow, each value with its unit, none cut at the panel's edge.
   const double t = e.steps_taken() * e.config().world.dt;
   const Phase phase = last ? last->phase : Phase::kSeek;
-  ImGui::Text("seed %llu  step %d  t %.2f s", static_cast<unsigned long long>(in.seed), e.steps_taken(), t);
-  ImGui::TextColored(color4(palette::kPhase[static_cast<size_t>(phase)]), "phase %s", to_string(phase));
-  ImGui::SameLine();
-  if (e.done())
-    ImGui::TextColored(e.success() ? ImVec4(0.3f, 0.9f, 0.4f, 1) : ImVec4(0.95f, 0.5f, 0.3f, 1), "  %s",
-                       e.success() ? "SUCCESS" : "step cap");
-  else
-    ImGui::TextDisabled("  %s", e.has_object() ? "carrying" : "searching");
-  if (last) {
-    ImGui::Text("goal %s  %.2f m  bearing %+.0f deg", e.has_object() ? "home" : "object",
-                last->goal_distance, rad_to_deg(last->goal_bearing));
-    ImGui::Text("policy %s", last->policy.c_str());
-    if (last->planned)
-      ImGui::Text("commitment %s, %d left", to_string(last->commitment), e.commitment().remaining);
-    else
-      ImGui::TextDisabled("commitment -, %d left", e.commitment().remaining);
-    ImGui::Text("v %.2f m/s  w %+.2f rad/s  min ray %.2f m", last->state.v, last->state.omega, last->min_ray);
+  flow(format("seed %llu", static_cast<unsigned long long>(in.seed)), true);
+  flow(format("step %d", e.steps_taken()), false);
+  flow(format("t %.2f s", t), false);
+  const ImVec4 phase_colour = on_panel(palette::kPhase[static_cast<size_t>(phase)]);
+  flow(format("phase %s", to_string(phase)), true, &phase_colour);
+  if (e.done()) {
+    const ImVec4 c = e.success() ? ImVec4(0.3f, 0.9f, 0.4f, 1) : ImVec4(0.95f, 0.5f, 0.3f, 1);
+    flow(e.success() ? "SUCCESS" : "step cap", false, &c);
   } else {
-    ImGui::TextDisabled("not started");
+    flow(e.has_object() ? "carrying" : "searching", false, nullptr, true);
+  }
+  if (last) {
+    flow(format("goal %s %.2f m", e.has_object() ? "home" : "object", last->goal_distance), true);
+    flow(format("bearing %+.0f deg", rad_to_deg(last->goal_bearing)), false);
+    flow("policy " + last->policy, true);
+    if (last->planned)
+      flow(format("commitment %s, %d left", to_string(last->commitment), e.commitment().remaining), true);
+    else
+      flow(format("commitment -, %d left", e.commitment().remaining), true, nullptr, true);
+    flow(format("v %.2f m/s", last->state.v), true);
+    flow(format("w %+.2f rad/s", last->state.omega), false);
+    flow(format("min ray %.2f m", last->min_ray), false);
+  } else {
+    flow("not started", true, nullptr, true);
   }
   const EscapeRoutine& esc = e.escape();
+  const ImVec4 escape_colour = on_panel(palette::kPhase[static_cast<size_t>(Phase::kEscape)]);
   if (esc.active())
-    ImGui::TextColored(color4(palette::kPhase[4]), "escape %s (step %d)", to_string(esc.stage), esc.step);
+    flow(format("escape %s (step %d)", to_string(esc.stage), esc.step), true, &escape_colour);
   else
-    ImGui::TextDisabled("escape idle");
-  ImGui::SameLine();
+    flow("escape idle", true, nullptr, true);
   const GraspRoutine& g = e.grasp();
+  const ImVec4 grasp_colour = on_panel(palette::kPhase[static_cast<size_t>(Phase::kGrasp)]);
   if (g.active())
-    ImGui::TextColored(color4(palette::kPhase[2]), " grasp %s", to_string(g.stage));
+    flow(format("grasp %s", to_string(g.stage)), false, &grasp_colour);
   else
-    ImGui::TextDisabled(" grasp idle");
+    flow("grasp idle", false, nullptr, true);
 
   if (controls) {
     section("controls");
@@ -285,16 +336,45 @@ void draw_panel(const PanelInput& in, int width, int height, PanelControls* cont
     if (controls->render_fps > 0) ImGui::TextDisabled("%.0f fps", controls->render_fps);
   }
 
-  section(last && !last->planned ? "voices (weighted; a routine acts)" : "voices (weighted J per candidate)");
-  voice_chart(e, last);
+  section(last && !last->planned ? "voices (weighted; a routine acts)" : "voices: weighted J by candidate");
+  // The chart: a fifth of the image's height, less where what follows it would not fit below
+  // (its labels, a two-line legend, the parameters' heading and five rows with 8 px plots).
+  {
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float line = ImGui::GetTextLineHeight() + st.ItemSpacing.y;
+    const float below = 14.0f + 2.0f * line + (line + 2.0f * st.ItemSpacing.y + 1.0f) + 5.0f * (line + 8.0f + st.ItemSpacing.y);
+    const float chart_h = std::clamp(std::min(0.2f * static_cast<float>(height), ImGui::GetContentRegionAvail().y - below),
+                                     30.0f, 118.0f);
+    voice_chart(e, last, chart_h);
+  }
 
+  // The five parameter plots share what height is left (between 8 and 30 px each), so the panel
+  // ends inside the image; in an image too short even for that (under about 480 px) the last
+  // parameters lose their plots, then their lines, whole, rather than run past the bottom.
   section("learned model vs plant");
-  param_plot("a_v", h, &MotionParams::a_v);
-  param_plot("b_v", h, &MotionParams::b_v);
-  param_plot("a_w", h, &MotionParams::a_w);
-  param_plot("b_w", h, &MotionParams::b_w);
-  param_plot("d_turn", h, &MotionParams::d_turn);
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const float line = ImGui::GetTextLineHeight() + st.ItemSpacing.y;
+  const float row = line + st.ItemSpacing.y;
+  const float plot_h = std::clamp(std::floor(ImGui::GetContentRegionAvail().y / 5.0f - row), 8.0f, 30.0f);
+  const std::pair<const char*, double MotionParams::*> params[] = {{"a_v", &MotionParams::a_v},
+                                                                    {"b_v", &MotionParams::b_v},
+                                                                    {"a_w", &MotionParams::a_w},
+                                                                    {"b_w", &MotionParams::b_w},
+                                                                    {"d_turn", &MotionParams::d_turn}};
+  for (const auto& [name, field] : params) {
+    const float avail = ImGui::GetContentRegionAvail().y;
+    if (avail < line - st.ItemSpacing.y) break;
+    param_plot(name, h, field, avail >= row + plot_h ? plot_h : 0.0f);
+  }
+
+  const ImGuiWindow* window = ImGui::GetCurrentWindow();
+  PanelExtent extent;
+  extent.used_right = window->DC.CursorMaxPos.x;
+  extent.used_bottom = window->DC.CursorMaxPos.y;
+  extent.right = window->WorkRect.Max.x;
+  extent.bottom = window->Pos.y + window->Size.y - st.WindowPadding.y;
   ImGui::End();
+  return extent;
 }
 
 OffscreenImGui::OffscreenImGui() {

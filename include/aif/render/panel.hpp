@@ -48,9 +48,19 @@ struct PanelInput {
   uint64_t seed = 0;
 };
 
+// How far the panel's items reach against its content area (screen pixels): what it drew fits
+// when used_right <= right and used_bottom <= bottom (no text cut off at an edge).
+struct PanelExtent {
+  float used_right = 0.0f, used_bottom = 0.0f;
+  float right = 0.0f, bottom = 0.0f;
+  bool fits() const { return used_right <= right + 0.5f && used_bottom <= bottom + 0.5f; }
+};
+
 // Draws the panel as one ImGui window at the right edge of a `width` x `height` image; call
-// between ImGui::NewFrame() and ImGui::Render(). `controls` may be null.
-void draw_panel(const PanelInput& in, int width, int height, PanelControls* controls);
+// between ImGui::NewFrame() and ImGui::Render(). `controls` may be null. Its status lines flow
+// (a value that does not fit beside the one before it goes to the next line), and the parameter
+// plots take the height that is left.
+PanelExtent draw_panel(const PanelInput& in, int width, int height, PanelControls* controls);
 
 // ImGui for frames drawn offscreen (no window, no input): its own context and the OpenGL3
 // backend in the current GL context.
