@@ -279,6 +279,14 @@ TEST_F(Cli, SoakProgressInALogIsPlainLines) {
   ASSERT_EQ(q.status, 0) << q.err;
   EXPECT_EQ(q.err, "");
   EXPECT_EQ(nlohmann::json::parse(q.out)["steps"], 300);
+  // A bad interval is a warning (the first line), and the default interval is used.
+  for (const std::string bad : {"abc", "-1", "nan", "1e9"}) {
+    const CliResult w = run(args, "AIF_PROGRESS_SECONDS=" + bad);
+    ASSERT_EQ(w.status, 0) << w.err;
+    const std::string first = w.err.substr(0, w.err.find('\n') + 1);
+    EXPECT_EQ(first, "aif: warning: AIF_PROGRESS_SECONDS=" + bad + ": expected a number of seconds in [0, 3600]; using 5\n");
+    EXPECT_TRUE(aif::testing::plain_progress(w.err.substr(first.size()), "aif soak", 2)) << bad;
+  }
 }
 
 // A run into the folder of an earlier one replaces it whole: no candidates.csv of the first run

@@ -8,12 +8,16 @@
 
 namespace aif::cli {
 
-double progress_interval_seconds() {
+double progress_interval_seconds(std::string* problem) {
   const char* env = std::getenv("AIF_PROGRESS_SECONDS");
   if (env == nullptr || *env == '\0') return 5.0;
   char* end = nullptr;
   const double s = std::strtod(env, &end);
-  if (end == env || *end != '\0' || !(s >= 0.0 && s <= 3600.0)) return 5.0;
+  if (end == env || *end != '\0' || !(s >= 0.0 && s <= 3600.0)) {
+    if (problem)
+      *problem = std::string("AIF_PROGRESS_SECONDS=") + env + ": expected a number of seconds in [0, 3600]; using 5";
+    return 5.0;
+  }
   return s;
 }
 
@@ -28,7 +32,13 @@ std::string clock_text(double s) {
 
 ProgressLine::ProgressLine(std::string name, bool quiet)
     : name_(std::move(name)), enabled_(!quiet), terminal_(::isatty(STDERR_FILENO) != 0) {
-  interval_s_ = terminal_ ? 0.1 : progress_interval_seconds();
+  if (terminal_ || !enabled_) {
+    interval_s_ = 0.1;
+    return;
+  }
+  std::string problem;
+  interval_s_ = progress_interval_seconds(&problem);
+  if (!problem.empty()) std::fprintf(stderr, "aif: warning: %s\n", problem.c_str());
 }
 
 bool ProgressLine::due() const {

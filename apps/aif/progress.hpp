@@ -32,8 +32,9 @@ class ProgressLine {
 };
 
 // The interval between plain lines: AIF_PROGRESS_SECONDS when it is a number in [0, 3600]
-// (0: a line at every update), else 5 s.
-double progress_interval_seconds();
+// (0: a line at every update), else 5 s; a value that is not such a number is said in `problem`
+// (the command warns "aif: warning: AIF_PROGRESS_SECONDS=x: ..." and goes on).
+double progress_interval_seconds(std::string* problem = nullptr);
 
 // "0:42", "1:02:03"; "--:--" for a negative or huge time (an ETA not known yet).
 std::string clock_text(double seconds);
