@@ -35,14 +35,14 @@
 namespace aif {
 namespace {
 
-using Rng = std::mt19937_64;
+using RayRng = std::mt19937_64;
 
 constexpr double kAgree = 1e-6;  // (m), what the issue asks for
 
-double uniform(Rng& rng, double lo, double hi) {
+double uniform(RayRng& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
-bool coin(Rng& rng) { return uniform(rng, 0.0, 1.0) < 0.5; }
+bool coin(RayRng& rng) { return uniform(rng, 0.0, 1.0) < 0.5; }
 
 // The spacing of floats at x: Bullet's resolution for coordinates of that size.
 double float_ulp(double x) {
@@ -109,7 +109,7 @@ bool passes_corner(const std::vector<Box>& boxes, Vec2 from, Vec2 u, double m, d
 }
 
 // A room of random rotated boxes, overlapping each other and the walls.
-Scene rotated_boxes_scene(Rng& rng, double side) {
+Scene rotated_boxes_scene(RayRng& rng, double side) {
   Scene s;
   s.width = side;
   s.height = side * uniform(rng, 0.7, 1.0);
@@ -134,7 +134,7 @@ std::vector<Scene> test_scenes() {
     c.random_scene.family = static_cast<RoomFamily>(f);
     for (uint64_t seed = 0; seed < 6; ++seed) scenes.push_back(random_scene(c, seed).scene);
   }
-  Rng rng(12);
+  RayRng rng(12);
   for (int i = 0; i < 16; ++i) scenes.push_back(rotated_boxes_scene(rng, i < 12 ? 6.0 : 12.0));
   return scenes;
 }
@@ -151,7 +151,7 @@ enum Kind { kRoom, kInside, kOnFace, kAlongFace, kAtEdge, kBesideEdge, kKinds };
 const char* const kKindNames[kKinds] = {"room", "inside", "on-face", "along-face", "at-edge",
                                         "beside-edge"};
 
-Ray draw_ray(Rng& rng, const Scene& s, const std::vector<Box>& boxes, Kind kind) {
+Ray draw_ray(RayRng& rng, const Scene& s, const std::vector<Box>& boxes, Kind kind) {
   const Box& b = boxes[static_cast<std::size_t>(uniform(rng, 0.0, double(boxes.size())))];
   const double a = uniform(rng, -kPi, kPi);
   switch (kind) {
@@ -254,7 +254,7 @@ TEST(ExactRays, AgreeWithBulletOnRandomRays) {
   exact_config.world.rays = RayBackend::kExact;
   const double z = bullet_config.robot.sensor_height;
 
-  Rng rng(12);
+  RayRng rng(12);
   Tally rays[kKinds], motion;
   const int per_scene = 100000 / static_cast<int>(scenes.size()) + 1;
   long total = 0;
@@ -368,7 +368,7 @@ TEST(ExactRays, FollowBulletsRules) {
 
 // The fan (cast_rays) gives exactly the single rays' answers, fans of every size.
 TEST(ExactRays, FanEqualsSingleRays) {
-  Rng rng(5);
+  RayRng rng(5);
   for (const Scene& s : test_scenes()) {
     world_detail::ExactRayTargets targets;
     for (const Box& b : boxes_of(s))
