@@ -269,7 +269,10 @@ TEST_F(Cli, EmptyShardSaysSoAndWritesNothing) {
 // aif soak with stderr in a file: plain progress lines at the start, every AIF_PROGRESS_SECONDS
 // and at the end; the result on stdout; --quiet: the result alone.
 TEST_F(Cli, SoakProgressInALogIsPlainLines) {
-  const std::string args = "soak --steps 300 --set calibration.enabled=false --set task.max_steps=100 ";
+  // The memory check is not what this test is about: 300 steps are too few for a steady
+  // resident size (under ASan it grows 9%), so its threshold is set out of the way.
+  const std::string args =
+      "soak --steps 300 --max-growth 1000 --set calibration.enabled=false --set task.max_steps=100 ";
   const CliResult r = run(args, "AIF_PROGRESS_SECONDS=0");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(aif::testing::plain_progress(r.err, "aif soak", 100)) << "a line per step with the interval 0";
