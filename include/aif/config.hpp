@@ -24,8 +24,11 @@ enum class CollisionMode {
 // Which implementation answers the range rays, the grasp's line of sight and the centre-ray
 // motion check against walls and furniture (src/world/world.cpp).
 enum class RayBackend {
-  kBullet,  // "bullet": Bullet's ray test on the boxes' triangles, in float (the reference)
-  kExact,   // "exact": ray against box in double, src/world/exact_rays.hpp
+  kBullet,     // "bullet": Bullet's ray test on the boxes' triangles, in float, evaluated by a
+               // flat loop bit-identical to Bullet's (src/world/flat_bullet_rays.hpp)
+  kExact,      // "exact": ray against box in double, src/world/exact_rays.hpp
+  kBulletApi,  // "bullet-api": the same test through btCollisionWorld::rayTestSingle (the
+               // reference the flat loop is checked against)
 };
 
 // Which decision rule acts when no scripted routine does (sec 14, step 6).
@@ -55,7 +58,7 @@ enum class RoomFamily {
 // The words of each choice in YAML, CSV, JSON and Python, in enumerator order. Strings exist
 // only at those edges; inside the library the enums are used.
 inline constexpr std::array<const char*, 2> kCollisionModeWords = {"sweep", "ray"};
-inline constexpr std::array<const char*, 2> kRayBackendWords = {"bullet", "exact"};
+inline constexpr std::array<const char*, 3> kRayBackendWords = {"bullet", "exact", "bullet-api"};
 inline constexpr std::array<const char*, 3> kControllerKindWords = {"aif", "reactive", "random"};
 inline constexpr std::array<const char*, 2> kGoalDistanceWords = {"euclidean", "field"};
 constexpr const auto& choice_words(CollisionMode) { return kCollisionModeWords; }

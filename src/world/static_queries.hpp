@@ -58,22 +58,88 @@ struct BoxRayProxy {
   }
 };
 
+// The padded world AABBs of static objects, in registration order, and the ray pass over them
+// that StaticQueries and FlatBulletRays share.
+class AabbList {
+ public:
+  void add(const btCollisionObject& object) {
+    Bounds b;
+    object.getCollisionShape()->getAabb(object.getWorldTransform(), b.corner[0], b.corner[1]);
+    // Grow a little so that float rounding in the slab test never drops a grazing candidate;
+    // a superset of candidates cannot change the closest hit.
+    const btVector3 pad(kAabbPad, kAabbPad, kAabbPad);
+    b.corner[0] -= pad;
+    b.corner[1] += pad;
+    bounds_.push_back(b);
+  }
+
+  std::size_t size() const { return bounds_.size(); }
+
+  // Whether the AABB of entry i overlaps the box lo .. hi.
+  bool overlaps(std::size_t i, const btVector3& lo, const btVector3& hi) const {
+    return TestAabbAgainstAabb2(lo, hi, bounds_[i].corner[0], bounds_[i].corner[1]);
+  }
+
+  // Calls visit(i) for every entry whose AABB the segment from -> to crosses, nearest AABB
+  // first, until the next AABB starts at or beyond closest() (the closest hit fraction so far:
+  // a hit inside an AABB lies at or beyond its entry, so nothing further can win).
+  template <class Closest, class Visit>
+  void visit_ray(const btVector3& from, const btVector3& to, Closest closest, Visit visit) const {
+    const btVector3 d = to - from;
+    if (d.fuzzyZero()) return;
+    btVector3 inv;
+    unsigned int sign[3];
+    for (int k = 0; k < 3; ++k) {
+      inv[k] = d[k] == btScalar(0) ? btScalar(BT_LARGE_FLOAT) : btScalar(1) / d[k];
+      sign[k] = inv[k] < btScalar(0) ? 1u : 0u;
+    }
+    // Candidates (entry fraction, index), kept sorted by insertion; the list is short.
+    Candidate stack_buf[kStackCandidates];
+    std::vector<Candidate> heap_buf;
+    Candidate* cand = stack_buf;
+    if (bounds_.size() > kStackCandidates) {
+      heap_buf.resize(bounds_.size());
+      cand = heap_buf.data();
+    }
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < bounds_.size(); ++i) {
+      btScalar t_enter;
+      if (!btRayAabb2(from, inv, sign, bounds_[i].corner, t_enter, btScalar(0), btScalar(1)))
+        continue;
+      t_enter = std::max(t_enter, btScalar(0));
+      std::size_t j = n++;
+      while (j > 0 && cand[j - 1].first > t_enter) {
+        cand[j] = cand[j - 1];
+        --j;
+      }
+      cand[j] = {t_enter, i};
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      if (cand[k].first >= closest()) break;
+      visit(cand[k].second);
+    }
+  }
+
+ private:
+  static constexpr btScalar kAabbPad = btScalar(1e-3);  // (m)
+  static constexpr std::size_t kStackCandidates = 32;
+  using Candidate = std::pair<btScalar, std::size_t>;
+
+  struct Bounds {
+    btVector3 corner[2];  // min, max (as btRayAabb2 wants them)
+  };
+  std::vector<Bounds> bounds_;
+};
+
 class StaticQueries {
  public:
   // Registers a static object (its transform and shape must not change afterwards).
   void add(btCollisionObject* object) {
-    Entry e;
-    e.object = object;
-    object->getCollisionShape()->getAabb(object->getWorldTransform(), e.bounds[0], e.bounds[1]);
-    // Grow a little so that float rounding in the slab test never drops a grazing candidate;
-    // a superset of candidates cannot change the closest hit.
-    const btVector3 pad(kAabbPad, kAabbPad, kAabbPad);
-    e.bounds[0] -= pad;
-    e.bounds[1] += pad;
-    entries_.push_back(e);
+    bounds_.add(*object);
+    objects_.push_back(object);
   }
 
-  std::size_t size() const { return entries_.size(); }
+  std::size_t size() const { return objects_.size(); }
 
   // Closest hit fraction in [0, 1] of the segment from -> to (1 when nothing is hit), from
   // Bullet's ray-vs-shape test.
@@ -87,49 +153,19 @@ class StaticQueries {
   // first, until the next AABB starts beyond the callback's closest hit.
   void cast_ray(const btVector3& from, const btVector3& to,
                 btCollisionWorld::RayResultCallback& callback) const {
-    const btVector3 d = to - from;
-    if (d.fuzzyZero()) return;
-    btVector3 inv;
-    unsigned int sign[3];
-    for (int k = 0; k < 3; ++k) {
-      inv[k] = d[k] == btScalar(0) ? btScalar(BT_LARGE_FLOAT) : btScalar(1) / d[k];
-      sign[k] = inv[k] < btScalar(0) ? 1u : 0u;
-    }
-    // Candidates (entry fraction, index), kept sorted by insertion; the list is short.
-    Candidate stack_buf[kStackCandidates];
-    std::vector<Candidate> heap_buf;
-    Candidate* cand = stack_buf;
-    if (entries_.size() > kStackCandidates) {
-      heap_buf.resize(entries_.size());
-      cand = heap_buf.data();
-    }
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < entries_.size(); ++i) {
-      btScalar t_enter;
-      if (!btRayAabb2(from, inv, sign, entries_[i].bounds, t_enter, btScalar(0), btScalar(1)))
-        continue;
-      t_enter = std::max(t_enter, btScalar(0));
-      std::size_t j = n++;
-      while (j > 0 && cand[j - 1].first > t_enter) {
-        cand[j] = cand[j - 1];
-        --j;
-      }
-      cand[j] = {t_enter, i};
-    }
-    if (n == 0) return;
     btTransform from_t, to_t;
     from_t.setIdentity();
     from_t.setOrigin(from);
     to_t.setIdentity();
     to_t.setOrigin(to);
-    for (std::size_t k = 0; k < n; ++k) {
-      // rayTestSingle only reports fractions below the closest so far, and a hit inside this
-      // AABB lies at or beyond its entry: nothing further can win.
-      if (cand[k].first >= callback.m_closestHitFraction) break;
-      btCollisionObject* o = entries_[cand[k].second].object;
-      btCollisionWorld::rayTestSingle(from_t, to_t, o, o->getCollisionShape(),
-                                      o->getWorldTransform(), callback);
-    }
+    // rayTestSingle only reports fractions below the closest so far.
+    bounds_.visit_ray(
+        from, to, [&] { return callback.m_closestHitFraction; },
+        [&](std::size_t i) {
+          btCollisionObject* o = objects_[i];
+          btCollisionWorld::rayTestSingle(from_t, to_t, o, o->getCollisionShape(),
+                                          o->getWorldTransform(), callback);
+        });
   }
 
   // Bullet's convex sweep (btContinuousConvexCollision, as in btCollisionWorld::convexSweepTest)
@@ -142,24 +178,17 @@ class StaticQueries {
     shape.getAabb(to, lo1, hi1);
     lo0.setMin(lo1);
     hi0.setMax(hi1);
-    for (const Entry& e : entries_) {
-      if (!TestAabbAgainstAabb2(lo0, hi0, e.bounds[0], e.bounds[1])) continue;
-      btCollisionWorld::objectQuerySingle(&shape, from, to, e.object,
-                                          e.object->getCollisionShape(),
-                                          e.object->getWorldTransform(), callback, btScalar(0));
+    for (std::size_t i = 0; i < objects_.size(); ++i) {
+      if (!bounds_.overlaps(i, lo0, hi0)) continue;
+      btCollisionObject* o = objects_[i];
+      btCollisionWorld::objectQuerySingle(&shape, from, to, o, o->getCollisionShape(),
+                                          o->getWorldTransform(), callback, btScalar(0));
     }
   }
 
  private:
-  static constexpr btScalar kAabbPad = btScalar(1e-3);  // (m)
-  static constexpr std::size_t kStackCandidates = 32;
-  using Candidate = std::pair<btScalar, std::size_t>;
-
-  struct Entry {
-    btCollisionObject* object = nullptr;
-    btVector3 bounds[2];  // AABB min, max (as btRayAabb2 wants them)
-  };
-  std::vector<Entry> entries_;
+  AabbList bounds_;
+  std::vector<btCollisionObject*> objects_;
 };
 
 }  // namespace aif::world_detail

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "world/exact_rays.hpp"
+#include "world/flat_bullet_rays.hpp"
 #include "world/object_containment.hpp"
 #include "world/static_queries.hpp"
 
@@ -180,7 +181,8 @@ struct World::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;  // floor first
   std::vector<std::unique_ptr<world_detail::BoxRayProxy>> ray_proxies;
-  world_detail::StaticQueries ray_targets;    // walls and furniture as triangles (bullet)
+  world_detail::FlatBulletRays flat_rays;     // walls and furniture as triangles (bullet)
+  world_detail::StaticQueries ray_targets;    // the same through Bullet's API (bullet-api)
   world_detail::ExactRayTargets exact_rays;   // walls and furniture as boxes (exact)
   world_detail::StaticQueries sweep_targets;  // walls and furniture as boxes
   // The motion check's footprint: a vertical capsule of robot.radius whose straight part spans
@@ -223,6 +225,11 @@ struct World::Impl {
   // Fraction of the horizontal segment from -> to at height z to its first wall or furniture
   // hit (1 when none), from the backend world.rays selects.
   double ray_fraction(Vec2 from, Vec2 to, double z) const;
+  // The same from the float backends (bullet, bullet-api), which answer bit-identically.
+  btScalar bullet_ray_fraction(const btVector3& from, const btVector3& to) const {
+    return ray_backend == RayBackend::kBulletApi ? ray_targets.ray_fraction(from, to)
+                                                 : flat_rays.ray_fraction(from, to);
+  }
 };
 
 World::Impl::Impl(const Scene& scene, const Config& config, Vec2 object_start)
@@ -317,7 +324,10 @@ void World::Impl::add_static_box(double cx, double cy, double z0, double sx, dou
       exact_rays.add_box(cx, cy, z0, sx, sy, sz, yaw);
     } else {
       ray_proxies.push_back(std::make_unique<world_detail::BoxRayProxy>(*body));
-      ray_targets.add(&ray_proxies.back()->object);
+      if (ray_backend == RayBackend::kBulletApi)
+        ray_targets.add(&ray_proxies.back()->object);
+      else
+        flat_rays.add(*ray_proxies.back());
     }
   }
   static_shapes.push_back(std::move(shape));
@@ -326,7 +336,7 @@ void World::Impl::add_static_box(double cx, double cy, double z0, double sx, dou
 
 double World::Impl::ray_fraction(Vec2 from, Vec2 to, double z) const {
   if (ray_backend == RayBackend::kExact) return exact_rays.ray_fraction(from, to, z);
-  return double(ray_targets.ray_fraction(vec(from.x, from.y, z), vec(to.x, to.y, z)));
+  return double(bullet_ray_fraction(vec(from.x, from.y, z), vec(to.x, to.y, z)));
 }
 
 void World::Impl::place_robot(const RobotPlacement& p, bool teleport) {
@@ -428,7 +438,7 @@ void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles
   const btVector3 bullet_from = vec(from.x, from.y, z);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 to = end(i);
-    const btScalar f = impl_->ray_targets.ray_fraction(bullet_from, vec(to.x, to.y, z));
+    const btScalar f = impl_->bullet_ray_fraction(bullet_from, vec(to.x, to.y, z));
     ranges_out[i] = double(f) * range;
   }
 }
