@@ -15,6 +15,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -81,10 +82,28 @@ TEST_F(Cli, BadInputTable) {
   const std::string out = (dir_ / "run").string();
   const std::string max_seed = "18446744073709551615", over_seed = "18446744073709551616";
   const std::string some_dir = dir_.string();  // a folder that exists (not an output)
+  // For aif eval, aif report and aif scene random.
+  fs::create_directories(dir_ / "empty");
+  fs::create_directories(dir_ / "scenes");
+  write("scenes/a.yaml", "room: {width: 6, height: 6}\nhome: [9, 9]\nobject: [3, 3]\n");
+  for (const char* d : {"badrun1", "badrun2", "badrun3"}) fs::create_directories(dir_ / d);
+  write("badrun1/run.json", "{\"label\": \"x\", \"episodes\": 2, \"scenes\": 5}\n");
+  write("badrun2/run.json", "[1, 2]\n");
+  write("badrun3/run.json", "{\"label\": \"x\", \"episodes\": -4}\n");
+#ifdef AIF_WITH_RENDER
+  // aif render short and small: no calibration, 320x180 (the rows with --width give their own).
+  const std::string render_fast = "render --seed 3 --no-calibrate ";
+  const std::string render_small = render_fast + "--width 320 --height 180 ";
+  const std::string render_sized = render_fast + "--height 180 ";
+  const std::string mp4 = (dir_ / "v.mp4").string(), frames = (dir_ / "frames").string();
+#endif
 
+  // A run or eval row without its own --out writes to `out`; an eval row without --episodes
+  // runs 2 (few, were the bad input missed).
   struct Case {
     std::string args;
-    std::string expect;  // substring of the one error line
+    std::string expect;    // substring of the one error line
+    std::string env = "";  // before the command, for the shell (e.g. "PATH=/nonexistent")
   };
   const Case cases[] = {
       {"run --config " + (dir_ / "missing.yaml").string(), "missing.yaml"},
@@ -180,20 +199,87 @@ TEST_F(Cli, BadInputTable) {
       {"run --out " + notes.string(), "notes: holds notes.txt, which is not a file aif run writes"},
       {"run --out " + (dir_ / "afile").string(), "afile: exists and is not a folder"},
       {"eval --episodes 1 --out " + notes.string(), "notes: holds notes.txt, which is not a file aif eval"},
+      // aif eval: shards, controllers, scenes, random rooms and their families.
+      {"eval --shard 0/2", "--shard"},
+      {"eval --shard 3/2", "--shard"},
+      {"eval --shard x", "--shard"},
+      {"eval --controller foo", "--controller"},
+      {"eval --ablate epistemic,bogus", "bogus"},
+      {"eval --scenes " + (dir_ / "nowhere").string(), "--scenes"},
+      {"eval --scenes " + (dir_ / "empty").string(), "no *.yaml"},
+      {"eval --scenes " + (dir_ / "scenes").string(), "home"},
+      {"eval --scenes random --clutter abc", "--clutter"},
+      {"eval --clutter 0.2", "--scenes random"},
+      {"eval --scenes random --clutter 0.3:0.1", "--clutter"},
+      {"eval --scenes random --clutter 0.9", "clutter"},
+      {"eval --scenes random --narrow-gap 0.2", "narrow_gap"},
+      {"eval --scenes random --room-width 2.2 --room-height 2.2 --obstacles 30 --clutter 0.5 "
+       "--min-separation 0.5", "no valid room"},
+      {"eval --set voices.goal.weight=-1", "voices.goal.weight"},
+      {"eval --jobs 0", "jobs"},
+      {"eval --jobs 100000", "--jobs: expected an integer in [1, 256], got 100000"},
+      {"eval --scenes random --clutter 0.4 --obstacles 8 --min-gap 0.7 --episodes 20 --seed 1",
+       "--scenes random: episode "},
+      {"eval --out " + (dir_ / "afile" / "out").string(), "cannot create the output folder"},
+      {"eval --out /proc/self", "--out /proc/self: holds "},  // not an aif eval folder
+      {"eval --episodes -3", "episodes"},
+      {"eval --family divider", "--family: shapes procedural rooms; it needs --scenes random"},
+      {"eval --scenes random --family zigzag --obstacles 3", "random_scene.obstacles: the zigzag family"},
+      {"scene random --clutter 2 --out " + out, "clutter"},
+      {"scene random --dead-ends 9 --out " + out, "dead_ends"},
+      {"scene random --family maze --out " + out, "--family: random_scene.family: expected one of furnished|divider|"},
+      {"scene random --family house --room-width 10 --out " + out, "the house family draws its own room size"},
+      // aif report: folders that hold no run, or a run.json that is not one.
+      {"report " + (dir_ / "empty").string() + " --out " + out, "no aif eval run"},
+      {"report " + (dir_ / "nowhere").string() + " --out " + out, "not a folder"},
+      {"report " + (dir_ / "badrun1").string() + " --out " + out, "badrun1/run.json: not an aif eval run.json (scenes"},
+      {"report " + (dir_ / "badrun2").string() + " --out " + out, "badrun2/run.json: not an aif eval run.json (not an object"},
+      {"report " + (dir_ / "badrun3").string() + " --out " + out, "badrun3/run.json: not an aif eval run.json (episodes"},
+#ifdef AIF_WITH_RENDER
+      // aif render: frames, output places, camera, size, overlays, map, and no ffmpeg.
+      {render_small + "--frames 0 --out " + mp4, "--frames: expected an integer >= 1, got 0"},
+      {render_small + "--frames -3 --frames-dir " + frames, "--frames: expected an integer >= 1, got -3"},
+      {render_small + "--out /proc/x/y.mp4", "--out /proc/x/y.mp4"},
+      {render_small + "--frames-dir /proc/x/frames", "--frames-dir /proc/x/frames"},
+      {render_small + "--frames-dir " + (dir_ / "afile").string(), "not a folder"},
+      {render_small + "--out " + mp4 + " --camera side", "--camera side"},
+      {render_sized + "--out " + mp4 + " --width 321", "even"},
+      {render_sized + "--out " + mp4 + " --width 10", "--width: expected an integer in [64, 7680], got 10"},
+      {render_small + "--out " + mp4 + " --overlays rays,lasers", "--overlays rays,lasers"},
+      {render_small + "--out " + mp4 + " --overlays ''", "--overlays"},
+      {render_small + "--out " + mp4 + " --map heat", "--map heat"},
+      {render_small + "--out " + mp4, "ffmpeg", "PATH=/nonexistent"},
+      {render_small + "--out " + dir_.string(), "is a folder"},
+      {render_small, "--out"},
+#endif
   };
+  // What the scratch folder holds before the rows run; no row may add to it.
+  std::vector<std::string> before = file_names(dir_);
+  std::erase_if(before, [](const std::string& n) { return n == "stdout" || n == "stderr"; });
   for (const Case& c : cases) {
-    const bool own_out = c.args.find("--out") != std::string::npos;
-    const std::string args = c.args.rfind("run", 0) == 0 && !own_out ? c.args + " --out " + out : c.args;
-    const CliResult r = run(args);
-    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.expect), std::string::npos) << args << "\n" << r.err;
+    std::string args = c.args;
+    const bool is_eval = args.rfind("eval", 0) == 0;
+    if ((args.rfind("run", 0) == 0 || is_eval) && args.find("--out") == std::string::npos) args += " --out " + out;
+    if (is_eval && args.find("--episodes") == std::string::npos) args += " --episodes 2";
+    const std::string shown = (c.env.empty() ? "" : c.env + " ") + args;
+    const CliResult r = run(args, c.env);
+    EXPECT_EQ(r.status, 2) << shown << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << shown << "\n" << r.err;
     // Exactly one line, "aif: <where>: <what>" (docs/outputs.md), short enough to read.
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
-    EXPECT_EQ(r.err.rfind("aif: ", 0), 0u) << args << "\n" << r.err;
-    EXPECT_LT(r.err.size(), 240u) << args << "\n" << r.err;
-    EXPECT_TRUE(r.out.empty()) << args;
-    EXPECT_FALSE(fs::exists(out)) << args << ": wrote output despite bad input";
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << shown << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("aif: ", 0), 0u) << shown << "\n" << r.err;
+    EXPECT_LT(r.err.size(), 240u) << shown << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << shown << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(out)) << shown << ": wrote output despite bad input";
+    std::vector<std::string> now = file_names(dir_);
+    std::erase_if(now, [](const std::string& n) { return n == "stdout" || n == "stderr"; });
+    EXPECT_EQ(now, before) << shown << ": output left in the scratch folder";
+    // What a failed row left is removed, so that the rows after it are checked on their own.
+    for (const std::string& name : now)
+      if (!std::binary_search(before.begin(), before.end(), name)) fs::remove_all(dir_ / name);
   }
+  EXPECT_FALSE(fs::exists(dir_ / "afile" / "out"));
+  EXPECT_FALSE(fs::exists("/proc/self/run.json"));
   // The folders of the rows with their own --out are as they were, with nothing beside them.
   EXPECT_EQ(file_names(not_a_run), (std::vector<std::string>{"steps.csv", "topdown.png"}));
   EXPECT_EQ(file_names(notes), std::vector<std::string>{"notes.txt"});

@@ -1,5 +1,5 @@
-// aif eval, aif report and aif scene random end to end: bad input gives one line, exit 2 and no
-// output; good runs write their files; the same sweep with --jobs 1 and 2 and as shards agrees.
+// aif eval, aif report and aif scene random end to end: good runs write their files; the same
+// sweep with --jobs 1 and 2 and as shards agrees. Their bad input: Cli.BadInputTable (cli_test.cpp).
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -53,74 +53,6 @@ class EvalCli : public aif::testing::CliFixture {
  protected:
   EvalCli() : CliFixture("aif_evalcli_") {}
 };
-
-TEST_F(EvalCli, BadInputTable) {
-  const std::string out = (dir_ / "out").string();
-  fs::create_directories(dir_ / "empty");
-  std::ofstream(dir_ / "bad_scene.yaml") << "room: {width: 6.0}\n";
-  fs::create_directories(dir_ / "scenes");
-  std::ofstream(dir_ / "scenes" / "a.yaml") << "room: {width: 6, height: 6}\nhome: [9, 9]\nobject: [3, 3]\n";
-  std::ofstream(dir_ / "afile") << "a file, not a folder\n";
-  fs::create_directories(dir_ / "badrun1");
-  std::ofstream(dir_ / "badrun1" / "run.json") << "{\"label\": \"x\", \"episodes\": 2, \"scenes\": 5}\n";
-  fs::create_directories(dir_ / "badrun2");
-  std::ofstream(dir_ / "badrun2" / "run.json") << "[1, 2]\n";
-  fs::create_directories(dir_ / "badrun3");
-  std::ofstream(dir_ / "badrun3" / "run.json") << "{\"label\": \"x\", \"episodes\": -4}\n";
-  struct Case {
-    std::string args, expect;
-  };
-  const Case cases[] = {
-      {"eval --shard 0/2", "--shard"},
-      {"eval --shard 3/2", "--shard"},
-      {"eval --shard x", "--shard"},
-      {"eval --controller foo", "--controller"},
-      {"eval --ablate epistemic,bogus", "bogus"},
-      {"eval --scenes " + (dir_ / "nowhere").string(), "--scenes"},
-      {"eval --scenes " + (dir_ / "empty").string(), "no *.yaml"},
-      {"eval --scenes " + (dir_ / "scenes").string(), "home"},
-      {"eval --scenes random --clutter abc", "--clutter"},
-      {"eval --clutter 0.2", "--scenes random"},
-      {"eval --scenes random --clutter 0.3:0.1", "--clutter"},
-      {"eval --scenes random --clutter 0.9", "clutter"},
-      {"eval --scenes random --narrow-gap 0.2", "narrow_gap"},
-      {"eval --scenes random --room-width 2.2 --room-height 2.2 --obstacles 30 --clutter 0.5 "
-       "--min-separation 0.5", "no valid room"},
-      {"eval --set voices.goal.weight=-1", "voices.goal.weight"},
-      {"eval --jobs 0", "jobs"},
-      {"eval --jobs 100000", "--jobs: expected an integer in [1, 256], got 100000"},
-      {"eval --scenes random --clutter 0.4 --obstacles 8 --min-gap 0.7 --episodes 20 --seed 1",
-       "--scenes random: episode "},
-      {"eval --out " + (dir_ / "afile" / "out").string(), "cannot create the output folder"},
-      {"eval --out /proc/self", "--out /proc/self: holds "},  // not an aif eval folder
-      {"eval --episodes -3", "episodes"},
-      {"scene random --clutter 2", "clutter"},
-      {"scene random --dead-ends 9", "dead_ends"},
-      {"scene random --family maze", "--family: random_scene.family: expected one of furnished|divider|"},
-      {"scene random --family house --room-width 10", "the house family draws its own room size"},
-      {"eval --family divider", "--family: shapes procedural rooms; it needs --scenes random"},
-      {"eval --scenes random --family zigzag --obstacles 3", "random_scene.obstacles: the zigzag family"},
-      {"report " + (dir_ / "empty").string(), "no aif eval run"},
-      {"report " + (dir_ / "nowhere").string(), "not a folder"},
-      {"report " + (dir_ / "badrun1").string(), "badrun1/run.json: not an aif eval run.json (scenes"},
-      {"report " + (dir_ / "badrun2").string(), "badrun2/run.json: not an aif eval run.json (not an object"},
-      {"report " + (dir_ / "badrun3").string(), "badrun3/run.json: not an aif eval run.json (episodes"},
-  };
-  for (const Case& c : cases) {
-    // A case with its own --out (an unwritable one) keeps it; the check below is for the usual.
-    std::string args = c.args;
-    if (c.args.find("--out") == std::string::npos) args += " --out " + out;
-    if (c.args.rfind("eval", 0) == 0 && c.args.find("--episodes") == std::string::npos) args += " --episodes 2";
-    const CliResult r = run(args);
-    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.expect), std::string::npos) << args << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
-    EXPECT_TRUE(r.out.empty()) << args << "\n" << r.out;
-    EXPECT_FALSE(fs::exists(out)) << args << ": wrote output despite bad input";
-  }
-  EXPECT_FALSE(fs::exists(dir_ / "afile" / "out"));
-  EXPECT_FALSE(fs::exists("/proc/self/run.json"));
-}
 
 TEST_F(EvalCli, ReportRefusesToWriteIntoAnInputFolder) {
   const fs::path runs = dir_ / "runs", one = runs / "one";

@@ -1,6 +1,6 @@
 // `aif render` end to end: a short mp4 (also with stdin closed, when the pipe to ffmpeg gets
 // fd 0), --frames-dir with exactly the frames of the last run, an ffmpeg that fails (its last
-// line in the one error line, no output left), and bad input (exit 2, one line, no output).
+// line in the one error line, no output left). Its bad input: Cli.BadInputTable (cli_test.cpp).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -19,8 +19,7 @@ namespace fs = std::filesystem;
 using aif::render::FrameFolder;
 using aif::testing::CliResult;
 
-// Short and small: no calibration, 320x180 (kSmall; the size cases give their own), quiet
-// where the summary is not looked at.
+// Short and small: no calibration, 320x180 (kSmall), quiet where the summary is not looked at.
 const std::string kFast = "render --seed 3 --no-calibrate ";
 const std::string kSmall = "--width 320 --height 180 ";
 const std::string kQuiet = kFast + kSmall + "--quiet ";
@@ -122,39 +121,6 @@ TEST_F(RenderCli, FailingFfmpegIsReportedWithItsLastLine) {
   EXPECT_NE(r.err.find("v.mp4"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("fake: broken encoder"), std::string::npos) << r.err;
   EXPECT_EQ(outputs(), std::vector<std::string>{"bin"});
-}
-
-TEST_F(RenderCli, BadInputExitsTwoWithOneLineAndNoOutput) {
-  const std::string mp4 = (dir_ / "v.mp4").string(), frames = (dir_ / "frames").string();
-  std::ofstream(dir_ / "file") << "a file, not a folder";
-  struct Case {
-    std::string args, env, expect;
-  };
-  const Case cases[] = {
-      {"--frames 0 --out " + mp4, "", "--frames: expected an integer >= 1, got 0"},
-      {"--frames -3 --frames-dir " + frames, "", "--frames: expected an integer >= 1, got -3"},
-      {"--out /proc/x/y.mp4", "", "--out /proc/x/y.mp4"},
-      {"--frames-dir /proc/x/frames", "", "--frames-dir /proc/x/frames"},
-      {"--frames-dir " + (dir_ / "file").string(), "", "not a folder"},
-      {"--out " + mp4 + " --camera side", "", "--camera side"},
-      {"--out " + mp4 + " --width 321", "", "even"},
-      {"--out " + mp4 + " --width 10", "", "--width: expected an integer in [64, 7680], got 10"},
-      {"--out " + mp4 + " --overlays rays,lasers", "", "--overlays rays,lasers"},
-      {"--out " + mp4 + " --overlays ''", "", "--overlays"},
-      {"--out " + mp4 + " --map heat", "", "--map heat"},
-      {"--out " + mp4, "PATH=/nonexistent", "ffmpeg"},
-      {"--out " + dir_.string(), "", "is a folder"},
-      {"", "", "--out"},
-  };
-  for (const Case& c : cases) {
-    const bool sized = c.args.find("--width") != std::string::npos;
-    const CliResult r = run(kFast + (sized ? "--height 180 " : kSmall) + c.args, c.env);
-    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
-    EXPECT_EQ(count_lines(r.err), 1) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << ": " << r.err;
-    EXPECT_EQ(r.out, "") << c.args;
-    EXPECT_EQ(outputs(), std::vector<std::string>{"file"}) << c.args << ": output left";
-  }
 }
 
 TEST_F(RenderCli, OverlaySwitchesParse) {
