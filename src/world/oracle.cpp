@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <set>
 #include <span>
@@ -44,18 +45,18 @@ std::pair<double, double> project(const std::array<Vec2, 4>& poly, Vec2 axis) {
 
 // The parameters [t0, t1] (within [0, 1]) of the part of segment a + t (b - a) inside the
 // convex CCW polygon shrunk by `shrink` (Cyrus-Beck clipping); t0 > t1 when there is none.
-std::pair<double, double> clip_segment(std::span<const Vec2> poly, Vec2 a, Vec2 b, double shrink) {
+// normal(i) is the outward unit normal of edge i (from vertex i), or nothing for an edge that
+// does not count (of no length).
+template <class Normal>
+std::pair<double, double> cyrus_beck(std::span<const Vec2> poly, Vec2 a, Vec2 b, double shrink, Normal&& normal) {
   double t0 = 0.0, t1 = 1.0;
   const Vec2 d{b.x - a.x, b.y - a.y};
-  const size_t n = poly.size();
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 v = poly[i], w = poly[(i + 1) % n];
-    const double len = distance(v, w);
-    if (len <= 0.0) continue;
-    // Outward unit normal of edge v->w of a CCW polygon.
-    const Vec2 nrm{(w.y - v.y) / len, -(w.x - v.x) / len};
-    const double num = nrm.x * (a.x - v.x) + nrm.y * (a.y - v.y) + shrink;
-    const double den = nrm.x * d.x + nrm.y * d.y;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const std::optional<Vec2> nrm = normal(i);
+    if (!nrm) continue;
+    const Vec2 v = poly[i];
+    const double num = nrm->x * (a.x - v.x) + nrm->y * (a.y - v.y) + shrink;
+    const double den = nrm->x * d.x + nrm->y * d.y;
     if (den == 0.0) {
       if (num >= 0.0) return {1.0, 0.0};
       continue;
@@ -66,6 +67,17 @@ std::pair<double, double> clip_segment(std::span<const Vec2> poly, Vec2 a, Vec2 
     if (t0 >= t1) return {1.0, 0.0};
   }
   return {t0, t1};
+}
+
+// cyrus_beck with the edges' normals computed on the way.
+std::pair<double, double> clip_segment(std::span<const Vec2> poly, Vec2 a, Vec2 b, double shrink) {
+  return cyrus_beck(poly, a, b, shrink, [poly](size_t i) -> std::optional<Vec2> {
+    const Vec2 v = poly[i], w = poly[(i + 1) % poly.size()];
+    const double len = distance(v, w);
+    if (len <= 0.0) return std::nullopt;
+    // Outward unit normal of edge v->w of a CCW polygon.
+    return Vec2{(w.y - v.y) / len, -(w.x - v.x) / len};
+  });
 }
 
 // Does the segment a-b run through the interior of the convex CCW polygon (clipping against
@@ -330,26 +342,12 @@ bool Oracle::strictly_inside(size_t polygon, Vec2 p) const {
 }
 
 std::pair<double, double> Oracle::clip(size_t polygon, Vec2 a, Vec2 b, double shrink) const {
-  // clip_segment above, with the edges' normals computed once (the same numbers).
-  const std::vector<Vec2>& poly = polygons_[polygon];
+  // cyrus_beck with the edges' normals the constructor computed (clip_segment's numbers).
   const std::vector<Edge>& edges = edges_[polygon];
-  double t0 = 0.0, t1 = 1.0;
-  const Vec2 d{b.x - a.x, b.y - a.y};
-  for (size_t i = 0; i < poly.size(); ++i) {
-    if (edges[i].length <= 0.0) continue;
-    const Vec2 v = poly[i], nrm = edges[i].normal;
-    const double num = nrm.x * (a.x - v.x) + nrm.y * (a.y - v.y) + shrink;
-    const double den = nrm.x * d.x + nrm.y * d.y;
-    if (den == 0.0) {
-      if (num >= 0.0) return {1.0, 0.0};
-      continue;
-    }
-    const double t = -num / den;
-    if (den < 0.0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
-    if (t0 >= t1) return {1.0, 0.0};
-  }
-  return {t0, t1};
+  return cyrus_beck(polygons_[polygon], a, b, shrink, [&edges](size_t i) -> std::optional<Vec2> {
+    if (edges[i].length <= 0.0) return std::nullopt;
+    return edges[i].normal;
+  });
 }
 
 bool Oracle::crosses(size_t polygon, Vec2 a, Vec2 b) const {
