@@ -283,10 +283,22 @@ void cross(cairo_t* cr, double x, double y, double r) {
   cairo_line_to(cr, x + r, y - r);
 }
 
+// A circle, on a path of its own.
+void disc(cairo_t* cr, double x, double y, double r) {
+  cairo_new_path(cr);
+  cairo_arc(cr, x, y, r, 0, 2 * kPi);
+}
+
+// Strokes the current path in ink, `width` pixels wide: the markers' outline.
+void ink_outline(const Canvas& c, double width) {
+  c.ink();
+  cairo_set_line_width(c.cr, width);
+  cairo_stroke(c.cr);
+}
+
 // The markers, each drawn the same in the room and in the legend.
 void home_marker(const Canvas& c, double x, double y, double r) {
-  cairo_new_path(c.cr);
-  cairo_arc(c.cr, x, y, r, 0, 2 * kPi);
+  disc(c.cr, x, y, r);
   c.rgb(kHomeColour, 0.3);
   cairo_fill_preserve(c.cr);
   c.rgb(kHomeColour);
@@ -297,29 +309,21 @@ void object_marker(const Canvas& c, double x, double y, double side) {
   cairo_rectangle(c.cr, x - 0.5 * side, y - 0.5 * side, side, side);
   c.rgb(kObjectColour);
   cairo_fill_preserve(c.cr);
-  c.ink();
-  cairo_set_line_width(c.cr, 1.5);
-  cairo_stroke(c.cr);
+  ink_outline(c, 1.5);
 }
 // Hollow, so the grasp segment under it stays in sight.
 void pickup_marker(const Canvas& c, double x, double y) {
   diamond(c.cr, x, y, 8.0);
-  c.ink();
-  cairo_set_line_width(c.cr, 2.0);
-  cairo_stroke(c.cr);
+  ink_outline(c, 2.0);
 }
 void start_marker(const Canvas& c, double x, double y) {
-  cairo_new_path(c.cr);
-  cairo_arc(c.cr, x, y, 5, 0, 2 * kPi);
+  disc(c.cr, x, y, 5);
   cairo_set_source_rgb(c.cr, 1, 1, 1);
   cairo_fill_preserve(c.cr);
-  c.ink();
-  cairo_set_line_width(c.cr, 2.0);
-  cairo_stroke(c.cr);
+  ink_outline(c, 2.0);
 }
 void end_marker(const Canvas& c, double x, double y) {
-  cairo_new_path(c.cr);
-  cairo_arc(c.cr, x, y, 4.5, 0, 2 * kPi);
+  disc(c.cr, x, y, 4.5);
   c.ink();
   cairo_fill(c.cr);
 }
