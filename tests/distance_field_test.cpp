@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -36,6 +37,23 @@ Belief random_belief(const GridGeometry& g, Rng& rng, double p_occupied, double 
   }
   b.class_changes.clear();
   return b;
+}
+
+// A burst of `edits` map edits as a scan makes them: cells drawn within `reach` cells of
+// (ci, cj) (clamped to the grid), each occupied when its draw u < occupied_below, unknown when
+// u < unknown_below, else free.
+void distance_field_scan_edits(Belief& b, Rng& rng, int ci, int cj, int edits, int reach,
+                               double occupied_below, double unknown_below) {
+  const GridGeometry& g = b.grid;
+  const auto span = static_cast<uint64_t>(2 * reach + 1);
+  for (int e = 0; e < edits; ++e) {
+    const int i = std::clamp(ci + static_cast<int>(rng.next_u64() % span) - reach, 0, g.nx - 1);
+    const int j = std::clamp(cj + static_cast<int>(rng.next_u64() % span) - reach, 0, g.ny - 1);
+    const double u = rng.uniform01();
+    set_class(b, g.index(i, j), u < occupied_below ? CellClass::kOccupied
+                                : u < unknown_below ? CellClass::kUnknown
+                                                    : CellClass::kFree);
+  }
 }
 
 // The metric of distance_field.hpp written out plainly: costs by brute force over all occupied
@@ -191,14 +209,7 @@ TEST(DistanceField, IncrementalRepairEqualsFullRecomputation) {
       // A burst of edits somewhere, as a scan makes them: some cells seen, some flipping.
       const int ci = static_cast<int>(rng.next_u64() % 48), cj = static_cast<int>(rng.next_u64() % 40);
       const int edits = 1 + static_cast<int>(rng.next_u64() % 25);
-      for (int e = 0; e < edits; ++e) {
-        const int i = std::clamp(ci + static_cast<int>(rng.next_u64() % 9) - 4, 0, 47);
-        const int j = std::clamp(cj + static_cast<int>(rng.next_u64() % 9) - 4, 0, 39);
-        const double u = rng.uniform01();
-        set_class(b, g.index(i, j), u < 0.3 ? CellClass::kOccupied
-                                    : u < 0.4 ? CellClass::kUnknown
-                                              : CellClass::kFree);
-      }
+      distance_field_scan_edits(b, rng, ci, cj, edits, 4, 0.3, 0.4);
       incremental.update(b, goal);
       DistanceField full(g, p);
       full.update(b, goal);
@@ -235,14 +246,8 @@ TEST(DistanceField, LazyAnswersEqualACompleteSearch) {
       if (step % 40 == 39) goal = {rng.uniform(0.5, 5.5), rng.uniform(0.5, 4.3)};  // a new goal
       // A scan's worth of edits around the robot.
       const int ci = g.col(robot.x), cj = g.row(robot.y);
-      for (int e = static_cast<int>(rng.next_u64() % 12); e > 0; --e) {
-        const int i = std::clamp(ci + static_cast<int>(rng.next_u64() % 15) - 7, 0, g.nx - 1);
-        const int j = std::clamp(cj + static_cast<int>(rng.next_u64() % 15) - 7, 0, g.ny - 1);
-        const double u = rng.uniform01();
-        set_class(b, g.index(i, j), u < 0.25 ? CellClass::kOccupied
-                                    : u < 0.3 ? CellClass::kUnknown
-                                              : CellClass::kFree);
-      }
+      const int edits = static_cast<int>(rng.next_u64() % 12);
+      distance_field_scan_edits(b, rng, ci, cj, edits, 7, 0.25, 0.3);
       const bool moved_goal = step % 40 == 39;
       if (lazy.follow(b, goal) && step % 3 == 0) lazy.repair();
       if (moved_goal || !lazy.repair_pending()) repaired = b;
