@@ -52,6 +52,8 @@ EpisodeState make_state(const EpisodeSetup& m) {
       .post_pickup = {},
       .task = {},
       .summary = {},
+      .trace = {},
+      .field = {},  // set below for the navigator's goal voice
       .decision_rng = Rng(seed ^ 0x6A09E667F3BCC909ull),
       .fault_rng = Rng(seed ^ 0xBB67AE8584CAA73Bull),
   };
