@@ -23,6 +23,7 @@ struct LogOddsLattice {
   int denominator = 20;
   int32_t free = -1, hit = 11, min = -80, max = 80;  // in lattice steps
   std::vector<double> sigma;                          // sigma(q / D) for q in [min, max]
+  std::vector<double> values;                         // q / D for q in [min, max]
 
   double value(int32_t q) const { return static_cast<double>(q) / denominator; }
   double probability(int32_t q) const { return sigma[static_cast<size_t>(q - min)]; }

@@ -43,7 +43,11 @@ LogOddsLattice make_lattice(const MapConfig& cfg) {
     break;
   }
   l.sigma.resize(static_cast<size_t>(l.max - l.min + 1));
-  for (int32_t q = l.min; q <= l.max; ++q) l.sigma[static_cast<size_t>(q - l.min)] = logistic(l.value(q));
+  l.values.resize(l.sigma.size());
+  for (int32_t q = l.min; q <= l.max; ++q) {
+    l.values[static_cast<size_t>(q - l.min)] = l.value(q);
+    l.sigma[static_cast<size_t>(q - l.min)] = logistic(l.value(q));
+  }
   return l;
 }
 
@@ -80,21 +84,26 @@ void update_state_belief(Belief& b, const PlanarState& measured, double velocity
 }
 
 namespace {
-// Applies one log-odds increment (in lattice steps) to cell k. Saturated cells, the common
-// case near the robot, change nothing but their uncertainty.
+// Applies one log-odds increment (in lattice steps) to cell k. Written without branches on the
+// cell's state, which a scan's cells vary in unpredictably: every value is stored, changed or
+// not. An unchanged cell gets back the same bits: its log-odds and probability come from the
+// same tables as before, and a spent uncertainty stays 0 (max(0, 0 - decrement) = 0).
 inline void add_evidence(Belief& b, const MapConfig& cfg, int k, int32_t delta) {
   const auto i = static_cast<size_t>(k);
-  const CellClass before = b.journal_enabled ? cell_class(b, i) : CellClass::kUnknown;
-  int32_t& q = b.logodds_steps[i];
-  const int32_t updated = std::clamp(q + delta, b.lattice.min, b.lattice.max);
-  if (updated != q) {
-    q = updated;
-    b.logodds[i] = b.lattice.value(updated);
-    b.occupancy[i] = b.lattice.probability(updated);
-  }
-  double& u = b.uncertainty[i];
-  if (u > 0.0) u = std::max(0.0, u - cfg.uncertainty_decrement);
-  if (b.journal_enabled && cell_class(b, i) != before) b.class_changes.push_back(k);
+  const LogOddsLattice& l = b.lattice;
+  const int32_t q = b.logodds_steps[i];
+  const double u = b.uncertainty[i];
+  const int32_t updated = std::clamp(q + delta, l.min, l.max);
+  const auto at = static_cast<size_t>(updated - l.min);
+  const double u_next = std::max(0.0, u - cfg.uncertainty_decrement);
+  b.logodds_steps[i] = updated;
+  b.logodds[i] = l.values[at];
+  b.occupancy[i] = l.sigma[at];
+  b.uncertainty[i] = u_next;
+  // cell_class before and after: unknown while U >= 1, else occupied when L > 0.
+  if (b.journal_enabled && ((u >= 1.0) != (u_next >= 1.0) ||
+                            (u < 1.0 && (q > 0) != (updated > 0))))
+    b.class_changes.push_back(k);
 }
 }  // namespace
 
