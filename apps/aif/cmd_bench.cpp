@@ -1,6 +1,8 @@
 // aif bench: agent steps per second on the default episode loop (single thread, no logging),
 // against the floor set by the 17 ray tests alone (from the backend world.rays selects),
-// replayed at the same poses.
+// replayed at the same poses; then the same episodes again, timed part by part (StepProfile)
+// and with each step's row recorded as `aif run` records it, for the share of each part.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -10,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "aif/episode.hpp"
+#include "aif/run_log.hpp"
+#include "aif/step_profile.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 
@@ -58,6 +62,27 @@ int bench(const BenchOptions& o) {
     steps += episode.steps_taken();
   }
 
+  // The profile pass: the same episodes, each part timed, each row recorded (steps.csv's text,
+  // kept in memory). Its step time is longer than the first pass's by the timers and the log.
+  StepProfile profile;
+  double profiled_seconds = 0.0;
+  for (int e = 0; e < o.episodes; ++e) {
+    Episode episode(config, scene, o.common.seed + static_cast<uint64_t>(e));
+    if (config.calibration.enabled) episode.calibrate();
+    episode.set_profile(&profile);
+    RunLog log(RunLog::Options{.steps = true, .candidates = false, .figures = false});
+    const auto t0 = Clock::now();
+    while (!episode.done()) {
+      const StepRecord& r = episode.step();
+      const auto logged = Clock::now();
+      log.record(r, episode.planner());
+      profile.add(StepPart::kLogging, logged);
+    }
+    profiled_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  const double other_seconds = std::max(0.0, profiled_seconds - profile.sum());
+  const auto share = [&](double seconds) { return seconds / profiled_seconds; };
+
   const double step_us = 1e6 * step_seconds / static_cast<double>(steps);
   const double ray_us = 1e6 * ray_seconds / static_cast<double>(steps);
   const double sps = static_cast<double>(steps) / step_seconds;
@@ -66,6 +91,12 @@ int bench(const BenchOptions& o) {
                              {"steps_per_second", sps}, {"ray_floor_us", ray_us},
                              {"step_us", step_us}, {"ratio", step_us / ray_us},
                              {"steps", steps}, {"episodes", o.episodes}};
+    nlohmann::ordered_json shares;
+    for (std::size_t k = 0; k < kStepPartNames.size(); ++k)
+      shares[kStepPartNames[k]] = share(profile.seconds[k]);
+    shares["other"] = share(other_seconds);
+    j["shares"] = shares;
+    j["profiled_step_us"] = 1e6 * profiled_seconds / static_cast<double>(steps);
     std::printf("%s\n", j.dump().c_str());
   } else {
     std::printf("rays backend      %s\n", to_string(config.world.rays));
@@ -74,6 +105,15 @@ int bench(const BenchOptions& o) {
     std::printf("step              %.2f us\n", step_us);
     std::printf("ray floor (%zu rays) %.2f us\n", angles.size(), ray_us);
     std::printf("ratio             %.2f\n", step_us / ray_us);
+    std::printf("shares of a step (timed again, with its row logged: %.2f us)\n",
+                1e6 * profiled_seconds / static_cast<double>(steps));
+    const auto row = [&](const char* name, double seconds) {
+      std::printf("  %-9s %5.1f%%  %6.2f us\n", name, 100.0 * share(seconds),
+                  1e6 * seconds / static_cast<double>(steps));
+    };
+    for (std::size_t k = 0; k < kStepPartNames.size(); ++k)
+      row(kStepPartNames[k], profile.seconds[k]);
+    row("other", other_seconds);
   }
   return sink < 0 ? 1 : 0;  // keeps the ray loop from being optimised away
 }

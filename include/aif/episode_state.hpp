@@ -25,6 +25,7 @@
 #include "aif/routines/post_pickup.hpp"
 #include "aif/routines/progress_monitor.hpp"
 #include "aif/scene.hpp"
+#include "aif/step_profile.hpp"
 
 namespace aif {
 
@@ -87,6 +88,7 @@ struct EpisodeState {
   // The navigator's cost-to-go over the belief map (voices.goal.distance: field), updated by
   // the infer stage toward the current goal; empty for the paper's Euclidean goal voice.
   std::optional<DistanceField> field;
+  StepProfile* profile = nullptr;  // where each part's time goes, when someone asks
   Rng decision_rng;            // the random baseline's own stream
   Rng fault_rng;               // fault injection's own stream (faults never perturb other draws)
 };

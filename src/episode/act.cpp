@@ -28,7 +28,10 @@ Transition act(const EpisodeSetup& setup, EpisodeState& s, World& world, Command
   const Command applied = perturb_command(cfg, s.fault_rng, u);
   const PlanarState proposed = motion_step(s.plant_params, s.plant, applied, cfg.world.dt,
                                            pc.drag_floor);
-  const World::MotionCheck check = world.check_motion(s.plant.pose(), proposed.pose());
+  const World::MotionCheck check = [&] {
+    const PartTimer timer(s.profile, StepPart::kSweep);
+    return world.check_motion(s.plant.pose(), proposed.pose());
+  }();
   const bool blocked = check.blocked;
   if (blocked && cfg.map.contact_evidence) {
     // A bump is sensed where it happens: the obstacle the footprint met goes into the map.
@@ -45,8 +48,11 @@ Transition act(const EpisodeSetup& setup, EpisodeState& s, World& world, Command
   s.summary.path_length_m += distance({s.plant.x, s.plant.y}, {next.x, next.y});
   if (blocked) ++s.summary.blocked_steps;
   s.plant = next;
-  world.set_robot(s.plant.pose(), s.grasp.arm_extension, s.grasp.finger_gap);
-  world.step_physics();
+  {
+    const PartTimer timer(s.profile, StepPart::kPhysics);
+    world.set_robot(s.plant.pose(), s.grasp.arm_extension, s.grasp.finger_gap);
+    world.step_physics();
+  }
   ++s.task.step;
   return t;
 }

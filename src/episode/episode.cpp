@@ -177,7 +177,9 @@ const StepRecord& Episode::advance_once(const External* external, bool routines)
                          ? std::string_view(planner_.primitives()[static_cast<size_t>(external->primitive)].name)
                          : std::string_view("external");
   }
+  const auto decide_start = s.profile ? StepProfile::Clock::now() : StepProfile::Clock::time_point{};
   const Decision d = decide(m, s, world_, planner_, external ? &outside : nullptr, routines);
+  if (s.profile) s.profile->add(d.planned ? StepPart::kPlanner : StepPart::kRoutines, decide_start);
   const Command u = clip_command(d.command, cfg.plant.v_cmd_max, cfg.plant.omega_cmd_max);
   const Transition t = act(m, s, world_, u, d.grasp_event);
   adapt(m, s, t);

@@ -13,7 +13,10 @@ Vec2 current_goal(const EpisodeSetup& setup, const EpisodeState& s, const World&
 Vec2 observe(const EpisodeSetup& setup, EpisodeState& s, const World& world) {
   const SensingConfig& sensing = setup.config.sensing;
   const Vec2 goal = current_goal(setup, s, world);
-  world.cast_rays(s.plant.pose(), setup.ray_fan.angles, sensing.range, s.observation.ranges);
+  {
+    const PartTimer timer(s.profile, StepPart::kRays);
+    world.cast_rays(s.plant.pose(), setup.ray_fan.angles, sensing.range, s.observation.ranges);
+  }
   perturb_ranges(setup.config.faults, sensing.range, s.fault_rng, s.observation.ranges);
   complete_observation(s.observation, sensing, s.plant, goal);
   if (!s.task.has_object && s.observation.goal_distance < s.trace.closest_to_object_m)
