@@ -275,9 +275,13 @@ namespace {
 // episodes of an uninterrupted run: none lost, none duplicated, no truncated line.
 TEST_F(EvalCli, SigkillThenResumeEqualsAnUninterruptedRun) {
   const std::string cli = AIF_CLI_PATH;
+  // Enough episodes that the sweep cannot end between two looks at its output (120 default-room
+  // episodes took 0.3 s once the agent got faster, and the kill sometimes came too late).
+  constexpr std::size_t kEpisodes = 400;
   auto args = [&](const fs::path& out) {
-    return std::vector<std::string>{cli, "eval", "--quiet", "--episodes", "120", "--scenes",
-                                    "default", "--seed", "8", "--jobs", "2", "--out", out.string()};
+    return std::vector<std::string>{cli,       "eval", "--quiet", "--episodes",
+                                    std::to_string(kEpisodes), "--scenes", "default", "--seed",
+                                    "8",       "--jobs", "2",       "--out",   out.string()};
   };
   auto spawn = [](std::vector<std::string> a) {
     std::vector<char*> argv;
@@ -313,7 +317,7 @@ TEST_F(EvalCli, SigkillThenResumeEqualsAnUninterruptedRun) {
   }
   const int status = wait_for(victim);
   ASSERT_TRUE(killed && WIFSIGNALED(status)) << "the sweep finished before it could be killed";
-  EXPECT_LT(outcome_lines(lines, true).size(), 120u);  // a kill may leave a partial line
+  EXPECT_LT(outcome_lines(lines, true).size(), kEpisodes);  // a kill may leave a partial line
 
   std::vector<std::string> resume = args(cut);
   resume.push_back("--resume");
@@ -321,8 +325,9 @@ TEST_F(EvalCli, SigkillThenResumeEqualsAnUninterruptedRun) {
   ASSERT_GT(again, 0);
   ASSERT_EQ(wait_for(again), 0);
   const std::vector<std::string> resumed = outcome_lines(lines);
-  EXPECT_EQ(resumed.size(), 120u);
-  EXPECT_EQ(std::set<std::string>(resumed.begin(), resumed.end()).size(), 120u);  // no duplicates
+  EXPECT_EQ(resumed.size(), kEpisodes);
+  // No duplicates.
+  EXPECT_EQ(std::set<std::string>(resumed.begin(), resumed.end()).size(), kEpisodes);
   EXPECT_EQ(resumed, outcome_lines(dir_ / "whole" / "episodes.jsonl"));
 }
 
