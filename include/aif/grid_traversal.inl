@@ -57,15 +57,20 @@ void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, do
   // The number of cells is bounded by the Manhattan distance between the end cells, which
   // also guards against floating-point drift at the far end.
   int remaining = std::abs(i_end - i) + std::abs(j_end - j);
+  // What a step along x (index 1) or along y (index 0) adds. Indexing these by the comparison
+  // keeps it out of the branch predictor (on a diagonal ray it is a coin toss each cell, and
+  // compilers turn a ?: on doubles into a branch). Adding 0.0 leaves a t_max unchanged but
+  // for the sign of a zero, which no comparison sees.
+  const int add_i[2] = {0, step_i}, add_j[2] = {step_j, 0};
+  const double add_tx[2] = {0.0, t_delta_x}, add_ty[2] = {t_delta_y, 0.0};
   visit(g.index(i, j));
   while (remaining-- > 0) {
-    // Step along whichever axis reaches its next border first. Written without branches on the
-    // (unpredictable) comparison so the compiler can use conditional moves.
-    const bool along_x = t_max_x < t_max_y;
-    i += along_x ? step_i : 0;
-    j += along_x ? 0 : step_j;
-    t_max_x += along_x ? t_delta_x : 0.0;
-    t_max_y += along_x ? 0.0 : t_delta_y;
+    // Step along whichever axis reaches its next border first.
+    const int along_x = t_max_x < t_max_y ? 1 : 0;
+    i += add_i[along_x];
+    j += add_j[along_x];
+    t_max_x += add_tx[along_x];
+    t_max_y += add_ty[along_x];
     // Drift can step one axis past its end cell; fold it back onto the straight path.
     if ((step_i > 0 && i > i_end) || (step_i < 0 && i < i_end)) [[unlikely]] {
       i = i_end;

@@ -1,5 +1,7 @@
 #include "safety.hpp"
 
+#include <algorithm>
+
 namespace aif {
 
 void SafetyVoice::prepare(const PlanningContext& ctx) {
@@ -9,17 +11,20 @@ void SafetyVoice::prepare(const PlanningContext& ctx) {
 
 namespace {
 
-// The share of never-observed cells (uncertainty still 1) in the window around cell (i, j).
+// The share of never-observed cells (uncertainty still 1) in the window around cell (i, j),
+// over the window's cells inside the grid (clamped bounds rather than a test per cell: near a
+// wall the test would go either way from one cell to the next).
 double unseen_share(const Belief& b, int i, int j, int w) {
   const GridGeometry& g = b.grid;
-  int n = 0, unseen = 0;
-  for (int jj = j - w; jj <= j + w; ++jj)
-    for (int ii = i - w; ii <= i + w; ++ii) {
-      if (!g.inside(ii, jj)) continue;
-      ++n;
-      unseen += b.uncertainty[static_cast<size_t>(g.index(ii, jj))] >= 1.0;
-    }
-  return n > 0 ? static_cast<double>(unseen) / n : 0.0;
+  const int i0 = std::max(0, i - w), i1 = std::min(g.nx - 1, i + w);
+  const int j0 = std::max(0, j - w), j1 = std::min(g.ny - 1, j + w);
+  if (i0 > i1 || j0 > j1) return 0.0;
+  int unseen = 0;
+  for (int jj = j0; jj <= j1; ++jj) {
+    const double* row = b.uncertainty.data() + static_cast<size_t>(g.index(0, jj));
+    for (int ii = i0; ii <= i1; ++ii) unseen += row[ii] >= 1.0;
+  }
+  return static_cast<double>(unseen) / ((i1 - i0 + 1) * (j1 - j0 + 1));
 }
 
 }  // namespace
