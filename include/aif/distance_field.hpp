@@ -70,6 +70,9 @@ class DistanceField {
   // Takes the costs afresh from the belief and starts the search afresh toward the goal last
   // given (the reference the incremental repair must equal).
   void recompute(const Belief& belief);
+  // A fresh field toward `goal` over the belief as it stands, leaving its journal alone (for a
+  // second field beside the navigator's, which owns the journal: the object search's).
+  void reset(const Belief& belief, Vec2 goal);
 
   // Where questions will come from: cells within `radius` of p. Steers the search there; the
   // answers are the same wherever it aims (only the work differs). Until the first call the

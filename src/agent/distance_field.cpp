@@ -349,6 +349,12 @@ void DistanceField::recompute(const Belief& b) {
   restart_search();
 }
 
+void DistanceField::reset(const Belief& b, Vec2 goal) {
+  initialised_ = true;
+  set_goal(goal);
+  recompute(b);
+}
+
 // A fresh search over the costs as they stand: the sources in the open list, nothing else.
 void DistanceField::restart_search() {
   std::fill(d_.begin(), d_.end(), kInf);

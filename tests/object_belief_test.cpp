@@ -1,0 +1,204 @@
+// The belief over the object's place (object search): Bayes' rule against hand-computed cases,
+// the entropy, the prediction, the visible region, the estimate and the search goal.
+#include "aif/object_belief.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "aif/world.hpp"
+
+namespace aif {
+namespace {
+
+// A 2 x 2 grid of 1 m cells.
+ObjectBelief four_cells() { return make_object_belief(GridGeometry{2, 2, 2.0, 2.0}); }
+
+TEST(ObjectBelief, PriorIsUniformWithLog2CellsOfEntropy) {
+  const ObjectBelief b = make_object_belief(GridGeometry{72, 72, 6.0, 6.0});
+  ASSERT_EQ(b.probability.size(), 72u * 72u);
+  for (double p : b.probability) EXPECT_DOUBLE_EQ(p, 1.0 / (72.0 * 72.0));
+  EXPECT_NEAR(b.entropy_bits, std::log2(72.0 * 72.0), 1e-9);  // 12.34 bits
+  EXPECT_FALSE(b.tracking);
+}
+
+TEST(ObjectBelief, EntropyOfASimpleBelief) {
+  // -(1/2 log2 1/2 + 2 x 1/4 log2 1/4) = 1/2 + 1 = 1.5 bits; an empty cell adds nothing.
+  const std::vector<double> p = {0.5, 0.25, 0.25, 0.0};
+  EXPECT_DOUBLE_EQ(entropy_bits(p), 1.5);
+  const std::vector<double> certain = {0.0, 1.0, 0.0, 0.0};
+  EXPECT_DOUBLE_EQ(entropy_bits(certain), 0.0);
+}
+
+TEST(ObjectBelief, OneCellSeenEmptyWithMissProbability) {
+  // Prior 1/4 each. Cell 0 is seen and nothing detected, with miss probability 0.2:
+  //   unnormalised  0.25 x 0.2 = 0.05, and 0.25 for the three unseen cells; sum 0.8;
+  //   posterior     0.05 / 0.8 = 0.0625, 0.25 / 0.8 = 0.3125 (x 3).
+  //   entropy       0.0625 x 4 + 3 x 0.3125 x (4 - log2 5) = 0.25 + 0.9375 x 1.678072
+  //                 = 1.823192 bits (from 2 bits).
+  ObjectBelief b = four_cells();
+  const std::vector<int> seen = {0};
+  update_without_detection(b, seen, 0.2);
+  EXPECT_NEAR(b.probability[0], 0.0625, 1e-15);
+  for (int k = 1; k < 4; ++k) EXPECT_NEAR(b.probability[static_cast<size_t>(k)], 0.3125, 1e-15);
+  EXPECT_NEAR(b.entropy_bits, 0.25 + 0.9375 * (4.0 - std::log2(5.0)), 1e-12);
+  EXPECT_NEAR(b.entropy_bits, 1.823192, 1e-6);
+
+  // Seen again: 0.0625 x 0.2 = 0.0125 against 0.9375; 0.0125 / 0.95 = 0.013158.
+  update_without_detection(b, seen, 0.2);
+  EXPECT_NEAR(b.probability[0], 0.0125 / 0.95, 1e-15);
+  EXPECT_NEAR(b.probability[1], 0.3125 / 0.95, 1e-15);
+}
+
+TEST(ObjectBelief, EverythingRuledOutStartsAgainFromThePrior) {
+  ObjectBelief b = four_cells();
+  const std::vector<int> all = {0, 1, 2, 3};
+  update_without_detection(b, all, 0.0);  // a perfect detector saw every cell empty
+  for (double p : b.probability) EXPECT_DOUBLE_EQ(p, 0.25);
+}
+
+TEST(ObjectBelief, PredictionMixesInTheUniformPrior) {
+  ObjectBelief b = four_cells();
+  b.probability = {1.0, 0.0, 0.0, 0.0};
+  predict_object_belief(b, 0.1);  // 0.9 x p + 0.1 / 4
+  EXPECT_DOUBLE_EQ(b.probability[0], 0.925);
+  for (int k = 1; k < 4; ++k) EXPECT_DOUBLE_EQ(b.probability[static_cast<size_t>(k)], 0.025);
+  predict_object_belief(b, 0.0);
+  EXPECT_DOUBLE_EQ(b.probability[0], 0.925);
+}
+
+TEST(ObjectBelief, DetectionAgainstAHandComputedCase) {
+  // Two 1 m cells side by side; exact positions (sigma 0): the Gaussian's variance is the
+  // cell's own, (1 + 1) / 24 = 1/12 m^2 per axis. A detection at the centre of cell 0 is
+  // 1 m from cell 1's centre: g1 / g0 = exp(-1 / (2 / 12)) = exp(-6), whatever the miss
+  // probability. From the uniform prior: P(0) = 1 / (1 + exp(-6)) = 0.9975274.
+  DetectionConfig cfg;
+  cfg.position_sigma = 0.0;
+  cfg.miss_probability = 0.3;
+  cfg.false_probability = 0.0;
+  ObjectBelief b = make_object_belief(GridGeometry{2, 1, 2.0, 1.0});
+  update_with_detection(b, {0.5, 0.5}, 2, cfg);
+  EXPECT_NEAR(b.probability[0], 1.0 / (1.0 + std::exp(-6.0)), 1e-12);
+  EXPECT_NEAR(b.probability[1], std::exp(-6.0) / (1.0 + std::exp(-6.0)), 1e-12);
+
+  // With false detections (alpha 0.5, two cells in view of 1 m^2 each): each cell's
+  // likelihood gains alpha / A = 0.25 beside (1 - beta) g = 0.7 x 12 / (2 pi) x {1, e^-6}.
+  cfg.false_probability = 0.5;
+  ObjectBelief c = make_object_belief(GridGeometry{2, 1, 2.0, 1.0});
+  update_with_detection(c, {0.5, 0.5}, 2, cfg);
+  const double g0 = 0.7 * 12.0 / (2.0 * kPi), g1 = g0 * std::exp(-6.0);
+  EXPECT_NEAR(c.probability[0], (g0 + 0.25) / (g0 + g1 + 0.5), 1e-12);
+}
+
+TEST(ObjectBelief, EstimateStartsRefinesAndIsDropped) {
+  DetectionConfig cfg;
+  cfg.gate = 0.3;
+  cfg.drop_after = 3;
+  ObjectBelief b = make_object_belief(GridGeometry{10, 10, 10.0, 10.0});
+  const std::vector<int> none;
+  ObjectDetection d;
+  d.detected = true;
+  d.position = {2.0, 2.0};
+  update_estimate(b, d, none, cfg);
+  ASSERT_TRUE(b.tracking);
+  EXPECT_DOUBLE_EQ(b.estimate.x, 2.0);
+  d.position = {2.2, 2.0};  // within the gate: the mean of the two
+  update_estimate(b, d, none, cfg);
+  EXPECT_DOUBLE_EQ(b.estimate.x, 2.1);
+  d.position = {5.0, 5.0};  // beyond the gate: ignored while tracking
+  update_estimate(b, d, none, cfg);
+  EXPECT_DOUBLE_EQ(b.estimate.x, 2.1);
+  // Nothing detected with the estimate's cell (2, 2) out of view: kept.
+  const ObjectDetection nothing;
+  for (int k = 0; k < 5; ++k) update_estimate(b, nothing, none, cfg);
+  EXPECT_TRUE(b.tracking);
+  // In view three steps in a row without a detection: dropped.
+  const std::vector<int> in_view = {b.grid.cell_index(2.1, 2.0)};
+  update_estimate(b, nothing, in_view, cfg);
+  update_estimate(b, nothing, in_view, cfg);
+  EXPECT_TRUE(b.tracking);
+  update_estimate(b, nothing, in_view, cfg);
+  EXPECT_FALSE(b.tracking);
+}
+
+TEST(ObjectBelief, SearchGoalTradesMassForCostToGo) {
+  SearchConfig cfg;
+  cfg.window = 0;
+  cfg.look_cost = 1.0;
+  ObjectBelief b = make_object_belief(GridGeometry{3, 1, 3.0, 1.0});
+  const double inf = std::numeric_limits<double>::infinity();
+  // 0.6 at 2 m scores 0.6 / 3 = 0.2; 0.4 at 0 m scores 0.4 / 1 = 0.4: the near one.
+  b.probability = {0.4, 0.0, 0.6};
+  std::vector<double> d = {0.0, 1.0, 2.0};
+  Vec2 g = choose_search_goal(b, d, {0.5, 0.5}, cfg);
+  EXPECT_DOUBLE_EQ(g.x, 0.5);
+  // 0.9 at 2 m (0.3) beats 0.1 at 0 m (0.1).
+  b.probability = {0.1, 0.0, 0.9};
+  g = choose_search_goal(b, d, {0.5, 0.5}, cfg);
+  EXPECT_DOUBLE_EQ(g.x, 2.5);
+  // A cell the robot cannot reach is never the goal, however much it holds.
+  d = {0.0, 1.0, inf};
+  g = choose_search_goal(b, d, {0.5, 0.5}, cfg);
+  EXPECT_DOUBLE_EQ(g.x, 0.5);
+  // With a window of one cell each goal collects its neighbours' reachable mass: cell 0 has
+  // 0.1 / (0 + 1) = 0.1, the middle one (0.1 + 0) / (1 + 1) = 0.05 (cell 2's 0.9 is out of
+  // reach and counts for no goal).
+  cfg.window = 1;
+  g = choose_search_goal(b, d, {0.5, 0.5}, cfg);
+  EXPECT_DOUBLE_EQ(g.x, 0.5);
+  // Nothing reachable: the straight-line distance from the robot stands in.
+  d = {inf, inf, inf};
+  cfg.window = 0;
+  g = choose_search_goal(b, d, {0.5, 0.5}, cfg);
+  EXPECT_DOUBLE_EQ(g.x, 2.5);  // 0.9 / (2 + 1) = 0.3 > 0.1 / 1
+}
+
+// A 4 m x 4 m room with a 1 m box covering [1.5, 2.5] x [1.5, 2.5].
+Scene belief_box_room() {
+  Scene s;
+  s.width = 4.0;
+  s.height = 4.0;
+  s.home = {0.5, 0.5};
+  s.object = {3.2, 0.8};
+  Obstacle box;
+  box.center = {2.0, 2.0};
+  box.size = {1.0, 1.0};
+  box.height = 0.6;
+  s.obstacles.push_back(box);
+  return s;
+}
+
+TEST(ObjectBelief, VisibleRegionEndsWhereTheScanSaw) {
+  const Config c;
+  const Scene scene = belief_box_room();
+  const World w(scene, c, {3.2, 0.8});
+  const GridGeometry g{48, 48, 4.0, 4.0};
+  const RayFan fan = make_ray_fan(c.sensing);
+  const Pose2 pose{0.5, 2.0, 0.0};  // facing the box's face x = 1.5, 1 m ahead
+  std::vector<double> ranges(fan.angles.size());
+  w.cast_rays(pose, fan.angles, c.sensing.range, ranges);
+  std::vector<int> v;
+  visible_cells(g, c.task.detection, pose, fan, ranges, 0.5 * c.object.size, c.robot.radius, v);
+  auto seen = [&](double x, double y) {
+    return std::binary_search(v.begin(), v.end(), g.cell_index(x, y));
+  };
+  EXPECT_TRUE(seen(1.0, 2.0));    // in front of the box
+  EXPECT_TRUE(seen(1.45, 2.0));   // against its face (the object's half size is slack)
+  EXPECT_FALSE(seen(2.0, 2.0));   // inside it
+  EXPECT_FALSE(seen(3.0, 2.0));   // behind it
+  EXPECT_FALSE(seen(0.1, 2.0));   // behind the robot
+  EXPECT_FALSE(seen(1.0, 3.5));   // outside the field of view (72 deg off the heading)
+  EXPECT_TRUE(seen(0.5, 2.0));    // under the body: the object would have been pushed away
+  // Beyond the detection range (2.5 m), over open floor: facing +x from (0.5, 0.4).
+  const Pose2 low{0.5, 0.4, 0.0};
+  w.cast_rays(low, fan.angles, c.sensing.range, ranges);
+  visible_cells(g, c.task.detection, low, fan, ranges, 0.5 * c.object.size, c.robot.radius, v);
+  EXPECT_TRUE(seen(2.5, 0.4));
+  EXPECT_FALSE(seen(3.5, 0.4));
+}
+
+}  // namespace
+}  // namespace aif
