@@ -98,8 +98,8 @@ TEST_F(ClearanceCli, RunWritesItsColumnAfterCommitment) {
   const std::string steps = testing::slurp(dir_ / "out" / "steps.csv");
   const std::string header = steps.substr(0, steps.find('\n'));
   EXPECT_NE(header.find(",J_memory,J_total,"), std::string::npos) << header;
-  EXPECT_EQ(header.substr(header.size() - std::string(",commitment,J_clearance").size()),
-            ",commitment,J_clearance");
+  EXPECT_EQ(header.substr(header.size() - std::string(",commitment,object_entropy,J_clearance").size()),
+            ",commitment,object_entropy,J_clearance");
 }
 
 }  // namespace

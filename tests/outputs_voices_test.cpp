@@ -1,5 +1,5 @@
 // steps.csv places a voice's J_<name> column by its name: the paper's five before J_total (in
-// the planner's order), every other voice after `commitment`, whether planner.voices lists it or
+// the planner's order), every other voice after `commitment` and `object_entropy`, whether planner.voices lists it or
 // Python adds it; candidates.csv follows the planner's order throughout.
 #include <gtest/gtest.h>
 
@@ -28,7 +28,7 @@ TEST(OutputsVoices, DefaultColumnsAreThePapersFive) {
   const Planner p(cfg, make_primitives(cfg.primitives));
   EXPECT_EQ(steps_csv_header(p),
             kFront + ",J_goal,J_safety,J_epistemic,J_efficiency,J_memory,J_total,a_v,b_v,a_w,b_w,"
-                     "d_turn,commitment\n");
+                     "d_turn,commitment,object_entropy\n");
 }
 
 TEST(OutputsVoices, ColumnsFollowNamesNotPositions) {
@@ -39,7 +39,7 @@ TEST(OutputsVoices, ColumnsFollowNamesNotPositions) {
   Planner p(cfg, make_primitives(cfg.primitives), registry);
   p.add_voice(std::make_unique<Extra>("added"));
   EXPECT_EQ(steps_csv_header(p), kFront + ",J_memory,J_goal,J_total,a_v,b_v,a_w,b_w,d_turn,"
-                                          "commitment,J_listed,J_added\n");
+                                          "commitment,object_entropy,J_listed,J_added\n");
   EXPECT_EQ(candidates_csv_header(p),
             "step,candidate,primitive,v_cmd,omega_cmd,raw_listed,raw_memory,raw_goal,raw_added,"
             "J_listed,J_memory,J_goal,J_added,J_total,chosen\n");
@@ -53,9 +53,10 @@ TEST(OutputsVoices, ColumnsFollowNamesNotPositions) {
   r.voice_terms = {1.0, 2.0, 3.0, 4.0};  // listed, memory, goal, added
   r.total = 10.0;
   r.model = MotionParams{0.5, 0.5, 0.5, 0.5, 0.5};
+  r.object_entropy = 7.5;
   std::string row;
   append_steps_csv_row(row, r, p);
-  EXPECT_NE(row.find(",0,2,3,10,0.5,0.5,0.5,0.5,0.5,new,1,4\n"), std::string::npos) << row;
+  EXPECT_NE(row.find(",0,2,3,10,0.5,0.5,0.5,0.5,0.5,new,7.5,1,4\n"), std::string::npos) << row;
 }
 
 }  // namespace

@@ -17,6 +17,8 @@
 #include "aif/config.hpp"
 #include "aif/distance_field.hpp"
 #include "aif/episode_summary.hpp"
+#include "aif/object_belief.hpp"
+#include "aif/object_detection.hpp"
 #include "aif/observation.hpp"
 #include "aif/plant.hpp"
 #include "aif/rng.hpp"
@@ -70,6 +72,16 @@ struct MotionTrace {
   double closest_to_object_m = 1e300;
 };
 
+// The object search (task.object_known: false; docs/object-search.md): the belief over the
+// object's place, this step's report of the detector, the cost-to-go from the robot that picks
+// the search goal, and the goal the search gives the task while seeking.
+struct ObjectSearch {
+  ObjectBelief belief;
+  ObjectDetection detection;  // observe: what the detector reported this step
+  DistanceField reach;        // infer: cost-to-go from the robot over the belief map
+  Vec2 goal;                  // the estimate while tracking, else the search goal
+};
+
 struct EpisodeState {
   PlanarState plant;
   MotionParams plant_params;   // the true plant now (faults.plant_change alters it)
@@ -87,8 +99,11 @@ struct EpisodeState {
   // The navigator's cost-to-go over the belief map (voices.goal.distance: field), updated by
   // the infer stage toward the current goal; empty for the paper's Euclidean goal voice.
   std::optional<DistanceField> field;
+  // The object search, with task.object_known false; empty for the paper's task.
+  std::optional<ObjectSearch> search;
   Rng decision_rng;            // the random baseline's own stream
   Rng fault_rng;               // fault injection's own stream (faults never perturb other draws)
+  Rng detection_rng;           // the object detector's own stream (misses, noise, false reports)
 };
 
 }  // namespace aif

@@ -61,6 +61,9 @@ struct EpisodeSummary {
   // reached, -1 if never; home_step is the last row, steps - 1.
   int pickup_step = -1;
   int home_step = -1;
+  // With task.object_known false: the step (steps.csv row) in which the detector first
+  // reported the object itself, -1 if never or when the object's place was given.
+  int detection_step = -1;
   double path_length_m = 0.0;
   int blocked_steps = 0;
   int escapes = 0;

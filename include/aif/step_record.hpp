@@ -32,6 +32,9 @@ struct StepRecord {
   std::vector<double> voice_terms;  // weighted terms of the chosen primitive, per voice
   double total = 0.0;             // J of the chosen primitive
   MotionParams model;             // learned model after this step
+  // Entropy of the belief over the object's place after this step (bits); 0 when the place is
+  // given (task.object_known, the paper): the belief is then certain.
+  double object_entropy = 0.0;
 };
 
 }  // namespace aif

@@ -103,6 +103,9 @@ policy the chosen primitive or "<routine>:<stage>" (or "external" for step_with)
                     "Weighted terms of the chosen primitive, one per voice (empty for a routine).")
       .def_readonly("total", &StepRecord::total)
       .def_readonly("model", &StepRecord::model, "The learned model after this step.")
+      .def_readonly("object_entropy", &StepRecord::object_entropy,
+                    "Entropy (bits) of the belief over the object's place after this step; 0 "
+                    "when task.object_known gives the place.")
       .def("__repr__", [](const StepRecord& r) {
         return "<aif.StepRecord step " + std::to_string(r.step) + " " + to_string(r.phase) + " " + r.policy +
                (r.blocked ? " blocked>" : ">");

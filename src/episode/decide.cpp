@@ -32,10 +32,12 @@ bool object_in_sight(const EpisodeState& s, const World& world, Vec2 goal) {
 }
 
 // Sec 12: the grasp triggers with the object within range and the bearing window, in sight,
-// once any earlier miss has cooled down, and not while disengaging after a pickup.
+// once any earlier miss has cooled down, and not while disengaging after a pickup. In the
+// object search, only at an object the robot has detected (the goal is then its estimate).
 bool grasp_triggers(const EpisodeSetup& setup, const EpisodeState& s, const World& world,
                     Vec2 goal) {
-  return !s.task.has_object && !s.grasp.active() && s.grasp.cooldown == 0 &&
+  const bool located = !s.search || s.search->belief.tracking;
+  return located && !s.task.has_object && !s.grasp.active() && s.grasp.cooldown == 0 &&
          grasp_in_reach(setup.config.grasp, s.observation.goal_distance,
                         s.observation.goal_bearing) &&
          object_in_sight(s, world, goal) && !s.post_pickup.active();

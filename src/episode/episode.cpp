@@ -52,8 +52,12 @@ EpisodeState make_state(const EpisodeSetup& m) {
       .post_pickup = {},
       .task = {},
       .summary = {},
+      .trace = {},
+      .field = {},
+      .search = {},
       .decision_rng = Rng(seed ^ 0x6A09E667F3BCC909ull),
       .fault_rng = Rng(seed ^ 0xBB67AE8584CAA73Bull),
+      .detection_rng = Rng(seed ^ 0x3C6EF372FE94F82Bull),
   };
   s.observation.ranges.assign(m.ray_fan.angles.size(), cfg.sensing.range);
   if (cfg.voices.goal.distance == GoalDistance::kField) {
@@ -62,6 +66,17 @@ EpisodeState make_state(const EpisodeSetup& m) {
     s.field.emplace(s.belief.grid, DistanceFieldParams{nav.lethal, nav.inflation,
                                                                  nav.inflation_cost, nav.unknown_cost,
                                                                  nav.goal_reach});
+  }
+  if (!cfg.task.object_known) {
+    const NavigationConfig& nav = cfg.navigation;
+    s.search.emplace(ObjectSearch{
+        .belief = make_object_belief(s.belief.grid),
+        .detection = {},
+        .reach = DistanceField(s.belief.grid, DistanceFieldParams{nav.lethal, nav.inflation,
+                                                                  nav.inflation_cost,
+                                                                  nav.unknown_cost, nav.goal_reach}),
+        .goal = {s.plant.x, s.plant.y},
+    });
   }
   EpisodeSummary& sum = s.summary;
   sum.reason = "running";
@@ -166,8 +181,7 @@ const StepRecord& Episode::advance_once(const External* external, bool routines)
   const PlanarState start = s.plant;
   const bool had_object = s.task.has_object;
 
-  const Vec2 goal = observe(m, s, world_);
-  infer(m, s, goal);
+  const Vec2 goal = infer(m, s, observe(m, s, world_));
   ExternalChoice outside;
   if (external) {
     outside.command = external->command;
@@ -209,6 +223,7 @@ const StepRecord& Episode::advance_once(const External* external, bool routines)
     r.total = e.total[k];
   }
   r.model = s.model;
+  r.object_entropy = s.search ? s.search->belief.entropy_bits : 0.0;
   return r;
 }
 

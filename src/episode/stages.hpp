@@ -2,7 +2,8 @@
 //
 //   inject_faults  scheduled one-off faults (faults.cpp; before the robot senses)
 //   observe        1-2. rays from the Bullet world, the goal cue of the task wrapper (sec 5)
-//   infer          3.   state belief, occupancy, uncertainty, visits (sec 6); progress (sec 11)
+//   infer          3.   state belief, occupancy, uncertainty, visits (sec 6); progress (sec 11);
+//                       in the object search the belief over the object's place and the goal
 //   decide         4-6. a scripted routine (grasp, post-pickup, escape) or the controller
 //   act            7.   the plant (sec 4.1), accepted only if Bullet finds the motion free (4.2)
 //   adapt          8.   the learned model from the observed transition (sec 7.1)
@@ -42,8 +43,10 @@ Vec2 observe(const EpisodeSetup& setup, EpisodeState& state, const World& world)
 
 // ---- infer.cpp ----
 
-// `goal` is what observe() took the goal cue for: the distance field (if any) follows it.
-void infer(const EpisodeSetup& setup, EpisodeState& state, Vec2 goal);
+// `goal` is what observe() took the goal cue for. Returns the goal of the step: that one, or in
+// the object search while seeking the goal the belief gives (the goal cue is then completed
+// here). The distance field (if any) follows it.
+Vec2 infer(const EpisodeSetup& setup, EpisodeState& state, Vec2 goal);
 
 // ---- decide.cpp ----
 

@@ -33,6 +33,7 @@ EpisodeMetrics episode_metrics(const EpisodeSummary& s, double oracle_length_m,
   m.steps = s.steps;
   m.pickup_step = s.pickup_step;
   m.home_step = s.home_step;
+  m.steps_to_detection = s.detection_step;
   m.path_length_m = s.path_length_m;
   m.oracle_length_m = oracle_length_m;
   // No oracle path (a jittered start the robot cannot leave): SPL is undefined, not 0.
@@ -65,6 +66,8 @@ nlohmann::ordered_json metrics_to_json(const EpisodeMetrics& m) {
   j["steps"] = m.steps;
   j["pickup_step"] = m.pickup_step;
   j["home_step"] = m.home_step;
+  if (m.steps_to_detection >= 0) j["steps_to_detection"] = m.steps_to_detection;
+  else j["steps_to_detection"] = nullptr;
   j["path_length_m"] = m.path_length_m;
   j["oracle_length_m"] = m.oracle_length_m;
   if (std::isfinite(m.spl)) j["spl"] = m.spl;
@@ -138,6 +141,9 @@ EpisodeMetrics metrics_from_json(const nlohmann::json& j, const std::string& whe
   m.steps = integer(j, "steps", where);
   m.pickup_step = integer(j, "pickup_step", where);
   m.home_step = integer(j, "home_step", where);
+  // Missing in lines from before the object search: as null.
+  if (const auto it = j.find("steps_to_detection"); it != j.end() && !it->is_null())
+    m.steps_to_detection = integer(j, "steps_to_detection", where);
   m.path_length_m = number(j, "path_length_m", where);
   m.oracle_length_m = number(j, "oracle_length_m", where);
   m.spl = field(j, "spl", where).is_null() ? std::numeric_limits<double>::quiet_NaN()

@@ -59,6 +59,10 @@ const std::vector<MetricColumn>& summary_metrics() {
       {"spl", [](const EpisodeMetrics& m) { return m.spl; }},
       {"soft_spl", [](const EpisodeMetrics& m) { return m.soft_spl; }},
       {"steps", [](const EpisodeMetrics& m) { return static_cast<double>(m.steps); }},
+      {"steps_to_detection",
+       [](const EpisodeMetrics& m) {
+         return m.steps_to_detection >= 0 ? static_cast<double>(m.steps_to_detection) : NAN;
+       }},
       {"path_length_m", [](const EpisodeMetrics& m) { return m.path_length_m; }},
       {"oracle_length_m",
        [](const EpisodeMetrics& m) { return m.oracle_length_m >= 0.0 ? m.oracle_length_m : NAN; }},

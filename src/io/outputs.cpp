@@ -24,7 +24,7 @@ std::string format_double(double x) {
 namespace {
 // The paper's five voices (planner.voices' default) keep their fixed place in steps.csv, before
 // J_total and in the planner's order; any other voice (listed in planner.voices, or added from
-// Python) gets its J_<name> column after `commitment`.
+// Python) gets its J_<name> column after `commitment` and `object_entropy`.
 bool in_fixed_place(const Voice& v) {
   static const std::vector<std::string> paper = PlannerConfig{}.voices;
   return std::find(paper.begin(), paper.end(), v.name()) != paper.end();
@@ -84,7 +84,7 @@ std::string steps_csv_header(const Planner& planner) {
       "goal_dist,goal_bearing,min_ray,touch";
   for (const auto& v : planner.voices())
     if (in_fixed_place(*v)) h += ",J_" + v->name();
-  h += ",J_total,a_v,b_v,a_w,b_w,d_turn,commitment";
+  h += ",J_total,a_v,b_v,a_w,b_w,d_turn,commitment,object_entropy";
   for (const auto& v : planner.voices())
     if (!in_fixed_place(*v)) h += ",J_" + v->name();
   h += '\n';
@@ -124,6 +124,8 @@ void append_steps_csv_row(std::string& o, const StepRecord& r, const Planner& pl
   }
   o += ',';
   o += to_string(r.commitment);
+  o += ',';
+  append_double(o, r.object_entropy);
   for (size_t m = 0; m < voices.size(); ++m)
     if (!in_fixed_place(*voices[m])) term(m);
   o += '\n';
@@ -168,6 +170,8 @@ nlohmann::ordered_json summary_to_json(const EpisodeSummary& s, double wall_time
   j["sim_time_s"] = s.sim_time_s;
   j["pickup_step"] = s.pickup_step >= 0 ? nlohmann::ordered_json(s.pickup_step) : nullptr;
   j["home_step"] = s.home_step >= 0 ? nlohmann::ordered_json(s.home_step) : nullptr;
+  j["steps_to_detection"] =
+      s.detection_step >= 0 ? nlohmann::ordered_json(s.detection_step) : nullptr;
   j["path_length_m"] = s.path_length_m;
   j["blocked_steps"] = s.blocked_steps;
   j["escapes"] = s.escapes;

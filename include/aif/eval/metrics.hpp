@@ -33,6 +33,9 @@ struct EpisodeMetrics {
   int steps = 0;
   int pickup_step = -1;       // -1: never picked up
   int home_step = -1;
+  // The steps.csv row of the first detection of the object (task.object_known false); -1 (JSON
+  // null) when the place was given or the object never seen.
+  int steps_to_detection = -1;
   double path_length_m = 0.0;
   double oracle_length_m = 0.0;  // shortest home -> object -> home for the robot (m); -1: none
   double spl = 0.0;              // NaN (JSON null) when there is no oracle path

@@ -1,0 +1,104 @@
+// The object search end to end (task.object_known: false): on the default room the agent finds
+// the object by sensing, picks it up and brings it home; the belief's entropy falls from the
+// uniform prior's; one seed gives one episode. With the object known (the paper) nothing of
+// the search runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "aif/episode.hpp"
+#include "aif/presets.hpp"
+
+namespace aif {
+namespace {
+
+Config search_config(const std::string& preset) {
+  Config cfg;
+  apply_preset(preset, cfg);
+  cfg.task.object_known = false;
+  return cfg;
+}
+
+struct SearchRun {
+  EpisodeSummary summary;
+  std::vector<double> entropy;   // per step
+  int grasp_before_detection = 0;
+};
+
+SearchRun run_search(const Config& cfg, uint64_t seed) {
+  Episode e(cfg, default_scene(), seed);
+  e.calibrate();
+  SearchRun out;
+  while (!e.done()) {
+    const StepRecord& r = e.step();
+    out.entropy.push_back(r.object_entropy);
+    const int detected = e.state().summary.detection_step;
+    if (r.phase == Phase::kGrasp && (detected < 0 || r.step < detected)) ++out.grasp_before_detection;
+  }
+  out.summary = e.summary();
+  return out;
+}
+
+TEST(ObjectSearch, DefaultAgentFindsTheObjectAndSucceeds) {
+  const Config cfg = search_config("default");
+  const double prior = std::log2(static_cast<double>(cfg.map.cells * cfg.map.cells));
+  for (uint64_t seed : {0u, 1u, 2u, 3u}) {
+    const SearchRun r = run_search(cfg, seed);
+    const EpisodeSummary& s = r.summary;
+    EXPECT_TRUE(s.success) << "seed " << seed << ": " << s.reason;
+    ASSERT_GE(s.detection_step, 0) << "seed " << seed;
+    EXPECT_LT(s.detection_step, s.pickup_step) << "seed " << seed;
+    EXPECT_EQ(r.grasp_before_detection, 0) << "seed " << seed;
+    // The first look already rules out part of the room; seeing the object collapses the belief.
+    ASSERT_FALSE(r.entropy.empty());
+    EXPECT_LT(r.entropy.front(), prior);
+    EXPECT_GT(r.entropy.front(), prior - 1.0);
+    EXPECT_LT(r.entropy[static_cast<size_t>(s.detection_step)], 2.0) << "seed " << seed;
+  }
+}
+
+TEST(ObjectSearch, NavigatorFindsTheObjectAndSucceeds) {
+  const Config cfg = search_config("navigator");
+  for (uint64_t seed : {0u, 1u}) {
+    const SearchRun r = run_search(cfg, seed);
+    EXPECT_TRUE(r.summary.success) << "seed " << seed << ": " << r.summary.reason;
+    EXPECT_GE(r.summary.detection_step, 0) << "seed " << seed;
+  }
+}
+
+TEST(ObjectSearch, OneSeedGivesOneEpisode) {
+  const Config cfg = search_config("default");
+  const SearchRun a = run_search(cfg, 5), b = run_search(cfg, 5);
+  EXPECT_EQ(a.summary.steps, b.summary.steps);
+  EXPECT_EQ(a.summary.detection_step, b.summary.detection_step);
+  EXPECT_EQ(a.summary.path_length_m, b.summary.path_length_m);
+  EXPECT_EQ(a.entropy, b.entropy);
+}
+
+TEST(ObjectSearch, KnownObjectRunsNoSearch) {
+  const Config cfg;  // task.object_known: true, the paper
+  ASSERT_TRUE(cfg.task.object_known);
+  Episode e(cfg, default_scene(), 3);
+  EXPECT_FALSE(e.state().search.has_value());
+  e.run();
+  EXPECT_TRUE(e.summary().success);
+  EXPECT_EQ(e.summary().detection_step, -1);
+}
+
+TEST(ObjectSearch, NeverDetectedLeavesNoDetectionStep) {
+  Config cfg = search_config("default");
+  cfg.task.detection.miss_probability = 1.0;  // a blind detector
+  cfg.task.max_steps = 300;
+  Episode e(cfg, default_scene(), 0);
+  e.run();
+  const EpisodeSummary s = e.summary();
+  EXPECT_FALSE(s.success);
+  EXPECT_EQ(s.detection_step, -1);
+  EXPECT_EQ(s.pickup_step, -1);
+  EXPECT_EQ(s.grasp_attempts, 0);
+}
+
+}  // namespace
+}  // namespace aif
