@@ -68,6 +68,18 @@ TEST(ObjectSearch, NavigatorFindsTheObjectAndSucceeds) {
   }
 }
 
+TEST(ObjectSearch, ASlippedObjectIsFetchedAgain) {
+  Config cfg = search_config("default");
+  cfg.faults.slip_step = 0;  // as soon as it is held
+  for (uint64_t seed : {0u, 1u}) {
+    const SearchRun r = run_search(cfg, seed);
+    ASSERT_EQ(r.summary.faults.size(), 1u) << "seed " << seed;
+    EXPECT_EQ(r.summary.faults[0].kind, FaultKind::kSlip);
+    EXPECT_TRUE(r.summary.success) << "seed " << seed << ": " << r.summary.reason;
+    EXPECT_GE(r.summary.grasp_attempts, 2);
+  }
+}
+
 TEST(ObjectSearch, OneSeedGivesOneEpisode) {
   const Config cfg = search_config("default");
   const SearchRun a = run_search(cfg, 5), b = run_search(cfg, 5);

@@ -88,6 +88,16 @@ void inject_faults(const EpisodeSetup& setup, EpisodeState& s, World& world) {
     s.post_pickup = PostPickupRoutine{};
     forget_recent_motion(s);
     const ObjectPose o = world.object_pose();
+    // In the object search the robot felt the object leave its gripper, so it knows where it
+    // was: the estimate starts there, and the detections take it from there.
+    if (s.search) {
+      ObjectBelief& b = s.search->belief;
+      b.tracking = true;
+      b.estimate = {o.x, o.y};
+      b.estimate_count = 1;
+      b.missed_looks = 0;
+      s.search->goal = b.estimate;
+    }
     record(FaultKind::kSlip, {o.x, o.y});
   }
 }
