@@ -104,8 +104,7 @@ class AabbList {
     std::size_t n = 0;
     for (std::size_t i = 0; i < bounds_.size(); ++i) {
       btScalar t_enter;
-      if (!btRayAabb2(from, inv, sign, bounds_[i].corner, t_enter, btScalar(0), btScalar(1)))
-        continue;
+      if (!ray_crosses(from, inv, sign, bounds_[i].corner, t_enter)) continue;
       t_enter = std::max(t_enter, btScalar(0));
       std::size_t j = n++;
       while (j > 0 && cand[j - 1].first > t_enter) {
@@ -121,6 +120,28 @@ class AabbList {
   }
 
  private:
+  // btRayAabb2(from, inv, sign, bounds, t_enter, 0, 1), the same operations in the same order,
+  // but with its two early returns folded into the result: a ray's fan meets the boxes in no
+  // pattern a branch predictor learns. Where btRayAabb2 returns true, t_enter is its tmin.
+  static bool ray_crosses(const btVector3& from, const btVector3& inv, const unsigned int sign[3],
+                          const btVector3 bounds[2], btScalar& t_enter) {
+    btScalar tmin = (bounds[sign[0]].getX() - from.getX()) * inv.getX();
+    btScalar tmax = (bounds[1 - sign[0]].getX() - from.getX()) * inv.getX();
+    const btScalar tymin = (bounds[sign[1]].getY() - from.getY()) * inv.getY();
+    const btScalar tymax = (bounds[1 - sign[1]].getY() - from.getY()) * inv.getY();
+    bool crosses = !(tmin > tymax) & !(tymin > tmax);
+    tmin = tymin > tmin ? tymin : tmin;
+    tmax = tymax < tmax ? tymax : tmax;
+    const btScalar tzmin = (bounds[sign[2]].getZ() - from.getZ()) * inv.getZ();
+    const btScalar tzmax = (bounds[1 - sign[2]].getZ() - from.getZ()) * inv.getZ();
+    crosses = crosses & !(tmin > tzmax) & !(tzmin > tmax);
+    tmin = tzmin > tmin ? tzmin : tmin;
+    tmax = tzmax < tmax ? tzmax : tmax;
+    crosses = crosses & (tmin < btScalar(1)) & (tmax > btScalar(0));
+    t_enter = tmin;
+    return crosses;
+  }
+
   static constexpr btScalar kAabbPad = btScalar(1e-3);  // (m)
   static constexpr std::size_t kStackCandidates = 32;
   using Candidate = std::pair<btScalar, std::size_t>;
