@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "aif/world.hpp"
+#include "box_room.hpp"
 
 namespace aif {
 namespace {
@@ -156,20 +157,8 @@ TEST(ObjectBelief, SearchGoalTradesMassForCostToGo) {
   EXPECT_DOUBLE_EQ(g.x, 2.5);  // 0.9 / (2 + 1) = 0.3 > 0.1 / 1
 }
 
-// A 4 m x 4 m room with a 1 m box covering [1.5, 2.5] x [1.5, 2.5].
-Scene belief_box_room() {
-  Scene s;
-  s.width = 4.0;
-  s.height = 4.0;
-  s.home = {0.5, 0.5};
-  s.object = {3.2, 0.8};
-  Obstacle box;
-  box.center = {2.0, 2.0};
-  box.size = {1.0, 1.0};
-  box.height = 0.6;
-  s.obstacles.push_back(box);
-  return s;
-}
+// The shared 4 m room, its box covering [1.5, 2.5] x [1.5, 2.5].
+Scene belief_box_room() { return testing_rooms::box_room({3.2, 0.8}); }
 
 TEST(ObjectBelief, VisibleRegionEndsWhereTheScanSaw) {
   const Config c;

@@ -6,23 +6,13 @@
 
 #include <cmath>
 
+#include "box_room.hpp"
+
 namespace aif {
 namespace {
 
-// A 4 m x 4 m room with a 1 m box covering [1.5, 2.5] x [1.5, 2.5], 0.6 m tall.
-Scene detection_box_room() {
-  Scene s;
-  s.width = 4.0;
-  s.height = 4.0;
-  s.home = {0.5, 0.5};
-  s.object = {3.2, 2.0};
-  Obstacle box;
-  box.center = {2.0, 2.0};
-  box.size = {1.0, 1.0};
-  box.height = 0.6;
-  s.obstacles.push_back(box);
-  return s;
-}
+// The shared 4 m room, its box covering [1.5, 2.5] x [1.5, 2.5], 0.6 m tall.
+Scene detection_box_room() { return testing_rooms::box_room({3.2, 2.0}); }
 
 ObjectPose on_floor(double x, double y) { return {x, y, 0.04, 0.0}; }
 

@@ -11,29 +11,15 @@
 #include <vector>
 
 #include "world/object_containment.hpp"
+#include "box_room.hpp"
 #include "world/static_queries.hpp"
 
 namespace aif {
 namespace {
 
-// A 4 m x 4 m room with one 1 m x 1 m box, 0.6 m tall, in the middle: it covers
+// The shared 4 m room with one 1 m x 1 m box, 0.6 m tall, in the middle: it covers
 // [1.5, 2.5] x [1.5, 2.5].
-Scene small_scene() {
-  Scene s;
-  s.width = 4.0;
-  s.height = 4.0;
-  s.wall_thickness = 0.1;
-  s.wall_height = 0.5;
-  s.home = {0.5, 0.5};
-  s.object = {3.2, 0.8};
-  Obstacle box;
-  box.center = {2.0, 2.0};
-  box.size = {1.0, 1.0};
-  box.height = 0.6;
-  box.yaw_deg = 0.0;
-  s.obstacles.push_back(box);
-  return s;
-}
+Scene small_scene() { return testing_rooms::box_room({3.2, 0.8}); }
 
 constexpr double kRayTol = 1e-4;  // (m); rays are exact to float precision
 
