@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include <unistd.h>
 
 #include "aif/error.hpp"
 
@@ -69,13 +70,19 @@ inline ::testing::AssertionResult plain_progress(const std::string& err, const s
   return ::testing::AssertionSuccess();
 }
 
-// A fresh folder <tmp>/<prefix><test name> for each test, removed afterwards.
+// A fresh folder <tmp>/<prefix><test name>.<pid> for each test, removed afterwards. The
+// process id keeps two test runs on one machine (two checkouts, two builds) apart.
+inline fs::path scratch_dir(const std::string& prefix) {
+  return fs::temp_directory_path() /
+         (prefix + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "." +
+          std::to_string(::getpid()));
+}
+
 class ScratchFixture : public ::testing::Test {
  protected:
   explicit ScratchFixture(std::string prefix) : prefix_(std::move(prefix)) {}
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (prefix_ + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = scratch_dir(prefix_);
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

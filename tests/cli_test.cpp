@@ -412,9 +412,7 @@ class FullDisk : public aif::testing::CliFixture {
   void SetUp() override {
     // A test that died with its disk mounted left it behind: unmounted first.
     if (::geteuid() == 0) {
-      const fs::path stale = fs::temp_directory_path() /
-                             ("aif_full_disk_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())) /
-                             "disk";
+      const fs::path stale = aif::testing::scratch_dir("aif_full_disk_") / "disk";
       ::umount2(stale.c_str(), MNT_DETACH);
     }
     CliFixture::SetUp();

@@ -9,6 +9,7 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "aif/config_io.hpp"
 #include "aif/episode.hpp"
@@ -145,7 +146,8 @@ using aif::testing::slurp;
 
 TEST(CliDeterminism, TwoRunsWithOneSeedWriteIdenticalFiles) {
   namespace fs = std::filesystem;
-  const fs::path base = fs::temp_directory_path() / "aif_cli_determinism";
+  const fs::path base =
+      fs::temp_directory_path() / ("aif_cli_determinism." + std::to_string(::getpid()));
   fs::remove_all(base);
   for (const char* d : {"a", "b"}) {
     const std::string cmd = std::string(AIF_CLI_PATH) + " run --seed 5 --quiet --log-candidates --out " +

@@ -52,7 +52,8 @@ class EvalRunner : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("aif_eval_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("aif_eval_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "." + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     spec_.config.task.max_steps = 1500;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 #include <vector>
+#include <unistd.h>
 
 #include "aif/error.hpp"
 #include "aif/files.hpp"
@@ -20,7 +21,7 @@ using aif::testing::error_of;
 using aif::testing::file_names;
 
 TEST(Files, ReadListAndDigest) {
-  const fs::path dir = fs::temp_directory_path() / "aif_files_test";
+  const fs::path dir = fs::temp_directory_path() / ("aif_files_test." + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "sub");
   std::ofstream(dir / "b.txt", std::ios::binary) << "two\nlines";
