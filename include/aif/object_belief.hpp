@@ -78,6 +78,17 @@ void update_with_detection(ObjectBelief& b, Vec2 z, size_t visible_count,
 void update_estimate(ObjectBelief& b, const ObjectDetection& d, std::span<const int> visible,
                      const DetectionConfig& cfg);
 
+// The expected information gain about the object's place (bits) of one look at a region V that
+// holds `visible_mass` = sum of P(k) over V: the mutual information between the place and the
+// binary report (detected / not), with P(report | k in V) = (1 - miss) + miss x false_probability
+// and P(report | k not in V) = false_probability:
+//   IG = h(P(report)) - [p_V h((1 - miss) + miss alpha) + (1 - p_V) h(alpha)],
+// h the binary entropy in bits. It equals H(b) - E_report[H(b | report)] exactly for that model
+// (the posteriors of update_without_detection, and after a report b restricted to V and
+// renormalised when alpha = 0: the report's position is not used). The object search's term of
+// the epistemic voice (docs/object-search.md).
+double expected_information_gain(double visible_mass, double miss, double false_probability);
+
 // The search goal: among cells with a finite cost-to-go D(k) from the robot, the one that
 // maximises M(k) / (D(k) + look_cost), M(k) the belief mass in the (2w+1)^2 cells around k: the
 // classic index rule of search theory (look next where the chance of finding per unit cost is

@@ -16,6 +16,9 @@
 
 namespace aif {
 
+struct ObjectBelief;
+struct DetectionConfig;
+
 // What every voice may read at one planning step.
 struct PlanningContext {
   const Belief& belief;
@@ -25,6 +28,11 @@ struct PlanningContext {
   int blocked_direction = 0;
   // The cost-to-go over the belief map, toward `goal`, when voices.goal.distance is field.
   const DistanceField* field = nullptr;
+  // The object search (task.object_known false) while the object is sought and not yet seen:
+  // the belief over its place and the detector's model (the epistemic voice's information-gain
+  // term, docs/object-search.md). Null in the paper's task, and once the object is tracked.
+  const ObjectBelief* object_belief = nullptr;
+  const DetectionConfig* detection = nullptr;
 };
 
 // The interface the planner sees. The weight and the on/off switch are read and written

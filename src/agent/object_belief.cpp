@@ -155,6 +155,17 @@ void update_estimate(ObjectBelief& b, const ObjectDetection& d, std::span<const 
   }
 }
 
+double expected_information_gain(double visible_mass, double miss, double false_probability) {
+  auto h = [](double q) {
+    if (!(q > 0.0) || !(q < 1.0)) return 0.0;
+    return -q * std::log2(q) - (1.0 - q) * std::log2(1.0 - q);
+  };
+  const double p = std::clamp(visible_mass, 0.0, 1.0);
+  const double in_view = (1.0 - miss) + miss * false_probability;
+  const double report = p * in_view + (1.0 - p) * false_probability;
+  return std::max(0.0, h(report) - p * h(in_view) - (1.0 - p) * h(false_probability));
+}
+
 Vec2 choose_search_goal(const ObjectBelief& b, std::span<const double> cost_to_go, Vec2 robot,
                         const SearchConfig& cfg) {
   const GridGeometry& g = b.grid;

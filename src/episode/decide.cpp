@@ -96,8 +96,14 @@ void aim_field(DistanceField& field, const Belief& belief, const std::vector<Rol
 Decision plan(const EpisodeSetup& setup, EpisodeState& s, Planner& planner, Vec2 goal,
               Decision d) {
   if (s.field) aim_field(*s.field, s.belief, planner.rollouts());
-  const PlanningContext ctx{s.belief, s.observation, goal, s.task.blocked_direction,
-                            s.field ? &*s.field : nullptr};
+  PlanningContext ctx{s.belief, s.observation, goal, s.task.blocked_direction,
+                      s.field ? &*s.field : nullptr};
+  // The object search while the object is sought and not yet seen: the epistemic voice values
+  // what each rollout would tell about its place.
+  if (s.search && !s.task.has_object && !s.search->belief.tracking) {
+    ctx.object_belief = &s.search->belief;
+    ctx.detection = &setup.config.task.detection;
+  }
   const Evaluation& e = planner.evaluate(ctx, s.model);
   const CommitmentDecision c = commit(s.commitment, e, setup.config.commitment);
   const Primitive& p = planner.primitives()[static_cast<size_t>(c.primitive)];

@@ -1,5 +1,6 @@
 #include "epistemic.hpp"
 
+#include "aif/object_belief.hpp"
 #include "rollout_cells.hpp"
 
 namespace aif {
@@ -20,7 +21,18 @@ double EpistemicVoice::score(const Rollout& r, const PlanningContext& ctx) const
     ev += (seen.first_visit(g.index(i, j)) ? params_.novelty_new : params_.novelty_repeat) * u;
   }
   ev /= static_cast<double>(r.states.size());
-  return -params_.gain * ev;
+  double j = -params_.gain * ev;
+  if (ctx.object_belief && ctx.detection && params_.object_gain_weight > 0.0) {
+    const ObjectBelief& b = *ctx.object_belief;
+    sight_.begin(b.probability.size());
+    double mass = 0.0;
+    for (const PlanarState& s : r.states)
+      mass += sight_.look(ctx.belief, *ctx.detection, {s.x, s.y, s.theta}, b.probability);
+    j -= params_.object_gain_weight *
+         expected_information_gain(mass, ctx.detection->miss_probability,
+                                   ctx.detection->false_probability);
+  }
+  return j;
 }
 
 }  // namespace aif

@@ -1,0 +1,156 @@
+// The object search's information-gain term of the epistemic voice (docs/object-search.md):
+// the closed form against a brute-force expectation over the outcomes on a tiny grid and a case
+// by hand, the visible region per the belief map, and the voice's use of it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "aif/belief.hpp"
+#include "aif/object_belief.hpp"
+#include "voices/epistemic.hpp"
+#include "voices/object_sight.hpp"
+
+namespace aif {
+namespace {
+
+// H(b) - E_report[H(b | report)] by enumeration of the two outcomes of one look at `in_view`
+// (report / no report), each posterior by Bayes' rule cell by cell, with P(report | k in V) =
+// (1 - miss) + miss alpha and P(report | k not in V) = alpha.
+double gain_by_enumeration(const std::vector<double>& prior, const std::vector<bool>& in_view,
+                           double miss, double alpha) {
+  double expected_h = 0.0;
+  for (bool report : {true, false}) {
+    std::vector<double> post(prior.size());
+    double outcome = 0.0;  // P(this outcome)
+    for (size_t k = 0; k < prior.size(); ++k) {
+      const double p_report = in_view[k] ? (1.0 - miss) + miss * alpha : alpha;
+      post[k] = prior[k] * (report ? p_report : 1.0 - p_report);
+      outcome += post[k];
+    }
+    if (outcome <= 0.0) continue;
+    for (double& p : post) p /= outcome;
+    expected_h += outcome * entropy_bits(post);
+  }
+  return entropy_bits(prior) - expected_h;
+}
+
+TEST(ObjectGain, MatchesTheBruteForceExpectationOnATinyGrid) {
+  // A 3 x 3 belief, not uniform, and a visible region of four cells.
+  const std::vector<double> prior = {0.02, 0.08, 0.10, 0.05, 0.25, 0.15, 0.05, 0.20, 0.10};
+  const std::vector<bool> in_view = {false, true, true, false, true, false, false, true, false};
+  double p_v = 0.0;
+  for (size_t k = 0; k < prior.size(); ++k)
+    if (in_view[k]) p_v += prior[k];
+  ASSERT_NEAR(p_v, 0.63, 1e-12);
+  for (double miss : {0.0, 0.1, 0.5, 0.9})
+    for (double alpha : {0.0, 0.05, 0.3})
+      EXPECT_NEAR(expected_information_gain(p_v, miss, alpha),
+                  gain_by_enumeration(prior, in_view, miss, alpha), 1e-12)
+          << "miss " << miss << " alpha " << alpha;
+}
+
+TEST(ObjectGain, TheNoDetectionPosteriorIsTheBeliefUpdate) {
+  // The no-report outcome of the enumeration above is update_without_detection's posterior, and
+  // the report outcome (alpha = 0) is the belief restricted to V: one look, both outcomes.
+  ObjectBelief b = make_object_belief(GridGeometry{2, 2, 2.0, 2.0});
+  const std::vector<int> visible = {0, 1};
+  const double miss = 0.5;
+  const double h0 = b.entropy_bits;  // 2 bits
+  ObjectBelief none = b;
+  update_without_detection(none, visible, miss);
+  // [1/8, 1/8, 1/4, 1/4] / 0.75 = [1/6, 1/6, 1/3, 1/3]: H = 1/3 log2 6 + 2/3 log2 3.
+  EXPECT_NEAR(none.entropy_bits, std::log2(6.0) / 3.0 + 2.0 * std::log2(3.0) / 3.0, 1e-12);
+  // After a report: [1/2, 1/2, 0, 0], H = 1 bit. P(no report) = 1 - (1 - m) p_V = 0.75.
+  const double expected = 0.75 * none.entropy_bits + 0.25 * 1.0;
+  EXPECT_NEAR(expected_information_gain(0.5, miss, 0.0), h0 - expected, 1e-12);
+}
+
+TEST(ObjectGain, HandComputedCases) {
+  // Four equal cells, one in view, a perfect detector: IG = h(1/4) = 0.811278 bits (the
+  // report's entropy: the look settles whether the object is there).
+  EXPECT_NEAR(expected_information_gain(0.25, 0.0, 0.0), 0.8112781244591328, 1e-12);
+  // Two of four in view, miss 0.5: P(report) = 1/4, IG = h(1/4) - 1/2 h(1/2) = 0.311278.
+  EXPECT_NEAR(expected_information_gain(0.5, 0.5, 0.0), 0.3112781244591328, 1e-12);
+  // Nothing to learn: no mass in view, or all of it (a sure report but for the miss, which is
+  // the same wherever in V the object is), or a detector that always misses.
+  EXPECT_DOUBLE_EQ(expected_information_gain(0.0, 0.1, 0.0), 0.0);
+  EXPECT_NEAR(expected_information_gain(1.0, 0.1, 0.0), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(expected_information_gain(0.5, 1.0, 0.0), 0.0);
+  // More mass in view, more to learn, up to p_V (1 - m) = 1/2.
+  EXPECT_LT(expected_information_gain(0.1, 0.1, 0.0), expected_information_gain(0.4, 0.1, 0.0));
+}
+
+// A 10 x 10 map of 1 m cells with a believed-occupied wall at column 3, rows 4 to 6.
+Belief map_with_short_wall() {
+  Belief m = make_belief(GridGeometry{10, 10, 10.0, 10.0});
+  for (int j = 4; j <= 6; ++j) {
+    const auto k = static_cast<size_t>(m.grid.index(3, j));
+    m.logodds_steps[k] = 10;
+    m.uncertainty[k] = 0.0;
+  }
+  return m;
+}
+
+TEST(ObjectSight, RangeFieldOfViewAndTheMapsObstacles) {
+  const Belief m = map_with_short_wall();
+  DetectionConfig det;
+  det.range = 5.0;
+  det.fov_deg = 60.0;
+  const std::vector<double> uniform(100, 0.01);
+  ObjectSight sight;
+  sight.begin(100);
+  // From (0.5, 5.5) facing +x.
+  const double mass = sight.look(m, det, {0.5, 5.5, 0.0}, uniform);
+  auto seen = [&](int i, int j) { return sight.marked(m.grid.index(i, j)); };
+  EXPECT_TRUE(seen(1, 5));
+  EXPECT_TRUE(seen(2, 5));
+  EXPECT_TRUE(seen(3, 5));   // the obstacle's own cell: an object against it is visible
+  EXPECT_FALSE(seen(4, 5));  // behind it
+  EXPECT_TRUE(seen(4, 8));   // past the wall's end, within 30 degrees of the heading
+  EXPECT_FALSE(seen(7, 8));  // beyond range (6.9 m)
+  EXPECT_FALSE(seen(1, 9));  // outside the field of view (76 degrees off the heading)
+  int count = 0;
+  for (int k = 0; k < 100; ++k) count += sight.marked(k) ? 1 : 0;
+  EXPECT_NEAR(mass, 0.01 * count, 1e-12);
+  // A second look over the same cells adds nothing; a new region starts empty.
+  EXPECT_DOUBLE_EQ(sight.look(m, det, {0.5, 5.5, 0.0}, uniform), 0.0);
+  sight.begin(100);
+  EXPECT_FALSE(sight.marked(m.grid.index(1, 5)));
+}
+
+TEST(ObjectSight, TheEpistemicVoicePrefersTheRolloutThatLooksWhereTheMassIs) {
+  Belief m = make_belief(GridGeometry{10, 10, 10.0, 10.0});
+  Observation obs;
+  ObjectBelief b = make_object_belief(m.grid);
+  // All the mass in the right half (x > 5).
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 10; ++i) b.probability[static_cast<size_t>(m.grid.index(i, j))] = i >= 5 ? 0.02 : 0.0;
+  DetectionConfig det;
+  det.range = 3.0;
+  EpistemicVoiceConfig cfg;
+  cfg.object_gain_weight = 2.0;
+  EpistemicVoice v(cfg);
+  Rollout east, west;
+  east.states = {{5.0, 5.0, 0.0}};
+  west.states = {{5.0, 5.0, kPi}};
+  // Without the object belief (the paper's task) the term is absent: the two score alike.
+  PlanningContext paper{m, obs, {9.0, 5.0}};
+  v.prepare(paper);
+  const double plain = v.score(east, paper);
+  EXPECT_DOUBLE_EQ(v.score(west, paper), plain);
+  PlanningContext search{m, obs, {9.0, 5.0}};
+  search.object_belief = &b;
+  search.detection = &det;
+  v.prepare(search);
+  ObjectSight sight;
+  sight.begin(100);
+  const double mass = sight.look(m, det, {5.0, 5.0, 0.0}, b.probability);
+  EXPECT_GT(mass, 0.0);
+  EXPECT_NEAR(v.score(east, search),
+              plain - 2.0 * expected_information_gain(mass, det.miss_probability, 0.0), 1e-12);
+  EXPECT_DOUBLE_EQ(v.score(west, search), plain);  // it sees none of the mass
+}
+
+}  // namespace
+}  // namespace aif
