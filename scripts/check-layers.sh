@@ -5,6 +5,7 @@
 #   io     src/io, and the procedural rooms (src/world/random_scene.cpp, src/world/families/,
 #          built with aif_io: they read their knobs through the config's checks): no eval or render
 #   eval   src/eval: no render
+#   batch  src/batch, include/aif/batch: the core and threads only (no io, eval or render)
 # The io layer's public headers are listed here (the others in include/aif/ are the core's, and
 # include/aif/eval/, include/aif/render/ are their layers'). Run by ctest (Layers.IncludeRules).
 set -euo pipefail
@@ -31,8 +32,9 @@ for f in include/aif/*.hpp include/aif/*.inl include/aif/controllers/*.hpp inclu
   base=$(basename "$f"); base=${base%.*}
   [[ "$base" =~ ^(${io_headers})$ ]] || core_headers+=("$f")
 done
-check core "(${io_headers})\.hpp|eval/|render/" "${core_dirs[@]}" "${core_headers[@]}"
-check io "eval/|render/" src/io src/world/random_scene.cpp src/world/families
+check core "(${io_headers})\.hpp|eval/|render/|batch/" "${core_dirs[@]}" "${core_headers[@]}"
+check io "eval/|render/|batch/" src/io src/world/random_scene.cpp src/world/families
+check batch "(${io_headers})\.hpp|eval/|render/" src/batch include/aif/batch
 check eval "render/" src/eval include/aif/eval
 # Every io header named above exists (a renamed one would silently leave the rules).
 for h in ${io_headers//|/ }; do

@@ -35,5 +35,9 @@ set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_executable(aif_core_only ${CMAKE_CURRENT_SOURCE_DIR}/layers/core_episode.cpp)
 target_link_libraries(aif_core_only PRIVATE aif_core)
 add_test(NAME Layers.CoreRunsAnEpisodeAlone COMMAND aif_core_only)
+# The batch (aif_batch) over the core and threads alone.
+add_executable(aif_batch_only ${CMAKE_CURRENT_SOURCE_DIR}/layers/batch_episodes.cpp)
+target_link_libraries(aif_batch_only PRIVATE aif_batch)
+add_test(NAME Layers.BatchRunsEpisodesAlone COMMAND aif_batch_only)
 # ... and as include rules: a layer's sources include no header of a layer above it.
 add_test(NAME Layers.IncludeRules COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-layers.sh)

@@ -1,0 +1,307 @@
+// The batch of include/aif/batch/episode_batch.hpp: slots of episodes, one parallel loop per
+// call (WorkerPool), each slot writing only its own rows of the buffers.
+#include "aif/batch/episode_batch.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "aif/error.hpp"
+#include "aif/phase.hpp"
+#include "aif/primitives.hpp"
+#include "aif/rng.hpp"
+#include "worker_pool.hpp"
+
+namespace aif {
+
+namespace {
+
+void size_observation(BatchObservation& o, size_t n, size_t rays) {
+  o.rays.assign(n * rays, 0.0);
+  o.goal_bearing.assign(n, 0.0);
+  o.goal_distance.assign(n, 0.0);
+  o.has_object.assign(n, 0);
+  o.velocities.assign(n * 2, 0.0);
+  o.pose.assign(n * 3, 0.0);
+}
+
+template <class T>
+size_t bytes(const std::vector<T>& v) {
+  return v.size() * sizeof(T);
+}
+
+size_t observation_bytes(const BatchObservation& o) {
+  return bytes(o.rays) + bytes(o.goal_bearing) + bytes(o.goal_distance) + bytes(o.has_object) +
+         bytes(o.velocities) + bytes(o.pose);
+}
+
+// Row i of `from` into row i of `to`.
+void copy_row(const BatchObservation& from, BatchObservation& to, size_t i, size_t rays) {
+  std::copy_n(from.rays.begin() + static_cast<std::ptrdiff_t>(i * rays), rays,
+              to.rays.begin() + static_cast<std::ptrdiff_t>(i * rays));
+  to.goal_bearing[i] = from.goal_bearing[i];
+  to.goal_distance[i] = from.goal_distance[i];
+  to.has_object[i] = from.has_object[i];
+  for (size_t k = 0; k < 2; ++k) to.velocities[2 * i + k] = from.velocities[2 * i + k];
+  for (size_t k = 0; k < 3; ++k) to.pose[3 * i + k] = from.pose[3 * i + k];
+}
+
+double distance(Vec2 a, const PlanarState& s) { return std::hypot(a.x - s.x, a.y - s.y); }
+
+}  // namespace
+
+uint64_t next_episode_seed(uint64_t seed) {
+  // 53 bits, as aif eval's seeds: exact in a double, so JSON tools keep them.
+  Rng rng(seed ^ 0x3C6EF372FE94F82Bull);
+  return rng.next_u64() >> 11;
+}
+
+EpisodeBatch::EpisodeBatch(const Config& config, std::vector<Scene> scenes,
+                           std::span<const uint64_t> seeds, BatchOptions options)
+    : config_(config), scenes_(std::move(scenes)), options_(options) {
+  const size_t n = seeds.size();
+  if (n == 0) throw InputError("EpisodeBatch: expected at least one seed, got none");
+  if (scenes_.size() != 1 && scenes_.size() != n) {
+    throw InputError("EpisodeBatch: expected one scene or one per seed (" + std::to_string(n) +
+                     "), got " + std::to_string(scenes_.size()));
+  }
+  if (options_.threads < 1)
+    throw InputError("EpisodeBatch: threads: expected an integer >= 1, got " + std::to_string(options_.threads));
+  slots_.resize(n);
+  for (size_t i = 0; i < n; ++i) slots_[i].scene = &scenes_[scenes_.size() == 1 ? 0 : i];
+  // The primitives and the fan from a throwaway planner's config: the same for every slot.
+  for (const Primitive& p : make_primitives(config_.primitives)) primitive_names_.push_back(p.name);
+  ray_count_ = ray_angles(config_.sensing).size();
+
+  size_observation(observation_, n, ray_count_);
+  size_observation(ended_.observation, n, ray_count_);
+  step_.reward.assign(n, 0.0);
+  step_.terminated.assign(n, 0);
+  step_.truncated.assign(n, 0);
+  step_.phase.assign(n, static_cast<int8_t>(Phase::kSeek));
+  step_.primitive.assign(n, -1);
+  step_.blocked.assign(n, 0);
+  step_.routine.assign(n, 0);
+  step_.seed.assign(n, 0);
+  step_.steps.assign(n, 0);
+  step_.routine_steps.assign(n, 0);
+  step_.episode_return.assign(n, 0.0);
+  ended_.ended.assign(n, 0);
+  ended_.seed.assign(n, 0);
+  ended_.steps.assign(n, 0);
+  ended_.routine_steps.assign(n, 0);
+  ended_.episode_return.assign(n, 0.0);
+  ended_.phase.assign(n, static_cast<int8_t>(Phase::kSeek));
+  ended_.primitive.assign(n, -1);
+  ended_.blocked.assign(n, 0);
+  ended_.routine.assign(n, 0);
+  ended_.summary.resize(n);
+
+  pool_ = std::make_unique<batch::WorkerPool>(options_.threads);
+  reset(seeds);
+}
+
+EpisodeBatch::~EpisodeBatch() = default;
+
+int EpisodeBatch::threads() const { return pool_->threads(); }
+
+size_t EpisodeBatch::buffer_bytes() const {
+  const BatchStep& s = step_;
+  const BatchEnded& e = ended_;
+  return observation_bytes(observation_) + observation_bytes(e.observation) + bytes(s.reward) +
+         bytes(s.terminated) + bytes(s.truncated) + bytes(s.phase) + bytes(s.primitive) +
+         bytes(s.blocked) + bytes(s.routine) + bytes(s.seed) + bytes(s.steps) +
+         bytes(s.routine_steps) + bytes(s.episode_return) + bytes(e.ended) + bytes(e.seed) +
+         bytes(e.steps) + bytes(e.routine_steps) + bytes(e.episode_return) + bytes(e.phase) +
+         bytes(e.primitive) + bytes(e.blocked) + bytes(e.routine) +
+         e.summary.size() * sizeof(EpisodeSummary);
+}
+
+void EpisodeBatch::reset(std::span<const uint64_t> seeds) {
+  const std::vector<uint8_t> all(size(), 1);
+  reset(seeds, all);
+}
+
+void EpisodeBatch::reset(std::span<const uint64_t> seeds, std::span<const uint8_t> mask) {
+  if (seeds.size() != size())
+    throw InputError("EpisodeBatch.reset: expected " + std::to_string(size()) + " seeds, got " +
+                     std::to_string(seeds.size()));
+  if (mask.size() != size())
+    throw InputError("EpisodeBatch.reset: expected a mask of " + std::to_string(size()) + ", got " +
+                     std::to_string(mask.size()));
+  pool_->run(size(), [&](size_t i) {
+    if (!mask[i]) return;
+    ended_.ended[i] = 0;
+    start(i, seeds[i]);
+  });
+  failed_ = false;
+}
+
+void EpisodeBatch::start(size_t i, uint64_t seed) {
+  Slot& slot = slots_[i];
+  slot.episode.reset();  // the old episode's memory first, so the peak stays one per slot
+  slot.episode = std::make_unique<Episode>(config_, *slot.scene, seed);
+  slot.reset_pending = false;
+  if (options_.calibrate && config_.calibration.enabled) slot.episode->calibrate();
+  step_.reward[i] = 0.0;
+  step_.terminated[i] = 0;
+  step_.truncated[i] = 0;
+  step_.phase[i] = static_cast<int8_t>(Phase::kSeek);
+  step_.primitive[i] = -1;
+  step_.blocked[i] = 0;
+  step_.routine[i] = 0;
+  step_.seed[i] = seed;
+  step_.steps[i] = 0;
+  step_.routine_steps[i] = 0;
+  step_.episode_return[i] = 0.0;
+  observe(i);
+}
+
+void EpisodeBatch::observe(size_t i) {
+  const Episode& e = *slots_[i].episode;
+  const PlanarState& s = e.plant_state();
+  double* rays = observation_.rays.data() + i * ray_count_;
+  if (options_.rays == BatchRays::kSensed && e.steps_taken() > 0) {
+    std::copy_n(e.observation().ranges.begin(), ray_count_, rays);
+  } else {
+    e.world().cast_rays(s.pose(), e.ray_angles(), e.config().sensing.range,
+                        std::span<double>(rays, ray_count_));
+  }
+  // As aif.gym's CollectReturnEnv._observe.
+  const Vec2 goal = e.goal();
+  const double dx = goal.x - s.x, dy = goal.y - s.y;
+  observation_.goal_bearing[i] = wrap_angle(std::atan2(dy, dx) - s.theta);
+  observation_.goal_distance[i] = std::hypot(dx, dy);
+  observation_.has_object[i] = e.has_object() ? 1 : 0;
+  observation_.velocities[2 * i] = s.v;
+  observation_.velocities[2 * i + 1] = s.omega;
+  observation_.pose[3 * i] = s.x;
+  observation_.pose[3 * i + 1] = s.y;
+  observation_.pose[3 * i + 2] = s.theta;
+}
+
+void EpisodeBatch::check_usable() const {
+  if (failed_)
+    throw std::logic_error("EpisodeBatch: a step failed (an episode raised); reset() before stepping again");
+}
+
+void EpisodeBatch::step() {
+  check_usable();
+  step_all(Mode::kAgent, nullptr, nullptr);
+}
+
+void EpisodeBatch::step_primitives(std::span<const int32_t> primitives) {
+  check_usable();
+  if (primitives.size() != size())
+    throw InputError("EpisodeBatch.step: expected " + std::to_string(size()) + " actions, got " +
+                     std::to_string(primitives.size()));
+  const auto count = static_cast<int32_t>(primitive_names_.size());
+  for (size_t i = 0; i < size(); ++i) {
+    if (primitives[i] < 0 || primitives[i] >= count) {
+      throw InputError("EpisodeBatch.step: action " + std::to_string(i) + ": expected a primitive in [0, " +
+                       std::to_string(count - 1) + "], got " + std::to_string(primitives[i]));
+    }
+  }
+  step_all(Mode::kPrimitive, primitives.data(), nullptr);
+}
+
+void EpisodeBatch::step_commands(std::span<const double> commands) {
+  check_usable();
+  if (commands.size() != 2 * size())
+    throw InputError("EpisodeBatch.step: expected " + std::to_string(size()) + " commands (v, omega), got " +
+                     std::to_string(commands.size()) + " numbers");
+  for (size_t k = 0; k < commands.size(); ++k) {
+    if (!std::isfinite(commands[k])) {
+      throw InputError("EpisodeBatch.step: action " + std::to_string(k / 2) + ": " +
+                       (k % 2 ? "omega" : "v") + ": expected a finite number");
+    }
+  }
+  step_all(Mode::kCommand, nullptr, commands.data());
+}
+
+void EpisodeBatch::step_all(Mode mode, const int32_t* primitives, const double* commands) {
+  try {
+    pool_->run(size(), [&](size_t i) { step_slot(i, mode, primitives, commands); });
+  } catch (...) {
+    failed_ = true;
+    throw;
+  }
+}
+
+void EpisodeBatch::step_slot(size_t i, Mode mode, const int32_t* primitives, const double* commands) {
+  ended_.ended[i] = 0;
+  Slot& slot = slots_[i];
+  if (slot.reset_pending) {  // AutoReset::kNextStep: this step only starts the next episode
+    start(i, next_episode_seed(step_.seed[i]));
+    return;
+  }
+  Episode& e = *slot.episode;
+  if (e.done()) {  // AutoReset::kDisabled: an ended slot stays as it is
+    step_.reward[i] = 0.0;
+    return;
+  }
+
+  const Vec2 goal = e.goal();  // the goal in effect at the start of the step
+  const double before = distance(goal, e.plant_state());
+  const bool had_object = e.has_object();
+  const StepRecord* r = nullptr;
+  switch (mode) {
+    case Mode::kAgent: r = &e.step(); break;
+    case Mode::kPrimitive:
+      r = &e.step_primitive(primitive_names_[static_cast<size_t>(primitives[i])], options_.routines);
+      break;
+    case Mode::kCommand:
+      r = &e.step_with(Command{commands[2 * i], commands[2 * i + 1]}, options_.routines);
+      break;
+  }
+
+  // The reward of aif.gym's CollectReturnEnv.step, in its order.
+  const RewardWeights& w = options_.reward;
+  double reward = w.progress * (before - distance(goal, e.plant_state()));
+  if (e.has_object() && !had_object) reward += w.pickup;
+  if (e.success()) reward += w.home;
+  if (r->blocked) reward -= w.blocked;
+  const bool routine = r->policy.find(':') != std::string::npos;  // "<routine>:<stage>"
+
+  step_.reward[i] = reward;
+  step_.terminated[i] = e.success() ? 1 : 0;
+  step_.truncated[i] = e.done() && !e.success() ? 1 : 0;
+  step_.phase[i] = static_cast<int8_t>(r->phase);
+  step_.primitive[i] = r->primitive;
+  step_.blocked[i] = r->blocked ? 1 : 0;
+  step_.routine[i] = routine ? 1 : 0;
+  step_.steps[i] = e.steps_taken();
+  step_.routine_steps[i] += routine ? 1 : 0;
+  step_.episode_return[i] += reward;
+  observe(i);
+  if (!e.done()) return;
+
+  ended_.ended[i] = 1;
+  ended_.seed[i] = step_.seed[i];
+  ended_.steps[i] = step_.steps[i];
+  ended_.routine_steps[i] = step_.routine_steps[i];
+  ended_.episode_return[i] = step_.episode_return[i];
+  ended_.phase[i] = step_.phase[i];
+  ended_.primitive[i] = step_.primitive[i];
+  ended_.blocked[i] = step_.blocked[i];
+  ended_.routine[i] = step_.routine[i];
+  ended_.summary[i] = e.summary();
+  switch (options_.auto_reset) {
+    case AutoReset::kSameStep: {
+      copy_row(observation_, ended_.observation, i, ray_count_);
+      // The new episode's first observation and counters, with the ended step's reward and
+      // flags (Gymnasium's same-step autoreset).
+      const double last_reward = step_.reward[i];
+      const uint8_t terminated = step_.terminated[i], truncated = step_.truncated[i];
+      start(i, next_episode_seed(step_.seed[i]));
+      step_.reward[i] = last_reward;
+      step_.terminated[i] = terminated;
+      step_.truncated[i] = truncated;
+      break;
+    }
+    case AutoReset::kNextStep: slot.reset_pending = true; break;
+    case AutoReset::kDisabled: break;
+  }
+}
+
+}  // namespace aif

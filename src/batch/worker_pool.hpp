@@ -1,0 +1,61 @@
+// The batch's threads: a fixed set of workers that run one parallel loop at a time over
+// indices 0..n-1, the calling thread working too. Which thread runs which index is decided at
+// run time (the next free index), so the work of one index must not depend on the thread: the
+// batch's episodes share nothing, which is what makes it deterministic whatever the count.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace aif::batch {
+
+class WorkerPool {
+ public:
+  // `threads` >= 1 threads in all, the caller of run() being one of them (threads - 1 are
+  // started here). If the system refuses some, the pool runs with those it got (started()
+  // says how many, refused() why); the results are the same.
+  explicit WorkerPool(int threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  const std::string& refused() const { return refused_; }
+
+  // Runs task(i) for every i in [0, n) and returns when all have finished. If tasks throw,
+  // every other index still runs, and the exception of the lowest index is rethrown here.
+  // Not reentrant: one run() at a time, from one thread.
+  void run(size_t n, const std::function<void(size_t)>& task);
+
+ private:
+  void work();             // a worker's loop
+  void drain();            // takes indices until none are left (any thread)
+
+  std::vector<std::thread> workers_;
+  std::string refused_;
+
+  std::mutex mutex_;
+  std::condition_variable wake_;      // a new loop, or the end
+  std::condition_variable finished_;  // the last worker left the loop
+  uint64_t generation_ = 0;           // guarded by mutex_; +1 per run()
+  bool stop_ = false;                 // guarded by mutex_
+  int busy_ = 0;                      // workers inside the current loop; guarded by mutex_
+
+  // The current loop (set before generation_ moves on, read by the workers after).
+  const std::function<void(size_t)>* task_ = nullptr;
+  size_t n_ = 0;
+  std::atomic<size_t> next_{0};
+  std::atomic<uint64_t> published_{0};  // generation_, readable without the lock (spinning)
+  std::exception_ptr error_;          // guarded by mutex_: of the lowest failing index
+  size_t error_index_ = SIZE_MAX;
+};
+
+}  // namespace aif::batch
