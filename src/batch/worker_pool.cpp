@@ -24,10 +24,10 @@ inline void relax() {
 
 }  // namespace
 
-WorkerPool::WorkerPool(int threads) {
+WorkerPool::WorkerPool(int threads) : shares_(static_cast<size_t>(threads < 1 ? 1 : threads)) {
   for (int t = 1; t < threads; ++t) {
     try {
-      workers_.emplace_back([this] { work(); });
+      workers_.emplace_back([this, t] { work(t); });
     } catch (const std::system_error& e) {
       refused_ = e.what();
       break;
@@ -46,27 +46,25 @@ WorkerPool::~WorkerPool() {
 
 void WorkerPool::run(size_t n, const std::function<void(size_t)>& task) {
   if (n == 0) return;
-  if (workers_.empty()) {  // one thread: the same loop, no hand-over
+  const auto t = static_cast<size_t>(threads());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
     task_ = &task;
-    n_ = n;
-    next_.store(0, std::memory_order_relaxed);
+    for (size_t p = 0; p < t; ++p) {
+      shares_[p].next.store(p * n / t, std::memory_order_relaxed);
+      shares_[p].end = (p + 1) * n / t;
+    }
     error_ = nullptr;
     error_index_ = SIZE_MAX;
-    drain();
-  } else {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      task_ = &task;
-      n_ = n;
-      next_.store(0, std::memory_order_relaxed);
-      error_ = nullptr;
-      error_index_ = SIZE_MAX;
+    if (!workers_.empty()) {
       busy_ = static_cast<int>(workers_.size());
       ++generation_;
       published_.store(generation_, std::memory_order_release);
     }
-    wake_.notify_all();
-    drain();
+  }
+  if (!workers_.empty()) wake_.notify_all();
+  drain(0);
+  if (!workers_.empty()) {
     std::unique_lock<std::mutex> lock(mutex_);
     finished_.wait(lock, [&] { return busy_ == 0; });
   }
@@ -78,23 +76,31 @@ void WorkerPool::run(size_t n, const std::function<void(size_t)>& task) {
   }
 }
 
-void WorkerPool::drain() {
-  for (;;) {
-    const size_t i = next_.fetch_add(1, std::memory_order_relaxed);
-    if (i >= n_) return;
-    try {
-      (*task_)(i);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (i < error_index_) {
-        error_index_ = i;
-        error_ = std::current_exception();
-      }
+void WorkerPool::run_one(size_t i) {
+  try {
+    (*task_)(i);
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (i < error_index_) {
+      error_index_ = i;
+      error_ = std::current_exception();
     }
   }
 }
 
-void WorkerPool::work() {
+void WorkerPool::drain(int self) {
+  const auto t = static_cast<size_t>(threads());
+  for (size_t k = 0; k < t; ++k) {
+    Share& share = shares_[(static_cast<size_t>(self) + k) % t];
+    for (;;) {
+      const size_t i = share.next.fetch_add(1, std::memory_order_relaxed);
+      if (i >= share.end) break;
+      run_one(i);
+    }
+  }
+}
+
+void WorkerPool::work(int self) {
   uint64_t seen = 0;
   for (;;) {
     for (int k = 0; k < kSpins && published_.load(std::memory_order_acquire) == seen; ++k) relax();
@@ -104,7 +110,7 @@ void WorkerPool::work() {
       if (stop_) return;
       seen = generation_;
     }
-    drain();
+    drain(self);
     std::lock_guard<std::mutex> lock(mutex_);
     if (--busy_ == 0) finished_.notify_one();
   }

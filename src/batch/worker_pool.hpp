@@ -1,7 +1,10 @@
 // The batch's threads: a fixed set of workers that run one parallel loop at a time over
-// indices 0..n-1, the calling thread working too. Which thread runs which index is decided at
-// run time (the next free index), so the work of one index must not depend on the thread: the
-// batch's episodes share nothing, which is what makes it deterministic whatever the count.
+// indices 0..n-1, the calling thread working too. Each thread first takes the indices of its own
+// share (thread t of T: [t n / T, (t + 1) n / T)), so that from one loop to the next an index
+// tends to run on the same thread and its episode's memory stays in that core's cache; a thread
+// done with its share then takes what is left of the others'. Which thread runs an index is
+// thus decided at run time, so the work of one index must not depend on the thread: the batch's
+// episodes share nothing, which is what makes it deterministic whatever the count.
 #pragma once
 
 #include <atomic>
@@ -36,8 +39,9 @@ class WorkerPool {
   void run(size_t n, const std::function<void(size_t)>& task);
 
  private:
-  void work();             // a worker's loop
-  void drain();            // takes indices until none are left (any thread)
+  void work(int self);     // worker `self`'s loop (1 .. threads - 1; the caller is 0)
+  void drain(int self);    // takes indices until none are left, its own share first
+  void run_one(size_t i);  // task(i), its exception kept
 
   std::vector<std::thread> workers_;
   std::string refused_;
@@ -51,8 +55,12 @@ class WorkerPool {
 
   // The current loop (set before generation_ moves on, read by the workers after).
   const std::function<void(size_t)>* task_ = nullptr;
-  size_t n_ = 0;
-  std::atomic<size_t> next_{0};
+  // Each thread's share of the current loop: the next index to take, and the end.
+  struct alignas(64) Share {
+    std::atomic<size_t> next{0};
+    size_t end = 0;
+  };
+  std::vector<Share> shares_;  // one per thread asked for; the first threads() are used
   std::atomic<uint64_t> published_{0};  // generation_, readable without the lock (spinning)
   std::exception_ptr error_;          // guarded by mutex_: of the lowest failing index
   size_t error_index_ = SIZE_MAX;
