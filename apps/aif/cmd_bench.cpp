@@ -1,15 +1,18 @@
 // aif bench: agent steps per second on the default episode loop (single thread, no logging),
 // against the floor set by the 17 ray tests alone (from the backend world.rays selects),
-// replayed at the same poses.
+// replayed at the same poses. With --batch N: the batch of episodes on --threads threads
+// against the same episodes alone (bench_batch.cpp).
 #include <chrono>
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "aif/episode.hpp"
+#include "bench_batch.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 
@@ -21,6 +24,9 @@ struct BenchOptions {
   CommonOptions common;
   int episodes = 20;
   bool json = false;
+  int batch = 0;  // --batch N: bench the batch instead
+  BatchBenchOptions batch_options;
+  std::string batch_rays = "sensed";
 };
 
 using Clock = std::chrono::steady_clock;
@@ -28,6 +34,15 @@ using Clock = std::chrono::steady_clock;
 int bench(const BenchOptions& o) {
   const Config config = resolve_config(o.common);
   const Scene scene = resolve_scene(o.common, config);
+  if (o.batch > 0) {
+    BatchBenchOptions b = o.batch_options;
+    b.slots = o.batch;
+    b.rays = o.batch_rays == "current" ? BatchRays::kCurrent : BatchRays::kSensed;
+    const nlohmann::ordered_json j = bench_batch(config, scene, o.common.seed, b);
+    if (o.json) std::printf("%s\n", j.dump().c_str());
+    else print_batch_bench(j);
+    return 0;
+  }
   // The floor: the same ray fans at the same poses, with nothing else. Each episode's replay
   // runs right after it, so both see the same machine state (clock, caches, neighbours).
   World floor_world(scene, config, {scene.object[0], scene.object[1]});
@@ -88,6 +103,18 @@ Action register_bench(CLI::App& app) {
   cmd->add_option("--episodes", o->episodes, "episodes to run (seeds seed .. seed+N-1)")->capture_default_str()
       ->check(integer_in(1, std::numeric_limits<int>::max()));
   cmd->add_flag("--json", o->json, "print one JSON object");
+  CLI::Option* batch = cmd->add_option("--batch", o->batch,
+                  "bench a batch of N episodes (seeds seed .. seed+N-1, restarted as they end) against "
+                  "the same episodes alone")
+      ->check(integer_in(1, 65536));
+  cmd->add_option("--threads", o->batch_options.threads, "--batch: threads stepping the batch")
+      ->capture_default_str()->check(integer_in(1, 256))->needs(batch);
+  cmd->add_option("--batch-steps", o->batch_options.batch_steps,
+                  "--batch: steps of the batch (default: about 64,000 episode steps in all)")
+      ->check(integer_in(1, std::numeric_limits<int>::max()))->needs(batch);
+  cmd->add_option("--batch-rays", o->batch_rays,
+                  "--batch: the observation's rays, sensed (the step's own) or current (a fresh fan)")
+      ->capture_default_str()->check(CLI::IsMember({"sensed", "current"}))->needs(batch);
   return [o] { return bench(*o); };
 }
 

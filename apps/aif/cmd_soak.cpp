@@ -3,7 +3,6 @@
 // size) and at the end; growth is reported as a percentage of the first sample.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <string>
@@ -27,21 +26,6 @@ struct SoakOptions {
   bool json = false;
   bool quiet = false;
 };
-
-// VmRSS of this process in KiB (Linux /proc); 0 when unavailable.
-long resident_kib() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmRSS:") {
-      long kib = 0;
-      status >> kib;
-      return kib;
-    }
-    status.ignore(1 << 12, '\n');
-  }
-  return 0;
-}
 
 int soak(const SoakOptions& o) {
   const Config config = resolve_config(o.common);

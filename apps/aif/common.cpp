@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "aif/config_io.hpp"
@@ -160,6 +161,20 @@ Scene resolve_scene(const CommonOptions& o, const Config& config) {
   Scene s = load_scene_file(o.scene_path);
   validate_scene(s, config, o.scene_path);
   return s;
+}
+
+long resident_kib() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      long kib = 0;
+      status >> kib;
+      return kib;
+    }
+    status.ignore(1 << 12, '\n');
+  }
+  return 0;
 }
 
 }  // namespace aif::cli

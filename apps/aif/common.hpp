@@ -57,6 +57,9 @@ Config resolve_config(const CommonOptions& o, const std::function<void(Config&)>
 // default_scene() or --scene file, validated against the config. Throws InputError.
 Scene resolve_scene(const CommonOptions& o, const Config& config);
 
+// VmRSS of this process in KiB (Linux /proc); 0 when unavailable (aif soak, aif bench --batch).
+long resident_kib();
+
 // How messages name the config and the scene: the file, or "config" / "default scene".
 std::string config_source(const CommonOptions& o);
 std::string scene_source(const CommonOptions& o);
