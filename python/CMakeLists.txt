@@ -26,7 +26,7 @@ if(NOT TARGET aifrender)
   list(REMOVE_ITEM AIF_PY_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/render.cpp)
 endif()
 pybind11_add_module(aif_python MODULE ${AIF_PY_SOURCES})
-target_link_libraries(aif_python PRIVATE aif_io)
+target_link_libraries(aif_python PRIVATE aif_io aif_batch)
 if(TARGET aifrender)
   # aif.Renderer (render_mode="rgb_array" of aif.gym): the renderer of `aif render`, linked
   # into the module, so its static library is position-independent too.

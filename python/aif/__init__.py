@@ -8,8 +8,9 @@ World" (C++ on Bullet), driven, inspected and extended from Python.
 
 The classes are thin bindings of the C++ library (libaif): the same config checks, the same
 episode loop and the same summary as the `aif` command line. Bad input raises ValueError with
-the CLI's one-line message. See aif.gym for a Gymnasium-style environment, aif.Renderer for
-frames of the offscreen renderer.
+the CLI's one-line message. See aif.gym for a Gymnasium-style environment, aif.vector for many
+of them stepped together in C++ (aif.EpisodeBatch), aif.Renderer for frames of the offscreen
+renderer.
 
 The compiled part (aif._aif) is built for one interpreter: the one CMake found (Debian's
 /usr/bin/python3 by default) or the one that ran `pip install --no-build-isolation .`. Imported
@@ -84,6 +85,7 @@ from ._aif import (  # noqa: F401
     Command,
     Config,
     Episode,
+    EpisodeBatch,
     Evaluation,
     MotionParams,
     Observation,
@@ -94,13 +96,14 @@ from ._aif import (  # noqa: F401
     Scene,
     StepRecord,
     Voice,
+    next_episode_seed,
 )
 
 if hasattr(_aif, "Renderer"):  # built with the renderer (AIF_BUILD_RENDER)
     from ._aif import Renderer  # noqa: F401
 
 __all__ = [
-    "BUILD", "Belief", "Command", "Config", "Episode", "Evaluation", "MODEL_FIELDS", "MotionParams",
-    "Observation", "PlanarState", "Planner", "PlanningContext", "Rollout", "STATE_FIELDS",
-    "Scene", "StepRecord", "Voice",
+    "BUILD", "Belief", "Command", "Config", "Episode", "EpisodeBatch", "Evaluation", "MODEL_FIELDS",
+    "MotionParams", "Observation", "PlanarState", "Planner", "PlanningContext", "Rollout", "STATE_FIELDS",
+    "Scene", "StepRecord", "Voice", "next_episode_seed",
 ] + (["Renderer"] if hasattr(_aif, "Renderer") else [])

@@ -89,6 +89,7 @@ void bind_scene(py::module_& m);
 void bind_state(py::module_& m);
 void bind_planner(py::module_& m);
 void bind_episode(py::module_& m);
+void bind_batch(py::module_& m);   // batch.cpp: aif._aif.EpisodeBatch
 void bind_render(py::module_& m);  // only with the renderer (AIF_PY_WITH_RENDER)
 
 }  // namespace aif::py_bindings

@@ -1,0 +1,279 @@
+"""N collect-and-return episodes at once, in Gymnasium's vector-env sense, stepped in C++ on a
+pool of threads (aif.EpisodeBatch): ``step(actions)`` for all, ``step_agent()`` where every
+episode chooses with the agent, autoreset of finished episodes with their last observation in
+``infos``. With the ``gymnasium`` package importable it is a ``gymnasium.vector.VectorEnv``;
+without it the same class runs on stand-ins written to Gymnasium's rules (aif._gymlike_vector).
+
+    from aif.vector import CollectReturnVectorEnv
+    envs = CollectReturnVectorEnv(num_envs=64, threads=2)
+    obs, infos = envs.reset(seed=0)                    # episodes 0..63 of aif.gym's seeds
+    obs, rewards, terminated, truncated, infos = envs.step(envs.action_space.sample())
+    obs["rays"]                                        # (64, 17): a view, no copy
+
+**The observation arrays are views of the batch's own buffers, not copies: the next step or
+reset overwrites them in place** (the same arrays, at the same addresses, every step). Copy
+what you keep (``{k: v.copy() for k, v in obs.items()}``). Rewards, terminated, truncated and
+the infos are fresh arrays, as gymnasium.vector.SyncVectorEnv returns them.
+
+Each sub-environment is aif.gym's CollectReturnEnv: the same spaces (single_observation_space,
+single_action_space), actions, reward, routines and, for the same seed and actions, the same
+observations and rewards. Sub-environment i of reset(seed=s) runs the episode of seed s + i;
+when it ends, the next one's seed is aif.next_episode_seed(seed) (fixed by the seed alone, so a
+run repeats whatever ``threads`` is; not the seed CollectReturnEnv would draw).
+
+Autoreset (``autoreset_mode``, in ``metadata["autoreset_mode"]``): ``"same_step"`` (default,
+AutoresetMode.SAME_STEP) restarts an ended episode within the step: that step returns its
+reward, terminated and truncated with the new episode's first observation, and
+``infos["final_obs"]`` (alias ``"final_observation"``, the name of gymnasium 0.29) holds the
+ended one's last observation (an object array, None where no episode ended; ``"_final_obs"``
+masks it), ``infos["final_info"]`` its info (a dict of arrays with ``"_key"`` masks, as
+gymnasium 1.x batches infos). ``"next_step"`` restarts it on the following step (which ignores
+its action and returns reward 0); ``"disabled"`` never does: ``reset(options={"reset_mask":
+mask})`` restarts the masked ones.
+"""
+
+import numpy as np
+
+from . import _aif
+from .gym import CollectReturnEnv, HAVE_GYMNASIUM
+
+try:
+    import gymnasium as _gymnasium
+    import gymnasium.vector  # noqa: F401
+    import gymnasium.vector.utils  # noqa: F401
+except ImportError:
+    _gymnasium = None
+
+from . import _gymlike_vector
+
+if _gymnasium is not None:
+    VectorEnv = _gymnasium.vector.VectorEnv
+    batch_space = _gymnasium.vector.utils.batch_space
+    AutoresetMode = getattr(_gymnasium.vector, "AutoresetMode", _gymlike_vector.AutoresetMode)
+else:
+    VectorEnv = _gymlike_vector.VectorEnv
+    batch_space = _gymlike_vector.batch_space
+    AutoresetMode = _gymlike_vector.AutoresetMode
+
+_MODES = {"same_step": AutoresetMode.SAME_STEP, "next_step": AutoresetMode.NEXT_STEP,
+          "disabled": AutoresetMode.DISABLED}
+_MODE_WORDS = {mode: word for word, mode in _MODES.items()}
+
+# The per-step info keys, from the batch's step views (each with its "_key" mask).
+_INFO_KEYS = ("seed", "steps", "routine_steps", "routine", "blocked", "phase", "primitive")
+_OBS_KEYS = ("goal_bearing", "goal_distance", "has_object", "rays", "velocities")
+
+
+class CollectReturnVectorEnv(VectorEnv):
+    """num_envs of aif.gym's CollectReturnEnv stepped together in C++ (aif.EpisodeBatch).
+
+    config, scene, action_type, routines, calibrate, reward_weights, max_steps: as for
+    CollectReturnEnv (every sub-environment the same); scenes: instead of scene, a list of
+    num_envs aif.Scene, one per sub-environment; threads: the threads stepping the batch (the
+    results do not depend on it); autoreset_mode: "same_step" (default), "next_step",
+    "disabled" or a gymnasium AutoresetMode; rays: "current" (default: fresh ranges from the
+    pose after the step, as CollectReturnEnv) or "sensed" (the ranges the step itself sensed,
+    with any ray faults; one fan of ray tests less per step).
+
+    Per-step infos (arrays of num_envs, each with its "_key" mask): seed, steps,
+    routine_steps, routine (a routine acted instead of the action), blocked, phase (a code:
+    phase_names[code]), primitive (the primitive applied, -1 for none). An episode that ended
+    adds reason, success, summary (summary.json's dict) and episode ({"r": return, "l":
+    steps}), with the keys above for its last step: in infos["final_info"] with same_step
+    autoreset, in infos itself with the other modes.
+    """
+
+    metadata = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
+
+    def __init__(self, num_envs=8, config=None, scene=None, scenes=None, action_type="discrete",
+                 routines=True, calibrate=True, reward_weights=None, max_steps=None, threads=1,
+                 autoreset_mode="same_step", rays="current"):
+        num_envs = int(num_envs)
+        if num_envs < 1:
+            raise ValueError(f"num_envs: expected an integer >= 1, got {num_envs}")
+        word = _MODE_WORDS.get(autoreset_mode, autoreset_mode)
+        if word not in _MODES:
+            raise ValueError(f"autoreset_mode: expected one of {sorted(_MODES)}, got {autoreset_mode!r}")
+        if scene is not None and scenes is not None:
+            raise ValueError("scene, scenes: give one or the other")
+        if scenes is not None:
+            scenes = list(scenes)
+            if len(scenes) != num_envs:
+                raise ValueError(f"scenes: expected {num_envs} scenes (num_envs), got {len(scenes)}")
+        # One sub-environment's spaces, checks and config, from the single env itself.
+        single = CollectReturnEnv(config, scenes[0] if scenes else scene, action_type=action_type,
+                                  routines=routines, calibrate=calibrate,
+                                  reward_weights=reward_weights, max_steps=max_steps)
+        self.num_envs = num_envs
+        self.config = single.config
+        self.action_type = action_type
+        self.routines = bool(routines)
+        self.reward_weights = dict(single.reward_weights)
+        self.primitive_names = list(single.primitive_names)
+        self.single_observation_space = single.observation_space
+        self.single_action_space = single.action_space
+        self.observation_space = batch_space(self.single_observation_space, num_envs)
+        self.action_space = batch_space(self.single_action_space, num_envs)
+        self.metadata = {**type(self).metadata, "autoreset_mode": _MODES[word],
+                         "render_fps": single.metadata["render_fps"]}
+        self.autoreset_mode = _MODES[word]
+        self.threads = int(threads)
+        self._batch = _aif.EpisodeBatch(
+            self.config, scenes if scenes is not None else single.scene, list(range(num_envs)),
+            threads=self.threads, auto_reset=word, calibrate=bool(calibrate),
+            routines=self.routines, rays=rays, reward=self.reward_weights)
+        self.rays = rays
+        self.phase_names = list(self._batch.phase_names)
+        # The views, made once: the same arrays at every step.
+        views = self._batch.observation
+        self._obs = {k: views[k] for k in _OBS_KEYS}
+        self.pose = views["pose"]  # (num_envs, 3) [x, y, theta], a view like the observation
+        ended_obs = self._batch.ended_observation
+        self._ended_obs = {k: ended_obs[k] for k in _OBS_KEYS}
+        self._step = self._batch.step_views
+        self._ended = self._batch.ended_views
+        self._started = False
+        del single
+
+    # -- Gymnasium API -------------------------------------------------------------------------
+
+    def reset(self, *, seed=None, options=None):
+        """New episodes: seed None (seeds drawn from np_random), an int s (sub-environment i
+        gets s + i) or a list of num_envs ints (None entries drawn). options: {"reset_mask":
+        bool array of num_envs}: only those restart (the others keep their episodes)."""
+        if seed is None or isinstance(seed, (int, np.integer)):
+            super().reset(seed=None if seed is None else int(seed))
+        options = dict(options or {})
+        mask = options.pop("reset_mask", None)
+        if options:
+            raise ValueError(f"reset: unknown options {sorted(options)}; expected 'reset_mask'")
+        n = self.num_envs
+        if seed is None:
+            seeds = [None] * n
+        elif isinstance(seed, (int, np.integer)):
+            seeds = [int(seed) + i for i in range(n)]
+        else:
+            seeds = list(seed)
+            if len(seeds) != n:
+                raise ValueError(f"reset: seed: expected {n} seeds (num_envs), got {len(seeds)}")
+        seeds = [int(self.np_random.integers(2**63 - 1)) if s is None else int(s) for s in seeds]
+        if mask is not None:
+            mask = np.asarray(mask)
+            if mask.dtype != np.bool_ or mask.shape != (n,):
+                raise ValueError(f"reset: reset_mask: expected a bool array of shape ({n},), got "
+                                 f"{mask.dtype} {mask.shape}")
+            if not self._started and not mask.all():
+                raise ValueError("reset: reset_mask: the first reset restarts every sub-environment")
+            self._batch.reset(seeds, mask.tolist())
+        else:
+            self._batch.reset(seeds)
+        self._started = True
+        return dict(self._obs), self._infos()
+
+    def step(self, actions):
+        """One step of every sub-environment with its action: primitive indices (num_envs,)
+        for action_type "discrete", (v_cmd, omega_cmd) rows (num_envs, 2) for "continuous"."""
+        self._check_started("step")
+        a = np.asarray(actions)
+        n = self.num_envs
+        if self.action_type == "discrete":
+            if a.shape != (n,) or not np.issubdtype(a.dtype, np.integer):
+                raise ValueError(f"step: expected {n} integer actions (shape ({n},)), got "
+                                 f"{a.dtype} {a.shape}")
+            if a.size and (a.min() < 0 or a.max() >= len(self.primitive_names)):
+                raise ValueError(f"step: actions must be in [0, {len(self.primitive_names) - 1}], "
+                                 f"got {a.min()} .. {a.max()}")
+            self._batch.step_primitives(a.astype(np.int32, copy=False))
+        else:
+            a = a.astype(np.float64, copy=False)
+            if a.shape != (n, 2) or not np.all(np.isfinite(a)):
+                raise ValueError(f"step: expected finite (v_cmd, omega_cmd) rows, shape ({n}, 2), "
+                                 f"got {a.dtype} {a.shape}")
+            self._batch.step_commands(a)
+        return self._results()
+
+    def step_agent(self):
+        """One step of every sub-environment, each choosing its own action with the agent (the
+        planner and the routines, as aif.Episode.step); the same returns as step()."""
+        self._check_started("step_agent")
+        self._batch.step()
+        return self._results()
+
+    def render(self):
+        return None
+
+    def close_extras(self, **kwargs):
+        self._batch = None
+        self._obs = self._ended_obs = self._step = self._ended = None
+        self.pose = None
+
+    # -- helpers -------------------------------------------------------------------------------
+
+    @property
+    def batch(self):
+        """The aif.EpisodeBatch underneath (its views: step_views, ended_views, ...)."""
+        return self._batch
+
+    def _check_started(self, what):
+        if self._batch is None:
+            raise RuntimeError(f"CollectReturnVectorEnv.{what}: the env is closed")
+        if not self._started:
+            raise RuntimeError(f"CollectReturnVectorEnv.{what}: call reset() first")
+
+    def _results(self):
+        s = self._step
+        infos = self._infos()
+        ended = self._ended["ended"]
+        if ended.any():
+            self._add_ended(infos, np.flatnonzero(ended))
+        return (dict(self._obs), s["reward"].copy(), s["terminated"].copy(),
+                s["truncated"].copy(), infos)
+
+    def _infos(self):
+        s = self._step
+        everywhere = np.ones(self.num_envs, dtype=np.bool_)
+        infos = {}
+        for k in _INFO_KEYS:
+            infos[k] = s[k].copy()
+            infos["_" + k] = everywhere
+        return infos
+
+    def _add_ended(self, infos, where):
+        n = self.num_envs
+        mask = np.zeros(n, dtype=np.bool_)
+        mask[where] = True
+        e = self._ended
+        info = {}
+        for k in _INFO_KEYS:
+            info[k] = np.where(mask, e[k], np.zeros((), dtype=e[k].dtype))
+            info["_" + k] = mask
+        reason = np.full(n, None, dtype=object)
+        summary = np.full(n, None, dtype=object)
+        success = np.zeros(n, dtype=np.bool_)
+        for i in where:
+            summary[i] = self._batch.ended_summary(int(i))
+            reason[i] = summary[i]["reason"]
+            success[i] = summary[i]["success"]
+        info.update(reason=reason, _reason=mask, success=success, _success=mask,
+                    summary=summary, _summary=mask,
+                    episode={"r": np.where(mask, e["episode_return"], 0.0), "_r": mask,
+                             "l": np.where(mask, e["steps"], 0), "_l": mask},
+                    _episode=mask)
+        if self.autoreset_mode == AutoresetMode.SAME_STEP:
+            final_obs = np.full(n, None, dtype=object)
+            for i in where:
+                final_obs[i] = {k: self._ended_obs[k][i].copy() for k in _OBS_KEYS}
+            infos.update(final_obs=final_obs, _final_obs=mask, final_observation=final_obs,
+                         _final_observation=mask, final_info=info, _final_info=mask)
+        else:
+            # The ended step is the returned one: its keys are the step's own already.
+            for k in ("reason", "_reason", "success", "_success", "summary", "_summary",
+                      "episode", "_episode"):
+                infos[k] = info[k]
+
+    def __repr__(self):
+        return (f"<CollectReturnVectorEnv {self.num_envs} x {self.action_type} "
+                f"routines={self.routines} threads={self.threads}>")
+
+
+__all__ = ["AutoresetMode", "CollectReturnVectorEnv", "HAVE_GYMNASIUM", "batch_space"]
