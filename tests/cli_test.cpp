@@ -133,6 +133,10 @@ TEST_F(Cli, BadInputTable) {
       {"config --set task.max_steps=1.5", "task.max_steps"},
       {"scene check " + (dir_ / "nope.yaml").string(), "nope.yaml"},
       {"bench --episodes 0", "--episodes: expected an integer >= 1, got 0"},
+      {"bench --batch 0", "--batch: expected an integer in [1, 65536], got 0"},
+      {"bench --batch 2 --threads 0", "--threads: expected an integer in [1, 256], got 0"},
+      {"bench --batch 2 --batch-rays fresh", "--batch-rays"},
+      {"bench --threads 2", "--threads requires --batch"},
       // Seeds: a negative, one above 2^64 - 1, a sign or an exponent, on every command with one.
       {"run --seed -1", "--seed: expected a whole number in [0, " + max_seed + "], got -1"},
       {"run --seed " + over_seed, "--seed: expected a whole number in [0, " + max_seed + "], got " + over_seed},
