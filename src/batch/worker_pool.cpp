@@ -1,5 +1,6 @@
 #include "worker_pool.hpp"
 
+#include <chrono>
 #include <system_error>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -10,9 +11,10 @@ namespace aif::batch {
 
 namespace {
 
-// A worker spins this many times for the next loop before it sleeps: the batch's loops follow
-// each other closely (one per batch step), and waking a sleeping thread costs tens of us.
-constexpr int kSpins = 2000;
+// A thread waiting for the others spins this long before it sleeps: the batch's loops follow
+// each other closely (one per batch step), and waking a sleeping thread costs tens of us (on
+// the project's 2-core VM, sleeping at once halved the batch's speed at 4 or 8 slots).
+constexpr std::chrono::microseconds kSpinTime{50};
 
 inline void relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -20,6 +22,19 @@ inline void relax() {
 #else
   std::this_thread::yield();
 #endif
+}
+
+// Spins until done() or the spin time is over; whether done() held.
+template <class Done>
+bool spin_until(Done&& done) {
+  const auto end = std::chrono::steady_clock::now() + kSpinTime;
+  for (;;) {
+    for (int k = 0; k < 64; ++k) {
+      if (done()) return true;
+      relax();
+    }
+    if (std::chrono::steady_clock::now() >= end) return done();
+  }
 }
 
 }  // namespace
@@ -57,7 +72,7 @@ void WorkerPool::run(size_t n, const std::function<void(size_t)>& task) {
     error_ = nullptr;
     error_index_ = SIZE_MAX;
     if (!workers_.empty()) {
-      busy_ = static_cast<int>(workers_.size());
+      busy_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
       ++generation_;
       published_.store(generation_, std::memory_order_release);
     }
@@ -65,8 +80,11 @@ void WorkerPool::run(size_t n, const std::function<void(size_t)>& task) {
   if (!workers_.empty()) wake_.notify_all();
   drain(0);
   if (!workers_.empty()) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    finished_.wait(lock, [&] { return busy_ == 0; });
+    const auto done = [&] { return busy_.load(std::memory_order_acquire) == 0; };
+    if (!spin_until(done)) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      finished_.wait(lock, done);
+    }
   }
   task_ = nullptr;
   if (error_) {
@@ -103,7 +121,7 @@ void WorkerPool::drain(int self) {
 void WorkerPool::work(int self) {
   uint64_t seen = 0;
   for (;;) {
-    for (int k = 0; k < kSpins && published_.load(std::memory_order_acquire) == seen; ++k) relax();
+    spin_until([&] { return published_.load(std::memory_order_acquire) != seen; });
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
@@ -111,8 +129,11 @@ void WorkerPool::work(int self) {
       seen = generation_;
     }
     drain(self);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (--busy_ == 0) finished_.notify_one();
+    if (busy_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      // The caller may be asleep: notify under the lock it checks busy_ under.
+      std::lock_guard<std::mutex> lock(mutex_);
+      finished_.notify_one();
+    }
   }
 }
 

@@ -51,7 +51,7 @@ class WorkerPool {
   std::condition_variable finished_;  // the last worker left the loop
   uint64_t generation_ = 0;           // guarded by mutex_; +1 per run()
   bool stop_ = false;                 // guarded by mutex_
-  int busy_ = 0;                      // workers inside the current loop; guarded by mutex_
+  std::atomic<int> busy_{0};          // workers inside the current loop
 
   // The current loop (set before generation_ moves on, read by the workers after).
   const std::function<void(size_t)>* task_ = nullptr;
