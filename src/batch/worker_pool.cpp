@@ -24,16 +24,21 @@ inline void relax() {
 #endif
 }
 
-// Spins until done() or the spin time is over; whether done() held.
+// Spins until done() or the spin time is over; whether done() held. It yields every 16 checks
+// (about a us), so that on a busy machine the thread it waits for, if it shares this core,
+// gets the time it would spin away (measured with the machine's load at 6: pausing alone made 2
+// threads 4 times slower than 1; yielding keeps them at about 1 thread's speed).
 template <class Done>
 bool spin_until(Done&& done) {
-  const auto end = std::chrono::steady_clock::now() + kSpinTime;
-  for (;;) {
-    for (int k = 0; k < 64; ++k) {
-      if (done()) return true;
+  const auto start = std::chrono::steady_clock::now();
+  for (unsigned k = 1;; ++k) {
+    if (done()) return true;
+    if (k % 16 != 0) {
       relax();
+      continue;
     }
-    if (std::chrono::steady_clock::now() >= end) return done();
+    if (std::chrono::steady_clock::now() - start >= kSpinTime) return done();
+    std::this_thread::yield();
   }
 }
 
