@@ -168,7 +168,8 @@ Decision decide(const EpisodeSetup& setup, EpisodeState& s, const World& world,
     case ControllerKind::kActiveInference: return plan(setup, s, planner, goal, d);
     case ControllerKind::kRandom: return plan_random(setup, s, planner, d);
     case ControllerKind::kReactive:
-      d.policy = "reactive";
+    case ControllerKind::kFrontier:  // its goal (the frontier's waypoint) is set by infer
+      d.policy = c.kind == ControllerKind::kFrontier ? "frontier" : "reactive";
       d.command = reactive_command(c, setup.config.sensing, setup.ray_fan, s.observation);
       return d;
   }

@@ -4,11 +4,21 @@
 // Beyond the paper: the navigator's distance field over the map (distance_field.hpp), and in
 // the object search the belief over the object's place, which gives the goal while seeking
 // (object_belief.hpp, docs/object-search.md).
+#include <optional>
+#include <vector>
+
+#include "aif/controllers/frontier.hpp"
 #include "stages.hpp"
 
 namespace aif::stages {
 
 namespace {
+
+// The frontier baseline: frontiers nearer than this (m of cost-to-go) are passed over (one the
+// robot stands at and cannot resolve would hold it), and it steers toward the point of the path
+// this far ahead.
+constexpr double kFrontierMinDistance = 0.3;
+constexpr double kFrontierLookahead = 0.6;
 
 // The object search's belief takes in the detector's report, and gives the goal: the estimate
 // once the object has been seen, else the search goal.
@@ -30,7 +40,13 @@ Vec2 search_goal(const EpisodeSetup& setup, EpisodeState& s) {
   } else {
     const Vec2 robot{s.plant.x, s.plant.y};
     search.reach.reset(s.belief, robot);
-    search.goal = choose_search_goal(b, search.reach.values(), robot, cfg.task.search);
+    const std::vector<double> reach = search.reach.values();
+    // The frontier baseline: toward the nearest frontier, along the field's path to it.
+    std::optional<int> frontier;
+    if (cfg.controller.kind == ControllerKind::kFrontier)
+      frontier = nearest_frontier(s.belief, reach, kFrontierMinDistance);
+    search.goal = frontier ? frontier_waypoint(b.grid, reach, *frontier, kFrontierLookahead)
+                           : choose_search_goal(b, reach, robot, cfg.task.search);
   }
   return search.goal;
 }
