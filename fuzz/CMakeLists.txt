@@ -16,7 +16,8 @@ set(parsing_sources
   ${root}/src/agent/belief.cpp ${root}/src/agent/observation.cpp)
 # validate_config checks planner.voices against the voice registry, which builds the voices.
 file(GLOB voice_sources ${root}/src/voices/*.cpp)
-list(APPEND parsing_sources ${voice_sources} ${root}/src/agent/distance_field.cpp)
+list(APPEND parsing_sources ${voice_sources} ${root}/src/agent/distance_field.cpp
+     ${root}/src/agent/object_belief.cpp)
 foreach(target config_fuzz scene_fuzz)
   add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp ${parsing_sources})
   target_include_directories(${target} PRIVATE ${root}/include ${root}/src)
