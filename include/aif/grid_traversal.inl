@@ -71,12 +71,14 @@ void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, do
     j += add_j[along_x];
     t_max_x += add_tx[along_x];
     t_max_y += add_ty[along_x];
-    // Drift can step one axis past its end cell; fold it back onto the straight path.
-    if ((step_i > 0 && i > i_end) || (step_i < 0 && i < i_end)) [[unlikely]] {
+    // Drift can step one axis past its end cell; fold it back onto the straight path. (With a
+    // step of -1, 0 or +1, "past the end along the step" is (i - i_end) * step_i > 0: one
+    // test instead of four.)
+    if ((i - i_end) * step_i > 0) [[unlikely]] {
       i = i_end;
       j += step_j;
     }
-    if ((step_j > 0 && j > j_end) || (step_j < 0 && j < j_end)) [[unlikely]] {
+    if ((j - j_end) * step_j > 0) [[unlikely]] {
       j = j_end;
       i += step_i;
     }

@@ -100,9 +100,14 @@ inline void add_evidence(Belief& b, const MapConfig& cfg, int k, int32_t delta) 
   b.logodds[i] = l.values[at];
   b.occupancy[i] = l.sigma[at];
   b.uncertainty[i] = u_next;
-  // cell_class before and after: unknown while U >= 1, else occupied when L > 0.
-  if (b.journal_enabled && ((u >= 1.0) != (u_next >= 1.0) ||
-                            (u < 1.0 && (q > 0) != (updated > 0))))
+  // cell_class before and after: unknown while U >= 1, else occupied when L > 0. The class
+  // changed when the cell left (or entered) the unknown, or, known before, when the sign of L
+  // flipped. Evaluated with bitwise operators, not && and ||, so that the only branch is the
+  // rarely taken one of a change.
+  const bool unknown_before = u >= 1.0, unknown_after = u_next >= 1.0;
+  const bool occupied_flip = (q > 0) != (updated > 0);
+  const bool changed = (unknown_before != unknown_after) | (!unknown_before & occupied_flip);
+  if (b.journal_enabled & changed) [[unlikely]]
     b.class_changes.push_back(k);
 }
 }  // namespace
