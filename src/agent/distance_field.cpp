@@ -100,17 +100,14 @@ double DistanceField::best_from_neighbours(int v, int& from) const {
   from = best < kInf ? -2 : -1;
   const double cv = search_cost_[static_cast<size_t>(v)];
   if (!(cv < kInf)) return best;
+  const double* cost = search_cost_.data();
   for (const Neighbour& nb : neighbours_) {
     const int u = v + nb.offset;
-    const double du = d_[static_cast<size_t>(u)];
-    if (!(du < kInf)) continue;
-    const double cu = search_cost_[static_cast<size_t>(u)];
-    if (!(cu < kInf)) continue;
-    // A diagonal step passes the corner of the two cells beside it: both must be passable.
-    if (nb.side_a != 0 && (!search_passable(v + nb.side_a) || !search_passable(v + nb.side_b)))
-      continue;
-    // The same sum the search forms for the step u -> v (the weight is symmetric).
-    const double cand = du + nb.length * 0.5 * (cu + cv);
+    // The same sum the search forms for the step u -> v (the weight is symmetric), with the
+    // same guards folded in (expand_lowest_bucket()): an unreached or blocked u gives inf, a
+    // diagonal past a blocked corner NaN, and neither compares below best.
+    const double corner_block = 0.0 * (cost[v + nb.side_a] + cost[v + nb.side_b]);
+    const double cand = d_[static_cast<size_t>(u)] + nb.length * 0.5 * (cost[u] + cv) + corner_block;
     if (cand < best) {
       best = cand;
       from = u;
@@ -170,11 +167,13 @@ bool DistanceField::expand_lowest_bucket() const {
     const double ck = cost[ec];
     for (const Neighbour& nb : neighbours_) {
       const int v = e.cell + nb.offset;
-      const double cv = cost[v];
-      if (!(cv < kInf)) continue;  // blocked, or the padding ring
-      if (nb.side_a != 0 && (!(cost[e.cell + nb.side_a] < kInf) || !(cost[e.cell + nb.side_b] < kInf)))
-        continue;
-      const double nd = dk + nb.length * 0.5 * (ck + cv);
+      // A step into a blocked cell (or the padding ring) costs inf, and a diagonal past a
+      // blocked corner gets NaN from corner_block (0 x inf): neither compares below d[v], so
+      // neither needs a branch of its own. Otherwise corner_block is 0 and adds nothing to the
+      // sum (x + 0 == x), so the values are those of the tested form. A straight step's sides
+      // are 0: the cell itself, which is passable.
+      const double corner_block = 0.0 * (cost[e.cell + nb.side_a] + cost[e.cell + nb.side_b]);
+      const double nd = dk + nb.length * 0.5 * (ck + cost[v]) + corner_block;
       if (nd < d[v]) {
         d[v] = nd;
         parent_[static_cast<size_t>(v)] = e.cell;
