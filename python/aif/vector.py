@@ -13,7 +13,8 @@ without it the same class runs on stand-ins written to Gymnasium's rules (aif._g
 **The observation arrays are views of the batch's own buffers, not copies: the next step or
 reset overwrites them in place** (the same arrays, at the same addresses, every step). Copy
 what you keep (``{k: v.copy() for k, v in obs.items()}``). Rewards, terminated, truncated and
-the infos are fresh arrays, as gymnasium.vector.SyncVectorEnv returns them.
+the infos are fresh arrays, as gymnasium.vector.SyncVectorEnv returns them, made in C++ in one
+call per step (aif.EpisodeBatch.step_returns).
 
 Each sub-environment is aif.gym's CollectReturnEnv: the same spaces (single_observation_space,
 single_action_space), actions, reward, routines and, for the same seed and actions, the same
@@ -59,8 +60,6 @@ _MODES = {"same_step": AutoresetMode.SAME_STEP, "next_step": AutoresetMode.NEXT_
           "disabled": AutoresetMode.DISABLED}
 _MODE_WORDS = {mode: word for word, mode in _MODES.items()}
 
-# The per-step info keys, from the batch's step views (each with its "_key" mask).
-_INFO_KEYS = ("seed", "steps", "routine_steps", "routine", "blocked", "phase", "primitive")
 _OBS_KEYS = ("goal_bearing", "goal_distance", "has_object", "rays", "velocities")
 
 
@@ -128,10 +127,6 @@ class CollectReturnVectorEnv(VectorEnv):
         views = self._batch.observation
         self._obs = {k: views[k] for k in _OBS_KEYS}
         self.pose = views["pose"]  # (num_envs, 3) [x, y, theta], a view like the observation
-        ended_obs = self._batch.ended_observation
-        self._ended_obs = {k: ended_obs[k] for k in _OBS_KEYS}
-        self._step = self._batch.step_views
-        self._ended = self._batch.ended_views
         self._started = False
         del single
 
@@ -204,7 +199,7 @@ class CollectReturnVectorEnv(VectorEnv):
 
     def close_extras(self, **kwargs):
         self._batch = None
-        self._obs = self._ended_obs = self._step = self._ended = None
+        self._obs = None
         self.pose = None
 
     # -- helpers -------------------------------------------------------------------------------
@@ -221,55 +216,13 @@ class CollectReturnVectorEnv(VectorEnv):
             raise RuntimeError(f"CollectReturnVectorEnv.{what}: call reset() first")
 
     def _results(self):
-        s = self._step
-        infos = self._infos()
-        ended = self._ended["ended"]
-        if ended.any():
-            self._add_ended(infos, np.flatnonzero(ended))
-        return (dict(self._obs), s["reward"].copy(), s["terminated"].copy(),
-                s["truncated"].copy(), infos)
+        # The rewards, flags and infos come from C++ in one call (aif._aif's batch_returns.cpp):
+        # fresh arrays, and the ended episodes' final_obs / final_info, without a Python loop.
+        rewards, terminated, truncated, infos = self._batch.step_returns()
+        return dict(self._obs), rewards, terminated, truncated, infos
 
     def _infos(self):
-        s = self._step
-        everywhere = np.ones(self.num_envs, dtype=np.bool_)
-        infos = {}
-        for k in _INFO_KEYS:
-            infos[k] = s[k].copy()
-            infos["_" + k] = everywhere
-        return infos
-
-    def _add_ended(self, infos, where):
-        n = self.num_envs
-        mask = np.zeros(n, dtype=np.bool_)
-        mask[where] = True
-        e = self._ended
-        info = {}
-        for k in _INFO_KEYS:
-            info[k] = np.where(mask, e[k], np.zeros((), dtype=e[k].dtype))
-            info["_" + k] = mask
-        reason = np.full(n, None, dtype=object)
-        summary = np.full(n, None, dtype=object)
-        success = np.zeros(n, dtype=np.bool_)
-        for i in where:
-            summary[i] = self._batch.ended_summary(int(i))
-            reason[i] = summary[i]["reason"]
-            success[i] = summary[i]["success"]
-        info.update(reason=reason, _reason=mask, success=success, _success=mask,
-                    summary=summary, _summary=mask,
-                    episode={"r": np.where(mask, e["episode_return"], 0.0), "_r": mask,
-                             "l": np.where(mask, e["steps"], 0), "_l": mask},
-                    _episode=mask)
-        if self.autoreset_mode == AutoresetMode.SAME_STEP:
-            final_obs = np.full(n, None, dtype=object)
-            for i in where:
-                final_obs[i] = {k: self._ended_obs[k][i].copy() for k in _OBS_KEYS}
-            infos.update(final_obs=final_obs, _final_obs=mask, final_observation=final_obs,
-                         _final_observation=mask, final_info=info, _final_info=mask)
-        else:
-            # The ended step is the returned one: its keys are the step's own already.
-            for k in ("reason", "_reason", "success", "_success", "summary", "_summary",
-                      "episode", "_episode"):
-                infos[k] = info[k]
+        return self._batch.step_infos()
 
     def __repr__(self):
         return (f"<CollectReturnVectorEnv {self.num_envs} x {self.action_type} "

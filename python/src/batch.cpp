@@ -19,9 +19,9 @@
 #include "aif/batch/episode_batch.hpp"
 #include "aif/config_io.hpp"
 #include "aif/error.hpp"
-#include "aif/outputs.hpp"
 #include "aif/phase.hpp"
 #include "aif/scene_io.hpp"
+#include "batch_returns.hpp"
 #include "bindings.hpp"
 
 namespace aif::py_bindings {
@@ -99,6 +99,28 @@ py::dict observation_views(const BatchObservation& o, size_t n, size_t rays, py:
   d["pose"] = view(o.pose, n, 3, base);
   return d;
 }
+
+// A dict of read-only (N,) views of one-value-per-slot buffers, in the order added; flags
+// (0/1 in uint8_t) as NumPy bool.
+class SlotViews {
+ public:
+  SlotViews(size_t n, py::handle base) : n_(n), base_(base) {}
+  template <class T>
+  SlotViews& add(const char* key, const std::vector<T>& v) {
+    d_[key] = view(v, n_, 0, base_);
+    return *this;
+  }
+  SlotViews& flag(const char* key, const std::vector<uint8_t>& v) {
+    d_[key] = view(v, n_, 0, base_, bool_dtype());
+    return *this;
+  }
+  py::dict dict() const { return d_; }
+
+ private:
+  size_t n_;
+  py::handle base_;
+  py::dict d_;
+};
 
 const BatchHandle& handle(const py::object& self) { return self.cast<const BatchHandle&>(); }
 
@@ -210,17 +232,14 @@ them, and they keep the batch alive. Results are the same whatever `threads` is.
            },
            py::arg("steps"), "steps x step() in one C++ loop; its wall time (s), for benchmarks.")
       .def("ended_summary",
-           [](py::object self, size_t i) {
-             const EpisodeBatch& b = handle(self).batch();
-             if (i >= b.size() || !b.ended().ended[i])
-               throw py::index_error("EpisodeBatch.ended_summary: slot " + std::to_string(i) +
-                                     " did not end in the last step");
-             nlohmann::ordered_json j = summary_to_json(b.ended().summary[i], 0.0);
-             j.erase("wall_time_s");  // the batch does not time its episodes
-             j.erase("steps_per_second");
-             return json_to_python(j);
-           },
+           [](py::object self, size_t i) { return ended_summary(handle(self).batch(), i); },
            py::arg("slot"), "summary.json's dict of the episode that ended in slot i in the last step.")
+      .def("step_infos", [](py::object self) { return batch_infos(handle(self).batch()); },
+           "The per-step infos of aif.vector (fresh arrays of seed, steps, routine_steps, routine, "
+           "blocked, phase, primitive, each with its \"_key\" mask).")
+      .def("step_returns", [](py::object self) { return batch_step_returns(handle(self).batch()); },
+           "(rewards, terminated, truncated, infos) of the last step as aif.vector returns them: "
+           "fresh arrays, the infos of step_infos and those of the episodes that ended.")
       .def("__len__", [](py::object self) { return handle(self).batch().size(); })
       .def_property_readonly("size", [](py::object self) { return handle(self).batch().size(); })
       .def_property_readonly("threads", [](py::object self) { return handle(self).batch().threads(); },
@@ -246,37 +265,23 @@ them, and they keep the batch alive. Results are the same whatever `threads` is.
       .def_property_readonly("step_views", [](py::object self) {
         const EpisodeBatch& b = handle(self).batch();
         const BatchStep& s = b.last_step();
-        const size_t n = b.size();
-        py::dict d;
-        d["reward"] = view(s.reward, n, 0, self);
-        d["terminated"] = view(s.terminated, n, 0, self, bool_dtype());
-        d["truncated"] = view(s.truncated, n, 0, self, bool_dtype());
-        d["phase"] = view(s.phase, n, 0, self);
-        d["primitive"] = view(s.primitive, n, 0, self);
-        d["blocked"] = view(s.blocked, n, 0, self, bool_dtype());
-        d["routine"] = view(s.routine, n, 0, self, bool_dtype());
-        d["seed"] = view(s.seed, n, 0, self);
-        d["steps"] = view(s.steps, n, 0, self);
-        d["routine_steps"] = view(s.routine_steps, n, 0, self);
-        d["episode_return"] = view(s.episode_return, n, 0, self);
-        return d;
+        return SlotViews(b.size(), self)
+            .add("reward", s.reward).flag("terminated", s.terminated).flag("truncated", s.truncated)
+            .add("phase", s.phase).add("primitive", s.primitive).flag("blocked", s.blocked)
+            .flag("routine", s.routine).add("seed", s.seed).add("steps", s.steps)
+            .add("routine_steps", s.routine_steps).add("episode_return", s.episode_return)
+            .dict();
       }, "What the last step did in each slot (reward, terminated, truncated, phase, primitive, "
          "blocked, routine) and each slot's episode (seed, steps, routine_steps, episode_return).")
       .def_property_readonly("ended_views", [](py::object self) {
         const EpisodeBatch& b = handle(self).batch();
         const BatchEnded& e = b.ended();
-        const size_t n = b.size();
-        py::dict d;
-        d["ended"] = view(e.ended, n, 0, self, bool_dtype());
-        d["seed"] = view(e.seed, n, 0, self);
-        d["steps"] = view(e.steps, n, 0, self);
-        d["routine_steps"] = view(e.routine_steps, n, 0, self);
-        d["episode_return"] = view(e.episode_return, n, 0, self);
-        d["phase"] = view(e.phase, n, 0, self);
-        d["primitive"] = view(e.primitive, n, 0, self);
-        d["blocked"] = view(e.blocked, n, 0, self, bool_dtype());
-        d["routine"] = view(e.routine, n, 0, self, bool_dtype());
-        return d;
+        return SlotViews(b.size(), self)
+            .flag("ended", e.ended).add("seed", e.seed).add("steps", e.steps)
+            .add("routine_steps", e.routine_steps).add("episode_return", e.episode_return)
+            .add("phase", e.phase).add("primitive", e.primitive).flag("blocked", e.blocked)
+            .flag("routine", e.routine)
+            .dict();
       }, "The episodes that ended in the last step: ended, and where it is true their seed, "
          "steps, routine_steps, episode_return and their last step's phase, primitive, blocked, routine.")
       .def(
