@@ -5,8 +5,9 @@ Two vector envs of N sub-environments (planner-driven: step_agent(), reset(seed=
 episodes) take K steps each: one from a Python loop (obs views, reward/terminated/truncated
 copies, infos, final_obs and final_info for the episodes that end), the other in one C++ loop
 (aif.EpisodeBatch._run_steps: EpisodeBatch::step() K times, nothing returned). The two alternate
-for a few rounds; the best time of each is kept (the machine may be shared) and the overhead is
-python / C++ - 1. Also checks that the observation is a view of the batch's buffer.
+for a few rounds, so that load from elsewhere on a shared machine slows both alike; the
+overhead is python / C++ - 1, the median of the rounds' ratios (and from the best time of
+each). Also checks that the observation is a view of the batch's buffer.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python_vector_bench.py [--envs 64]
         [--threads 1] [--steps 300] [--rounds 5] [--rays current|sensed] [--json]
@@ -14,6 +15,7 @@ python / C++ - 1. Also checks that the observation is a view of the batch's buff
 
 import argparse
 import json
+import statistics
 import time
 
 from aif.vector import CollectReturnVectorEnv
@@ -32,6 +34,22 @@ def python_seconds(a):
     for _ in range(a.steps):
         step()
     return time.perf_counter() - t0
+
+
+def split_seconds(a):
+    """step_agent()'s two parts timed apart within one run (same load for both): the C++ step
+    (EpisodeBatch.step, GIL released) and everything else (the Python around it, the returns)."""
+    envs = make(a)
+    step, results, clock = envs.batch.step, envs._results, time.perf_counter
+    inside = 0.0
+    t0 = clock()
+    for _ in range(a.steps):
+        envs._check_started("step_agent")
+        t = clock()
+        step()
+        inside += clock() - t
+        results()
+    return inside, clock() - t0 - inside
 
 
 def cpp_seconds(a):
@@ -57,10 +75,11 @@ def main():
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
 
-    py, cpp = [], []
+    py, cpp, split = [], [], []
     for _ in range(a.rounds):
         cpp.append(cpp_seconds(a))
         py.append(python_seconds(a))
+        split.append(split_seconds(a))
     steps = a.envs * a.steps
     result = {
         "envs": a.envs, "threads": a.threads, "rays": a.rays, "batch_steps": a.steps,
@@ -69,19 +88,28 @@ def main():
         "python_steps_per_second": steps / min(py),
         "cpp_us_per_batch_step": 1e6 * min(cpp) / a.steps,
         "python_us_per_batch_step": 1e6 * min(py) / a.steps,
-        "overhead": min(py) / min(cpp) - 1.0,
+        "overhead": statistics.median(p / c for p, c in zip(py, cpp)) - 1.0,
+        "overhead_best": min(py) / min(cpp) - 1.0,
+        "overheads": [p / c - 1.0 for p, c in zip(py, cpp)],
+        "overhead_split": statistics.median(outside / inside for inside, outside in split),
+        "python_us_per_batch_step_outside_cpp": 1e6 * statistics.median(o for _, o in split) / a.steps,
         "observation_zero_copy": zero_copy(a),
     }
     if a.json:
         print(json.dumps(result))
     else:
         print(f"vector env          {a.envs} envs x {a.steps} steps, {a.threads} threads, "
-              f"rays {a.rays}, best of {a.rounds} rounds")
+              f"rays {a.rays}, {a.rounds} alternating rounds (best times below)")
         print(f"C++ loop            {result['cpp_steps_per_second']:.0f} steps/s "
               f"({result['cpp_us_per_batch_step']:.0f} us per batch step)")
         print(f"Python step_agent() {result['python_steps_per_second']:.0f} steps/s "
               f"({result['python_us_per_batch_step']:.0f} us per batch step)")
-        print(f"overhead            {100 * result['overhead']:.1f} %")
+        print(f"overhead            {100 * result['overhead']:.1f} % median of the rounds "
+              f"({100 * result['overhead_best']:.1f} % best against best; rounds: "
+              + " ".join(f"{100 * o:.1f}" for o in result["overheads"]) + ")")
+        print(f"split in one run    {100 * result['overhead_split']:.1f} % median: "
+              f"{result['python_us_per_batch_step_outside_cpp']:.1f} us per batch step outside "
+              "the C++ step")
         print(f"observation         {'zero-copy' if result['observation_zero_copy'] else 'COPIED'}")
 
 
