@@ -1,8 +1,13 @@
 #include "bench_batch.hpp"
 
+#include <malloc.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "aif/episode.hpp"
@@ -18,6 +23,88 @@ double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// Bytes malloc has handed out and not had back (glibc; 0 elsewhere): unlike the resident size,
+// it does not depend on what earlier runs freed and the allocator kept.
+size_t heap_in_use() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+  return mallinfo2().uordblks;
+#else
+  return 0;
+#endif
+}
+
+struct BatchRun {
+  double seconds = 0.0;
+  long long ended = 0;
+  int threads = 0;
+  size_t buffer_bytes = 0;
+  long resident_growth_kib = 0;
+  double heap_bytes = 0.0;  // heap in use with the batch built and stepped, minus before
+};
+
+// The batch, planner-driven, for k steps; construction (and calibration) included.
+BatchRun run_batch(const Config& config, const Scene& scene, const std::vector<uint64_t>& seeds,
+                   const BatchOptions& options, long long k) {
+  BatchRun r;
+  const long rss_before = resident_kib();
+  const size_t heap_before = heap_in_use();
+  const auto t0 = Clock::now();
+  {
+    EpisodeBatch batch(config, {scene}, seeds, options);
+    r.threads = batch.threads();
+    for (long long s = 0; s < k; ++s) {
+      batch.step();
+      for (const uint8_t e : batch.ended().ended) r.ended += e;
+    }
+    r.resident_growth_kib = resident_kib() - rss_before;
+    r.heap_bytes = static_cast<double>(heap_in_use()) - static_cast<double>(heap_before);
+    r.buffer_bytes = batch.buffer_bytes();
+  }
+  r.seconds = seconds(t0, Clock::now());
+  return r;
+}
+
+struct AloneRun {
+  double seconds = 0.0;
+  double step_seconds = 0.0;  // the steps only, without building the episodes
+};
+
+// The same episodes, one at a time on this thread: each slot's seeds in turn, the next episode
+// built as soon as one ends (as the batch does), the same number of steps.
+AloneRun run_alone(const Config& config, const Scene& scene, const std::vector<uint64_t>& seeds,
+                   long long k) {
+  AloneRun r;
+  const auto t0 = Clock::now();
+  for (const uint64_t first : seeds) {
+    uint64_t s = first;
+    auto make = [&] {
+      auto e = std::make_unique<Episode>(config, scene, s);
+      if (config.calibration.enabled) e->calibrate();
+      return e;
+    };
+    std::unique_ptr<Episode> e = make();
+    auto a = Clock::now();
+    for (long long j = 0; j < k; ++j) {
+      e->step();
+      if (!e->done()) continue;
+      r.step_seconds += seconds(a, Clock::now());
+      s = next_episode_seed(s);
+      e.reset();
+      e = make();
+      a = Clock::now();
+    }
+    r.step_seconds += seconds(a, Clock::now());
+  }
+  r.seconds = seconds(t0, Clock::now());
+  return r;
+}
+
 }  // namespace
 
 nlohmann::ordered_json bench_batch(const Config& config, const Scene& scene, uint64_t seed,
@@ -29,71 +116,41 @@ nlohmann::ordered_json bench_batch(const Config& config, const Scene& scene, uin
   BatchOptions options;
   options.threads = o.threads;
   options.rays = o.rays;
-
-  // The batch first, so that its resident growth is its own (not memory the loop freed).
-  long long ended = 0;
-  int threads = 0;
-  size_t buffer_bytes = 0;
-  const long rss_before = resident_kib();
-  const auto t0 = Clock::now();
-  long rss_after = 0;
-  {
-    EpisodeBatch batch(config, {scene}, seeds, options);
-    threads = batch.threads();
-    for (long long s = 0; s < k; ++s) {
-      batch.step();
-      for (const uint8_t e : batch.ended().ended) ended += e;
-    }
-    rss_after = resident_kib();
-    buffer_bytes = batch.buffer_bytes();
-  }
-  const auto t1 = Clock::now();
-
-  // The same episodes, one at a time: each slot's seeds in turn, the next episode built as
-  // soon as one ends (as the batch does), the same number of steps.
-  double step_seconds = 0.0;
-  const auto t2 = Clock::now();
-  for (size_t i = 0; i < n; ++i) {
-    uint64_t s = seeds[i];
-    auto make = [&] {
-      auto e = std::make_unique<Episode>(config, scene, s);
-      if (config.calibration.enabled) e->calibrate();
-      return e;
-    };
-    std::unique_ptr<Episode> e = make();
-    auto a = Clock::now();
-    for (long long j = 0; j < k; ++j) {
-      e->step();
-      if (!e->done()) continue;
-      const auto b = Clock::now();
-      step_seconds += seconds(a, b);
-      s = next_episode_seed(s);
-      e.reset();
-      e = make();
-      a = Clock::now();
-    }
-    step_seconds += seconds(a, Clock::now());
-  }
-  const auto t3 = Clock::now();
-
   const auto steps = static_cast<long long>(n) * k;
-  const double batch_sps = static_cast<double>(steps) / seconds(t0, t1);
-  const double single_sps = static_cast<double>(steps) / seconds(t2, t3);
+  const auto per_second = [&](double s) { return static_cast<double>(steps) / s; };
+
+  // Rounds of batch then alone, one right after the other, so that load from elsewhere on the
+  // machine slows both alike; the speed-up is the median of the rounds' ratios. The memory is
+  // the first round's: its batch runs before anything else was allocated and freed.
+  std::vector<double> batch_sps, alone_sps, alone_step_sps, speedups;
+  BatchRun first;
+  for (int round = 0; round < o.rounds; ++round) {
+    const BatchRun b = run_batch(config, scene, seeds, options, k);
+    const AloneRun a = run_alone(config, scene, seeds, k);
+    if (round == 0) first = b;
+    batch_sps.push_back(per_second(b.seconds));
+    alone_sps.push_back(per_second(a.seconds));
+    alone_step_sps.push_back(per_second(a.step_seconds));
+    speedups.push_back(a.seconds / b.seconds);
+  }
+  const double slots = static_cast<double>(n);
   return nlohmann::ordered_json{
       {"rays", to_string(config.world.rays)},
       {"batch", o.slots},
-      {"threads", threads},
+      {"threads", first.threads},
       {"batch_rays", kBatchRaysWords[static_cast<size_t>(o.rays)]},
       {"batch_steps", k},
       {"steps", steps},
-      {"episodes_ended", ended},
-      {"batch_steps_per_second", batch_sps},
-      {"single_steps_per_second", single_sps},
-      {"speedup", batch_sps / single_sps},
-      {"single_step_only_steps_per_second", static_cast<double>(steps) / step_seconds},
-      {"resident_growth_bytes_per_slot",
-       static_cast<double>(rss_after - rss_before) * 1024.0 / static_cast<double>(n)},
-      {"buffer_bytes_per_slot", static_cast<double>(buffer_bytes) / static_cast<double>(n)},
+      {"rounds", o.rounds},
+      {"episodes_ended", first.ended},
+      {"batch_steps_per_second", median(batch_sps)},
+      {"single_steps_per_second", median(alone_sps)},
+      {"speedup", median(speedups)},
+      {"speedups", speedups},
+      {"single_step_only_steps_per_second", median(alone_step_sps)},
+      {"heap_bytes_per_slot", first.heap_bytes / slots},
+      {"resident_growth_bytes_per_slot", static_cast<double>(first.resident_growth_kib) * 1024.0 / slots},
+      {"buffer_bytes_per_slot", static_cast<double>(first.buffer_bytes) / slots},
       {"sizeof_episode", sizeof(Episode)},
   };
 }
@@ -104,11 +161,16 @@ void print_batch_bench(const nlohmann::ordered_json& j) {
               j["batch"].get<int>(), j["batch_steps"].get<long long>(), j["steps"].get<long long>(),
               j["episodes_ended"].get<long long>(), j["threads"].get<int>(),
               j["batch_rays"].get<std::string>().c_str());
+  std::printf("rounds            %d, each the batch then the same episodes alone (medians below)\n",
+              j["rounds"].get<int>());
   std::printf("batch steps/s     %.0f\n", j["batch_steps_per_second"].get<double>());
   std::printf("alone steps/s     %.0f (the same episodes one at a time; %.0f counting the steps only)\n",
               j["single_steps_per_second"].get<double>(), j["single_step_only_steps_per_second"].get<double>());
-  std::printf("speed-up          %.2f\n", j["speedup"].get<double>());
-  std::printf("memory per slot   %.0f KiB resident growth (buffers %.0f bytes, sizeof(Episode) %d)\n",
+  std::printf("speed-up          %.2f (rounds:", j["speedup"].get<double>());
+  for (const auto& s : j["speedups"]) std::printf(" %.2f", s.get<double>());
+  std::printf(")\n");
+  std::printf("memory per slot   %.0f KiB heap (%.0f KiB resident growth; buffers %.0f bytes, sizeof(Episode) %d)\n",
+              j["heap_bytes_per_slot"].get<double>() / 1024.0,
               j["resident_growth_bytes_per_slot"].get<double>() / 1024.0,
               j["buffer_bytes_per_slot"].get<double>(), j["sizeof_episode"].get<int>());
 }
