@@ -137,6 +137,8 @@ TEST_F(Cli, BadInputTable) {
       {"bench --batch 2 --threads 0", "--threads: expected an integer in [1, 256], got 0"},
       {"bench --batch 2 --batch-rays fresh", "--batch-rays"},
       {"bench --threads 2", "--threads requires --batch"},
+      {"bench --rounds 2", "--rounds requires --batch"},
+      {"bench --batch 2 --rounds 0", "--rounds: expected an integer in [1, 1000], got 0"},
       // Seeds: a negative, one above 2^64 - 1, a sign or an exponent, on every command with one.
       {"run --seed -1", "--seed: expected a whole number in [0, " + max_seed + "], got -1"},
       {"run --seed " + over_seed, "--seed: expected a whole number in [0, " + max_seed + "], got " + over_seed},
@@ -479,6 +481,26 @@ TEST_F(Cli, HelpOnEverySubcommand) {
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
   }
+}
+
+// aif bench --batch: alternating rounds (one speed-up per round, the median reported) and the
+// memory per slot in the JSON.
+TEST_F(Cli, BatchBenchAlternatesRoundsAndReportsMemoryPerSlot) {
+  const CliResult r = run("bench --batch 2 --threads 2 --batch-steps 15 --rounds 3 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["rounds"], 3);
+  ASSERT_EQ(j["speedups"].size(), 3u);
+  std::vector<double> s = j["speedups"].get<std::vector<double>>();
+  std::sort(s.begin(), s.end());
+  EXPECT_EQ(j["speedup"].get<double>(), s[1]);  // the median round
+  EXPECT_EQ(j["steps"], 30);
+  EXPECT_GT(j["heap_bytes_per_slot"].get<double>(), 10000.0);  // an episode is far more than its buffers
+  EXPECT_GT(j["buffer_bytes_per_slot"].get<double>(), 0.0);
+  const CliResult text = run("bench --batch 2 --batch-steps 5 --rounds 2");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("rounds            2"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("KiB heap"), std::string::npos) << text.out;
 }
 
 TEST_F(Cli, ConfigAndSceneRoundTripThroughTheCli) {
