@@ -4,12 +4,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "aif/episode.hpp"
+#include "aif/episode_summary.hpp"
 #include "aif/error.hpp"
+#include "aif/math.hpp"
+#include "aif/observation.hpp"
 #include "aif/phase.hpp"
+#include "aif/plant.hpp"
 #include "aif/primitives.hpp"
 #include "aif/rng.hpp"
+#include "aif/step_record.hpp"
+#include "aif/world.hpp"
 #include "worker_pool.hpp"
 
 namespace aif {
@@ -46,6 +59,22 @@ void copy_row(const BatchObservation& from, BatchObservation& to, size_t i, size
   for (size_t k = 0; k < 3; ++k) to.pose[3 * i + k] = from.pose[3 * i + k];
 }
 
+// The fields a slot's current episode shows in BatchStep and an ended episode keeps in
+// BatchEnded, in one list, so that sizing, restarting and copying them cannot miss one:
+// f(step_field, ended_field, value at the start of an episode).
+// (Step, Ended: BatchStep and BatchEnded, const or not.)
+template <class Step, class Ended, class F>
+void for_each_episode_field(Step& s, Ended& e, F&& f) {
+  f(s.phase, e.phase, static_cast<int8_t>(Phase::kSeek));
+  f(s.primitive, e.primitive, int32_t{-1});
+  f(s.blocked, e.blocked, uint8_t{0});
+  f(s.routine, e.routine, uint8_t{0});
+  f(s.seed, e.seed, uint64_t{0});
+  f(s.steps, e.steps, int32_t{0});
+  f(s.routine_steps, e.routine_steps, int32_t{0});
+  f(s.episode_return, e.episode_return, 0.0);
+}
+
 double distance(Vec2 a, const PlanarState& s) { return std::hypot(a.x - s.x, a.y - s.y); }
 
 }  // namespace
@@ -78,23 +107,11 @@ EpisodeBatch::EpisodeBatch(const Config& config, std::vector<Scene> scenes,
   step_.reward.assign(n, 0.0);
   step_.terminated.assign(n, 0);
   step_.truncated.assign(n, 0);
-  step_.phase.assign(n, static_cast<int8_t>(Phase::kSeek));
-  step_.primitive.assign(n, -1);
-  step_.blocked.assign(n, 0);
-  step_.routine.assign(n, 0);
-  step_.seed.assign(n, 0);
-  step_.steps.assign(n, 0);
-  step_.routine_steps.assign(n, 0);
-  step_.episode_return.assign(n, 0.0);
+  for_each_episode_field(step_, ended_, [n](auto& step, auto& ended, auto fresh) {
+    step.assign(n, fresh);
+    ended.assign(n, fresh);
+  });
   ended_.ended.assign(n, 0);
-  ended_.seed.assign(n, 0);
-  ended_.steps.assign(n, 0);
-  ended_.routine_steps.assign(n, 0);
-  ended_.episode_return.assign(n, 0.0);
-  ended_.phase.assign(n, static_cast<int8_t>(Phase::kSeek));
-  ended_.primitive.assign(n, -1);
-  ended_.blocked.assign(n, 0);
-  ended_.routine.assign(n, 0);
   ended_.summary.resize(n);
 
   pool_ = std::make_unique<batch::WorkerPool>(options_.threads);
@@ -106,15 +123,13 @@ EpisodeBatch::~EpisodeBatch() = default;
 int EpisodeBatch::threads() const { return pool_->threads(); }
 
 size_t EpisodeBatch::buffer_bytes() const {
-  const BatchStep& s = step_;
-  const BatchEnded& e = ended_;
-  return observation_bytes(observation_) + observation_bytes(e.observation) + bytes(s.reward) +
-         bytes(s.terminated) + bytes(s.truncated) + bytes(s.phase) + bytes(s.primitive) +
-         bytes(s.blocked) + bytes(s.routine) + bytes(s.seed) + bytes(s.steps) +
-         bytes(s.routine_steps) + bytes(s.episode_return) + bytes(e.ended) + bytes(e.seed) +
-         bytes(e.steps) + bytes(e.routine_steps) + bytes(e.episode_return) + bytes(e.phase) +
-         bytes(e.primitive) + bytes(e.blocked) + bytes(e.routine) +
-         e.summary.size() * sizeof(EpisodeSummary);
+  size_t total = observation_bytes(observation_) + observation_bytes(ended_.observation) +
+                 bytes(step_.reward) + bytes(step_.terminated) + bytes(step_.truncated) +
+                 bytes(ended_.ended) + ended_.summary.size() * sizeof(EpisodeSummary);
+  for_each_episode_field(step_, ended_, [&total](auto& step, auto& ended, auto) {
+    total += bytes(step) + bytes(ended);
+  });
+  return total;
 }
 
 void EpisodeBatch::reset(std::span<const uint64_t> seeds) {
@@ -146,14 +161,8 @@ void EpisodeBatch::start(size_t i, uint64_t seed) {
   step_.reward[i] = 0.0;
   step_.terminated[i] = 0;
   step_.truncated[i] = 0;
-  step_.phase[i] = static_cast<int8_t>(Phase::kSeek);
-  step_.primitive[i] = -1;
-  step_.blocked[i] = 0;
-  step_.routine[i] = 0;
+  for_each_episode_field(step_, ended_, [i](auto& step, auto&, auto fresh) { step[i] = fresh; });
   step_.seed[i] = seed;
-  step_.steps[i] = 0;
-  step_.routine_steps[i] = 0;
-  step_.episode_return[i] = 0.0;
   observe(i);
 }
 
@@ -277,14 +286,7 @@ void EpisodeBatch::step_slot(size_t i, Mode mode, const int32_t* primitives, con
   if (!e.done()) return;
 
   ended_.ended[i] = 1;
-  ended_.seed[i] = step_.seed[i];
-  ended_.steps[i] = step_.steps[i];
-  ended_.routine_steps[i] = step_.routine_steps[i];
-  ended_.episode_return[i] = step_.episode_return[i];
-  ended_.phase[i] = step_.phase[i];
-  ended_.primitive[i] = step_.primitive[i];
-  ended_.blocked[i] = step_.blocked[i];
-  ended_.routine[i] = step_.routine[i];
+  for_each_episode_field(step_, ended_, [i](auto& step, auto& ended, auto) { ended[i] = step[i]; });
   ended_.summary[i] = e.summary();
   switch (options_.auto_reset) {
     case AutoReset::kSameStep: {
