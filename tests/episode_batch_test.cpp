@@ -2,8 +2,11 @@
 // each slot the same as an Episode stepped alone, the three autoreset modes, bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -95,8 +98,17 @@ void drive(EpisodeBatch& b, BatchDrive how, int k) {
   }
 }
 
-TEST(EpisodeBatch, SameBytesWhateverTheThreadCount) {
+// What most tests set up: the short-cap config, and batches of it in the default room.
+class EpisodeBatchTest : public ::testing::Test {
+ protected:
+  std::unique_ptr<EpisodeBatch> make_batch(const std::vector<uint64_t>& seeds, BatchOptions o = {}) const {
+    return std::make_unique<EpisodeBatch>(config, std::vector<Scene>{default_scene()}, seeds, o);
+  }
+
   const Config config = batch_test_config();
+};
+
+TEST_F(EpisodeBatchTest, SameBytesWhateverTheThreadCount) {
   const std::vector<uint64_t> seeds = batch_seeds(6, 10);
   for (const BatchDrive how : {BatchDrive::kAgent, BatchDrive::kPrimitives, BatchDrive::kCommands}) {
     SCOPED_TRACE(static_cast<int>(how));
@@ -104,7 +116,7 @@ TEST(EpisodeBatch, SameBytesWhateverTheThreadCount) {
     for (const int threads : {1, 2, 4}) {
       BatchOptions o;
       o.threads = threads;
-      batches.push_back(std::make_unique<EpisodeBatch>(config, std::vector<Scene>{default_scene()}, seeds, o));
+      batches.push_back(make_batch(seeds, o));
     }
     EXPECT_EQ(batches[2]->threads(), 4);
     int successes = 0, caps = 0;
@@ -125,14 +137,14 @@ TEST(EpisodeBatch, SameBytesWhateverTheThreadCount) {
 
 // Slot i of a batch against an Episode with the slot's seed stepped alone, in every mode: the
 // plant, the sensed ranges, the observation, and at each end the summary and the next seed.
-TEST(EpisodeBatch, EachSlotEqualsAnEpisodeSteppedAlone) {
-  const Config config = batch_test_config();
+TEST_F(EpisodeBatchTest, EachSlotEqualsAnEpisodeSteppedAlone) {
   const std::vector<uint64_t> seeds{3, 41, 7};
   for (const BatchDrive how : {BatchDrive::kAgent, BatchDrive::kPrimitives, BatchDrive::kCommands}) {
     SCOPED_TRACE(static_cast<int>(how));
     BatchOptions o;
     o.threads = 2;
-    EpisodeBatch b(config, {default_scene()}, seeds, o);
+    const std::unique_ptr<EpisodeBatch> batch = make_batch(seeds, o);
+    EpisodeBatch& b = *batch;
     std::vector<std::unique_ptr<Episode>> alone;
     auto start_alone = [&](size_t i, uint64_t seed) {
       alone[i] = std::make_unique<Episode>(config, default_scene(), seed);
@@ -255,15 +267,13 @@ TEST(EpisodeBatch, AutoResetModes) {
 
 // The sensed rays: the ranges the step itself sensed (Episode::observation), a fresh fan only
 // at a reset.
-TEST(EpisodeBatch, SensedRaysAreTheStepsOwnRanges) {
-  const Config config = batch_test_config();
+TEST_F(EpisodeBatchTest, SensedRaysAreTheStepsOwnRanges) {
   BatchOptions o;
   o.rays = BatchRays::kSensed;
   const std::vector<uint64_t> seeds{1, 2};
-  EpisodeBatch b(config, {default_scene()}, seeds, o);
-  BatchOptions current;
-  EpisodeBatch c(config, {default_scene()}, seeds, current);
-  EXPECT_EQ(b.observation().rays, c.observation().rays);  // at the reset: both fresh
+  const std::unique_ptr<EpisodeBatch> sensed = make_batch(seeds, o), current = make_batch(seeds);
+  EpisodeBatch& b = *sensed;
+  EXPECT_EQ(b.observation().rays, current->observation().rays);  // at the reset: both fresh
   for (int k = 0; k < 5; ++k) {
     b.step();
     for (size_t i = 0; i < b.size(); ++i) {
@@ -274,8 +284,7 @@ TEST(EpisodeBatch, SensedRaysAreTheStepsOwnRanges) {
   }
 }
 
-TEST(EpisodeBatch, OneSceneOrOnePerSlot) {
-  const Config config = batch_test_config();
+TEST_F(EpisodeBatchTest, OneSceneOrOnePerSlot) {
   Scene wide = default_scene();
   wide.width = 7.0;
   const std::vector<uint64_t> seeds{1, 1};
@@ -285,14 +294,14 @@ TEST(EpisodeBatch, OneSceneOrOnePerSlot) {
   EXPECT_THROW(EpisodeBatch(config, {default_scene(), wide}, std::vector<uint64_t>{1, 2, 3}), InputError);
 }
 
-TEST(EpisodeBatch, BadInputChangesNothing) {
-  const Config config = batch_test_config();
+TEST_F(EpisodeBatchTest, BadInputChangesNothing) {
   const std::vector<uint64_t> seeds{1, 2};
   EXPECT_THROW(EpisodeBatch(config, {default_scene()}, std::vector<uint64_t>{}), InputError);
   BatchOptions zero;
   zero.threads = 0;
   EXPECT_THROW(EpisodeBatch(config, {default_scene()}, seeds, zero), InputError);
-  EpisodeBatch b(config, {default_scene()}, seeds);
+  const std::unique_ptr<EpisodeBatch> batch = make_batch(seeds);
+  EpisodeBatch& b = *batch;
   b.step();
   const std::vector<double> pose = b.observation().pose;
   EXPECT_THROW(b.step_primitives(std::vector<int32_t>{0, 9}), InputError);
