@@ -241,19 +241,15 @@ class Dict(Space, collections.abc.Mapping):
         return isinstance(other, Dict) and self.spaces == other.spaces
 
 
-class Env:
-    """The part of ``gymnasium.Env`` aif.gym relies on: metadata, render_mode, spec, a seeded
-    ``np_random``, keyword-only ``reset(seed=, options=)``, render, close, unwrapped."""
+class SeededRandom:
+    """The generator gymnasium.Env and gymnasium.vector.VectorEnv both carry: ``np_random``
+    (drawn from entropy on first use unless reset(seed=...) seeded it), settable (its seed then
+    -1), and ``np_random_seed``. Shared by Env here and aif._gymlike_vector.VectorEnv."""
 
-    metadata = {"render_modes": []}
-    render_mode = None
-    spec = None
-    action_space = None
-    observation_space = None
     _np_random = None
     _np_random_seed = None
 
-    def reset(self, *, seed=None, options=None):
+    def _seed_np_random(self, seed):
         if seed is not None:
             self._np_random, self._np_random_seed = _rng(seed)
 
@@ -273,6 +269,20 @@ class Env:
         if self._np_random_seed is None:
             self._np_random, self._np_random_seed = _rng()
         return self._np_random_seed
+
+
+class Env(SeededRandom):
+    """The part of ``gymnasium.Env`` aif.gym relies on: metadata, render_mode, spec, a seeded
+    ``np_random``, keyword-only ``reset(seed=, options=)``, render, close, unwrapped."""
+
+    metadata = {"render_modes": []}
+    render_mode = None
+    spec = None
+    action_space = None
+    observation_space = None
+
+    def reset(self, *, seed=None, options=None):
+        self._seed_np_random(seed)
 
     def step(self, action):
         raise NotImplementedError

@@ -78,7 +78,7 @@ def batch_space(space, n=1):
     raise TypeError(f"batch_space: {type(space).__name__} is not one of the spaces aif.gym uses")
 
 
-class VectorEnv:
+class VectorEnv(_gymlike.SeededRandom):
     """The part of ``gymnasium.vector.VectorEnv`` aif.vector relies on."""
 
     metadata = {}
@@ -90,12 +90,9 @@ class VectorEnv:
     single_observation_space = None
     single_action_space = None
     num_envs = None
-    _np_random = None
-    _np_random_seed = None
 
     def reset(self, *, seed=None, options=None):
-        if seed is not None:
-            self._np_random, self._np_random_seed = _gymlike._rng(seed)
+        self._seed_np_random(seed)
 
     def step(self, actions):
         raise NotImplementedError
@@ -111,23 +108,6 @@ class VectorEnv:
 
     def close_extras(self, **kwargs):
         pass
-
-    @property
-    def np_random(self):
-        if self._np_random is None:
-            self._np_random, self._np_random_seed = _gymlike._rng()
-        return self._np_random
-
-    @np_random.setter
-    def np_random(self, value):
-        self._np_random = value
-        self._np_random_seed = -1
-
-    @property
-    def np_random_seed(self):
-        if self._np_random_seed is None:
-            self._np_random, self._np_random_seed = _gymlike._rng()
-        return self._np_random_seed
 
     @property
     def unwrapped(self):
