@@ -4,6 +4,8 @@ without it the same class runs on small stand-ins written to Gymnasium's rules (
 
     import gymnasium, aif.gym                     # importing aif.gym registers the id
     env = gymnasium.make("aif/CollectReturn-v0")  # or aif.gym.CollectReturnEnv(...)
+    envs = gymnasium.make_vec("aif/CollectReturn-v0", num_envs=64,  # the batch, in C++
+                              vectorization_mode="vector_entry_point", threads=2)
     obs, info = env.reset(seed=3)
     while True:
         obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
@@ -66,7 +68,11 @@ Space, Discrete, Box, MultiBinary, Dict = (spaces.Space, spaces.Discrete, spaces
                                            spaces.MultiBinary, spaces.Dict)
 
 ENV_ID = "aif/CollectReturn-v0"
-"""The id of CollectReturnEnv for gymnasium.make (registered when aif.gym is imported)."""
+"""The id of CollectReturnEnv for gymnasium.make, and of the batched
+aif.vector.CollectReturnVectorEnv for gymnasium.make_vec (registered when aif.gym is imported;
+see register())."""
+ENTRY_POINT = "aif.gym:CollectReturnEnv"
+VECTOR_ENTRY_POINT = "aif.vector:CollectReturnVectorEnv"
 
 RENDER_MODES = ["rgb_array"] if hasattr(_aif, "Renderer") else []
 
@@ -268,5 +274,21 @@ class CollectReturnEnv(Env):
         return f"<CollectReturnEnv {self.action_type} routines={self.routines}>"
 
 
-if _gymnasium is not None and ENV_ID not in _gymnasium.registry:
-    _gymnasium.register(id=ENV_ID, entry_point="aif.gym:CollectReturnEnv")
+def register(gymnasium):
+    """Registers ENV_ID in `gymnasium` (done on import when the package is importable) with
+    both of Gymnasium's entry points: ``gymnasium.make(ENV_ID)`` makes CollectReturnEnv,
+    ``gymnasium.make_vec(ENV_ID, num_envs=N, vectorization_mode="vector_entry_point")`` the
+    batched aif.vector.CollectReturnVectorEnv (gymnasium >= 1.0 also picks it when
+    vectorization_mode is left out; "sync" and "async" still wrap N CollectReturnEnv). A
+    gymnasium whose register() has no vector_entry_point gets the single env only. Nothing
+    happens when the id is registered already."""
+    if ENV_ID in gymnasium.registry:
+        return
+    try:
+        gymnasium.register(id=ENV_ID, entry_point=ENTRY_POINT, vector_entry_point=VECTOR_ENTRY_POINT)
+    except TypeError:  # older than vector entry points
+        gymnasium.register(id=ENV_ID, entry_point=ENTRY_POINT)
+
+
+if _gymnasium is not None:
+    register(_gymnasium)

@@ -17,6 +17,7 @@ import pytest
 import aif
 import aif.gym
 from aif import _gymlike
+from aif.vector import CollectReturnVectorEnv  # imported before any stand-in is in sys.modules
 
 
 def make_stand_in():
@@ -57,15 +58,29 @@ def make_stand_in():
 
     gym.Env, gym.spaces, gym.registry = Env, spaces, {}
 
-    def register(id, entry_point, **kwargs):
-        gym.registry[id] = (entry_point, kwargs)
+    def load(entry_point):
+        module, attr = entry_point.split(":")
+        return getattr(importlib.import_module(module), attr)
+
+    def register(id, entry_point=None, vector_entry_point=None, kwargs=None):
+        gym.registry[id] = types.SimpleNamespace(entry_point=entry_point, kwargs=dict(kwargs or {}),
+                                                 vector_entry_point=vector_entry_point)
 
     def make(id, **kwargs):
-        entry_point, defaults = gym.registry[id]
-        module, attr = entry_point.split(":")
-        return getattr(importlib.import_module(module), attr)(**{**defaults, **kwargs})
+        spec = gym.registry[id]
+        return load(spec.entry_point)(**{**spec.kwargs, **kwargs})
 
-    gym.register, gym.make = register, make
+    def make_vec(id, num_envs=1, vectorization_mode=None, **kwargs):
+        # gymnasium 1.x's make_vec, its vector-entry-point branch only (the default when the
+        # spec has one).
+        spec = gym.registry[id]
+        if vectorization_mode not in (None, "vector_entry_point"):
+            raise NotImplementedError(f"the stand-in has no {vectorization_mode!r} mode")
+        if spec.vector_entry_point is None:
+            raise RuntimeError(f"{id} has no vector entry point")
+        return load(spec.vector_entry_point)(num_envs=num_envs, **{**spec.kwargs, **kwargs})
+
+    gym.register, gym.make, gym.make_vec = register, make, make_vec
     return gym
 
 
@@ -86,7 +101,7 @@ def gym_stand_in(monkeypatch):
 def test_with_a_gymnasium_stand_in(gym_stand_in):
     gym, module = gym_stand_in
     assert module.ENV_ID in gym.registry
-    assert gym.registry[module.ENV_ID][0] == "aif.gym:CollectReturnEnv"
+    assert gym.registry[module.ENV_ID].entry_point == "aif.gym:CollectReturnEnv"
     env = gym.make(module.ENV_ID, max_steps=60)
     assert isinstance(env, gym.Env) and isinstance(env, module.CollectReturnEnv)
     assert isinstance(env.action_space, gym.spaces.Discrete)
@@ -109,6 +124,37 @@ def test_with_a_gymnasium_stand_in(gym_stand_in):
     a = env.np_random.integers(1 << 30)
     env.reset(seed=4)
     assert env.np_random.integers(1 << 30) == a
+
+
+def test_make_vec_with_the_vector_entry_point_is_the_batch(gym_stand_in):
+    gym, module = gym_stand_in
+    assert gym.registry[module.ENV_ID].vector_entry_point == "aif.vector:CollectReturnVectorEnv"
+    envs = gym.make_vec(module.ENV_ID, num_envs=3, vectorization_mode="vector_entry_point",
+                        max_steps=40, threads=2)
+    assert isinstance(envs, CollectReturnVectorEnv)
+    assert envs.num_envs == 3 and envs.threads == 2 and envs.batch.threads == 2
+    obs, infos = envs.reset(seed=5)
+    assert obs["rays"].shape == (3, 17) and list(infos["seed"]) == [5, 6, 7]
+    for _ in range(40):
+        obs, rewards, terminated, truncated, infos = envs.step_agent()
+    assert truncated.all() and list(infos["final_info"]["steps"]) == [40] * 3
+    # Registering again leaves the first registration alone.
+    spec = gym.registry[module.ENV_ID]
+    module.register(gym)
+    assert gym.registry[module.ENV_ID] is spec
+
+
+def test_a_gymnasium_without_vector_entry_points_gets_the_single_env():
+    old = types.SimpleNamespace(registry={})
+
+    def register(id, entry_point=None, **kwargs):  # gymnasium < 0.28: no such keyword
+        if "vector_entry_point" in kwargs:
+            raise TypeError("register() got an unexpected keyword argument 'vector_entry_point'")
+        old.registry[id] = entry_point
+
+    old.register = register
+    aif.gym.register(old)
+    assert old.registry == {aif.gym.ENV_ID: "aif.gym:CollectReturnEnv"}
 
 
 def test_without_gymnasium_the_built_in_spaces():
@@ -147,6 +193,20 @@ def test_real_gymnasium_env_checker_and_make():
     made.close()
     # The module:id form imports aif.gym itself.
     assert gymnasium.make("aif.gym:" + aif.gym.ENV_ID).unwrapped.action_type == "discrete"
+
+
+def test_real_gymnasium_make_vec_is_the_batch():
+    gymnasium = pytest.importorskip("gymnasium")
+    if not hasattr(gymnasium, "make_vec") or not hasattr(gymnasium.vector, "AutoresetMode"):
+        pytest.skip("gymnasium older than 1.0: no vector_entry_point mode")
+    envs = gymnasium.make_vec(aif.gym.ENV_ID, num_envs=4, vectorization_mode="vector_entry_point",
+                              threads=2, max_steps=30)
+    assert isinstance(envs.unwrapped, CollectReturnVectorEnv) and envs.num_envs == 4
+    obs, infos = envs.reset(seed=0)
+    for _ in range(30):
+        obs, rewards, terminated, truncated, infos = envs.step(envs.action_space.sample())
+    assert truncated.all() and envs.observation_space.contains(obs)
+    envs.close()
 
 
 def test_real_gymnasium_rgb_array():
