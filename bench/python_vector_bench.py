@@ -7,7 +7,9 @@ copies, infos, final_obs and final_info for the episodes that end), the other in
 (aif.EpisodeBatch._run_steps: EpisodeBatch::step() K times, nothing returned). The two alternate
 for a few rounds, so that load from elsewhere on a shared machine slows both alike; the
 overhead is python / C++ - 1, the median of the rounds' ratios (and from the best time of
-each). Also checks that the observation is a view of the batch's buffer.
+each). A third run per round times step_agent()'s C++ step and the Python around it apart
+(overhead_split: outside / inside), which the machine's load disturbs far less than the ratio
+of two runs. Also checks that the observation is a view of the batch's buffer.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python_vector_bench.py [--envs 64]
         [--threads 1] [--steps 300] [--rounds 5] [--rays current|sensed] [--json]
