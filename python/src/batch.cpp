@@ -85,8 +85,6 @@ py::array view(const std::vector<T>& v, size_t rows, size_t cols, py::handle bas
   return a;
 }
 
-py::dtype bool_dtype() { return py::dtype("bool"); }
-
 // The observation buffers as aif.gym's observation dict, batched: (N, 1), (N, 1), (N, 1) int8,
 // (N, R), (N, 2), and the pose (N, 3).
 py::dict observation_views(const BatchObservation& o, size_t n, size_t rays, py::handle base) {
@@ -111,7 +109,7 @@ class SlotViews {
     return *this;
   }
   SlotViews& flag(const char* key, const std::vector<uint8_t>& v) {
-    d_[key] = view(v, n_, 0, base_, bool_dtype());
+    d_[key] = view(v, n_, 0, base_, numpy_bool());
     return *this;
   }
   py::dict dict() const { return d_; }

@@ -17,10 +17,6 @@ namespace aif::py_bindings {
 
 namespace {
 
-// NumPy bool from its type number: py::dtype("bool") parses a buffer format string in Python
-// (tens of us under load), a cost this file would pay several times a step.
-py::dtype bool_dtype() { return py::dtype::of<bool>(); }
-
 // A new array owning a copy of `count` elements of T at `data`; `dtype` overrides T's (bool
 // over uint8_t). pybind11 copies the data when no base object is given.
 template <class T>
@@ -50,8 +46,8 @@ void for_each_info(const Fields& s, F&& f) {
   f("seed", s.seed, py::dtype::of<uint64_t>());
   f("steps", s.steps, py::dtype::of<int32_t>());
   f("routine_steps", s.routine_steps, py::dtype::of<int32_t>());
-  f("routine", s.routine, bool_dtype());
-  f("blocked", s.blocked, bool_dtype());
+  f("routine", s.routine, numpy_bool());
+  f("blocked", s.blocked, numpy_bool());
   f("phase", s.phase, py::dtype::of<int8_t>());
   f("primitive", s.primitive, py::dtype::of<int32_t>());
 }
@@ -84,7 +80,7 @@ py::dict ended_observation(const BatchObservation& o, size_t i, size_t rays) {
 void add_ended(const EpisodeBatch& b, py::dict& infos) {
   const BatchEnded& e = b.ended();
   const size_t n = b.size();
-  const py::array mask = fresh(e.ended, bool_dtype());  // ended is 0 or 1
+  const py::array mask = fresh(e.ended, numpy_bool());  // ended is 0 or 1
   py::dict info;
   for_each_info(e, [&](const char* key, const auto& v, py::dtype dtype) {
     info[key] = where_ended(v, e.ended, dtype);
@@ -101,7 +97,7 @@ void add_ended(const EpisodeBatch& b, py::dict& infos) {
   }
   info["reason"] = reason;
   info["_reason"] = mask;
-  info["success"] = fresh(success, bool_dtype());
+  info["success"] = fresh(success, numpy_bool());
   info["_success"] = mask;
   info["summary"] = summary;
   info["_summary"] = mask;
@@ -145,7 +141,7 @@ py::object ended_summary(const EpisodeBatch& b, size_t i) {
 
 py::dict batch_infos(const EpisodeBatch& b) {
   std::vector<uint8_t> all(b.size(), 1);
-  const py::array everywhere = fresh(all, bool_dtype());
+  const py::array everywhere = fresh(all, numpy_bool());
   py::dict infos;
   for_each_info(b.last_step(), [&](const char* key, const auto& v, py::dtype dtype) {
     infos[key] = fresh(v, dtype);
@@ -159,8 +155,8 @@ py::tuple batch_step_returns(const EpisodeBatch& b) {
   py::dict infos = batch_infos(b);
   const std::vector<uint8_t>& ended = b.ended().ended;
   if (std::any_of(ended.begin(), ended.end(), [](uint8_t x) { return x != 0; })) add_ended(b, infos);
-  return py::make_tuple(fresh(s.reward), fresh(s.terminated, bool_dtype()),
-                        fresh(s.truncated, bool_dtype()), infos);
+  return py::make_tuple(fresh(s.reward), fresh(s.terminated, numpy_bool()),
+                        fresh(s.truncated, numpy_bool()), infos);
 }
 
 }  // namespace aif::py_bindings

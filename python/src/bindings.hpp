@@ -41,6 +41,9 @@ struct SceneHandle {
 // as long as the view lives; it must be a live Python object (pybind11 copies otherwise).
 py::array readonly_view(const double* data, std::vector<py::ssize_t> shape,
                         std::vector<py::ssize_t> strides, py::handle base);
+// NumPy's bool dtype, from its type number: py::dtype("bool") parses a buffer format string
+// in Python (tens of us under load), which matters where every step makes several arrays.
+inline py::dtype numpy_bool() { return py::dtype::of<bool>(); }
 // A read-only (n,) view of n contiguous doubles.
 py::array readonly_vector(const double* data, size_t n, py::handle base);
 // A read-only (rows, cols) view of a row-major block.
