@@ -137,9 +137,9 @@ or ep.step_primitive("pivot_left") (you decide; the grasp / post-pickup / escape
 still take over when they trigger unless routines=False). step() does not calibrate: call
 calibrate() first to match `aif run`.
 
-occupancy, uncertainty, visits, logodds, rays, plant_state and model are read-only NumPy
-views of the C++ memory (no copy) that change in place as the episode steps; they keep the
-episode alive. With log=True / log_candidates=True the steps.csv / candidates.csv rows are
+occupancy, uncertainty, visits, logodds, object_belief (task.object_known false), rays,
+plant_state and model are read-only NumPy views of the C++ memory (no copy) that change in
+place as the episode steps; they keep the episode alive. With log=True / log_candidates=True the steps.csv / candidates.csv rows are
 kept and write_outputs(dir) writes what `aif run --out dir` would.
 
 A step that raises ends the episode with reason "error: <message>" (see step). One episode is
@@ -276,6 +276,18 @@ writing nothing, for an episode made with neither log=True nor log_candidates=Tr
                              "(ny, nx) view: V(i,j) at [j, i].")
       .def_property_readonly("logodds", [](py::object self) { return grid_view(self, &Belief::logodds); },
                              "(ny, nx) view: L(i,j) at [j, i].")
+      .def_property_readonly("object_belief", [](py::object self) -> py::object {
+        const std::optional<ObjectSearch>& search = ep(self).state().search;
+        if (!search) return py::none();
+        const ObjectBelief& b = search->belief;
+        return readonly_matrix(b.probability.data(), static_cast<size_t>(b.grid.ny),
+                               static_cast<size_t>(b.grid.nx), self);
+      }, "(ny, nx) view with task.object_known false: P(the object lies in cell (i, j)) at [j, i], "
+         "summing to 1 (docs/object-search.md); None when the object's place is given.")
+      .def_property_readonly("object_entropy", [](py::object self) {
+        const std::optional<ObjectSearch>& search = reading(self, "Episode.object_entropy").episode().state().search;
+        return search ? search->belief.entropy_bits : 0.0;
+      }, "Entropy (bits) of object_belief now; 0 when the object's place is given.")
       .def_property_readonly("rays", [](py::object self) {
         const Observation& o = ep(self).observation();
         return readonly_vector(o.ranges.data(), o.ranges.size(), self);
@@ -301,6 +313,8 @@ writing nothing, for an episode made with neither log=True nor log_candidates=Tr
             if (what == "uncertainty") return reinterpret_cast<uintptr_t>(b.uncertainty.data());
             if (what == "visits") return reinterpret_cast<uintptr_t>(b.visits.data());
             if (what == "logodds") return reinterpret_cast<uintptr_t>(b.logodds.data());
+            if (what == "object_belief" && e.state().search)
+              return reinterpret_cast<uintptr_t>(e.state().search->belief.probability.data());
             if (what == "rays") return reinterpret_cast<uintptr_t>(e.observation().ranges.data());
             if (what == "plant_state") return reinterpret_cast<uintptr_t>(&e.plant_state());
             if (what == "model") return reinterpret_cast<uintptr_t>(&e.model());

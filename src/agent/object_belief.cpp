@@ -122,7 +122,8 @@ void update_with_detection(ObjectBelief& b, Vec2 z, size_t visible_count,
     fill_uniform(b);
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) b.probability[static_cast<size_t>(g.index(i, j))] *= likelihood(i, j);
-    if (!normalise(b.probability)) b.probability = prior;
+    // Copied into the grid's own memory, never a new buffer: Python's view aliases it.
+    if (!normalise(b.probability)) std::copy(prior.begin(), prior.end(), b.probability.begin());
   }
   b.entropy_bits = entropy_bits(b.probability);
 }
