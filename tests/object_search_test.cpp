@@ -4,6 +4,7 @@
 // the search runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -89,6 +90,25 @@ TEST(ObjectSearch, OneSeedGivesOneEpisode) {
   EXPECT_EQ(a.entropy, b.entropy);
 }
 
+// The summary's entropy series (what `aif eval` keeps per episode): the entropy after rows 0,
+// 10, 20, ... and after the last row, each the steps.csv value of its row.
+TEST(ObjectSearch, SummaryKeepsTheEntropyEveryTenStepsAndAfterTheLast) {
+  Config cfg = search_config("navigator");
+  for (const int max_steps : {37, 41, 1}) {
+    cfg.task.max_steps = max_steps;  // 37: the last row (36) is not sampled; 41: row 40 is
+    const SearchRun r = run_search(cfg, 2);
+    const std::vector<double>& h = r.summary.object_entropy;
+    ASSERT_EQ(static_cast<int>(r.entropy.size()), r.summary.steps);
+    const int steps = r.summary.steps;
+    const size_t expected = static_cast<size_t>((steps - 1 + kObjectEntropyEvery - 1) / kObjectEntropyEvery + 1);
+    ASSERT_EQ(h.size(), expected) << "max_steps " << max_steps;
+    for (size_t k = 0; k < h.size(); ++k) {
+      const size_t row = std::min(k * kObjectEntropyEvery, static_cast<size_t>(steps - 1));
+      EXPECT_EQ(h[k], r.entropy[row]) << "entry " << k << ", max_steps " << max_steps;
+    }
+  }
+}
+
 TEST(ObjectSearch, KnownObjectRunsNoSearch) {
   const Config cfg;  // task.object_known: true, the paper
   ASSERT_TRUE(cfg.task.object_known);
@@ -97,6 +117,7 @@ TEST(ObjectSearch, KnownObjectRunsNoSearch) {
   e.run();
   EXPECT_TRUE(e.summary().success);
   EXPECT_EQ(e.summary().detection_step, -1);
+  EXPECT_TRUE(e.summary().object_entropy.empty());
 }
 
 TEST(ObjectSearch, NeverDetectedLeavesNoDetectionStep) {

@@ -52,6 +52,9 @@ struct RecentMotion {
   int escapes = 0;
 };
 
+// The stride of EpisodeSummary::object_entropy (steps).
+inline constexpr int kObjectEntropyEvery = 10;
+
 struct EpisodeSummary {
   bool success = false;
   std::string reason;           // "success" | "step_cap" | "running" | "error: <message>"
@@ -64,6 +67,12 @@ struct EpisodeSummary {
   // With task.object_known false: the step (steps.csv row) in which the detector first
   // reported the object itself, -1 if never or when the object's place was given.
   int detection_step = -1;
+  // With task.object_known false: the entropy (bits) of the belief over the object's place
+  // after steps.csv rows 0, kObjectEntropyEvery, 2 kObjectEntropyEvery, ... and, last, after
+  // the last row: entry k is row min(k kObjectEntropyEvery, steps - 1). Every tenth step, not
+  // every one, so `aif eval` can keep it per episode in one episodes.jsonl line (the report's
+  // entropy plot); empty when the place was given.
+  std::vector<double> object_entropy;
   double path_length_m = 0.0;
   int blocked_steps = 0;
   int escapes = 0;

@@ -227,6 +227,7 @@ const StepRecord& Episode::advance_once(const External* external, bool routines)
   }
   r.model = s.model;
   r.object_entropy = s.search ? s.search->belief.entropy_bits : 0.0;
+  if (s.search && r.step % kObjectEntropyEvery == 0) s.summary.object_entropy.push_back(r.object_entropy);
   return r;
 }
 
@@ -240,6 +241,9 @@ EpisodeSummary Episode::summary() const {
   s.ended_with_object = state_.task.has_object;
   s.closest_to_object_m = s.pickup_step >= 0 ? 0.0 : state_.trace.closest_to_object_m;
   s.recent = stages::recent_motion(state_.trace, state_);
+  // The last row's entropy, unless the stride sampled it already.
+  if (state_.search && s.steps > 0 && (s.steps - 1) % kObjectEntropyEvery != 0)
+    s.object_entropy.push_back(state_.search->belief.entropy_bits);
   if (state_.task.done) s.failure = stages::classify_failure(s, setup_.config);
   return s;
 }
