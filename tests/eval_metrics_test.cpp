@@ -111,6 +111,7 @@ TEST(EvalMetrics, JsonLineRoundTripsAndEndsWithWallTime) {
   EXPECT_EQ(line.find('\n'), std::string::npos);
   const EpisodeMetrics back = metrics_from_json(nlohmann::json::parse(line), "x");
   EXPECT_EQ(metrics_to_json(back).dump(), line);
+  EXPECT_FALSE(j.contains("object_entropy_bits")) << "the object's place given: no series, no key";
   nlohmann::json bad = nlohmann::json::parse(line);
   bad.erase("spl");
   EXPECT_THROW(metrics_from_json(bad, "x:3"), InputError);
@@ -234,6 +235,40 @@ TEST(EvalStats, FamilyTableHasARowPerRunLabelAndAColumnPerFamily) {
   EXPECT_NE(blocks.find("| furnished | reactive | 5 | 80.0% "), std::string::npos) << blocks;
   EXPECT_LT(blocks.find("| furnished | reactive"), blocks.find("| divider | aif"));  // by family
   EXPECT_NE(blocks.find("| house | aif | 2 | 0.0% "), std::string::npos) << blocks;
+}
+
+}  // namespace
+}  // namespace aif::eval
+
+namespace aif::eval {
+namespace {
+
+// The object search's entropy series: rounded to 0.001 bit when the metrics are made (so the
+// line read back is the episode as it ran), written as object_entropy_bits just before
+// wall_time_s, read back as written; anything but a list of numbers is refused.
+TEST(EvalMetrics, ObjectEntropySeriesIsRoundedAndRoundTrips) {
+  EpisodeSummary s;
+  s.steps = 25;
+  s.object_entropy = {12.339850002884626, 9.87654321, 0.00049, 1.0};
+  const EpisodeMetrics m = episode_metrics(s, 5.0);
+  EXPECT_EQ(m.object_entropy, (std::vector<double>{12.34, 9.877, 0.0, 1.0}));
+  const auto j = metrics_to_json(m);
+  ASSERT_TRUE(j.contains("object_entropy_bits"));
+  auto it = j.end();
+  --it;
+  EXPECT_EQ(it.key(), "wall_time_s");
+  --it;
+  EXPECT_EQ(it.key(), "object_entropy_bits");
+  const std::string line = j.dump();
+  EXPECT_NE(line.find("\"object_entropy_bits\":[12.34,9.877,0.0,1.0]"), std::string::npos) << line;
+  const EpisodeMetrics back = metrics_from_json(nlohmann::json::parse(line), "x");
+  EXPECT_EQ(back.object_entropy, m.object_entropy);
+  EXPECT_EQ(metrics_to_json(back).dump(), line);
+  for (const char* bad_value : {"3", "[1, \"a\"]", "{}"}) {
+    nlohmann::json bad = nlohmann::json::parse(line);
+    bad["object_entropy_bits"] = nlohmann::json::parse(bad_value);
+    EXPECT_THROW(metrics_from_json(bad, "x:3"), InputError) << bad_value;
+  }
 }
 
 }  // namespace

@@ -198,5 +198,88 @@ TEST_F(EvalReport, NarrowClutterGivesOnePointPerRunAndSaysSo) {
             std::string::npos);
 }
 
+RunGroup group_with_entropy(const std::string& label, const std::vector<std::vector<double>>& series) {
+  RunGroup g;
+  g.label = g.legend = g.slug = label;
+  g.identity = {{"label", label}, {"scenes", "default"}, {"episodes", static_cast<int>(series.size())}};
+  g.expected = static_cast<int>(series.size());
+  for (size_t i = 0; i < series.size(); ++i) {
+    EpisodeMetrics m;
+    m.index = static_cast<int>(i);
+    m.success = true;
+    m.reason = "success";
+    m.spl = m.soft_spl = 0.5;
+    m.object_entropy = series[i];
+    g.episodes.push_back(m);
+  }
+  return g;
+}
+
+// The entropy over steps: the mean over the episodes at each tenth step, an episode that ended
+// counting with its last value, with the 95% interval of the mean; nothing without a series.
+TEST(EvalReportEntropy, MeanOverEpisodesCarriesTheLastValueOn) {
+  const RunGroup g = group_with_entropy("search", {{12, 8, 4}, {12, 10, 6, 2, 1}, {12, 6}});
+  const PlotSeries s = object_entropy_series(g);
+  EXPECT_EQ(s.label, "search");
+  EXPECT_EQ(s.x, (std::vector<double>{0, 10, 20, 30, 40}));
+  EXPECT_EQ(s.y, (std::vector<double>{12, 8, 16.0 / 3.0, 4, 11.0 / 3.0}));
+  ASSERT_EQ(s.lo.size(), 5u);
+  ASSERT_EQ(s.hi.size(), 5u);
+  EXPECT_EQ(s.lo[0], 12.0);  // every episode starts from the prior: no spread
+  EXPECT_EQ(s.hi[0], 12.0);
+  for (size_t k = 1; k < 5; ++k) {
+    EXPECT_LT(s.lo[k], s.y[k]);
+    EXPECT_GT(s.hi[k], s.y[k]);
+    EXPECT_GE(s.lo[k], 0.0) << "clipped at 0";
+  }
+  EXPECT_TRUE(object_entropy_series(group_with_entropy("known", {{}, {}})).x.empty());
+}
+
+// Light blue: the first series' band (its colour at 0.2 over white).
+int band_pixels(const std::string& png) {
+  cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+  EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS) << png;
+  cairo_surface_flush(s);
+  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  int n = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w - 240; ++x) {
+      const auto v = *reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(y) * stride + 4 * x);
+      const int r = (v >> 16) & 255, g = (v >> 8) & 255, b = v & 255;
+      n += std::abs(r - 204) < 6 && std::abs(g - 227) < 6 && std::abs(b - 240) < 6;
+    }
+  cairo_surface_destroy(s);
+  return n;
+}
+
+// aif report draws the plot (PNG, SVG, a line in report.md) only when some run kept the series,
+// leaves the runs with the object's place given out of it and says so.
+TEST_F(EvalReport, EntropyPlotOnlyForRunsWithTheObjectUnknown) {
+  ReportOptions o;
+  o.out = (dir_ / "known").string();
+  write_report({group_with_entropy("known", {{}, {}})}, o);
+  EXPECT_FALSE(fs::exists(dir_ / "known" / "object_entropy.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "known" / "object_entropy.svg"));
+  EXPECT_EQ(slurp(dir_ / "known" / "report.md").find("object_entropy"), std::string::npos);
+
+  o.out = (dir_ / "search").string();
+  write_report({group_with_entropy("search", {{12, 8, 4}, {12, 10, 6, 2, 1}, {12, 6}}),
+                group_with_entropy("known", {{}, {}})},
+               o);
+  ASSERT_TRUE(fs::exists(dir_ / "search" / "object_entropy.png"));
+  const std::string svg = slurp(dir_ / "search" / "object_entropy.svg");
+  EXPECT_NE(svg.find("Object belief entropy over steps (mean, 95% CI)</text>"), std::string::npos) << svg;
+  EXPECT_NE(svg.find("1 run(s) with the object's place given left out</text>"), std::string::npos) << svg;
+  EXPECT_NE(svg.find(">search</text>"), std::string::npos);
+  EXPECT_EQ(svg.find(">known</text>"), std::string::npos) << "a run without the series has no line";
+  EXPECT_NE(slurp(dir_ / "search" / "report.md").find("![object belief entropy](object_entropy.png)"),
+            std::string::npos);
+  const std::string png = (dir_ / "search" / "object_entropy.png").string();
+  EXPECT_GT(blue_pixels(png), 200) << "the mean's line";
+  EXPECT_GT(band_pixels(png), 2000) << "the interval's band";
+}
+
 }  // namespace
 }  // namespace aif::eval

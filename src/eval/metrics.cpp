@@ -48,6 +48,10 @@ EpisodeMetrics episode_metrics(const EpisodeSummary& s, double oracle_length_m,
   m.model_error = params_distance(s.model_final, s.plant);
   m.map_precision = s.map.precision;
   m.map_recall = s.map.recall;
+  // Rounded here, not when written: the line read back (--resume, aif report) is then the
+  // episode as it ran.
+  m.object_entropy.reserve(s.object_entropy.size());
+  for (const double h : s.object_entropy) m.object_entropy.push_back(std::round(h * 1000.0) / 1000.0);
   return m;
 }
 
@@ -80,6 +84,7 @@ nlohmann::ordered_json metrics_to_json(const EpisodeMetrics& m) {
   j["model_error"] = m.model_error;
   j["map_precision"] = m.map_precision;
   j["map_recall"] = m.map_recall;
+  if (!m.object_entropy.empty()) j["object_entropy_bits"] = m.object_entropy;
   j["wall_time_s"] = m.wall_time_s;
   return j;
 }
@@ -156,6 +161,13 @@ EpisodeMetrics metrics_from_json(const nlohmann::json& j, const std::string& whe
   m.model_error = number(j, "model_error", where);
   m.map_precision = number(j, "map_precision", where);
   m.map_recall = number(j, "map_recall", where);
+  if (const auto it = j.find("object_entropy_bits"); it != j.end()) {
+    if (!it->is_array()) throw InputError(where + ": object_entropy_bits: expected a list of numbers");
+    for (const auto& h : *it) {
+      if (!h.is_number()) throw InputError(where + ": object_entropy_bits: expected a list of numbers");
+      m.object_entropy.push_back(h.get<double>());
+    }
+  }
   m.wall_time_s = number(j, "wall_time_s", where);
   return m;
 }

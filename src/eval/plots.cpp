@@ -169,6 +169,19 @@ void draw(cairo_t* cr, const PlotSpec& spec, const std::vector<PlotSeries>& seri
       cairo_stroke(cr);
       continue;
     }
+    if (spec.band) {
+      if (s.lo.size() == s.x.size() && s.hi.size() == s.x.size() && !s.x.empty()) {
+        for (size_t i = 0; i < s.x.size(); ++i) cairo_line_to(cr, px(s.x[i]), py(s.hi[i]));
+        for (size_t i = s.x.size(); i-- > 0;) cairo_line_to(cr, px(s.x[i]), py(s.lo[i]));
+        cairo_close_path(cr);
+        cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.2);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, c.r, c.g, c.b);
+      }
+      for (size_t i = 0; i < s.x.size(); ++i) cairo_line_to(cr, px(s.x[i]), py(s.y[i]));
+      cairo_stroke(cr);
+      continue;
+    }
     const double shift = spec.dodge * (static_cast<double>(k) - 0.5 * static_cast<double>(series.size() - 1));
     const auto sx = [&](double x) { return px(x) + shift; };
     for (size_t i = 0; i < s.x.size(); ++i) {
@@ -203,7 +216,7 @@ void draw(cairo_t* cr, const PlotSpec& spec, const std::vector<PlotSeries>& seri
     cairo_move_to(cr, right + 14, y);
     cairo_line_to(cr, right + 36, y);
     cairo_stroke(cr);
-    if (!spec.steps) {
+    if (!spec.steps && !spec.band) {
       cairo_arc(cr, right + 25, y, 3.5, 0, 2 * M_PI);
       cairo_fill(cr);
     }

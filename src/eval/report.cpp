@@ -276,6 +276,25 @@ nlohmann::ordered_json group_summary(const RunGroup& g) {
   return s;
 }
 
+PlotSeries object_entropy_series(const RunGroup& g) {
+  PlotSeries s;
+  s.label = g.legend;
+  size_t n = 0;
+  for (const EpisodeMetrics& m : g.episodes) n = std::max(n, m.object_entropy.size());
+  std::vector<double> at_step;
+  for (size_t k = 0; k < n; ++k) {
+    at_step.clear();
+    for (const EpisodeMetrics& m : g.episodes)
+      if (!m.object_entropy.empty()) at_step.push_back(m.object_entropy[std::min(k, m.object_entropy.size() - 1)]);
+    const Estimate e = mean_ci(at_step);
+    s.x.push_back(static_cast<double>(k) * kObjectEntropyEvery);
+    s.y.push_back(e.mean);
+    s.lo.push_back(std::max(0.0, e.lo));  // an entropy is never negative
+    s.hi.push_back(e.hi);
+  }
+  return s;
+}
+
 namespace {
 
 struct Bin {
@@ -457,6 +476,42 @@ void plot_spl_distribution(const std::vector<RunGroup>& groups, const ReportOpti
   write_plot((fs::path(o.out) / "spl_distribution").string(), spec, series);
 }
 
+// The object belief's entropy over the steps (task.object_known false), one line per run whose
+// episodes kept it: at step t the mean over the run's episodes of the entropy after step t, an
+// episode that ended before t counting with its last value (the belief it ended with), and the
+// 95% interval of that mean as a band. False, writing nothing, when no run kept it (the paper's
+// task: the belief is certain, its entropy 0).
+bool plot_object_entropy(const std::vector<RunGroup>& groups, const ReportOptions& o) {
+  std::vector<PlotSeries> series;
+  double y_max = 1.0, x_max = 1.0;
+  int left_out = 0;
+  for (const RunGroup& g : groups) {
+    PlotSeries s = object_entropy_series(g);
+    if (s.x.empty()) {
+      ++left_out;
+      continue;
+    }
+    x_max = std::max(x_max, s.x.back());
+    for (const double h : s.hi) y_max = std::max(y_max, h);
+    series.push_back(std::move(s));
+  }
+  if (series.empty()) return false;
+  PlotSpec spec;
+  spec.band = true;
+  spec.title = "Object belief entropy over steps (mean, 95% CI)";
+  spec.note = "every " + std::to_string(kObjectEntropyEvery) +
+              " steps; an episode that ended counts with its last value" +
+              (left_out ? "; " + std::to_string(left_out) + " run(s) with the object's place given left out" : "");
+  spec.x_label = "step";
+  spec.y_label = "entropy of P(object place) (bits)";
+  spec.x_min = 0.0;
+  spec.x_max = x_max;
+  spec.y_min = 0.0;
+  spec.y_max = std::ceil(y_max);
+  write_plot((fs::path(o.out) / "object_entropy").string(), spec, series);
+  return true;
+}
+
 }  // namespace
 
 std::string write_report(const std::vector<RunGroup>& groups, const ReportOptions& o) {
@@ -508,14 +563,17 @@ std::string write_report(const std::vector<RunGroup>& groups, const ReportOption
     f.write(all.dump(2) + "\n");
     f.commit();
   }
+  bool entropy_plot = false;
   if (o.plots) {
     plot_against_clutter(groups, o);
     plot_spl_distribution(groups, o);
+    entropy_plot = plot_object_entropy(groups, o);
   }
   std::string doc = "# aif evaluation report\n\n" + md + "\nRuns and the folders merged into them:\n\n" + sources;
   if (o.plots)
     doc += "\n![success vs clutter](success_vs_clutter.png)\n![SPL vs clutter](spl_vs_clutter.png)\n"
            "![SPL distribution](spl_distribution.png)\n";
+  if (entropy_plot) doc += "![object belief entropy](object_entropy.png)\n";
   AtomicFile f((out / "report.md").string());
   f.write(doc);
   f.commit();

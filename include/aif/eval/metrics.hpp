@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -46,6 +47,10 @@ struct EpisodeMetrics {
   double model_error = 0.0;   // final learned model vs the plant (Euclidean, 5 parameters)
   double map_precision = 0.0;
   double map_recall = 0.0;
+  // With task.object_known false: the object belief's entropy (bits, rounded to 0.001) every
+  // kObjectEntropyEvery steps and after the last (EpisodeSummary::object_entropy); empty, and
+  // no key in the JSON line, when the place was given.
+  std::vector<double> object_entropy;
   double wall_time_s = 0.0;   // the only field that differs between identical runs
 };
 
@@ -56,7 +61,8 @@ struct EpisodeMetrics {
 EpisodeMetrics episode_metrics(const EpisodeSummary& summary, double oracle_length_m,
                                double remaining_m = 0.0);
 
-// One JSON object, keys in the order above (wall_time_s last).
+// One JSON object, keys in the order above (wall_time_s last); object_entropy as
+// "object_entropy_bits", only when there is one.
 nlohmann::ordered_json metrics_to_json(const EpisodeMetrics& m);
 // Throws InputError naming `where` (e.g. "out/episodes.jsonl:12") on a missing or bad key
 // (`family` may be missing, in lines from before families: "").

@@ -10,7 +10,7 @@ namespace aif::eval {
 struct PlotSeries {
   std::string label;
   std::vector<double> x, y;
-  std::vector<double> lo, hi;  // error bars, one per point (empty: none)
+  std::vector<double> lo, hi;  // error bars, one per point (empty: none); a band with PlotSpec::band
 };
 
 struct PlotSpec {
@@ -24,6 +24,9 @@ struct PlotSpec {
   double dodge = 0.0;  // px between the point series at one x (0: drawn on top of one another)
   // Step histogram: x holds the n + 1 bin edges and y the n bin values.
   bool steps = false;
+  // Lines over many x (a value per step): each series a line without point markers, and its
+  // lo / hi a shaded band (the interval of the mean) instead of error bars.
+  bool band = false;
   int width = 800, height = 480;  // (px; SVG points)
 };
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aif/eval/metrics.hpp"
+#include "aif/eval/plots.hpp"
 
 namespace aif::eval {
 
@@ -47,6 +48,13 @@ struct ReportOptions {
 // The Markdown report (the table first, then the by-family tables when asked for or when a run
 // holds several families); with options.out also writes the files.
 std::string write_report(const std::vector<RunGroup>& groups, const ReportOptions& options);
+
+// The object belief's entropy over the steps of a run (task.object_known false), as `aif
+// report` plots it: x every kObjectEntropyEvery steps up to the longest episode, y the mean over
+// the episodes that kept the series (EpisodeMetrics::object_entropy) of the entropy after that
+// step, an episode that had ended counting with its last value, and lo / hi the 95% interval of
+// that mean. No points when no episode kept it (the object's place given).
+PlotSeries object_entropy_series(const RunGroup& group);
 
 // Equal apart from wall_time_s?
 bool same_outcome(const EpisodeMetrics& a, const EpisodeMetrics& b);
