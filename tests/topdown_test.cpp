@@ -15,11 +15,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "aif/object_belief.hpp"
 #include "aif/palette.hpp"
 #include "io/figure_text.hpp"
 
@@ -377,6 +379,126 @@ TEST(Topdown, MarkerNamesDoNotCollide) {
       for (const figure::Box& b : names) EXPECT_FALSE(b.overlaps(figure::Box{x - 5, y - 5, x + 5, y + 5}));
     }
   }
+}
+
+// Pixels near the object belief's shading (kObjectBelief at some opacity over the map) in the
+// room: magenta, red and blue both well above green.
+int belief_pixels(const Pixels& img, const TopdownSize& size, const Scene& scene) {
+  int n = 0;
+  const int x0 = static_cast<int>(size.room_left) + 2, y0 = static_cast<int>(size.room_top) + 2;
+  const int x1 = static_cast<int>(size.room_left + scene.width * size.pixels_per_metre) - 2;
+  const int y1 = static_cast<int>(size.room_top + scene.height * size.pixels_per_metre) - 2;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const uint8_t* p = img.at(x, y);
+      n += p[0] > p[1] + 40 && p[2] > p[1] + 20;
+    }
+  return n;
+}
+
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The object search (task.object_known false): the path keeps the belief just before the first
+// detection (the belief of the step before it, whose entropy steps.csv gives) and where the robot
+// was then; the figure shades that belief in the room, marks the detection, and keys both in a
+// taller legend; the caption says when the object was first seen.
+TEST(Topdown, ObjectSearchFigureShowsTheBeliefBeforeTheFirstDetection) {
+  Config config;
+  config.task.object_known = false;
+  const Scene scene = default_scene();
+  Episode e(config, scene, 3);
+  e.calibrate();
+  TopdownPath path;
+  std::vector<double> entropy;
+  std::vector<Vec2> at;
+  while (!e.done()) {
+    const StepRecord& r = e.step();
+    entropy.push_back(r.object_entropy);
+    at.push_back({r.state.x, r.state.y});
+    path.add(r, e);
+  }
+  path.finish(e);
+  const EpisodeSummary s = e.summary();
+  ASSERT_GT(s.detection_step, 0);
+  ASSERT_EQ(path.object_belief.size(), static_cast<size_t>(e.belief().grid.size()));
+  double sum = 0.0;
+  for (const double p : path.object_belief) sum += p;
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+  std::vector<double> copy = path.object_belief;
+  EXPECT_NEAR(entropy_bits(copy), entropy[static_cast<size_t>(s.detection_step - 1)], 1e-9)
+      << "the belief of the step before the detection";
+  EXPECT_GT(entropy_bits(copy), e.state().search->belief.entropy_bits + 3.0) << "not the final, collapsed one";
+  ASSERT_TRUE(path.detection.has_value());
+  EXPECT_EQ(path.detection->x, at[static_cast<size_t>(s.detection_step)].x);
+  EXPECT_EQ(path.detection->y, at[static_cast<size_t>(s.detection_step)].y);
+
+  const fs::path dir = fs::temp_directory_path() / ("aif_topdown_search_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  write_topdown(dir.string(), e, s, path);
+  const Pixels img = decode_png(file_bytes(dir / "topdown.png"));
+  const TopdownSize size = topdown_size(scene, true);
+  EXPECT_EQ(img.width, size.width);
+  EXPECT_EQ(img.height, size.height);
+  EXPECT_GT(size.caption_top, topdown_size(scene).caption_top) << "the legend's extra key";
+  EXPECT_GT(belief_pixels(img, size, scene), 20000) << "the shading of the places not yet seen";
+  const std::vector<figure::Label> labels = svg_labels(file_bytes(dir / "topdown.svg"));
+  for (const char* word : {"object belief", "P(object), before seen", "first detection"})
+    EXPECT_NE(find_label(labels, word), nullptr) << word;
+  bool caption = false;
+  for (const figure::Label& l : labels)
+    caption = caption || l.text.find("step " + std::to_string(s.detection_step)) != std::string::npos;
+  EXPECT_TRUE(caption) << "the caption names the step of the first detection";
+  // The detection marker: the belief's colour, opaque, at the robot's place then.
+  const double dx = size.room_left + path.detection->x * size.pixels_per_metre;
+  const double dy = size.room_top + (scene.height - path.detection->y) * size.pixels_per_metre;
+  int marker = 0;
+  for (int y = static_cast<int>(dy) - 4; y <= static_cast<int>(dy) + 4; ++y)
+    for (int x = static_cast<int>(dx) - 3; x <= static_cast<int>(dx) + 3; ++x)
+      marker += near_colour(img.at(x, y), render::palette::kObjectBelief, 12);
+  EXPECT_GT(marker, 15) << "detection marker";
+
+  // Without the belief (the same path otherwise) none of it: the shading is the belief's.
+  TopdownPath bare = path;
+  bare.object_belief.clear();
+  bare.detection.reset();
+  const TopdownFigure f{scene, config, e.belief(), s.home, s.object_start, bare, "c"};
+  EXPECT_LT(belief_pixels(decode_png(topdown_png(f)), topdown_size(scene), scene), 200);
+  fs::remove_all(dir);
+}
+
+// With the object's place given (the paper's task) the episode adds nothing to the path, so the
+// figure is byte for byte what it was without the search.
+TEST(Topdown, KnownObjectFigureIsUnchanged) {
+  const Config config;
+  const Scene scene = default_scene();
+  Episode e(config, scene, 1);
+  e.calibrate();
+  TopdownPath with_episode, records_only;
+  while (!e.done()) {
+    const StepRecord& r = e.step();
+    with_episode.add(r, e);
+    records_only.add(r);
+  }
+  with_episode.finish(e);
+  records_only.finish(e);
+  EXPECT_TRUE(with_episode.object_belief.empty());
+  EXPECT_FALSE(with_episode.detection.has_value());
+  const EpisodeSummary s = e.summary();
+  const TopdownFigure a{scene, config, e.belief(), s.home, s.object_start, with_episode, "c"};
+  const TopdownFigure b{scene, config, e.belief(), s.home, s.object_start, records_only, "c"};
+  EXPECT_EQ(topdown_png(a), topdown_png(b));
+  // cairo numbers the SVG's surfaces and images across a process: the same figure drawn twice
+  // differs in those ids alone.
+  const auto without_ids = [](const std::string& svg) {
+    return std::regex_replace(svg, std::regex("(image|surface|pattern)[0-9]+"), "$1");
+  };
+  EXPECT_EQ(without_ids(topdown_svg(a)), without_ids(topdown_svg(b)));
+  EXPECT_EQ(find_label(svg_labels(topdown_svg(a)), "object belief"), nullptr);
 }
 
 }  // namespace

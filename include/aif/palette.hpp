@@ -27,6 +27,9 @@ inline constexpr Rgb kFloor{0.74f, 0.74f, 0.72f};
 inline constexpr Rgb kRayHit{0.92f, 0.12f, 0.16f};
 inline constexpr Rgb kRay{1.00f, 0.30f, 0.25f};
 inline constexpr Rgb kChosen{1.00f, 0.86f, 0.10f};      // chosen rollout
+// The belief over the object's place (the object search): a magenta no phase, marker or map
+// uses, shaded by probability on the floor (aif view) and in the top-down figure.
+inline constexpr Rgb kObjectBelief{0.80f, 0.08f, 0.55f};
 
 // Trail / path colour of a phase, in the order seek, return, grasp, post_pickup, escape: five
 // of the Okabe-Ito colours (Okabe & Ito 2008, "Color Universal Design"), told apart with every

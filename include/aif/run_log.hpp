@@ -30,6 +30,9 @@ class RunLog {
   // After every step, with its record. Headers are taken at the first record, so voices added
   // before the first step get their columns.
   void record(const StepRecord& r, const Planner& planner);
+  // The same, with the episode as it is after the step: the top-down figure then shows the
+  // object search's belief too (task.object_known false).
+  void record(const StepRecord& r, const Episode& episode);
 
   // Writes every file into `dir` (each through a temporary name renamed when complete).
   void write(const std::string& dir, const Episode& episode, double wall_time_s) const;
@@ -37,6 +40,8 @@ class RunLog {
   const Options& options() const { return options_; }
 
  private:
+  void record_rows(const StepRecord& r, const Planner& planner);  // steps.csv, candidates.csv
+
   Options options_;
   std::string steps_, candidates_;
   TopdownPath path_;

@@ -2,7 +2,8 @@
 // cairo: the final occupancy map, the true obstacle outlines (dashed), home (goal radius), the
 // object's start, the pickup point, the path coloured by phase (Okabe-Ito, palette::kPhase) with
 // the grasp on top and blocked steps marked, metric axes (ticks and labels in m), a legend and a
-// caption. The SVG holds its words as <text> (src/io/figure_text.hpp), the PNG the same words at
+// caption; in the object search also the belief over the object's place (shaded) and where the
+// object was first detected. The SVG holds its words as <text> (src/io/figure_text.hpp), the PNG the same words at
 // the same places as glyphs.
 #pragma once
 
@@ -29,8 +30,18 @@ struct TopdownPath {
   std::vector<TopdownPoint> points;
   std::optional<Vec2> pickup;  // where the robot was when it first held the object
   std::optional<Vec2> end;
+  // The object search (task.object_known false; empty otherwise): the belief over the object's
+  // place as it was just before the detector first reported the object (after the step before
+  // that one; the prior when it did so in the first step), or at the end if it never did. The
+  // moment the figure shows: what the search had ruled out when it found the object. Later the
+  // belief collapses onto the object and shows nothing of the search. Row-major on the belief
+  // map's grid.
+  std::vector<double> object_belief;
+  std::optional<Vec2> detection;  // where the robot was in the step of the first detection
 
   void add(const StepRecord& r);
+  // add(r), and the object search's part from the episode as it is after the step.
+  void add(const StepRecord& r, const Episode& episode);
   void finish(const Episode& episode);
 };
 
@@ -55,7 +66,9 @@ struct TopdownSize {
   double legend_x = 0.0;     // left edge of the legend column (px)
   double caption_top = 0.0;  // the caption's area starts here, below the whole legend (px)
 };
-TopdownSize topdown_size(const Scene& scene);
+// `object_search`: the legend has the object belief's key too (a figure whose path has an
+// object_belief).
+TopdownSize topdown_size(const Scene& scene, bool object_search = false);
 
 // The figure as PNG / SVG bytes.
 std::string topdown_png(const TopdownFigure& figure);

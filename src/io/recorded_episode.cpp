@@ -31,7 +31,7 @@ template <class StepFn>
 const StepRecord& RecordedEpisode::recorded(StepFn&& step_fn) {
   try {
     const StepRecord& r = step_fn();
-    if (logging()) log_.record(r, episode_.planner());
+    if (logging()) log_.record(r, episode_);
     note_end();
     return r;
   } catch (...) {

@@ -35,6 +35,16 @@ bool is_run_output(const std::filesystem::directory_entry& entry) {
 }
 
 void RunLog::record(const StepRecord& r, const Planner& planner) {
+  record_rows(r, planner);
+  if (options_.figures) path_.add(r);
+}
+
+void RunLog::record(const StepRecord& r, const Episode& episode) {
+  record_rows(r, episode.planner());
+  if (options_.figures) path_.add(r, episode);
+}
+
+void RunLog::record_rows(const StepRecord& r, const Planner& planner) {
   if (options_.steps) {
     if (steps_.empty()) steps_ = steps_csv_header(planner);
     append_steps_csv_row(steps_, r, planner);
@@ -43,7 +53,6 @@ void RunLog::record(const StepRecord& r, const Planner& planner) {
     if (candidates_.empty()) candidates_ = candidates_csv_header(planner);
     append_candidates_csv_rows(candidates_, r, planner);
   }
-  if (options_.figures) path_.add(r);
 }
 
 void RunLog::write(const std::string& dir, const Episode& episode, double wall_time_s) const {

@@ -31,6 +31,20 @@ void TopdownPath::add(const StepRecord& r) {
   points.push_back(p);
 }
 
+void TopdownPath::add(const StepRecord& r, const Episode& episode) {
+  add(r);
+  const EpisodeState& s = episode.state();
+  if (!s.search) return;
+  const int seen = s.summary.detection_step;
+  if (seen < 0) {
+    object_belief = s.search->belief.probability;  // the same size each step: copied in place
+  } else if (seen == r.step && !detection) {
+    detection = Vec2{r.state.x, r.state.y};  // the detector looks from the step's start
+    // Seen in the first step: the belief before it was the prior.
+    if (object_belief.empty()) object_belief = make_object_belief(s.search->belief.grid).probability;
+  }
+}
+
 void TopdownPath::finish(const Episode& episode) {
   end = Vec2{episode.plant_state().x, episode.plant_state().y};
   if (!pickup && episode.has_object()) pickup = end;
@@ -67,6 +81,13 @@ constexpr int kMarkerRows = 7;        // blocked, start, end, pickup, object, ho
 constexpr int kMapRows = 3;           // free, occupied, never observed
 constexpr double kLegendHeight = 4.0 + kHeadingStep + kPhaseCount * kRowStep + kGroupGap +
                                  kMarkerRows * kRowStep + kSectionGap + kHeadingStep + kMapRows * kRowStep;
+// The object search's key below the map's: the belief's shading and the first detection.
+constexpr int kSearchRows = 2;
+constexpr double kSearchLegendHeight = kSectionGap + kHeadingStep + kSearchRows * kRowStep;
+// The belief's shading: this opacity where it is largest, falling with the square root of the
+// probability relative to that (cells seen once without a detection, at the miss probability
+// 0.1, still show at a third of it; cells seen often fade out).
+constexpr double kBeliefOpacity = 0.7;
 // The caption below the legend: up to kCaptionLines lines, wrapped to the column's width.
 constexpr double kCaptionGap = 14.0;
 constexpr double kCaptionFont = 12.0;
@@ -157,6 +178,40 @@ void draw_map(const Canvas& c) {
       }
       auto* px = reinterpret_cast<uint32_t*>(data + static_cast<size_t>(g.ny - 1 - j) * static_cast<size_t>(stride)) + i;
       *px = (r << 16) | (gg << 8) | bl;
+    }
+  cairo_surface_mark_dirty(img);
+  cairo_save(c.cr);
+  cairo_translate(c.cr, c.px(0), c.py(c.f.scene.height));
+  cairo_scale(c.cr, c.f.scene.width * c.size.pixels_per_metre / g.nx,
+              c.f.scene.height * c.size.pixels_per_metre / g.ny);
+  cairo_set_source_surface(c.cr, img, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(c.cr), CAIRO_FILTER_NEAREST);
+  cairo_rectangle(c.cr, 0, 0, g.nx, g.ny);
+  cairo_fill(c.cr);
+  cairo_restore(c.cr);
+  cairo_surface_destroy(img);
+}
+
+// The object search's belief (TopdownPath::object_belief) over the map, in kObjectBelief.
+void draw_object_belief(const Canvas& c) {
+  const std::vector<double>& p = c.f.path.object_belief;
+  const GridGeometry& g = c.f.belief.grid;
+  if (p.size() != static_cast<size_t>(g.size())) return;
+  const double peak = *std::max_element(p.begin(), p.end());
+  if (!(peak > 0.0)) return;
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, g.nx, g.ny);
+  cairo_surface_flush(img);
+  unsigned char* data = cairo_image_surface_get_data(img);
+  const int stride = cairo_image_surface_get_stride(img);
+  const palette::Rgb& colour = palette::kObjectBelief;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const double a = kBeliefOpacity * std::sqrt(std::max(0.0, p[static_cast<size_t>(g.index(i, j))]) / peak);
+      // ARGB32 is premultiplied by alpha.
+      const auto channel = [&](double v) { return static_cast<uint32_t>(std::lround(255.0 * v * a)); };
+      auto* px = reinterpret_cast<uint32_t*>(data + static_cast<size_t>(g.ny - 1 - j) * static_cast<size_t>(stride)) + i;
+      *px = (static_cast<uint32_t>(std::lround(255.0 * a)) << 24) | (channel(colour[0]) << 16) |
+            (channel(colour[1]) << 8) | channel(colour[2]);
     }
   cairo_surface_mark_dirty(img);
   cairo_save(c.cr);
@@ -327,6 +382,30 @@ void end_marker(const Canvas& c, double x, double y) {
   c.ink();
   cairo_fill(c.cr);
 }
+// The first detection: a triangle in the belief's colour (no other marker is one).
+void detection_marker(const Canvas& c, double x, double y) {
+  cairo_new_path(c.cr);
+  cairo_move_to(c.cr, x, y - 7.0);
+  cairo_line_to(c.cr, x + 6.5, y + 4.5);
+  cairo_line_to(c.cr, x - 6.5, y + 4.5);
+  cairo_close_path(c.cr);
+  c.rgb(palette::kObjectBelief);
+  cairo_fill_preserve(c.cr);
+  ink_outline(c, 1.5);
+}
+// What the robot saw from there: a dotted line from the detection to the object's start.
+void sight_line(const Canvas& c, double x0, double y0, double x1, double y1) {
+  static const double dots[] = {1.5, 3.0};
+  cairo_save(c.cr);
+  cairo_set_dash(c.cr, dots, 2, 0.0);
+  cairo_set_line_width(c.cr, 1.5);
+  cairo_set_line_cap(c.cr, CAIRO_LINE_CAP_ROUND);
+  c.rgb(palette::kObjectBelief);
+  cairo_move_to(c.cr, x0, y0);
+  cairo_line_to(c.cr, x1, y1);
+  cairo_stroke(c.cr);
+  cairo_restore(c.cr);
+}
 void blocked_marker(const Canvas& c, double x, double y) {
   cairo_set_line_width(c.cr, 1.6);
   cairo_set_source_rgb(c.cr, 0.05, 0.05, 0.05);
@@ -477,7 +556,10 @@ void draw_task(const Canvas& c, FigureText& text) {
   // The object's start: its footprint, at least a few pixels across.
   const double os = std::max(c.f.config.object.size * ppm, 10.0);
   const double ox = c.px(c.f.object_start.x), oy = c.py(c.f.object_start.y);
+  const std::optional<Vec2>& seen = c.f.path.detection;
+  if (seen) sight_line(c, c.px(seen->x), c.py(seen->y), ox, oy);
   object_marker(c, ox, oy, os);
+  if (seen) detection_marker(c, c.px(seen->x), c.py(seen->y));
   if (!pts.empty()) start_marker(c, c.px(pts.front().position.x), c.py(pts.front().position.y));
   if (c.f.path.end) end_marker(c, c.px(c.f.path.end->x), c.py(c.f.path.end->y));
   if (c.f.path.pickup) pickup_marker(c, c.px(c.f.path.pickup->x), c.py(c.f.path.pickup->y));
@@ -504,6 +586,7 @@ void draw_task(const Canvas& c, FigureText& text) {
   if (c.f.path.pickup) labels.block(c.px(c.f.path.pickup->x), c.py(c.f.path.pickup->y), 9.0);
   if (!pts.empty()) labels.block(c.px(pts.front().position.x), c.py(pts.front().position.y), 6.0);
   if (c.f.path.end) labels.block(c.px(c.f.path.end->x), c.py(c.f.path.end->y), 5.5);
+  if (seen) labels.block(c.px(seen->x), c.py(seen->y), 7.0);
   labels.block(hx, hy, hr, true);
   labels.add("home", hx, hy, hr);
   labels.add("object", ox, oy, 0.5 * os);
@@ -625,15 +708,34 @@ void draw_legend(const Canvas& c, FigureText& text) {
     cairo_stroke(cr);
     row(names[k]);
   }
+  if (!c.f.path.object_belief.empty()) {
+    y += kSectionGap;
+    heading("object belief");
+    // The shading from its largest (left) to a tenth of it, as drawn in the room.
+    for (int k = 0; k < 14; ++k) {
+      const double a = kBeliefOpacity * std::sqrt(1.0 - 0.9 * k / 13.0);
+      cairo_rectangle(cr, x0 + 4 + k, y - 7, 1, 14);
+      c.rgb(palette::kObjectBelief, a);
+      cairo_fill(cr);
+    }
+    cairo_rectangle(cr, x0 + 4, y - 7, 14, 14);
+    cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+    row("P(object), before seen");
+    detection_marker(c, x0 + 11, y);
+    row("first detection");
+  }
   draw_caption(c, text);
 }
 
 // The figure's shapes on `cr`, its words into `text` (drawn or written by the caller).
 void draw(cairo_t* cr, const TopdownFigure& f, FigureText& text) {
-  const Canvas c{cr, f, topdown_size(f.scene)};
+  const Canvas c{cr, f, topdown_size(f.scene, !f.path.object_belief.empty())};
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   draw_map(c);
+  if (!f.path.object_belief.empty()) draw_object_belief(c);
   draw_room_and_axes(c, text);
   draw_task(c, text);
   draw_legend(c, text);
@@ -646,7 +748,7 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
 
 }  // namespace
 
-TopdownSize topdown_size(const Scene& scene) {
+TopdownSize topdown_size(const Scene& scene, bool object_search) {
   TopdownSize s;
   const double longest = std::max(scene.width, scene.height);
   s.pixels_per_metre = std::min(kPixelsPerMetre, kMaxRoomPixels / longest);
@@ -654,7 +756,7 @@ TopdownSize topdown_size(const Scene& scene) {
   s.room_top = kRoomTop;
   const double room_w = scene.width * s.pixels_per_metre, room_h = scene.height * s.pixels_per_metre;
   s.legend_x = kRoomLeft + room_w + kLegendGap;
-  s.caption_top = kRoomTop + kLegendHeight + kCaptionGap;
+  s.caption_top = kRoomTop + kLegendHeight + (object_search ? kSearchLegendHeight : 0.0) + kCaptionGap;
   const double legend_h = s.caption_top + kCaptionLines * kCaptionLineStep + 8.0;
   s.width = static_cast<int>(std::lround(s.legend_x + kLegendWidth));
   s.height = static_cast<int>(std::ceil(std::max(kRoomTop + room_h + kBelowRoom, legend_h)));
@@ -662,7 +764,7 @@ TopdownSize topdown_size(const Scene& scene) {
 }
 
 std::string topdown_png(const TopdownFigure& f) {
-  const TopdownSize s = topdown_size(f.scene);
+  const TopdownSize s = topdown_size(f.scene, !f.path.object_belief.empty());
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, s.width, s.height);
   cairo_t* cr = cairo_create(surface);
   FigureText text;
@@ -680,7 +782,7 @@ std::string topdown_png(const TopdownFigure& f) {
 }
 
 std::string topdown_svg(const TopdownFigure& f) {
-  const TopdownSize s = topdown_size(f.scene);
+  const TopdownSize s = topdown_size(f.scene, !f.path.object_belief.empty());
   std::string out;
   cairo_surface_t* surface = cairo_svg_surface_create_for_stream(append, &out, s.width, s.height);
   cairo_t* cr = cairo_create(surface);
@@ -708,9 +810,11 @@ void write_topdown(const std::string& dir, const TopdownFigure& f) {
 
 void write_topdown(const std::string& dir, const Episode& e, const EpisodeSummary& s,
                    const TopdownPath& path) {
-  char caption[96];
-  std::snprintf(caption, sizeof caption, "seed %llu: %s, %d steps",
+  char head[96];
+  std::snprintf(head, sizeof head, "seed %llu: %s, %d steps",
                 static_cast<unsigned long long>(s.seed), s.success ? "success" : s.reason.c_str(), s.steps);
+  std::string caption = head;
+  if (path.detection) caption += "; first seen in step " + std::to_string(s.detection_step);
   const TopdownFigure f{e.scene(), e.config(), e.belief(), s.home, s.object_start, path, caption};
   write_topdown(dir, f);
 }
