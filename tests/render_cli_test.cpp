@@ -136,4 +136,22 @@ TEST_F(RenderCli, OverlaySwitchesParse) {
   EXPECT_EQ(none.status, 0) << none.err;
 }
 
+// --map object draws the object search's belief; with the object's place given there is none,
+// and the command says so in one line before it renders anything (exit 2).
+TEST_F(RenderCli, ObjectMapNeedsTheObjectUnknown) {
+  const CliResult r = run(kQuiet + "--frames 2 --map object --set task.object_known=false --frames-dir " +
+                          (dir_ / "f").string());
+  expect_egl(r);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "f")) << r.err;
+  const CliResult known = run(kQuiet + "--frames 2 --map object --frames-dir " + (dir_ / "g").string());
+  EXPECT_EQ(known.status, 2) << known.err;
+  EXPECT_EQ(count_lines(known.err), 1) << known.err;
+  EXPECT_NE(known.err.find("aif: --map object: "), std::string::npos) << known.err;
+  EXPECT_NE(known.err.find("task.object_known: false"), std::string::npos) << known.err;
+  EXPECT_FALSE(fs::exists(dir_ / "g"));
+  const CliResult bad = run(kQuiet + "--frames 2 --map heat --frames-dir " + (dir_ / "h").string());
+  EXPECT_NE(bad.err.find("expected none, occupancy, uncertainty, visits or object"), std::string::npos) << bad.err;
+}
+
 }  // namespace

@@ -273,6 +273,93 @@ TEST_F(RenderFrames, PanelTextStaysInsideThePanel) {
   }
 }
 
+// The object search's floor map (task.object_known false): the belief over the object's place
+// in its magenta, most where the robot has not looked, and the panel's lines (entropy in bits,
+// steps_to_detection) fit; with the place given the map draws nothing at all.
+TEST_F(RenderFrames, ObjectBeliefMapAndPanelLines) {
+  Config config;
+  config.task.object_known = false;
+  const Scene scene = default_scene();
+  Framebuffer fb(kW, kH, 0);
+  Renderer renderer(config, scene);
+  OffscreenImGui imgui;
+  Playback play(config, scene, 3);
+  advance_to_planned_step(play, 30);
+  CameraRig rig(scene.width, scene.height);
+  rig.mode = CameraMode::kTop;
+  const Viewport vp{0, 0, kW, kH};
+  Overlays none, object;
+  none.rays = none.rollouts = none.trail = false;
+  object = none;
+  object.map = FloorMap::kObject;
+  auto frame = [&](const Overlays& ov) {
+    std::vector<uint8_t> img;
+    fb.bind();
+    renderer.draw(play.frame(), ov, rig.matrices(vp), vp);
+    fb.read_rgb(img);
+    return img;
+  };
+  const std::vector<uint8_t> base = frame(none), shown = frame(object);
+  // Magenta-ish floor: red and blue well above green (the floor's grey has them equal).
+  auto magenta = [](const std::vector<uint8_t>& img) {
+    int n = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const Rgb8 p = pixel(img, x, y);
+        n += p.r > p.g + 60 && p.b > p.g + 30;
+      }
+    return n;
+  };
+  EXPECT_GT(magenta(shown), 20000) << "object belief map; frame saved as " << save(shown, 300);
+  EXPECT_LT(magenta(base), 200);
+  // The least likely cell near the robot (clear of its body, which covers the floor from
+  // above), seen empty more than once: its floor is not shaded, a cell of the prior's is.
+  const ObjectBelief& belief = play.episode().state().search->belief;
+  const GridGeometry& g = belief.grid;
+  const Pose2 robot = play.episode().plant_state().pose();
+  int low = -1;
+  double pmax = 0.0;
+  for (int k = 0; k < g.size(); ++k) {
+    const auto ku = static_cast<size_t>(k);
+    pmax = std::max(pmax, belief.probability[ku]);
+    const double d = std::hypot(g.center_x(k % g.nx) - robot.x, g.center_y(k / g.nx) - robot.y);
+    if (d > 0.4 && d < 1.5 && (low < 0 || belief.probability[ku] < belief.probability[static_cast<size_t>(low)])) low = k;
+  }
+  ASSERT_GE(low, 0);
+  ASSERT_LT(belief.probability[static_cast<size_t>(low)], 0.05 * pmax) << "no cell near the robot seen empty";
+  double lx = 0, ly = 0;
+  ASSERT_TRUE(project_to_pixel(rig.matrices(vp), vp, kH,
+                               {static_cast<float>(g.center_x(low % g.nx)), static_cast<float>(g.center_y(low / g.nx)), 0.0f},
+                               lx, ly));
+  const Rgb8 seen = pixel(shown, static_cast<int>(lx), static_cast<int>(ly));
+  EXPECT_FALSE(seen.r > seen.g + 60 && seen.b > seen.g + 30)
+      << "a cell seen empty is shaded; frame saved as " << save(shown, 301);
+
+  // The panel's lines fit at the sizes of aif render and aif view.
+  for (const auto& [w, h] : {std::pair{960, 540}, {640, 360}}) {
+    Framebuffer pfb(w, h, 0);
+    pfb.bind();
+    imgui.new_frame(w, h, 1.0 / 30.0);
+    const PanelExtent extent = draw_panel({play.episode(), play.history(), play.seed()}, w, h, nullptr);
+    imgui.render();
+    EXPECT_TRUE(extent.fits()) << w << "x" << h;
+  }
+
+  // The paper's task: no belief over the object's place, so the map adds nothing.
+  Config known;
+  Renderer known_renderer(known, scene);
+  Playback known_play(known, scene, 3);
+  advance_to_planned_step(known_play, 30);
+  std::vector<uint8_t> a, b;
+  fb.bind();
+  known_renderer.draw(known_play.frame(), none, rig.matrices(vp), vp);
+  fb.read_rgb(a);
+  fb.bind();
+  known_renderer.draw(known_play.frame(), object, rig.matrices(vp), vp);
+  fb.read_rgb(b);
+  EXPECT_EQ(changed(a, b, 0, kW), 0u);
+}
+
 // A tall box between the camera and the robot is drawn see-through (ghosted); the overlays
 // behind it must still show through it, as much as with no box there at all.
 TEST_F(RenderFrames, OverlaysShowThroughGhostedFurniture) {

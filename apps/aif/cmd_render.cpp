@@ -89,12 +89,14 @@ int render_episode(const RenderOptions& o) {
                      ": expected a comma-separated list of rays, rollouts and trail, or none");
   render::Overlays overlays = *parsed_overlays;
   const auto map = render::parse_floor_map(o.map);
-  if (!map) throw InputError("--map " + o.map + ": expected none, occupancy, uncertainty or visits");
+  if (!map) throw InputError("--map " + o.map + ": expected " + render::kFloorMapChoices);
   overlays.map = *map;
 
   Config config = resolve_config(o.common, [&](Config& c) { apply_max_steps(o.max_steps, c); });
   if (o.no_calibrate) config.calibration.enabled = false;
   const Scene scene = resolve_scene(o.common, config);
+  if (overlays.map == render::FloorMap::kObject && config.task.object_known)
+    throw InputError("--map object: the belief over the object's place is kept only with task.object_known: false (--set task.object_known=false)");
   if (!o.out.empty()) {
     if (render::find_ffmpeg().empty())
       throw InputError("--out " + o.out + ": ffmpeg is missing, it encodes the video (Debian package ffmpeg)");
@@ -209,7 +211,7 @@ Action register_render(CLI::App& app) {
   cmd->add_option("--width", o->width, "frame width (px)")->capture_default_str()->check(integer_in(64, 7680));
   cmd->add_option("--height", o->height, "frame height (px)")->capture_default_str()->check(integer_in(64, 4320));
   cmd->add_option("--camera", o->camera, "follow | orbit | top")->capture_default_str();
-  cmd->add_option("--map", o->map, "belief map on the floor: none | occupancy | uncertainty | visits")
+  cmd->add_option("--map", o->map, "belief map on the floor: none | occupancy | uncertainty | visits | object (the object search's belief)")
       ->capture_default_str();
   cmd->add_option("--overlays", o->overlays,
                   "comma-separated: rays (with hit points), rollouts (the candidates), trail; or none")

@@ -1,6 +1,6 @@
 // aif view: the episode loop live in a GLFW window, with the renderer and the Dear ImGui panel.
 // Keys: space pause, n single step, -/+ speed, f as fast as possible, r restart with a new
-// seed, 1/2/3 (or c) camera follow/orbit/top, l rays, p rollouts, t trail, o/u/v floor maps,
+// seed, 1/2/3 (or c) camera follow/orbit/top, l rays, p rollouts, t trail, o/u/v/b floor maps,
 // q or Esc quit. Orbit camera: left drag rotates, right drag pans, wheel zooms.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -90,6 +90,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
     case GLFW_KEY_O: toggle_map(s->overlays, render::FloorMap::kOccupancy); break;
     case GLFW_KEY_U: toggle_map(s->overlays, render::FloorMap::kUncertainty); break;
     case GLFW_KEY_V: toggle_map(s->overlays, render::FloorMap::kVisits); break;
+    case GLFW_KEY_B: toggle_map(s->overlays, render::FloorMap::kObject); break;
     default: break;
   }
   (void)mods;
@@ -125,10 +126,12 @@ int view(const ViewOptions& o) {
   const auto camera_mode = render::parse_camera_mode(o.camera);
   if (!camera_mode) throw InputError("--camera " + o.camera + ": expected follow, orbit or top");
   const auto map = render::parse_floor_map(o.map);
-  if (!map) throw InputError("--map " + o.map + ": expected none, occupancy, uncertainty or visits");
+  if (!map) throw InputError("--map " + o.map + ": expected " + render::kFloorMapChoices);
   Config config = resolve_config(o.common);
   if (o.no_calibrate) config.calibration.enabled = false;
   const Scene scene = resolve_scene(o.common, config);
+  if (*map == render::FloorMap::kObject && config.task.object_known)
+    throw InputError("--map object: the belief over the object's place is kept only with task.object_known: false (--set task.object_known=false)");
   const bool shot = !o.screenshot.empty();
   if (shot) ensure_parent_folder(o.screenshot, "--screenshot");
 
@@ -307,7 +310,7 @@ Action register_view(CLI::App& app) {
   cmd->add_option("--width", o->width, "window width")->capture_default_str()->check(integer_in(320, 7680));
   cmd->add_option("--height", o->height, "window height")->capture_default_str()->check(integer_in(240, 4320));
   cmd->add_option("--camera", o->camera, "follow | orbit | top")->capture_default_str();
-  cmd->add_option("--map", o->map, "belief map on the floor: none | occupancy | uncertainty | visits")
+  cmd->add_option("--map", o->map, "belief map on the floor: none | occupancy | uncertainty | visits | object (the object search's belief)")
       ->capture_default_str();
   cmd->add_flag("--no-calibrate", o->no_calibrate, "skip the calibration phase (sec 7.2)");
   return [o] { return view(*o); };

@@ -93,11 +93,14 @@ class RendererHandle {
     overlays_ = *parsed;
     const auto floor = render::parse_floor_map(map);
     if (!floor)
-      throw InputError("Renderer: map \"" + map + "\": expected none, occupancy, uncertainty or visits");
+      throw InputError("Renderer: map \"" + map + "\": expected " + render::kFloorMapChoices);
     overlays_.map = *floor;
     camera_mode_ = *mode;
 
     const Episode& e = read_episode(episode, "Renderer");
+    if (overlays_.map == render::FloorMap::kObject && e.config().task.object_known)
+      throw InputError("Renderer: map \"object\": the belief over the object's place is kept only with "
+                       "task.object_known: false");
     gl_ = SharedGl::get();
     const Current current(*gl_);
     if (panel_ && !gl_->imgui) gl_->imgui = std::make_unique<render::OffscreenImGui>();

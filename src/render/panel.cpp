@@ -276,6 +276,18 @@ PanelExtent draw_panel(const PanelInput& in, int width, int height, PanelControl
   } else {
     flow("not started", true, nullptr, true);
   }
+  // The object search: how much the belief over the object's place still leaves open, and
+  // when the detector first reported the object (steps.csv's object_entropy and
+  // steps_to_detection).
+  if (e.state().search) {
+    const ImVec4 belief_colour = on_panel(palette::kObjectBelief);
+    flow(format("object belief %.2f bits", e.state().search->belief.entropy_bits), true, &belief_colour);
+    const int seen = e.state().summary.detection_step;
+    if (seen >= 0)
+      flow(format("steps_to_detection %d", seen), false);
+    else
+      flow("steps_to_detection -", false, nullptr, true);
+  }
   const EscapeRoutine& esc = e.escape();
   const ImVec4 escape_colour = on_panel(palette::kPhase[static_cast<size_t>(Phase::kEscape)]);
   if (esc.active())
@@ -331,6 +343,12 @@ PanelExtent draw_panel(const PanelInput& in, int width, int height, PanelControl
       ImGui::RadioButton("unc u", &m, 2);
       ImGui::SameLine();
       ImGui::RadioButton("vis v", &m, 3);
+      // The object search's belief, where there is one; on its own line when the row is full.
+      if (e.state().search) {
+        const float w = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize("obj b").x;
+        if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + w <= content_right()) ImGui::SameLine();
+        ImGui::RadioButton("obj b", &m, 4);
+      }
       ov.map = static_cast<FloorMap>(m);
     }
     if (controls->render_fps > 0) ImGui::TextDisabled("%.0f fps", controls->render_fps);

@@ -18,12 +18,14 @@ const char* to_string(FloorMap m) {
     case FloorMap::kOccupancy: return "occupancy";
     case FloorMap::kUncertainty: return "uncertainty";
     case FloorMap::kVisits: return "visits";
+    case FloorMap::kObject: return "object";
   }
   return "none";
 }
 
 std::optional<FloorMap> parse_floor_map(const std::string& s) {
-  for (const FloorMap m : {FloorMap::kNone, FloorMap::kOccupancy, FloorMap::kUncertainty, FloorMap::kVisits})
+  for (const FloorMap m : {FloorMap::kNone, FloorMap::kOccupancy, FloorMap::kUncertainty, FloorMap::kVisits,
+                           FloorMap::kObject})
     if (s == to_string(m)) return m;
   return std::nullopt;
 }
@@ -231,12 +233,20 @@ struct Renderer::Impl {
         static_cast<float>(b.object.yaw));
   }
 
-  void update_map_texture(const Belief& belief, FloorMap which) {
+  // `object`: the object search's belief (null with the object's place given: nothing drawn).
+  void update_map_texture(const Belief& belief, const ObjectBelief* object, FloorMap which) {
     const GridGeometry& g = belief.grid;
     map_pixels.assign(static_cast<size_t>(g.size()) * 4, 0);
     double vmax = 1e-9;
     if (which == FloorMap::kVisits)
       for (double v : belief.visits) vmax = std::max(vmax, v);
+    // The object belief relative to its largest cell, by the square root (as the top-down
+    // figure): where the object may still be stands out, cells seen empty fade.
+    const bool object_map = which == FloorMap::kObject && object &&
+                            object->probability.size() == static_cast<size_t>(g.size());
+    double pmax = 0.0;
+    if (object_map)
+      for (double p : object->probability) pmax = std::max(pmax, p);
     for (int k = 0; k < g.size(); ++k) {
       float r = 0, gg = 0, bb = 0, a = 0;
       const auto ku = static_cast<size_t>(k);
@@ -262,6 +272,12 @@ struct Renderer::Impl {
           a = belief.visits[ku] > 1e-3 ? static_cast<float>(0.2 + 0.7 * t) : 0.0f;
           break;
         }
+        case FloorMap::kObject:
+          if (object_map && pmax > 0.0) {
+            r = palette::kObjectBelief[0], gg = palette::kObjectBelief[1], bb = palette::kObjectBelief[2];
+            a = static_cast<float>(0.75 * std::sqrt(std::max(0.0, object->probability[ku]) / pmax));
+          }
+          break;
         case FloorMap::kNone: break;
       }
       uint8_t* px = &map_pixels[ku * 4];
@@ -388,7 +404,7 @@ void Renderer::draw(const FrameInput& frame, const Overlays& overlays, const Cam
   glUniform2f(fp.room, static_cast<float>(d.scene.width), static_cast<float>(d.scene.height));
   glUniform3f(fp.color, palette::kFloor[0], palette::kFloor[1], palette::kFloor[2]);
   if (map_on) {
-    d.update_map_texture(e.belief(), overlays.map);
+    d.update_map_texture(e.belief(), e.state().search ? &e.state().search->belief : nullptr, overlays.map);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, d.map_texture.get());
     glUniform1i(fp.map, 0);

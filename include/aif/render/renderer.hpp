@@ -16,10 +16,14 @@
 
 namespace aif::render {
 
-// Which belief map is drawn on the floor (one at a time: they cover the same cells).
-enum class FloorMap { kNone, kOccupancy, kUncertainty, kVisits };
+// Which belief map is drawn on the floor (one at a time: they cover the same cells). kObject:
+// the object search's belief over the object's place (task.object_known false; nothing is
+// drawn with the place given).
+enum class FloorMap { kNone, kOccupancy, kUncertainty, kVisits, kObject };
 const char* to_string(FloorMap m);
 std::optional<FloorMap> parse_floor_map(const std::string& s);  // the to_string names
+// The names, as the front ends' messages list them.
+inline constexpr const char* kFloorMapChoices = "none, occupancy, uncertainty, visits or object";
 
 struct Overlays {
   bool rays = true;      // the ray fan with its hit points
