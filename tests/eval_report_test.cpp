@@ -230,8 +230,11 @@ TEST(EvalReportEntropy, MeanOverEpisodesCarriesTheLastValueOn) {
   for (size_t k = 1; k < 5; ++k) {
     EXPECT_LT(s.lo[k], s.y[k]);
     EXPECT_GT(s.hi[k], s.y[k]);
-    EXPECT_GE(s.lo[k], 0.0) << "clipped at 0";
+    EXPECT_GE(s.lo[k], 0.0) << "cut at 0";
+    EXPECT_LE(s.hi[k], 12.0) << "cut at the run's largest entropy";
   }
+  EXPECT_EQ(s.lo[4], 0.0) << "3 episodes at 4, 1, 6: the interval reaches below 0";
+  EXPECT_EQ(s.hi[1], 12.0) << "at 8, 10, 6: above the prior's 12";
   EXPECT_TRUE(object_entropy_series(group_with_entropy("known", {{}, {}})).x.empty());
 }
 
@@ -271,7 +274,7 @@ TEST_F(EvalReport, EntropyPlotOnlyForRunsWithTheObjectUnknown) {
   ASSERT_TRUE(fs::exists(dir_ / "search" / "object_entropy.png"));
   const std::string svg = slurp(dir_ / "search" / "object_entropy.svg");
   EXPECT_NE(svg.find("Object belief entropy over steps (mean, 95% CI)</text>"), std::string::npos) << svg;
-  EXPECT_NE(svg.find("1 run(s) with the object's place given left out</text>"), std::string::npos) << svg;
+  EXPECT_NE(svg.find("1 run with the object known left out</text>"), std::string::npos) << svg;
   EXPECT_NE(svg.find(">search</text>"), std::string::npos);
   EXPECT_EQ(svg.find(">known</text>"), std::string::npos) << "a run without the series has no line";
   EXPECT_NE(slurp(dir_ / "search" / "report.md").find("![object belief entropy](object_entropy.png)"),

@@ -280,7 +280,11 @@ PlotSeries object_entropy_series(const RunGroup& g) {
   PlotSeries s;
   s.label = g.legend;
   size_t n = 0;
-  for (const EpisodeMetrics& m : g.episodes) n = std::max(n, m.object_entropy.size());
+  double top = 0.0;  // the run's largest entropy (the prior's, log2 of the cells): the interval's cap
+  for (const EpisodeMetrics& m : g.episodes) {
+    n = std::max(n, m.object_entropy.size());
+    for (const double h : m.object_entropy) top = std::max(top, h);
+  }
   std::vector<double> at_step;
   for (size_t k = 0; k < n; ++k) {
     at_step.clear();
@@ -289,8 +293,10 @@ PlotSeries object_entropy_series(const RunGroup& g) {
     const Estimate e = mean_ci(at_step);
     s.x.push_back(static_cast<double>(k) * kObjectEntropyEvery);
     s.y.push_back(e.mean);
-    s.lo.push_back(std::max(0.0, e.lo));  // an entropy is never negative
-    s.hi.push_back(e.hi);
+    // An entropy lies between 0 and log2 of the cells: a wide interval of a few episodes is
+    // cut there rather than drawn where no belief can be.
+    s.lo.push_back(std::max(0.0, e.lo));
+    s.hi.push_back(std::min(top, e.hi));
   }
   return s;
 }
@@ -499,9 +505,10 @@ bool plot_object_entropy(const std::vector<RunGroup>& groups, const ReportOption
   PlotSpec spec;
   spec.band = true;
   spec.title = "Object belief entropy over steps (mean, 95% CI)";
-  spec.note = "every " + std::to_string(kObjectEntropyEvery) +
-              " steps; an episode that ended counts with its last value" +
-              (left_out ? "; " + std::to_string(left_out) + " run(s) with the object's place given left out" : "");
+  // Short enough to fit above the plot (about 80 characters).
+  spec.note = "every " + std::to_string(kObjectEntropyEvery) + "th step; an ended episode keeps its last value" +
+              (left_out ? "; " + std::to_string(left_out) + (left_out == 1 ? " run" : " runs") + " with the object known left out"
+                        : "");
   spec.x_label = "step";
   spec.y_label = "entropy of P(object place) (bits)";
   spec.x_min = 0.0;

@@ -53,7 +53,8 @@ std::string write_report(const std::vector<RunGroup>& groups, const ReportOption
 // report` plots it: x every kObjectEntropyEvery steps up to the longest episode, y the mean over
 // the episodes that kept the series (EpisodeMetrics::object_entropy) of the entropy after that
 // step, an episode that had ended counting with its last value, and lo / hi the 95% interval of
-// that mean. No points when no episode kept it (the object's place given).
+// that mean, cut to [0, the run's largest entropy]. No points when no episode kept it (the
+// object's place given).
 PlotSeries object_entropy_series(const RunGroup& group);
 
 // Equal apart from wall_time_s?
