@@ -447,7 +447,7 @@ TEST(Topdown, ObjectSearchFigureShowsTheBeliefBeforeTheFirstDetection) {
   EXPECT_GT(size.caption_top, topdown_size(scene).caption_top) << "the legend's extra key";
   EXPECT_GT(belief_pixels(img, size, scene), 20000) << "the shading of the places not yet seen";
   const std::vector<figure::Label> labels = svg_labels(file_bytes(dir / "topdown.svg"));
-  for (const char* word : {"object belief", "P(object), before seen", "first detection"})
+  for (const char* word : {"object belief", "before first seen", "first detection"})
     EXPECT_NE(find_label(labels, word), nullptr) << word;
   bool caption = false;
   for (const figure::Label& l : labels)

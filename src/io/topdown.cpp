@@ -722,7 +722,7 @@ void draw_legend(const Canvas& c, FigureText& text) {
     cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
-    row("P(object), before seen");
+    row("before first seen");
     detection_marker(c, x0 + 11, y);
     row("first detection");
   }
