@@ -148,3 +148,21 @@ def test_bad_arguments(egl):
     r = aif.Renderer(ep, width=64, height=64)
     with pytest.raises(TypeError):
         r.reset(None)
+
+
+def test_object_belief_map(egl):
+    # The object search's belief on the floor: where it is largest (the room not yet seen) the
+    # floor turns magenta. With the object's place given there is no belief: ValueError.
+    ep = aif.Episode(aif.Config().set("task.object_known", False), seed=3)
+    for _ in range(20):
+        ep.step()
+    plain = aif.Renderer(ep, width=160, height=120, camera="top", overlays="none").render()
+    shaded = aif.Renderer(ep, width=160, height=120, camera="top", overlays="none",
+                          map="object").render()
+    r, g, b = (shaded[..., k].astype(int) for k in range(3))
+    magenta = (r > g + 60) & (b > g + 30)
+    assert magenta.sum() > 2000
+    r, g, b = (plain[..., k].astype(int) for k in range(3))
+    assert ((r > g + 60) & (b > g + 30)).sum() < 50
+    with pytest.raises(ValueError, match="task.object_known: false"):
+        aif.Renderer(aif.Episode(seed=3), map="object")
