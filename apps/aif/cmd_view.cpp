@@ -48,6 +48,7 @@ struct ViewState {
   render::CameraMode camera = render::CameraMode::kFollow;
   render::Overlays overlays;
   render::CameraRig* rig = nullptr;
+  bool object_search = false;  // task.object_known false: the `b` map has a belief to show
   double scroll = 0.0;
   int last_speed = render::kSpeedRealTime;
 };
@@ -90,7 +91,9 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
     case GLFW_KEY_O: toggle_map(s->overlays, render::FloorMap::kOccupancy); break;
     case GLFW_KEY_U: toggle_map(s->overlays, render::FloorMap::kUncertainty); break;
     case GLFW_KEY_V: toggle_map(s->overlays, render::FloorMap::kVisits); break;
-    case GLFW_KEY_B: toggle_map(s->overlays, render::FloorMap::kObject); break;
+    case GLFW_KEY_B:
+      if (s->object_search) toggle_map(s->overlays, render::FloorMap::kObject);
+      break;
     default: break;
   }
   (void)mods;
@@ -154,6 +157,7 @@ int view(const ViewOptions& o) {
     ViewState state;
     state.camera = *camera_mode;
     state.overlays.map = *map;
+    state.object_search = !config.task.object_known;
     state.controls.camera = &state.camera;
     state.controls.overlays = &state.overlays;
     state.controls.next_seed = o.common.seed + 1;
