@@ -112,7 +112,7 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
   // The choices of this command line, in the order they apply: controller, ablations, --set.
   if (!o.controller.empty()) {
     const auto kind = parse_choice<ControllerKind>(o.controller);
-    if (!kind) throw InputError("--controller " + o.controller + ": expected aif, reactive, random or frontier");
+    if (!kind) throw InputError("--controller " + o.controller + ": expected aif, reactive, random, frontier or coverage");
     config.controller.kind = *kind;
   }
   // Runs are labelled by preset (the default agent by its controller alone, as before).
@@ -213,7 +213,7 @@ Action register_eval(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "worker threads, 1 to " + std::to_string(eval::kMaxJobs) + " (default: the number of cores)")
       ->check(integer_in(1, eval::kMaxJobs));
-  cmd->add_option("--controller", o->controller, "aif (the paper's agent) | reactive | random | frontier (default: the config's)");
+  cmd->add_option("--controller", o->controller, "aif (the paper's agent) | reactive | random | frontier | coverage (default: the config's)");
   cmd->add_option("--out", o->out, "run folder")->capture_default_str();
   cmd->add_option("--shard", o->shard, "run only shard K of N: episodes i with i mod N = K - 1")
       ->capture_default_str();

@@ -38,6 +38,8 @@ enum class ControllerKind {
   kRandom,           // "random": a random primitive, held for commitment.steps
   kFrontier,         // "frontier": the object search's frontier-exploration baseline, steered
                      // by the reactive rule (controllers/frontier.hpp)
+  kCoverage,         // "coverage": the object search's boustrophedon-sweep baseline, steered
+                     // by the reactive rule (controllers/coverage.hpp)
 };
 
 // How the goal voice measures the distance to the goal (sec 9.1, eqs 24-26).
@@ -61,7 +63,7 @@ enum class RoomFamily {
 // only at those edges; inside the library the enums are used.
 inline constexpr std::array<const char*, 2> kCollisionModeWords = {"sweep", "ray"};
 inline constexpr std::array<const char*, 3> kRayBackendWords = {"bullet", "exact", "bullet-api"};
-inline constexpr std::array<const char*, 4> kControllerKindWords = {"aif", "reactive", "random", "frontier"};
+inline constexpr std::array<const char*, 5> kControllerKindWords = {"aif", "reactive", "random", "frontier", "coverage"};
 inline constexpr std::array<const char*, 2> kGoalDistanceWords = {"euclidean", "field"};
 constexpr const auto& choice_words(CollisionMode) { return kCollisionModeWords; }
 constexpr const auto& choice_words(RayBackend) { return kRayBackendWords; }

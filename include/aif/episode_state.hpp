@@ -15,6 +15,7 @@
 #include "aif/belief.hpp"
 #include "aif/commitment.hpp"
 #include "aif/config.hpp"
+#include "aif/controllers/coverage.hpp"
 #include "aif/distance_field.hpp"
 #include "aif/episode_summary.hpp"
 #include "aif/object_belief.hpp"
@@ -81,6 +82,7 @@ struct ObjectSearch {
   ObjectDetection detection;  // observe: what the detector reported this step
   DistanceField reach;        // infer: cost-to-go from the robot over the belief map
   Vec2 goal;                  // the estimate while tracking, else the search goal
+  CoverageSweep sweep;        // the coverage baseline's waypoints and progress (else empty)
 };
 
 struct EpisodeState {

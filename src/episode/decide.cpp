@@ -169,7 +169,10 @@ Decision decide(const EpisodeSetup& setup, EpisodeState& s, const World& world,
     case ControllerKind::kRandom: return plan_random(setup, s, planner, d);
     case ControllerKind::kReactive:
     case ControllerKind::kFrontier:  // its goal (the frontier's waypoint) is set by infer
-      d.policy = c.kind == ControllerKind::kFrontier ? "frontier" : "reactive";
+    case ControllerKind::kCoverage:  // its goal (the sweep's waypoint) is set by infer
+      d.policy = c.kind == ControllerKind::kFrontier   ? "frontier"
+                 : c.kind == ControllerKind::kCoverage ? "coverage"
+                                                       : "reactive";
       d.command = reactive_command(c, setup.config.sensing, setup.ray_fan, s.observation);
       return d;
   }

@@ -77,6 +77,7 @@ EpisodeState make_state(const EpisodeSetup& m) {
                                                                   nav.inflation_cost,
                                                                   nav.unknown_cost, nav.goal_reach}),
         .goal = {s.plant.x, s.plant.y},
+        .sweep = {},
     });
   }
   EpisodeSummary& sum = s.summary;

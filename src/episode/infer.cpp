@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "aif/controllers/coverage.hpp"
 #include "aif/controllers/frontier.hpp"
 #include "stages.hpp"
 
@@ -15,8 +16,8 @@ namespace aif::stages {
 namespace {
 
 // The frontier baseline: frontiers nearer than this (m of cost-to-go) are passed over (one the
-// robot stands at and cannot resolve would hold it), and it steers toward the point of the path
-// this far ahead.
+// robot stands at and cannot resolve would hold it), and it (and the coverage baseline) steers
+// toward the point of the path this far ahead.
 constexpr double kFrontierMinDistance = 0.3;
 constexpr double kFrontierLookahead = 0.6;
 
@@ -41,12 +42,18 @@ Vec2 search_goal(const EpisodeSetup& setup, EpisodeState& s) {
     const Vec2 robot{s.plant.x, s.plant.y};
     search.reach.reset(s.belief, robot);
     const std::vector<double> reach = search.reach.values();
-    // The frontier baseline: toward the nearest frontier, along the field's path to it.
-    std::optional<int> frontier;
+    // The frontier baseline: toward the nearest frontier; the coverage baseline: toward the
+    // sweep's waypoint; both along the field's path to it.
+    std::optional<int> target;
     if (cfg.controller.kind == ControllerKind::kFrontier)
-      frontier = nearest_frontier(s.belief, reach, kFrontierMinDistance);
-    search.goal = frontier ? frontier_waypoint(b.grid, reach, *frontier, kFrontierLookahead)
-                           : choose_search_goal(b, reach, robot, cfg.task.search);
+      target = nearest_frontier(s.belief, reach, kFrontierMinDistance);
+    else if (cfg.controller.kind == ControllerKind::kCoverage) {
+      if (search.sweep.waypoints.empty())
+        search.sweep.waypoints = boustrophedon_waypoints(b.grid, cfg.controller.coverage_spacing);
+      target = advance_coverage(search.sweep, b.grid, reach, robot, cfg.controller);
+    }
+    search.goal = target ? frontier_waypoint(b.grid, reach, *target, kFrontierLookahead)
+                         : choose_search_goal(b, reach, robot, cfg.task.search);
   }
   return search.goal;
 }
