@@ -130,6 +130,7 @@ TEST(ObjectSight, TheEpistemicVoicePrefersTheRolloutThatLooksWhereTheMassIs) {
   det.range = 3.0;
   EpistemicVoiceConfig cfg;
   cfg.object_gain_weight = 2.0;
+  cfg.object_gain_room_area = 100.0;  // the map's own area: a scale of exactly 1
   EpistemicVoice v(cfg);
   Rollout east, west;
   east.states = {{5.0, 5.0, 0.0}};
@@ -150,6 +151,38 @@ TEST(ObjectSight, TheEpistemicVoicePrefersTheRolloutThatLooksWhereTheMassIs) {
   EXPECT_NEAR(v.score(east, search),
               plain - 2.0 * expected_information_gain(mass, det.miss_probability, 0.0), 1e-12);
   EXPECT_DOUBLE_EQ(v.score(west, search), plain);  // it sees none of the mass
+}
+
+TEST(ObjectSight, TheTermsWeightGrowsWithTheMapsArea) {
+  // A 10 x 10 m map: with the reference area 25 m^2 the weight counts 4 times, with 0 once.
+  Belief m = make_belief(GridGeometry{10, 10, 10.0, 10.0});
+  Observation obs;
+  ObjectBelief b = make_object_belief(m.grid);
+  DetectionConfig det;
+  det.range = 3.0;
+  PlanningContext search{m, obs, {9.0, 5.0}};
+  search.object_belief = &b;
+  search.detection = &det;
+  Rollout east;
+  east.states = {{5.0, 5.0, 0.0}};
+  ObjectSight sight;
+  sight.begin(100);
+  const double gain = expected_information_gain(sight.look(m, det, {5.0, 5.0, 0.0}, b.probability),
+                                                det.miss_probability, 0.0);
+  ASSERT_GT(gain, 0.0);
+  auto term = [&](double reference_area) {
+    EpistemicVoiceConfig with, without;
+    with.object_gain_weight = 2.0;
+    with.object_gain_room_area = reference_area;
+    without.object_gain_weight = 0.0;
+    EpistemicVoice v(with), plain(without);
+    v.prepare(search);
+    plain.prepare(search);
+    return plain.score(east, search) - v.score(east, search);
+  };
+  EXPECT_NEAR(term(25.0), 4.0 * 2.0 * gain, 1e-12);
+  EXPECT_NEAR(term(0.0), 2.0 * gain, 1e-12);
+  EXPECT_NEAR(term(100.0), 2.0 * gain, 1e-12);
 }
 
 }  // namespace

@@ -28,7 +28,14 @@ double EpistemicVoice::score(const Rollout& r, const PlanningContext& ctx) const
     double mass = 0.0;
     for (const PlanarState& s : r.states)
       mass += sight_.look(ctx.belief, *ctx.detection, {s.x, s.y, s.theta}, b.probability);
-    j -= params_.object_gain_weight *
+    // A uniform belief puts mass (seen area / room area) on what a look sees, so in a larger
+    // room the same look is worth fewer bits while the pragmatic voices' metres are unchanged.
+    // Optionally (object_gain_room_area > 0) the weight grows with the room's area to keep the
+    // trade-off of the room it was set in; off by default, as it measured no gain in the houses.
+    const double area_scale = params_.object_gain_room_area > 0.0
+                                  ? g.width * g.height / params_.object_gain_room_area
+                                  : 1.0;
+    j -= params_.object_gain_weight * area_scale *
          expected_information_gain(mass, ctx.detection->miss_probability,
                                    ctx.detection->false_probability);
   }
