@@ -124,8 +124,9 @@ TEST(PlotTicks, WholeMultiplesOfOneTwoOrFive) {
   }
 }
 
-// Pixels of a plot's first series colour (Okabe-Ito blue, 0 114 178).
-int blue_pixels(const std::string& png) {
+// Pixels inside a plot's area (the legend's swatch is right of x = 560 in the 800 px wide plots)
+// whose colour is within `tolerance` of rgb in every channel.
+int plot_pixels_near(const std::string& png, int r0, int g0, int b0, int tolerance) {
   cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
   EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS) << png;
   cairo_surface_flush(s);
@@ -133,16 +134,18 @@ int blue_pixels(const std::string& png) {
   const int stride = cairo_image_surface_get_stride(s);
   const unsigned char* data = cairo_image_surface_get_data(s);
   int n = 0;
-  // Inside the plot area only: the legend's swatch is left of x = 560 (800 px wide plots).
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w - 240; ++x) {
       const auto v = *reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(y) * stride + 4 * x);
       const int r = (v >> 16) & 255, g = (v >> 8) & 255, b = v & 255;
-      n += std::abs(r - 0) < 40 && std::abs(g - 114) < 40 && std::abs(b - 178) < 40;
+      n += std::abs(r - r0) < tolerance && std::abs(g - g0) < tolerance && std::abs(b - b0) < tolerance;
     }
   cairo_surface_destroy(s);
   return n;
 }
+
+// Pixels of a plot's first series colour (Okabe-Ito blue, 0 114 178).
+int blue_pixels(const std::string& png) { return plot_pixels_near(png, 0, 114, 178, 40); }
 
 TEST_F(EvalReport, APointAtOneIsDrawnWholeInsideTheFrame) {
   PlotSpec spec;
@@ -239,23 +242,7 @@ TEST(EvalReportEntropy, MeanOverEpisodesCarriesTheLastValueOn) {
 }
 
 // Light blue: the first series' band (its colour at 0.2 over white).
-int band_pixels(const std::string& png) {
-  cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
-  EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS) << png;
-  cairo_surface_flush(s);
-  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
-  const int stride = cairo_image_surface_get_stride(s);
-  const unsigned char* data = cairo_image_surface_get_data(s);
-  int n = 0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w - 240; ++x) {
-      const auto v = *reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(y) * stride + 4 * x);
-      const int r = (v >> 16) & 255, g = (v >> 8) & 255, b = v & 255;
-      n += std::abs(r - 204) < 6 && std::abs(g - 227) < 6 && std::abs(b - 240) < 6;
-    }
-  cairo_surface_destroy(s);
-  return n;
-}
+int band_pixels(const std::string& png) { return plot_pixels_near(png, 204, 227, 240, 6); }
 
 // aif report draws the plot (PNG, SVG, a line in report.md) only when some run kept the series,
 // leaves the runs with the object's place given out of it and says so.

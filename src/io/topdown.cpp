@@ -158,6 +158,21 @@ Label centred(const FigureText& t, std::string text, double x, double y, Align a
   return l;
 }
 
+// Paints img, one pixel per cell of g (row 0 at the bottom), over the room and frees it.
+void paint_grid_image(const Canvas& c, cairo_surface_t* img, const GridGeometry& g) {
+  cairo_surface_mark_dirty(img);
+  cairo_save(c.cr);
+  cairo_translate(c.cr, c.px(0), c.py(c.f.scene.height));
+  cairo_scale(c.cr, c.f.scene.width * c.size.pixels_per_metre / g.nx,
+              c.f.scene.height * c.size.pixels_per_metre / g.ny);
+  cairo_set_source_surface(c.cr, img, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(c.cr), CAIRO_FILTER_NEAREST);
+  cairo_rectangle(c.cr, 0, 0, g.nx, g.ny);
+  cairo_fill(c.cr);
+  cairo_restore(c.cr);
+  cairo_surface_destroy(img);
+}
+
 void draw_map(const Canvas& c) {
   const Belief& b = c.f.belief;
   const GridGeometry& g = b.grid;
@@ -179,17 +194,7 @@ void draw_map(const Canvas& c) {
       auto* px = reinterpret_cast<uint32_t*>(data + static_cast<size_t>(g.ny - 1 - j) * static_cast<size_t>(stride)) + i;
       *px = (r << 16) | (gg << 8) | bl;
     }
-  cairo_surface_mark_dirty(img);
-  cairo_save(c.cr);
-  cairo_translate(c.cr, c.px(0), c.py(c.f.scene.height));
-  cairo_scale(c.cr, c.f.scene.width * c.size.pixels_per_metre / g.nx,
-              c.f.scene.height * c.size.pixels_per_metre / g.ny);
-  cairo_set_source_surface(c.cr, img, 0, 0);
-  cairo_pattern_set_filter(cairo_get_source(c.cr), CAIRO_FILTER_NEAREST);
-  cairo_rectangle(c.cr, 0, 0, g.nx, g.ny);
-  cairo_fill(c.cr);
-  cairo_restore(c.cr);
-  cairo_surface_destroy(img);
+  paint_grid_image(c, img, g);
 }
 
 // The object search's belief (TopdownPath::object_belief) over the map, in kObjectBelief.
@@ -213,17 +218,7 @@ void draw_object_belief(const Canvas& c) {
       *px = (static_cast<uint32_t>(std::lround(255.0 * a)) << 24) | (channel(colour[0]) << 16) |
             (channel(colour[1]) << 8) | channel(colour[2]);
     }
-  cairo_surface_mark_dirty(img);
-  cairo_save(c.cr);
-  cairo_translate(c.cr, c.px(0), c.py(c.f.scene.height));
-  cairo_scale(c.cr, c.f.scene.width * c.size.pixels_per_metre / g.nx,
-              c.f.scene.height * c.size.pixels_per_metre / g.ny);
-  cairo_set_source_surface(c.cr, img, 0, 0);
-  cairo_pattern_set_filter(cairo_get_source(c.cr), CAIRO_FILTER_NEAREST);
-  cairo_rectangle(c.cr, 0, 0, g.nx, g.ny);
-  cairo_fill(c.cr);
-  cairo_restore(c.cr);
-  cairo_surface_destroy(img);
+  paint_grid_image(c, img, g);
 }
 
 // A true obstacle's outline: dashed, so it reads apart from the map's black cells and the path.
