@@ -495,12 +495,20 @@ TEST_F(Cli, BatchBenchAlternatesRoundsAndReportsMemoryPerSlot) {
   std::sort(s.begin(), s.end());
   EXPECT_EQ(j["speedup"].get<double>(), s[1]);  // the median round
   EXPECT_EQ(j["steps"], 30);
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  EXPECT_TRUE(j["heap_bytes_per_slot"].is_null()) << "a sanitizer's allocator: glibc cannot tell";
+#else
   EXPECT_GT(j["heap_bytes_per_slot"].get<double>(), 10000.0);  // an episode is far more than its buffers
+#endif
   EXPECT_GT(j["buffer_bytes_per_slot"].get<double>(), 0.0);
   const CliResult text = run("bench --batch 2 --batch-steps 5 --rounds 2");
   ASSERT_EQ(text.status, 0) << text.err;
   EXPECT_NE(text.out.find("rounds            2"), std::string::npos) << text.out;
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  EXPECT_NE(text.out.find("heap not measured"), std::string::npos) << text.out;
+#else
   EXPECT_NE(text.out.find("KiB heap"), std::string::npos) << text.out;
+#endif
 }
 
 TEST_F(Cli, ConfigAndSceneRoundTripThroughTheCli) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdint>
 #include <memory>
@@ -29,14 +30,24 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
-// Bytes malloc has handed out and not had back (glibc; 0 elsewhere): unlike the resident size,
-// it does not depend on what earlier runs freed and the allocator kept.
+// Bytes malloc has handed out and not had back: unlike the resident size, it does not depend
+// on what earlier runs freed and the allocator kept. Only glibc's own allocator tells
+// (mallinfo2); a sanitizer's replaces it and leaves mallinfo2 at 0, and other C libraries have
+// none: then false, and the heap is not measured.
+constexpr bool kHeapMeasurable =
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    false;
+#elif defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+    true;
+#else
+    false;
+#endif
+
 size_t heap_in_use() {
 #if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
-  return mallinfo2().uordblks;
-#else
-  return 0;
+  if (kHeapMeasurable) return mallinfo2().uordblks;
 #endif
+  return 0;
 }
 
 struct BatchRun {
@@ -148,7 +159,8 @@ nlohmann::ordered_json bench_batch(const Config& config, const Scene& scene, uin
       {"speedup", median(speedups)},
       {"speedups", speedups},
       {"single_step_only_steps_per_second", median(alone_step_sps)},
-      {"heap_bytes_per_slot", first.heap_bytes / slots},
+      // null where it cannot be measured (kHeapMeasurable)
+      {"heap_bytes_per_slot", kHeapMeasurable ? nlohmann::ordered_json(first.heap_bytes / slots) : nlohmann::ordered_json()},
       {"resident_growth_bytes_per_slot", static_cast<double>(first.resident_growth_kib) * 1024.0 / slots},
       {"buffer_bytes_per_slot", static_cast<double>(first.buffer_bytes) / slots},
       {"sizeof_episode", sizeof(Episode)},
@@ -169,9 +181,11 @@ void print_batch_bench(const nlohmann::ordered_json& j) {
   std::printf("speed-up          %.2f (rounds:", j["speedup"].get<double>());
   for (const auto& s : j["speedups"]) std::printf(" %.2f", s.get<double>());
   std::printf(")\n");
-  std::printf("memory per slot   %.0f KiB heap (%.0f KiB resident growth; buffers %.0f bytes, sizeof(Episode) %d)\n",
-              j["heap_bytes_per_slot"].get<double>() / 1024.0,
-              j["resident_growth_bytes_per_slot"].get<double>() / 1024.0,
+  const std::string heap = j["heap_bytes_per_slot"].is_null()
+                               ? std::string("heap not measured (no glibc allocator)")
+                               : std::to_string(std::lround(j["heap_bytes_per_slot"].get<double>() / 1024.0)) + " KiB heap";
+  std::printf("memory per slot   %s (%.0f KiB resident growth; buffers %.0f bytes, sizeof(Episode) %d)\n",
+              heap.c_str(), j["resident_growth_bytes_per_slot"].get<double>() / 1024.0,
               j["buffer_bytes_per_slot"].get<double>(), j["sizeof_episode"].get<int>());
 }
 
