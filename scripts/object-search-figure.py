@@ -44,11 +44,13 @@ def main(argv):
     for _, stats in rows:
         families += [f for f in stats if f not in families]
     # One panel per family, a row per run: a dot at the mean, a bar over the 95% interval.
-    row_h, label_w, panel_w, pad = 26, 190, 300, 16
+    row_h, label_w, panel_w, pad = 26, 190, 300, 36  # pad: room between panels for the tick labels
     head = 40
     height = head + row_h * len(rows) + 44
     width = label_w + len(families) * (panel_w + pad) + pad
-    colours = ["#1f77b4", "#aec7e8", "#2ca02c", "#98df8a", "#d62728", "#9467bd", "#8c564b"]
+    # Okabe-Ito, as every figure of aif: blue and sky blue, bluish green and orange (each agent
+    # with the term on and off), vermillion, reddish purple, black.
+    colours = ["#0072B2", "#56B4E9", "#009E73", "#E69F00", "#D55E00", "#CC79A7", "#000000"]
     svg = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
            f'font-family="sans-serif" font-size="12">',
            f'<rect width="{width}" height="{height}" fill="white"/>']
