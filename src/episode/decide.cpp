@@ -170,9 +170,7 @@ Decision decide(const EpisodeSetup& setup, EpisodeState& s, const World& world,
     case ControllerKind::kReactive:
     case ControllerKind::kFrontier:  // its goal (the frontier's waypoint) is set by infer
     case ControllerKind::kCoverage:  // its goal (the sweep's waypoint) is set by infer
-      d.policy = c.kind == ControllerKind::kFrontier   ? "frontier"
-                 : c.kind == ControllerKind::kCoverage ? "coverage"
-                                                       : "reactive";
+      d.policy = kControllerKindWords[static_cast<size_t>(c.kind)];  // the controller's word
       d.command = reactive_command(c, setup.config.sensing, setup.ray_fan, s.observation);
       return d;
   }
