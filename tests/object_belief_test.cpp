@@ -157,6 +157,31 @@ TEST(ObjectBelief, SearchGoalTradesMassForCostToGo) {
   EXPECT_DOUBLE_EQ(g.x, 2.5);  // 0.9 / (2 + 1) = 0.3 > 0.1 / 1
 }
 
+TEST(ObjectBelief, SearchGoalKeepsThePreviousWhileItScoresNearTheBest) {
+  SearchConfig cfg;
+  cfg.window = 0;
+  cfg.look_cost = 1.0;
+  cfg.goal_hysteresis = 0.3;
+  ObjectBelief b = make_object_belief(GridGeometry{3, 1, 3.0, 1.0});
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> d = {0.0, 1.0, 2.0};
+  // Scores 0.3 / 1 = 0.3, 0.2 / 2 = 0.1, 0.5 / 3 = 0.1667: cell 0 is the best.
+  b.probability = {0.3, 0.2, 0.5};
+  EXPECT_DOUBLE_EQ(choose_search_goal(b, d, {0.5, 0.5}, cfg).x, 0.5);
+  // Cell 2 was last step's goal: 0.1667 < 0.7 x 0.3 = 0.21, so the best replaces it.
+  EXPECT_DOUBLE_EQ(choose_search_goal(b, d, {0.5, 0.5}, cfg, Vec2{2.5, 0.5}).x, 0.5);
+  // 0.22, 0.2 / 2 = 0.1, 0.58 / 3 = 0.1933 >= 0.7 x 0.22 = 0.154: the previous goal stays...
+  b.probability = {0.22, 0.2, 0.58};
+  EXPECT_DOUBLE_EQ(choose_search_goal(b, d, {0.5, 0.5}, cfg, Vec2{2.5, 0.5}).x, 2.5);
+  // ... but not without hysteresis, nor without a previous goal, nor once out of reach.
+  SearchConfig greedy = cfg;
+  greedy.goal_hysteresis = 0.0;
+  EXPECT_DOUBLE_EQ(choose_search_goal(b, d, {0.5, 0.5}, greedy, Vec2{2.5, 0.5}).x, 0.5);
+  EXPECT_DOUBLE_EQ(choose_search_goal(b, d, {0.5, 0.5}, cfg).x, 0.5);
+  const std::vector<double> walled = {0.0, 1.0, inf};
+  EXPECT_DOUBLE_EQ(choose_search_goal(b, walled, {0.5, 0.5}, cfg, Vec2{2.5, 0.5}).x, 0.5);
+}
+
 // The shared 4 m room, its box covering [1.5, 2.5] x [1.5, 2.5].
 Scene belief_box_room() { return testing_rooms::box_room({3.2, 0.8}); }
 

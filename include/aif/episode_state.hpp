@@ -82,6 +82,7 @@ struct ObjectSearch {
   ObjectDetection detection;  // observe: what the detector reported this step
   DistanceField reach;        // infer: cost-to-go from the robot over the belief map
   Vec2 goal;                  // the estimate while tracking, else the search goal
+  bool searching = false;     // goal is a search goal (chosen last step without an estimate)
   CoverageSweep sweep;        // the coverage baseline's waypoints and progress (else empty)
 };
 

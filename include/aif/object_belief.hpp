@@ -21,6 +21,7 @@
 // the reachable cell with the most belief mass per metre.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -93,8 +94,11 @@ double expected_information_gain(double visible_mass, double miss, double false_
 // maximises M(k) / (D(k) + look_cost), M(k) the belief mass in the (2w+1)^2 cells around k: the
 // classic index rule of search theory (look next where the chance of finding per unit cost is
 // largest). Without any reachable cell, the same with the straight-line distance from `robot`.
-// Ties go to the first cell in row-major order.
+// Ties go to the first cell in row-major order. With `previous` (the last step's search goal)
+// and cfg.goal_hysteresis h > 0, the previous goal's cell stays the goal while it counts and its
+// score is at least (1 - h) x the best: the search does not flip between two goals of nearly
+// equal score, driving to neither.
 Vec2 choose_search_goal(const ObjectBelief& b, std::span<const double> cost_to_go, Vec2 robot,
-                        const SearchConfig& cfg);
+                        const SearchConfig& cfg, std::optional<Vec2> previous = std::nullopt);
 
 }  // namespace aif

@@ -168,7 +168,7 @@ double expected_information_gain(double visible_mass, double miss, double false_
 }
 
 Vec2 choose_search_goal(const ObjectBelief& b, std::span<const double> cost_to_go, Vec2 robot,
-                        const SearchConfig& cfg) {
+                        const SearchConfig& cfg, std::optional<Vec2> previous) {
   const GridGeometry& g = b.grid;
   const int nx = g.nx, ny = g.ny, w = cfg.window;
   bool any_reachable = false;
@@ -184,24 +184,32 @@ Vec2 choose_search_goal(const ObjectBelief& b, std::span<const double> cost_to_g
       const auto k = static_cast<size_t>(g.index(i, j));
       at(i + 1, j + 1) = (counts(k) ? b.probability[k] : 0.0) + at(i, j + 1) + at(i + 1, j) - at(i, j);
     }
+  const auto score_of = [&](int i, int j) {
+    const auto k = static_cast<size_t>(g.index(i, j));
+    const int ia = std::max(0, i - w), ib = std::min(nx - 1, i + w);
+    const int ja = std::max(0, j - w), jb = std::min(ny - 1, j + w);
+    const double mass = at(ib + 1, jb + 1) - at(ia, jb + 1) - at(ib + 1, ja) + at(ia, ja);
+    const double d = any_reachable ? cost_to_go[k] : distance(robot, {g.center_x(i), g.center_y(j)});
+    return mass / (d + cfg.look_cost);
+  };
   double best = -1.0;
   int best_i = g.col(robot.x), best_j = g.row(robot.y);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      const auto k = static_cast<size_t>(g.index(i, j));
-      if (!counts(k)) continue;
-      const int ia = std::max(0, i - w), ib = std::min(nx - 1, i + w);
-      const int ja = std::max(0, j - w), jb = std::min(ny - 1, j + w);
-      const double mass = at(ib + 1, jb + 1) - at(ia, jb + 1) - at(ib + 1, ja) + at(ia, ja);
-      const double d = any_reachable ? cost_to_go[k]
-                                     : distance(robot, {g.center_x(i), g.center_y(j)});
-      const double score = mass / (d + cfg.look_cost);
+      if (!counts(static_cast<size_t>(g.index(i, j)))) continue;
+      const double score = score_of(i, j);
       if (score > best) {
         best = score;
         best_i = i;
         best_j = j;
       }
     }
+  if (previous && cfg.goal_hysteresis > 0.0) {
+    const int i = g.col(previous->x), j = g.row(previous->y);
+    if (counts(static_cast<size_t>(g.index(i, j))) &&
+        score_of(i, j) >= (1.0 - cfg.goal_hysteresis) * best)
+      return {g.center_x(i), g.center_y(j)};
+  }
   return {g.center_x(best_i), g.center_y(best_j)};
 }
 

@@ -38,6 +38,7 @@ Vec2 search_goal(const EpisodeSetup& setup, EpisodeState& s) {
   update_estimate(b, search.detection, b.visible, det);
   if (b.tracking) {
     search.goal = b.estimate;
+    search.searching = false;
   } else {
     const Vec2 robot{s.plant.x, s.plant.y};
     search.reach.reset(s.belief, robot);
@@ -52,8 +53,11 @@ Vec2 search_goal(const EpisodeSetup& setup, EpisodeState& s) {
         search.sweep.waypoints = boustrophedon_waypoints(b.grid, cfg.controller.coverage_spacing);
       target = advance_coverage(search.sweep, b.grid, reach, robot, cfg.controller);
     }
+    const std::optional<Vec2> previous =
+        search.searching ? std::optional<Vec2>(search.goal) : std::nullopt;
     search.goal = target ? frontier_waypoint(b.grid, reach, *target, kFrontierLookahead)
-                         : choose_search_goal(b, reach, robot, cfg.task.search);
+                         : choose_search_goal(b, reach, robot, cfg.task.search, previous);
+    search.searching = !target;
   }
   return search.goal;
 }
