@@ -5,6 +5,8 @@ its 95% Student t interval. Pairing removes what the rooms and seeds share, whic
 intervals (summary.json) keep, so it tells whether a change matters on the same episodes.
 
     scripts/paired-difference.py RUN_A RUN_B [METRIC]    # METRIC: default steps_to_detection
+
+One line for all the episodes, and one per room family when the runs hold more than one.
 """
 import json
 import math
@@ -31,13 +33,20 @@ def main(argv):
         sys.exit(__doc__)
     metric = argv[3] if len(argv) == 4 else "steps_to_detection"
     a, b = episodes(argv[1]), episodes(argv[2])
-    d = [b[i][metric] - a[i][metric] for i in sorted(a.keys() & b.keys())
-         if a[i][metric] is not None and b[i][metric] is not None]
-    if len(d) < 2:
-        sys.exit(f"{metric}: fewer than two episodes define it in both runs")
-    mean = statistics.fmean(d)
-    half = t_quantile_975(len(d) - 1) * statistics.stdev(d) / math.sqrt(len(d))
-    print(f"{metric}: B - A = {mean:.1f} [{mean - half:.1f}, {mean + half:.1f}] over {len(d)} paired episodes")
+    shared = sorted(a.keys() & b.keys())
+    families = sorted({a[i].get("family") for i in shared} - {None})
+    groups = [("", shared)]
+    if len(families) > 1:
+        groups += [(f" ({f})", [i for i in shared if a[i].get("family") == f]) for f in families]
+    for name, indices in groups:
+        d = [b[i][metric] - a[i][metric] for i in indices
+             if a[i][metric] is not None and b[i][metric] is not None]
+        if len(d) < 2:
+            sys.exit(f"{metric}{name}: fewer than two episodes define it in both runs")
+        mean = statistics.fmean(d)
+        half = t_quantile_975(len(d) - 1) * statistics.stdev(d) / math.sqrt(len(d))
+        print(f"{metric}{name}: B - A = {mean:.1f} [{mean - half:.1f}, {mean + half:.1f}] "
+              f"over {len(d)} paired episodes")
 
 
 if __name__ == "__main__":
