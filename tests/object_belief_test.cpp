@@ -125,6 +125,43 @@ TEST(ObjectBelief, EstimateStartsRefinesAndIsDropped) {
   EXPECT_FALSE(b.tracking);
 }
 
+TEST(ObjectBelief, ScenePriorWeighsTheRegionsAndTheMovesFollowIt) {
+  // Three 1 m cells; a region holding the centre of cell 2 only (2.5, 0.5), weight 3, over a
+  // background of 1: weights 1, 1, 4, so the prior is 1/6, 1/6, 4/6.
+  const GridGeometry g{3, 1, 3.0, 1.0};
+  const ObjectPrior prior{.background = 1.0, .regions = {{.center = {2.6, 0.5}, .size = {0.5, 0.5},
+                                                          .yaw_deg = 0.0, .weight = 3.0}}};
+  ObjectBelief b = make_object_belief(g, &prior);
+  ASSERT_EQ(b.probability.size(), 3u);
+  EXPECT_DOUBLE_EQ(b.probability[0], 1.0 / 6.0);
+  EXPECT_DOUBLE_EQ(b.probability[1], 1.0 / 6.0);
+  EXPECT_DOUBLE_EQ(b.probability[2], 4.0 / 6.0);
+  // H = 2 (1/6) log2 6 + (2/3) log2 (3/2) = 1.2516 bits.
+  EXPECT_NEAR(b.entropy_bits, 2.0 / 6.0 * std::log2(6.0) + 2.0 / 3.0 * std::log2(1.5), 1e-12);
+  // The prediction moves the object to where the prior says: with m = 0.5 and P = (1, 0, 0),
+  // P = 0.5 (1, 0, 0) + 0.5 (1/6, 1/6, 4/6) = (7/12, 1/12, 4/12).
+  b.probability = {1.0, 0.0, 0.0};
+  predict_object_belief(b, 0.5);
+  EXPECT_DOUBLE_EQ(b.probability[0], 7.0 / 12.0);
+  EXPECT_DOUBLE_EQ(b.probability[1], 1.0 / 12.0);
+  EXPECT_DOUBLE_EQ(b.probability[2], 4.0 / 12.0);
+  // Every cell seen empty with beta = 0: back to the prior, not to uniform.
+  const std::vector<int> all = {0, 1, 2};
+  update_without_detection(b, all, 0.0);
+  EXPECT_DOUBLE_EQ(b.probability[2], 4.0 / 6.0);
+  // A rotated region: 45 degrees about (1.5, 0.5), 1.2 x 0.2 m, holds cell 1's centre only.
+  const ObjectPrior turned{.background = 0.0, .regions = {{.center = {1.5, 0.5}, .size = {1.2, 0.2},
+                                                           .yaw_deg = 45.0, .weight = 2.0}}};
+  const std::vector<double> p = prior_probability(g, turned);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0], 0.0);
+  EXPECT_EQ(p[1], 1.0);
+  EXPECT_EQ(p[2], 0.0);
+  // No weight anywhere: empty (the scene check refuses it).
+  const ObjectPrior none{.background = 0.0, .regions = {}};
+  EXPECT_TRUE(prior_probability(g, none).empty());
+}
+
 TEST(ObjectBelief, SearchGoalTradesMassForCostToGo) {
   SearchConfig cfg;
   cfg.window = 0;

@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "aif/episode.hpp"
+#include "aif/object_belief.hpp"
 #include "aif/presets.hpp"
 
 namespace aif {
@@ -40,6 +42,38 @@ SearchRun run_search(const Config& cfg, uint64_t seed) {
   }
   out.summary = e.summary();
   return out;
+}
+
+TEST(ObjectSearch, TheScenePriorIsTheBeliefAtTheStart) {
+  Scene scene = default_scene();
+  scene.object_prior = ObjectPrior{
+      .background = 1.0, .regions = {{.center = {4.8, 4.8}, .size = {1.0, 1.0}, .yaw_deg = 0.0, .weight = 50.0}}};
+  const Config cfg = search_config("navigator");
+  const Episode e(cfg, scene, 3);
+  const ObjectBelief& b = e.state().search->belief;
+  EXPECT_EQ(b.probability, prior_probability(b.grid, *scene.object_prior));
+  EXPECT_EQ(b.prior, b.probability);
+  // Without a prior in the scene: uniform.
+  const Episode plain(cfg, default_scene(), 3);
+  EXPECT_TRUE(plain.state().search->belief.prior.empty());
+  EXPECT_EQ(plain.state().search->belief.probability.front(), 1.0 / (72.0 * 72.0));
+}
+
+TEST(ObjectSearch, TheSearchGoalGoesWhereThePriorIs) {
+  // Most of the prior's weight in a 1.5 m square at one corner or another: from the first step
+  // the search goal lies in that square, wherever the object is.
+  const Config cfg = search_config("navigator");
+  for (const std::array<double, 2> centre : {std::array{4.8, 4.8}, std::array{4.8, 1.0}, std::array{1.0, 5.0}}) {
+    Scene scene = default_scene();
+    scene.object_prior = ObjectPrior{
+        .background = 1.0, .regions = {{.center = centre, .size = {1.5, 1.5}, .yaw_deg = 0.0, .weight = 200.0}}};
+    Episode e(cfg, scene, 0);
+    e.calibrate();
+    e.step();
+    const Vec2 goal = e.state().search->goal;
+    EXPECT_LE(std::abs(goal.x - centre[0]), 0.75) << centre[0] << ", " << centre[1];
+    EXPECT_LE(std::abs(goal.y - centre[1]), 0.75) << centre[0] << ", " << centre[1];
+  }
 }
 
 TEST(ObjectSearch, DefaultAgentFindsTheObjectAndSucceeds) {

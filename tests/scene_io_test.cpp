@@ -207,6 +207,69 @@ TEST(SceneIo, RoundTrip) {
   EXPECT_TRUE(parse_scene_yaml(scene_to_yaml(empty), "text").obstacles.empty());
 }
 
+TEST(SceneIo, ObjectPriorRoundTripsAndIsOptional) {
+  const Scene s = parse_scene_yaml(
+      "room: {width: 6, height: 6}\nhome: [0.8, 0.8]\nobject: [4.8, 4.8]\nobject_prior:\n"
+      "  background: 0.5\n  regions:\n    - {center: [4.5, 4.5], size: [2, 1], weight: 9}\n"
+      "    - {center: [1, 5], size: [1, 1], weight: 0, yaw_deg: 30}\n",
+      "prior.yaml");
+  ASSERT_TRUE(s.object_prior.has_value());
+  EXPECT_EQ(s.object_prior->background, 0.5);
+  ASSERT_EQ(s.object_prior->regions.size(), 2u);
+  EXPECT_EQ(s.object_prior->regions[0].weight, 9.0);
+  EXPECT_EQ(s.object_prior->regions[0].yaw_deg, 0.0);  // absent: 0
+  EXPECT_EQ(s.object_prior->regions[1].yaw_deg, 30.0);
+  EXPECT_NO_THROW(validate_scene(s, Config{}, "prior.yaml"));
+  const std::string text = scene_to_yaml(s);
+  EXPECT_EQ(scene_to_yaml(parse_scene_yaml(text, "text")), text);
+  // Background alone (1 when absent), and no prior at all: nothing printed for it.
+  const Scene bare = parse_scene_yaml(
+      "room: {width: 6, height: 6}\nhome: [0.8, 0.8]\nobject: [4.8, 4.8]\nobject_prior: {}\n", "x");
+  ASSERT_TRUE(bare.object_prior.has_value());
+  EXPECT_EQ(bare.object_prior->background, 1.0);
+  EXPECT_TRUE(bare.object_prior->regions.empty());
+  EXPECT_EQ(scene_to_yaml(default_scene()).find("object_prior"), std::string::npos);
+  EXPECT_FALSE(default_scene().object_prior.has_value());
+}
+
+TEST(SceneIo, BadObjectPriorsGiveOneLineNamingTheKey) {
+  const std::string head = "room: {width: 6, height: 6}\nhome: [0.8, 0.8]\nobject: [4.8, 4.8]\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {head + "object_prior: 3\n", "scene.yaml: object_prior: expected a map {background, regions}, got 3"},
+      {head + "object_prior: {weight: 2}\n", "scene.yaml: object_prior.weight: unknown key"},
+      {head + "object_prior: {background: -1}\n",
+       "scene.yaml: object_prior.background: expected a number >= 0, got -1"},
+      {head + "object_prior: {regions: 2}\n",
+       "scene.yaml: object_prior.regions: expected a list of regions, got 2"},
+      {head + "object_prior: {regions: [{center: [1, 1], size: [1, 1]}]}\n",
+       "scene.yaml: object_prior.regions[0].weight: missing"},
+      {head + "object_prior: {regions: [{center: [1, 1], size: [1, 0], weight: 1}]}\n",
+       "scene.yaml: object_prior.regions[0].size: expected two positive numbers, got [1, 0]"},
+      {head + "object_prior: {regions: [{center: [1, 1], size: [1, 1], weight: -3}]}\n",
+       "scene.yaml: object_prior.regions[0].weight: expected a number >= 0, got -3"},
+      {head + "object_prior: {regions: [[1, 1]]}\n",
+       "scene.yaml: object_prior.regions[0]: expected a map {center, size, weight, yaw_deg}"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    const std::string message = error_of([&] { parse_scene_yaml(yaml, "scene.yaml"); });
+    EXPECT_EQ(message.rfind(expected, 0), 0u) << yaml << "\nmessage: " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  // A prior that weighs no cell: background 0 and the only region too small to hold a centre
+  // of the 72 x 72 grid (cells 1/12 m, centres at odd multiples of 1/24 m).
+  const Scene none = parse_scene_yaml(
+      head + "object_prior: {background: 0, regions: [{center: [3, 3], size: [0.01, 0.01], weight: 5}]}\n",
+      "scene.yaml");
+  EXPECT_EQ(error_of([&] { validate_scene(none, Config{}, "scene.yaml"); }),
+            "scene.yaml: object_prior: no cell of the 72 x 72 map weighs more than 0 (background "
+            "0, and no region with a weight holds a cell centre)");
+  Scene coded = default_scene();
+  coded.object_prior = ObjectPrior{.background = std::nan(""), .regions = {}};
+  EXPECT_EQ(error_of([&] { validate_scene(coded, Config{}, "code"); }).rfind(
+                "code: object_prior.background: expected a weight from 0 to", 0),
+            0u);
+}
+
 TEST(SceneIo, OptionalFieldsKeepTheirDefaults) {
   const Scene s = parse_scene_yaml(
       "room: {width: 5, height: 4}\nhome: [1, 1]\nobject: [4, 3]\nobstacles:\n  - {center: [2.5, "

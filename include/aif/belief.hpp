@@ -64,6 +64,10 @@ inline CellClass cell_class(const Belief& b, size_t k) {
 
 Belief make_belief(const GridGeometry& grid, const MapConfig& map = MapConfig{});
 
+// The belief's grid over a width x height room: map.cells x map.cells (sec 6.2), or cells of
+// about map.cell_size whatever the room's size.
+GridGeometry belief_grid(const MapConfig& map, double width, double height);
+
 double logistic(double l);
 
 // Sec 6.1: pose copied, velocities mu = keep * mu + (1 - keep) * measured.

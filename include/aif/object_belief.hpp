@@ -1,8 +1,9 @@
 // The belief over the object's place in the object search (task.object_known: false,
 // docs/object-search.md; ours). A probability grid on the belief map's grid, P(k) = P(the
 // object's centre lies in cell k), summing to 1:
-//   prior          uniform over the grid's cells (the robot knows nothing of the room);
-//   prediction     P(k) <- (1 - m) P(k) + m / N each step (m = task.search.move_probability):
+//   prior          P0: uniform over the grid's cells (the robot knows nothing of the room), or
+//                  the scene's object_prior (scene.hpp);
+//   prediction     P(k) <- (1 - m) P(k) + m P0(k) each step (m = task.search.move_probability):
 //                  the object may have been moved (the robot pushes it reaching for it), and a
 //                  place ruled out wrongly (a look the scan misjudged) is never ruled out for
 //                  good;
@@ -30,12 +31,14 @@
 #include "aif/math.hpp"
 #include "aif/object_detection.hpp"
 #include "aif/observation.hpp"
+#include "aif/scene.hpp"
 
 namespace aif {
 
 struct ObjectBelief {
   GridGeometry grid;
   std::vector<double> probability;  // P(k), sums to 1
+  std::vector<double> prior;        // P0(k), the scene's prior; empty: uniform (1 / N)
   std::vector<int> visible;         // V_t of the last update (cell indices)
   double entropy_bits = 0.0;        // H of probability
   // The object's estimated position, from detections: the goal while `tracking`.
@@ -45,8 +48,13 @@ struct ObjectBelief {
   int missed_looks = 0;             // steps in a row with its place in view and no detection
 };
 
-// The uniform prior over `grid`.
-ObjectBelief make_object_belief(const GridGeometry& grid);
+// The belief at its prior: the scene's `prior` over `grid` when given, else uniform.
+ObjectBelief make_object_belief(const GridGeometry& grid, const ObjectPrior* prior = nullptr);
+
+// The scene's prior over `grid`: each cell weighs prior.background plus the weights of the
+// regions that hold its centre, normalised to sum 1. Empty when the weights sum to 0 (no cell
+// of this grid has any weight).
+std::vector<double> prior_probability(const GridGeometry& grid, const ObjectPrior& prior);
 
 // -sum p log2 p over the cells (0 log 0 = 0), in bits.
 double entropy_bits(std::span<const double> probability);
@@ -60,7 +68,8 @@ void visible_cells(const GridGeometry& grid, const DetectionConfig& cfg, const P
                    const RayFan& fan, std::span<const double> ranges, double slack,
                    double body_radius, std::vector<int>& out);
 
-// The prediction step: P <- (1 - move_probability) P + move_probability / N.
+// The prediction step: P <- (1 - move_probability) P + move_probability P0 (P0 = 1 / N when
+// uniform): a moved object lands where the prior says objects are.
 void predict_object_belief(ObjectBelief& b, double move_probability);
 
 // Bayes' rule for a step without a detection: the cells of `visible` times `miss`, the whole

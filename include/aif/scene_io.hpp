@@ -19,6 +19,8 @@ struct SceneLimits {
   static constexpr double kMaxHeight = 10.0;     // obstacles[i].height
   static constexpr double kMaxYawDeg = 360.0;    // |obstacles[i].yaw_deg|
   static constexpr int kMaxObstacles = 1000;     // boxes in a file (random rooms draw <= 200)
+  static constexpr int kMaxPriorRegions = 1000;  // object_prior.regions
+  static constexpr double kMaxPriorWeight = 1e12;  // object_prior background and weights
 };
 
 // Parses a scene file; throws InputError naming the file and key on any problem.
@@ -29,8 +31,9 @@ Scene parse_scene_yaml(const std::string& text, const std::string& source);
 
 // Value checks (every size and coordinate within SceneLimits, box centres within the room's
 // larger side of it) and geometry checks against the robot: home and object inside the room
-// (by the robot radius / object half-size) and not inside an obstacle, the object reachable.
-// Throws InputError.
+// (by the robot radius / object half-size) and not inside an obstacle, the object reachable;
+// an object_prior's weights finite and not negative, and some cell of the belief's grid
+// weighing more than 0. Throws InputError.
 void validate_scene(const Scene& scene, const Config& config, const std::string& source);
 
 std::string scene_to_yaml(const Scene& scene);

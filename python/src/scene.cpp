@@ -98,6 +98,19 @@ defaults; docs/scenes.md the families), e.g. aif.Scene.random(3, family="divider
             return l;
           },
           "Furniture boxes as dicts (center, size = full lengths, height, yaw_deg).")
+      .def_property_readonly(
+          "object_prior",
+          [](const SceneHandle& s) -> py::object {
+            if (!s.scene.object_prior) return py::none();
+            py::list regions;
+            for (const PriorRegion& r : s.scene.object_prior->regions)
+              regions.append(py::dict(py::arg("center") = r.center, py::arg("size") = r.size,
+                                      py::arg("weight") = r.weight, py::arg("yaw_deg") = r.yaw_deg));
+            return py::dict(py::arg("background") = s.scene.object_prior->background,
+                            py::arg("regions") = regions);
+          },
+          "The object search's prior from the scene file (a dict: background, regions of center, "
+          "size, weight, yaw_deg), or None: uniform.")
       .def_readonly("source", &SceneHandle::source)
       .def("__repr__", [](const SceneHandle& s) {
         return "<aif.Scene " + s.source + ": " + std::to_string(s.scene.obstacles.size()) +

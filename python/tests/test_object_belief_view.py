@@ -82,3 +82,24 @@ def test_view_outlives_its_name_but_not_its_memory():
     del b
     gc.collect()
     assert alive() is None
+
+
+def test_a_scene_prior_is_the_belief_at_the_start():
+    # The default room with twice the weight in a 2 m square at its far corner: cells there
+    # start at 2 / (N + n) and the rest at 1 / (N + n), n the cells whose centres the square holds.
+    text = aif.Scene.default().to_yaml() + (
+        "object_prior:\n  background: 1\n  regions:\n"
+        "    - {center: [5.0, 5.0], size: [2.0, 2.0], weight: 1}\n")
+    scene = aif.Scene.from_yaml(text, "prior.yaml")
+    assert scene.object_prior == {
+        "background": 1.0,
+        "regions": [{"center": [5.0, 5.0], "size": [2.0, 2.0], "weight": 1.0, "yaw_deg": 0.0}]}
+    assert aif.Scene.default().object_prior is None
+    ep = aif.Episode(aif.Config().set("task.object_known", False), scene, 3)
+    b = ep.object_belief
+    n_all = b.size
+    inside = 24 * 24  # the 2 m square over cells of 1/12 m: 24 x 24 centres
+    low, high = 1.0 / (n_all + inside), 2.0 / (n_all + inside)
+    assert math.isclose(b[0, 0], low) and math.isclose(b[-1, -1], high)
+    assert int(np.isclose(b, high).sum()) == inside
+    assert math.isclose(ep.object_entropy, entropy_bits(np.asarray(b)))

@@ -51,6 +51,14 @@ LogOddsLattice make_lattice(const MapConfig& cfg) {
   return l;
 }
 
+GridGeometry belief_grid(const MapConfig& map, double width, double height) {
+  if (map.cell_size <= 0.0) return GridGeometry{map.cells, map.cells, width, height};
+  const auto cells = [&](double extent) {
+    return std::clamp(static_cast<int>(std::lround(extent / map.cell_size)), 2, 4096);
+  };
+  return GridGeometry{cells(width), cells(height), width, height};
+}
+
 Belief make_belief(const GridGeometry& grid, const MapConfig& map) {
   Belief b;
   b.grid = grid;

@@ -12,9 +12,11 @@ namespace {
 // least), so it follows an object the robot pushes while it reaches for it.
 constexpr int kEstimateMemory = 4;
 
-void fill_uniform(ObjectBelief& b) {
+// Back to the prior (in the grid's own memory: Python's view aliases it).
+void fill_prior(ObjectBelief& b) {
   const auto n = static_cast<size_t>(b.grid.size());
-  b.probability.assign(n, 1.0 / static_cast<double>(n));
+  if (b.prior.empty()) b.probability.assign(n, 1.0 / static_cast<double>(n));
+  else b.probability.assign(b.prior.begin(), b.prior.end());
 }
 
 // Divides by the sum; false (nothing changed) when the sum is not a positive finite number.
@@ -29,10 +31,28 @@ bool normalise(std::vector<double>& p) {
 
 }  // namespace
 
-ObjectBelief make_object_belief(const GridGeometry& grid) {
+std::vector<double> prior_probability(const GridGeometry& g, const ObjectPrior& prior) {
+  std::vector<double> p(static_cast<size_t>(g.size()), 0.0);
+  double sum = 0.0;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const std::array<double, 2> c{g.center_x(i), g.center_y(j)};
+      double w = prior.background;
+      for (const PriorRegion& r : prior.regions)
+        if (rectangle_contains(r.center, r.size, r.yaw_deg, c)) w += r.weight;
+      p[static_cast<size_t>(g.index(i, j))] = w;
+      sum += w;
+    }
+  if (!(sum > 0.0) || !std::isfinite(sum)) return {};
+  for (double& x : p) x /= sum;
+  return p;
+}
+
+ObjectBelief make_object_belief(const GridGeometry& grid, const ObjectPrior* prior) {
   ObjectBelief b;
   b.grid = grid;
-  fill_uniform(b);
+  if (prior) b.prior = prior_probability(grid, *prior);
+  fill_prior(b);
   b.entropy_bits = entropy_bits(b.probability);
   return b;
 }
@@ -90,13 +110,18 @@ void visible_cells(const GridGeometry& g, const DetectionConfig& cfg, const Pose
 
 void predict_object_belief(ObjectBelief& b, double move_probability) {
   if (move_probability <= 0.0) return;
+  if (!b.prior.empty()) {
+    for (size_t k = 0; k < b.probability.size(); ++k)
+      b.probability[k] = (1.0 - move_probability) * b.probability[k] + move_probability * b.prior[k];
+    return;
+  }
   const double floor = move_probability / static_cast<double>(b.probability.size());
   for (double& p : b.probability) p = (1.0 - move_probability) * p + floor;
 }
 
 void update_without_detection(ObjectBelief& b, std::span<const int> visible, double miss) {
   for (int k : visible) b.probability[static_cast<size_t>(k)] *= miss;
-  if (!normalise(b.probability)) fill_uniform(b);
+  if (!normalise(b.probability)) fill_prior(b);
   b.entropy_bits = entropy_bits(b.probability);
 }
 
@@ -119,7 +144,7 @@ void update_with_detection(ObjectBelief& b, Vec2 z, size_t visible_count,
   if (!normalise(b.probability)) {
     // The report contradicts the belief entirely (it had ruled out every cell near z): the
     // evidence is taken on the prior instead.
-    fill_uniform(b);
+    fill_prior(b);
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) b.probability[static_cast<size_t>(g.index(i, j))] *= likelihood(i, j);
     // Copied into the grid's own memory, never a new buffer: Python's view aliases it.

@@ -14,15 +14,8 @@ namespace aif {
 
 namespace {
 
-// The belief's grid: map.cells x map.cells over the room (sec 6.2), or cells of about
-// map.cell_size whatever the room's size.
 GridGeometry grid_for(const Config& cfg, const Scene& scene) {
-  if (cfg.map.cell_size <= 0.0)
-    return GridGeometry{cfg.map.cells, cfg.map.cells, scene.width, scene.height};
-  const auto cells = [&](double extent) {
-    return std::clamp(static_cast<int>(std::lround(extent / cfg.map.cell_size)), 2, 4096);
-  };
-  return GridGeometry{cells(scene.width), cells(scene.height), scene.width, scene.height};
+  return belief_grid(cfg.map, scene.width, scene.height);
 }
 
 EpisodeSetup make_setup(const Config& config, const Scene& scene, uint64_t seed) {
@@ -71,7 +64,7 @@ EpisodeState make_state(const EpisodeSetup& m) {
   if (!cfg.task.object_known) {
     const NavigationConfig& nav = cfg.navigation;
     s.search.emplace(ObjectSearch{
-        .belief = make_object_belief(s.belief.grid),
+        .belief = make_object_belief(s.belief.grid, m.scene.object_prior ? &*m.scene.object_prior : nullptr),
         .detection = {},
         .reach = DistanceField(s.belief.grid, DistanceFieldParams{nav.lethal, nav.inflation,
                                                                   nav.inflation_cost,

@@ -6,6 +6,10 @@
 //   object: [4.8, 4.8]
 //   obstacles:                                   # optional; an empty room is allowed
 //     - {center: [2.0, 2.5], size: [1.2, 0.4], height: 0.6, yaw_deg: 0.0}  # height, yaw optional
+//   object_prior:                                # optional: the object search's prior
+//     background: 1.0                            # optional, 1 when absent
+//     regions:                                   # optional
+//       - {center: [2.0, 2.5], size: [1.2, 0.4], weight: 20.0, yaw_deg: 0.0}  # yaw optional
 #include "aif/scene_io.hpp"
 
 #include <algorithm>
@@ -15,7 +19,9 @@
 #include <vector>
 
 #include "aif/error.hpp"
+#include "aif/belief.hpp"
 #include "aif/files.hpp"
+#include "aif/object_belief.hpp"
 #include "aif/oracle.hpp"
 #include "io/yaml_read.hpp"
 
@@ -105,6 +111,48 @@ Obstacle read_obstacle(const YAML::Node& node, const std::string& source, const 
   return o;
 }
 
+double non_negative(const MapReader& map, const std::string& name) {
+  const auto x = io::read_number(map[name]);
+  if (!x || !std::isfinite(*x) || *x < 0.0) map.expected(name, "a number >= 0");
+  return *x;
+}
+
+PriorRegion read_prior_region(const YAML::Node& node, const std::string& source,
+                              const std::string& path) {
+  if (!node.IsMap()) {
+    throw InputError(source + ": " + path +
+                     ": expected a map {center, size, weight, yaw_deg}, got " + io::describe(node));
+  }
+  const MapReader region(node, source, path, {"center", "size", "weight", "yaw_deg"});
+  for (const char* name : {"center", "size", "weight"}) region.require(name);
+  PriorRegion r;
+  r.center = region.point("center");
+  r.size = region.extent("size");
+  r.weight = non_negative(region, "weight");
+  if (region.has("yaw_deg")) r.yaw_deg = region.number("yaw_deg");
+  return r;
+}
+
+ObjectPrior read_object_prior(const MapReader& top, const std::string& source) {
+  if (!top["object_prior"].IsMap()) top.expected("object_prior", "a map {background, regions}");
+  const MapReader prior(top["object_prior"], source, "object_prior", {"background", "regions"});
+  ObjectPrior p;
+  if (prior.has("background")) p.background = non_negative(prior, "background");
+  const YAML::Node regions = prior["regions"];
+  if (regions.IsDefined() && !regions.IsNull()) {
+    if (!regions.IsSequence()) prior.expected("regions", "a list of regions");
+    if (regions.size() > static_cast<std::size_t>(SceneLimits::kMaxPriorRegions)) {
+      prior.fail("regions", std::to_string(regions.size()) + " regions; a prior holds at most " +
+                                std::to_string(SceneLimits::kMaxPriorRegions));
+    }
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+      p.regions.push_back(read_prior_region(regions[i], source,
+                                            "object_prior.regions[" + std::to_string(i) + "]"));
+    }
+  }
+  return p;
+}
+
 // "(x, y)" for messages (appending, as GCC 12 warns falsely on "literal" + std::string&&).
 std::string point_text(std::array<double, 2> p) {
   std::string out = "(";
@@ -131,7 +179,7 @@ Scene parse_scene_yaml(const std::string& text, const std::string& source) {
     throw InputError(source + ": expected a scene map with room, home, object, obstacles, got " +
                      io::describe(root));
   }
-  const MapReader top(root, source, "", {"room", "home", "object", "obstacles"});
+  const MapReader top(root, source, "", {"room", "home", "object", "obstacles", "object_prior"});
   for (const char* name : {"room", "home", "object"}) top.require(name);
 
   Scene scene;
@@ -160,6 +208,7 @@ Scene parse_scene_yaml(const std::string& text, const std::string& source) {
           read_obstacle(obstacles[i], source, "obstacles[" + std::to_string(i) + "]"));
     }
   }
+  if (top.has("object_prior")) scene.object_prior = read_object_prior(top, source);
   return scene;
 }
 
@@ -238,6 +287,38 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
     }
   }
 
+  if (scene.object_prior) {
+    const ObjectPrior& prior = *scene.object_prior;
+    const auto weight = [&](const std::string& key, double w) {
+      if (!std::isfinite(w) || w < 0.0 || w > SceneLimits::kMaxPriorWeight) {
+        fail(key, "expected a weight from 0 to " + format_short(SceneLimits::kMaxPriorWeight) +
+                      ", got " + format_short(w));
+      }
+    };
+    weight("object_prior.background", prior.background);
+    if (prior.regions.size() > static_cast<std::size_t>(SceneLimits::kMaxPriorRegions))
+      fail("object_prior.regions", std::to_string(prior.regions.size()) + " regions; a prior holds at most " +
+                                       std::to_string(SceneLimits::kMaxPriorRegions));
+    for (std::size_t i = 0; i < prior.regions.size(); ++i) {
+      const PriorRegion& r = prior.regions[i];
+      const std::string key = "object_prior.regions[" + std::to_string(i) + "]";
+      if (!finite(r.center))
+        fail(key + ".center", "expected two numbers [x, y], got " + point_text(r.center));
+      if (!positive(r.size[0]) || !positive(r.size[1]))
+        fail(key + ".size", "expected two positive numbers, got " + point_text(r.size));
+      if (!std::isfinite(r.yaw_deg))
+        fail(key + ".yaw_deg", "expected a number, got " + format_short(r.yaw_deg));
+      weight(key + ".weight", r.weight);
+    }
+    const GridGeometry grid = belief_grid(config.map, scene.width, scene.height);
+    if (prior_probability(grid, prior).empty()) {
+      fail("object_prior", "no cell of the " + std::to_string(grid.nx) + " x " +
+                               std::to_string(grid.ny) +
+                               " map weighs more than 0 (background 0, and no region with a "
+                               "weight holds a cell centre)");
+    }
+  }
+
   // Home and object: inside the room with the robot's clearance from the walls, and outside
   // every box grown by what has to fit there (the robot body at home, the cube at the object).
   const double radius = config.robot.radius;
@@ -286,12 +367,26 @@ std::string scene_to_yaml(const Scene& scene) {
          ", wall_height: " + format_yaml_number(scene.wall_height) + "}\n";
   out += "home: " + io::format_yaml_pair(scene.home) + "\n";
   out += "object: " + io::format_yaml_pair(scene.object) + "\n";
-  if (scene.obstacles.empty()) return out + "obstacles: []\n";
-  out += "obstacles:\n";
-  for (const Obstacle& o : scene.obstacles) {
-    out += "  - {center: " + io::format_yaml_pair(o.center) +
-           ", size: " + io::format_yaml_pair(o.size) + ", height: " + format_yaml_number(o.height) +
-           ", yaw_deg: " + format_yaml_number(o.yaw_deg) + "}\n";
+  if (scene.obstacles.empty()) {
+    out += "obstacles: []\n";
+  } else {
+    out += "obstacles:\n";
+    for (const Obstacle& o : scene.obstacles) {
+      out += "  - {center: " + io::format_yaml_pair(o.center) +
+             ", size: " + io::format_yaml_pair(o.size) + ", height: " + format_yaml_number(o.height) +
+             ", yaw_deg: " + format_yaml_number(o.yaw_deg) + "}\n";
+    }
+  }
+  if (scene.object_prior) {
+    const ObjectPrior& prior = *scene.object_prior;
+    out += "object_prior:\n  background: " + format_yaml_number(prior.background) + "\n";
+    if (prior.regions.empty()) return out + "  regions: []\n";
+    out += "  regions:\n";
+    for (const PriorRegion& r : prior.regions) {
+      out += "    - {center: " + io::format_yaml_pair(r.center) +
+             ", size: " + io::format_yaml_pair(r.size) + ", weight: " + format_yaml_number(r.weight) +
+             ", yaw_deg: " + format_yaml_number(r.yaw_deg) + "}\n";
+    }
   }
   return out;
 }

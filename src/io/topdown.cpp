@@ -41,7 +41,10 @@ void TopdownPath::add(const StepRecord& r, const Episode& episode) {
   } else if (seen == r.step && !detection) {
     detection = Vec2{r.state.x, r.state.y};  // the detector looks from the step's start
     // Seen in the first step: the belief before it was the prior.
-    if (object_belief.empty()) object_belief = make_object_belief(s.search->belief.grid).probability;
+    if (object_belief.empty())
+      object_belief = s.search->belief.prior.empty()
+                          ? make_object_belief(s.search->belief.grid).probability
+                          : s.search->belief.prior;
   }
 }
 

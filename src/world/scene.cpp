@@ -28,14 +28,20 @@ Scene default_scene() {
   return scene;
 }
 
-bool obstacle_contains(const Obstacle& o, std::array<double, 2> p, double margin) {
-  // Express p in the box frame (rotate by -yaw about the centre), then test the grown extents.
-  const double yaw = deg_to_rad(o.yaw_deg);
-  const double dx = p[0] - o.center[0];
-  const double dy = p[1] - o.center[1];
+bool rectangle_contains(std::array<double, 2> center, std::array<double, 2> size, double yaw_deg,
+                        std::array<double, 2> p, double margin) {
+  // Express p in the rectangle's frame (rotate by -yaw about the centre), then test the grown
+  // extents.
+  const double yaw = deg_to_rad(yaw_deg);
+  const double dx = p[0] - center[0];
+  const double dy = p[1] - center[1];
   const double x = std::cos(yaw) * dx + std::sin(yaw) * dy;
   const double y = -std::sin(yaw) * dx + std::cos(yaw) * dy;
-  return std::abs(x) <= 0.5 * o.size[0] + margin && std::abs(y) <= 0.5 * o.size[1] + margin;
+  return std::abs(x) <= 0.5 * size[0] + margin && std::abs(y) <= 0.5 * size[1] + margin;
+}
+
+bool obstacle_contains(const Obstacle& o, std::array<double, 2> p, double margin) {
+  return rectangle_contains(o.center, o.size, o.yaw_deg, p, margin);
 }
 
 bool position_clear(const Scene& scene, std::array<double, 2> p, double clearance) {
