@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace aif {
 
@@ -22,14 +23,21 @@ double ObjectSight::look(const Belief& map, const DetectionConfig& cfg, const Po
   const double step = 0.5 * cell;
   const int rays = std::max(2, static_cast<int>(std::ceil(fov * cfg.range / cell)) + 1);
   const int samples = static_cast<int>(std::floor(cfg.range / step));
+  const double cw = g.cell_w(), ch = g.cell_h();
   double mass = 0.0;
   for (int r = 0; r < rays; ++r) {
     const double a = pose.theta - 0.5 * fov + fov * r / static_cast<double>(rays - 1);
     const double c = std::cos(a), s = std::sin(a);
+    int last_i = std::numeric_limits<int>::min(), last_j = last_i;  // no cell yet
     for (int k = 1; k <= samples; ++k) {
       const double x = pose.x + k * step * c, y = pose.y + k * step * s;
-      const int i = GridGeometry::floor_to_int(x / g.cell_w());
-      const int j = GridGeometry::floor_to_int(y / g.cell_h());
+      const int i = GridGeometry::floor_to_int(x / cw);
+      const int j = GridGeometry::floor_to_int(y / ch);
+      // Half-cell steps land about twice in each cell: a repeat is already marked, and not
+      // occupied (the ray would have stopped), so it changes nothing.
+      if (i == last_i && j == last_j) continue;
+      last_i = i;
+      last_j = j;
       if (!g.inside(i, j)) break;
       const int idx = g.index(i, j);
       const auto u = static_cast<size_t>(idx);
