@@ -1,6 +1,7 @@
 // The belief over the object's place (object search): Bayes' rule against hand-computed cases,
 // the entropy, the prediction, the visible region, the estimate and the search goal.
 #include "aif/object_belief.hpp"
+#include "aif/rng.hpp"
 
 #include <gtest/gtest.h>
 
@@ -160,6 +161,40 @@ TEST(ObjectBelief, ScenePriorWeighsTheRegionsAndTheMovesFollowIt) {
   // No weight anywhere: empty (the scene check refuses it).
   const ObjectPrior none{.background = 0.0, .regions = {}};
   EXPECT_TRUE(prior_probability(g, none).empty());
+}
+
+TEST(ObjectBelief, ScenePriorEqualsEveryCellTestedAgainstEveryRegion) {
+  // prior_probability looks only at each region's bounding box; the reference tests every cell
+  // against every region, adding the weights in the same order, so the two agree exactly.
+  Rng rng(11);
+  const GridGeometry g{53, 41, 7.3, 5.9};
+  for (int trial = 0; trial < 20; ++trial) {
+    ObjectPrior prior{.background = trial % 3 == 0 ? 0.0 : rng.uniform(0.0, 2.0), .regions = {}};
+    const int n = 1 + trial % 6;
+    for (int k = 0; k < n; ++k) {
+      prior.regions.push_back({.center = {rng.uniform(-1.0, 8.3), rng.uniform(-1.0, 6.9)},
+                               .size = {rng.uniform(0.05, 4.0), rng.uniform(0.05, 4.0)},
+                               .yaw_deg = rng.uniform(-360.0, 360.0),
+                               .weight = rng.uniform(0.0, 50.0)});
+    }
+    std::vector<double> reference(static_cast<size_t>(g.size()));
+    double sum = 0.0;
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        double w = prior.background;
+        for (const PriorRegion& r : prior.regions)
+          if (rectangle_contains(r.center, r.size, r.yaw_deg, {g.center_x(i), g.center_y(j)})) w += r.weight;
+        reference[static_cast<size_t>(g.index(i, j))] = w;
+        sum += w;
+      }
+    const std::vector<double> p = prior_probability(g, prior);
+    if (!(sum > 0.0)) {
+      EXPECT_TRUE(p.empty()) << "trial " << trial;
+      continue;
+    }
+    ASSERT_EQ(p.size(), reference.size());
+    for (size_t k = 0; k < p.size(); ++k) ASSERT_EQ(p[k], reference[k] / sum) << "trial " << trial << " cell " << k;
+  }
 }
 
 TEST(ObjectBelief, SearchGoalTradesMassForCostToGo) {

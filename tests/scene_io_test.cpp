@@ -263,6 +263,20 @@ TEST(SceneIo, BadObjectPriorsGiveOneLineNamingTheKey) {
   EXPECT_EQ(error_of([&] { validate_scene(none, Config{}, "scene.yaml"); }),
             "scene.yaml: object_prior: no cell of the 72 x 72 map weighs more than 0 (background "
             "0, and no region with a weight holds a cell centre)");
+  const auto refused = [&](const std::string& prior) {
+    return error_of([&] { validate_scene(parse_scene_yaml(head + prior, "scene.yaml"), Config{}, "scene.yaml"); });
+  };
+  EXPECT_EQ(refused("object_prior: {regions: [{center: [9, 3], size: [1, 1], weight: 2}]}\n"),
+            "scene.yaml: object_prior.regions[0].center: (9, 3) puts the region wholly outside the 6 x 6 room");
+  EXPECT_EQ(refused("object_prior: {regions: [{center: [3, 3], size: [1, 1e300], weight: 2}]}\n"),
+            "scene.yaml: object_prior.regions[0].size: expected two lengths from 0.001 to 200 m, got (1, 1e+300)");
+  EXPECT_EQ(refused("object_prior: {regions: [{center: [3, 3], size: [1, 1], weight: 2, yaw_deg: 400}]}\n"),
+            "scene.yaml: object_prior.regions[0].yaw_deg: expected an angle from -360 to 360 degrees, got 400");
+  // The object's place (4.8, 4.8) outside every region with background 0: never findable.
+  EXPECT_EQ(refused("object_prior: {background: 0, regions: [{center: [2, 2], size: [1, 1], weight: 2}]}\n"),
+            "scene.yaml: object_prior: the object's place (4.8, 4.8) weighs 0, so a search could never "
+            "find it there (give the background or a region holding it a weight)");
+  EXPECT_EQ(refused("object_prior: {background: 0, regions: [{center: [4.8, 4.8], size: [1, 1], weight: 2}]}\n"), "");
   Scene coded = default_scene();
   coded.object_prior = ObjectPrior{.background = std::nan(""), .regions = {}};
   EXPECT_EQ(error_of([&] { validate_scene(coded, Config{}, "code"); }).rfind(

@@ -6,7 +6,7 @@
 //   prediction     P(k) <- (1 - m) P(k) + m P0(k) each step (m = task.search.move_probability):
 //                  the object may have been moved (the robot pushes it reaching for it), and a
 //                  place ruled out wrongly (a look the scan misjudged) is never ruled out for
-//                  good;
+//                  good (unless its prior is 0);
 //   visible region V_t: cells whose centre lies, with a margin of half a cell's diagonal, within
 //                  the detection range and field of view and nearer than both range rays of
 //                  this step's scan that bound its bearings, less the object's half size (what
@@ -16,7 +16,7 @@
 //   detection at z P(k) <- P(k) x [(1 - beta) g(z - c_k) + alpha / A(V_t)], renormalised, with
 //                  g a 2-D Gaussian of sd sqrt(sigma^2 + cell^2 / 12) (the position noise and
 //                  the cell's extent), alpha = false_probability, A(V_t) the visible area;
-//   entropy        H = -sum P(k) log2 P(k) (bits; log2 of the cell count for the prior).
+//   entropy        H = -sum P(k) log2 P(k) (bits; log2 of the cell count for the uniform prior).
 // Beside the grid, the estimate of the object's position (the mean of the last detections near
 // it), which is the goal once the object has been seen, and the search goal while there is none:
 // the reachable cell with the most belief mass per metre.

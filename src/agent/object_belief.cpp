@@ -32,17 +32,26 @@ bool normalise(std::vector<double>& p) {
 }  // namespace
 
 std::vector<double> prior_probability(const GridGeometry& g, const ObjectPrior& prior) {
-  std::vector<double> p(static_cast<size_t>(g.size()), 0.0);
+  std::vector<double> p(static_cast<size_t>(g.size()), prior.background);
+  // Each region adds its weight to the cells whose centres it holds, looking only at the cells
+  // of its bounding box (a region costs its own cells, not the grid's), in the regions' order.
+  for (const PriorRegion& r : prior.regions) {
+    const double yaw = deg_to_rad(r.yaw_deg);
+    const double hx = 0.5 * (std::abs(std::cos(yaw)) * r.size[0] + std::abs(std::sin(yaw)) * r.size[1]);
+    const double hy = 0.5 * (std::abs(std::sin(yaw)) * r.size[0] + std::abs(std::cos(yaw)) * r.size[1]);
+    const double x0 = r.center[0] - hx, x1 = r.center[0] + hx;
+    const double y0 = r.center[1] - hy, y1 = r.center[1] + hy;
+    if (!(x1 >= 0.0 && x0 <= g.width && y1 >= 0.0 && y0 <= g.height)) continue;  // off the grid
+    // One cell of slack each way: the box is only a bound, the containment test decides.
+    const int i0 = std::max(0, g.col(std::max(x0, 0.0)) - 1), i1 = std::min(g.nx - 1, g.col(std::min(x1, g.width)) + 1);
+    const int j0 = std::max(0, g.row(std::max(y0, 0.0)) - 1), j1 = std::min(g.ny - 1, g.row(std::min(y1, g.height)) + 1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+        if (rectangle_contains(r.center, r.size, r.yaw_deg, {g.center_x(i), g.center_y(j)}))
+          p[static_cast<size_t>(g.index(i, j))] += r.weight;
+  }
   double sum = 0.0;
-  for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) {
-      const std::array<double, 2> c{g.center_x(i), g.center_y(j)};
-      double w = prior.background;
-      for (const PriorRegion& r : prior.regions)
-        if (rectangle_contains(r.center, r.size, r.yaw_deg, c)) w += r.weight;
-      p[static_cast<size_t>(g.index(i, j))] = w;
-      sum += w;
-    }
+  for (double w : p) sum += w;
   if (!(sum > 0.0) || !std::isfinite(sum)) return {};
   for (double& x : p) x /= sum;
   return p;

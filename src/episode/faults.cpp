@@ -97,6 +97,7 @@ void inject_faults(const EpisodeSetup& setup, EpisodeState& s, World& world) {
       b.estimate_count = 1;
       b.missed_looks = 0;
       s.search->goal = b.estimate;
+      s.search->searching = false;  // the goal is an estimate now, not a search goal to keep
     }
     record(FaultKind::kSlip, {o.x, o.y});
   }

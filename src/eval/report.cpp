@@ -280,7 +280,7 @@ PlotSeries object_entropy_series(const RunGroup& g) {
   PlotSeries s;
   s.label = g.legend;
   size_t n = 0;
-  double top = 0.0;  // the run's largest entropy (the prior's, log2 of the cells): the interval's cap
+  double top = 0.0;  // the run's largest entropy (at most log2 of the cells): the interval's cap
   for (const EpisodeMetrics& m : g.episodes) {
     n = std::max(n, m.object_entropy.size());
     for (const double h : m.object_entropy) top = std::max(top, h);

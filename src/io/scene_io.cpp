@@ -306,16 +306,41 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
         fail(key + ".center", "expected two numbers [x, y], got " + point_text(r.center));
       if (!positive(r.size[0]) || !positive(r.size[1]))
         fail(key + ".size", "expected two positive numbers, got " + point_text(r.size));
-      if (!std::isfinite(r.yaw_deg))
-        fail(key + ".yaw_deg", "expected a number, got " + format_short(r.yaw_deg));
+      if (!in_limits(r.size[0], SceneLimits::kMaxBoxSide) || !in_limits(r.size[1], SceneLimits::kMaxBoxSide)) {
+        fail(key + ".size", "expected two lengths from " + format_short(SceneLimits::kMinLength) +
+                                " to " + format_short(SceneLimits::kMaxBoxSide) + " m, got " +
+                                point_text(r.size));
+      }
+      if (!std::isfinite(r.yaw_deg) || std::abs(r.yaw_deg) > SceneLimits::kMaxYawDeg) {
+        fail(key + ".yaw_deg", "expected an angle from -" + format_short(SceneLimits::kMaxYawDeg) +
+                                   " to " + format_short(SceneLimits::kMaxYawDeg) + " degrees, got " +
+                                   format_short(r.yaw_deg));
+      }
+      // A region must reach into the room (its circumcircle at least): one wholly outside it
+      // weighs no cell, a mistake in the file.
+      const double reach = 0.5 * std::hypot(r.size[0], r.size[1]);
+      if (r.center[0] < -reach || r.center[0] > scene.width + reach || r.center[1] < -reach ||
+          r.center[1] > scene.height + reach) {
+        fail(key + ".center", point_text(r.center) + " puts the region wholly outside the " +
+                                  format_short(scene.width) + " x " + format_short(scene.height) + " room");
+      }
       weight(key + ".weight", r.weight);
     }
     const GridGeometry grid = belief_grid(config.map, scene.width, scene.height);
-    if (prior_probability(grid, prior).empty()) {
+    const std::vector<double> p = prior_probability(grid, prior);
+    if (p.empty()) {
       fail("object_prior", "no cell of the " + std::to_string(grid.nx) + " x " +
                                std::to_string(grid.ny) +
                                " map weighs more than 0 (background 0, and no region with a "
                                "weight holds a cell centre)");
+    }
+    // A place of prior 0 stays 0 (Bayes' rule never raises it): a search could never find an
+    // object there.
+    if (finite(scene.object) &&
+        p[static_cast<size_t>(grid.cell_index(scene.object[0], scene.object[1]))] <= 0.0) {
+      fail("object_prior", "the object's place " + point_text(scene.object) +
+                               " weighs 0, so a search could never find it there (give the "
+                               "background or a region holding it a weight)");
     }
   }
 
