@@ -76,6 +76,31 @@ TEST(ObjectSearch, TheSearchGoalGoesWhereThePriorIs) {
   }
 }
 
+TEST(ObjectSearch, OnlyASearchGoalIsKeptByTheHysteresis) {
+  // The goal of the last step is offered to the hysteresis only when it was a search goal: not
+  // the estimate while tracking, not a frontier baseline's waypoint.
+  Config cfg = search_config("navigator");
+  Episode e(cfg, default_scene(), 0);
+  e.calibrate();
+  bool searched = false, tracked = false;
+  while (!e.done() && !e.has_object()) {
+    e.step();
+    const ObjectSearch& s = *e.state().search;
+    EXPECT_EQ(s.searching, !s.belief.tracking) << "step " << e.steps_taken();
+    searched = searched || s.searching;
+    tracked = tracked || s.belief.tracking;
+  }
+  EXPECT_TRUE(searched);
+  EXPECT_TRUE(tracked);
+  cfg.controller.kind = ControllerKind::kFrontier;
+  Episode f(cfg, default_scene(), 0);
+  f.calibrate();
+  for (int k = 0; k < 20 && !f.done(); ++k) {
+    f.step();
+    EXPECT_FALSE(f.state().search->searching) << "step " << f.steps_taken();
+  }
+}
+
 TEST(ObjectSearch, DefaultAgentFindsTheObjectAndSucceeds) {
   const Config cfg = search_config("default");
   const double prior = std::log2(static_cast<double>(cfg.map.cells * cfg.map.cells));
