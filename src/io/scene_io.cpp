@@ -248,6 +248,22 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
                                  format_short(config.robot.sensor_height) +
                                  "): the rays would not see the walls");
   }
+  // A rectangle's footprint: a box's or a prior region's, the same limits for both.
+  const auto check_size = [&](const std::string& key, std::array<double, 2> size) {
+    if (!positive(size[0]) || !positive(size[1]))
+      fail(key, "expected two positive numbers, got " + point_text(size));
+    if (!in_limits(size[0], SceneLimits::kMaxBoxSide) || !in_limits(size[1], SceneLimits::kMaxBoxSide)) {
+      fail(key, "expected two lengths from " + format_short(SceneLimits::kMinLength) + " to " +
+                    format_short(SceneLimits::kMaxBoxSide) + " m, got " + point_text(size));
+    }
+  };
+  const auto check_yaw = [&](const std::string& key, double yaw_deg) {
+    if (!std::isfinite(yaw_deg)) fail(key, "expected a number, got " + format_short(yaw_deg));
+    if (std::abs(yaw_deg) > SceneLimits::kMaxYawDeg) {
+      fail(key, "expected an angle from -" + format_short(SceneLimits::kMaxYawDeg) + " to " +
+                    format_short(SceneLimits::kMaxYawDeg) + " degrees, got " + format_short(yaw_deg));
+    }
+  };
   if (scene.obstacles.size() > static_cast<std::size_t>(SceneLimits::kMaxObstacles))
     fail("obstacles", obstacle_count_text(scene.obstacles.size()));
   for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
@@ -263,28 +279,14 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
                                 " x " + format_short(scene.height) + " room (expected within " +
                                 format_short(beyond) + " m of it)");
     }
-    if (!positive(o.size[0]) || !positive(o.size[1])) {
-      fail(key + ".size", "expected two positive numbers, got " + point_text(o.size));
-    }
-    if (!in_limits(o.size[0], SceneLimits::kMaxBoxSide) ||
-        !in_limits(o.size[1], SceneLimits::kMaxBoxSide)) {
-      fail(key + ".size", "expected two lengths from " + format_short(SceneLimits::kMinLength) +
-                              " to " + format_short(SceneLimits::kMaxBoxSide) + " m, got " +
-                              point_text(o.size));
-    }
+    check_size(key + ".size", o.size);
     length(key + ".height", o.height, SceneLimits::kMaxHeight);
     // A box no taller than the ray fan blocks the footprint sweep but no ray sees it.
     if (o.height <= config.robot.sensor_height) {
       fail(key + ".height", format_short(o.height) + " is not above robot.sensor_height (" +
                                 format_short(config.robot.sensor_height) + "): the rays would not see it");
     }
-    if (!std::isfinite(o.yaw_deg))
-      fail(key + ".yaw_deg", "expected a number, got " + format_short(o.yaw_deg));
-    if (std::abs(o.yaw_deg) > SceneLimits::kMaxYawDeg) {
-      fail(key + ".yaw_deg", "expected an angle from -" + format_short(SceneLimits::kMaxYawDeg) +
-                                 " to " + format_short(SceneLimits::kMaxYawDeg) +
-                                 " degrees, got " + format_short(o.yaw_deg));
-    }
+    check_yaw(key + ".yaw_deg", o.yaw_deg);
   }
 
   if (scene.object_prior) {
@@ -304,18 +306,8 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
       const std::string key = "object_prior.regions[" + std::to_string(i) + "]";
       if (!finite(r.center))
         fail(key + ".center", "expected two numbers [x, y], got " + point_text(r.center));
-      if (!positive(r.size[0]) || !positive(r.size[1]))
-        fail(key + ".size", "expected two positive numbers, got " + point_text(r.size));
-      if (!in_limits(r.size[0], SceneLimits::kMaxBoxSide) || !in_limits(r.size[1], SceneLimits::kMaxBoxSide)) {
-        fail(key + ".size", "expected two lengths from " + format_short(SceneLimits::kMinLength) +
-                                " to " + format_short(SceneLimits::kMaxBoxSide) + " m, got " +
-                                point_text(r.size));
-      }
-      if (!std::isfinite(r.yaw_deg) || std::abs(r.yaw_deg) > SceneLimits::kMaxYawDeg) {
-        fail(key + ".yaw_deg", "expected an angle from -" + format_short(SceneLimits::kMaxYawDeg) +
-                                   " to " + format_short(SceneLimits::kMaxYawDeg) + " degrees, got " +
-                                   format_short(r.yaw_deg));
-      }
+      check_size(key + ".size", r.size);
+      check_yaw(key + ".yaw_deg", r.yaw_deg);
       // A region must reach into the room (its circumcircle at least): one wholly outside it
       // weighs no cell, a mistake in the file.
       const double reach = 0.5 * std::hypot(r.size[0], r.size[1]);
