@@ -200,6 +200,67 @@ TEST_F(EpisodeBatchTest, EachSlotEqualsAnEpisodeSteppedAlone) {
   }
 }
 
+// An ended episode as finished() keeps it, as text: slot, seed, counters, return, summary.
+std::string finished_text(const FinishedEpisode& f) {
+  return std::to_string(f.slot) + " " + std::to_string(f.seed) + " " + std::to_string(f.steps) +
+         " " + std::to_string(f.routine_steps) + " " + std::to_string(f.episode_return) + " " +
+         summary_text(f.summary);
+}
+
+// advance(k) against k calls of step(): every buffer the same bytes after each call, in the
+// three autoreset modes and on 1 and 2 threads, with calls long enough for a slot to end twice
+// within one; finished() holds what the steps' ended() showed, by slot and in order.
+TEST_F(EpisodeBatchTest, AdvanceEqualsThatManySteps) {
+  const std::vector<uint64_t> seeds = batch_seeds(5, 30);
+  const int calls[] = {1, 7, 50, 2, 600, 41};  // 701 steps; the cap is 260
+  for (const AutoReset mode : {AutoReset::kSameStep, AutoReset::kNextStep, AutoReset::kDisabled}) {
+    for (const int threads : {1, 2}) {
+      SCOPED_TRACE(std::to_string(static_cast<int>(mode)) + " threads " + std::to_string(threads));
+      BatchOptions o;
+      o.auto_reset = mode;
+      o.threads = threads;
+      const std::unique_ptr<EpisodeBatch> stepped = make_batch(seeds, o), advanced = make_batch(seeds, o);
+      std::vector<std::vector<std::string>> by_step(seeds.size()), by_advance(seeds.size());
+      int taken = 0, most_in_one_call = 0;
+      for (const int k : calls) {
+        for (int s = 0; s < k; ++s) {
+          stepped->step();
+          // step() fills finished() too: exactly the slots ended() marks, in slot order.
+          size_t f = 0;
+          for (size_t i = 0; i < stepped->size(); ++i) {
+            if (!stepped->ended().ended[i]) continue;
+            ASSERT_LT(f, stepped->finished().size());
+            const FinishedEpisode& e = stepped->finished()[f++];
+            EXPECT_EQ(e.slot, i);
+            EXPECT_EQ(e.seed, stepped->ended().seed[i]);
+            EXPECT_EQ(e.steps, stepped->ended().steps[i]);
+            EXPECT_EQ(summary_text(e.summary), summary_text(stepped->ended().summary[i]));
+            by_step[i].push_back(finished_text(e));
+          }
+          EXPECT_EQ(f, stepped->finished().size());
+        }
+        advanced->advance(k);
+        taken += k;
+        std::vector<int> per_slot(seeds.size(), 0);
+        size_t last_slot = 0;
+        for (const FinishedEpisode& e : advanced->finished()) {
+          EXPECT_GE(e.slot, last_slot);  // by slot
+          last_slot = e.slot;
+          by_advance[e.slot].push_back(finished_text(e));
+          most_in_one_call = std::max(most_in_one_call, ++per_slot[e.slot]);
+        }
+        expect_same_batch(*stepped, *advanced, taken);
+        EXPECT_EQ(by_advance, by_step) << "after step " << taken;
+        if (HasFailure()) return;
+      }
+      if (mode != AutoReset::kDisabled) EXPECT_GE(most_in_one_call, 2);
+    }
+  }
+  const std::unique_ptr<EpisodeBatch> b = make_batch(seeds);
+  EXPECT_THROW(b->advance(0), InputError);
+  EXPECT_EQ(b->last_step().steps[0], 0);
+}
+
 // One slot that ends, in the three modes: what the ending step and the one after show.
 TEST(EpisodeBatch, AutoResetModes) {
   const Config config = batch_test_config(40);  // seed 5 reaches the cap at step 40

@@ -61,7 +61,7 @@ struct BatchRun {
 
 // The batch, planner-driven, for k steps; construction (and calibration) included.
 BatchRun run_batch(const Config& config, const Scene& scene, const std::vector<uint64_t>& seeds,
-                   const BatchOptions& options, long long k) {
+                   const BatchOptions& options, long long k, int advance) {
   BatchRun r;
   const long rss_before = resident_kib();
   const size_t heap_before = heap_in_use();
@@ -69,9 +69,11 @@ BatchRun run_batch(const Config& config, const Scene& scene, const std::vector<u
   {
     EpisodeBatch batch(config, {scene}, seeds, options);
     r.threads = batch.threads();
-    for (long long s = 0; s < k; ++s) {
-      batch.step();
-      for (const uint8_t e : batch.ended().ended) r.ended += e;
+    for (long long s = 0; s < k; s += advance) {
+      const auto steps = static_cast<int>(std::min<long long>(advance, k - s));
+      if (steps == 1) batch.step();
+      else batch.advance(steps);
+      r.ended += static_cast<long long>(batch.finished().size());
     }
     r.resident_growth_kib = resident_kib() - rss_before;
     r.heap_bytes = static_cast<double>(heap_in_use()) - static_cast<double>(heap_before);
@@ -136,7 +138,7 @@ nlohmann::ordered_json bench_batch(const Config& config, const Scene& scene, uin
   std::vector<double> batch_sps, alone_sps, alone_step_sps, speedups;
   BatchRun first;
   for (int round = 0; round < o.rounds; ++round) {
-    const BatchRun b = run_batch(config, scene, seeds, options, k);
+    const BatchRun b = run_batch(config, scene, seeds, options, k, o.advance);
     const AloneRun a = run_alone(config, scene, seeds, k);
     if (round == 0) first = b;
     batch_sps.push_back(per_second(b.seconds));
@@ -151,6 +153,7 @@ nlohmann::ordered_json bench_batch(const Config& config, const Scene& scene, uin
       {"threads", first.threads},
       {"batch_rays", kBatchRaysWords[static_cast<size_t>(o.rays)]},
       {"batch_steps", k},
+      {"advance", o.advance},
       {"steps", steps},
       {"rounds", o.rounds},
       {"episodes_ended", first.ended},
@@ -173,6 +176,8 @@ void print_batch_bench(const nlohmann::ordered_json& j) {
               j["batch"].get<int>(), j["batch_steps"].get<long long>(), j["steps"].get<long long>(),
               j["episodes_ended"].get<long long>(), j["threads"].get<int>(),
               j["batch_rays"].get<std::string>().c_str());
+  std::printf("steps per call    %d (%s)\n", j["advance"].get<int>(),
+              j["advance"].get<int>() == 1 ? "step()" : "advance()");
   std::printf("rounds            %d, each the batch then the same episodes alone (medians below)\n",
               j["rounds"].get<int>());
   std::printf("batch steps/s     %.0f\n", j["batch_steps_per_second"].get<double>());

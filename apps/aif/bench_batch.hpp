@@ -16,6 +16,7 @@ struct BatchBenchOptions {
   long long batch_steps = 0;  // --batch-steps; 0: about 64,000 episode steps in all
   BatchRays rays = BatchRays::kSensed;  // --batch-rays
   int rounds = 5;             // --rounds: batch-then-alone pairs; the medians are reported
+  int advance = 1;            // --advance: steps per call (EpisodeBatch::advance; 1: step())
 };
 
 // Rounds of: the batch (planner-driven, same-step autoreset) for the batch steps, then the same

@@ -153,6 +153,10 @@ Action register_bench(CLI::App& app) {
   cmd->add_option("--batch-steps", o->batch_options.batch_steps,
                   "--batch: steps of the batch (default: about 64,000 episode steps in all)")
       ->check(integer_in(1, std::numeric_limits<int>::max()))->needs(batch);
+  cmd->add_option("--advance", o->batch_options.advance,
+                  "--batch: steps per call: 1 steps the batch with step(), K > 1 with advance(K), each "
+                  "slot K steps in a row")
+      ->capture_default_str()->check(integer_in(1, 1000000))->needs(batch);
   cmd->add_option("--rounds", o->batch_options.rounds,
                   "--batch: rounds of the batch then the same episodes alone (medians reported)")
       ->capture_default_str()->check(integer_in(1, 1000))->needs(batch);

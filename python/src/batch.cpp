@@ -131,6 +131,7 @@ aif.vector.CollectReturnVectorEnv is built on.
 
     b = aif.EpisodeBatch(aif.Config(), aif.Scene.default(), seeds=range(8), threads=2)
     b.step()                       # every slot decides with the agent
+    b.advance(64)                  # 64 such steps in one call (faster); b.finished: who ended
     b.step_primitives(actions)     # or takes primitive indices (N,) int32 ...
     b.step_commands(commands)      # ... or (v, omega) commands (N, 2) float64
     b.observation["rays"]          # (N, rays) read-only view of the batch's own buffer
@@ -199,6 +200,20 @@ them, and they keep the batch alive. Results are the same whatever `threads` is.
              h.busy("step", [&] { h.batch().step(); });
            },
            "One step of every slot, each deciding with the agent (Episode.step).")
+      .def("advance",
+           [](py::object self, int steps) {
+             auto& h = self.cast<BatchHandle&>();
+             h.busy("advance", [&] { h.batch().advance(steps); });
+           },
+           py::arg("steps"),
+           "steps x step() in one call, each slot taking its steps in a row on one thread: the same "
+           "buffers afterwards as that many step() calls, faster (each episode stays in its core's "
+           "cache, and the threads meet once). The episodes that ended on the way are in finished. "
+           "ValueError for steps < 1.")
+      .def_property_readonly("finished", [](py::object self) { return finished_episodes(handle(self).batch()); },
+           "Every episode that ended during the last step(), step_primitives(), step_commands() or "
+           "advance(), by slot and in order: dicts of slot, seed, steps, routine_steps, episode_return "
+           "and summary (summary.json's dict).")
       .def("step_primitives",
            [](py::object self, py::array_t<int32_t, py::array::c_style | py::array::forcecast> a) {
              auto& h = self.cast<BatchHandle&>();

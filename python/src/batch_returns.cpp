@@ -139,6 +139,24 @@ py::object ended_summary(const EpisodeBatch& b, size_t i) {
   return json_to_python(j);
 }
 
+py::list finished_episodes(const EpisodeBatch& b) {
+  py::list out;
+  for (const FinishedEpisode& f : b.finished()) {
+    nlohmann::ordered_json j = summary_to_json(f.summary, 0.0);
+    j.erase("wall_time_s");  // as ended_summary: the batch does not time its episodes
+    j.erase("steps_per_second");
+    py::dict d;
+    d["slot"] = f.slot;
+    d["seed"] = f.seed;
+    d["steps"] = f.steps;
+    d["routine_steps"] = f.routine_steps;
+    d["episode_return"] = f.episode_return;
+    d["summary"] = json_to_python(j);
+    out.append(d);
+  }
+  return out;
+}
+
 py::dict batch_infos(const EpisodeBatch& b) {
   std::vector<uint8_t> all(b.size(), 1);
   const py::array everywhere = fresh(all, numpy_bool());

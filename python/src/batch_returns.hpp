@@ -14,6 +14,9 @@ namespace aif::py_bindings {
 // summary.json's dict of the episode that ended in slot i in the last step, without the
 // wall-clock fields (the batch does not time its episodes). IndexError if none ended there.
 py::object ended_summary(const EpisodeBatch& b, size_t i);
+// EpisodeBatch::finished() as a list of dicts: slot, seed, steps, routine_steps,
+// episode_return, and summary (summary.json's dict, as ended_summary).
+py::list finished_episodes(const EpisodeBatch& b);
 
 // The per-step infos: seed, steps, routine_steps, routine, blocked, phase, primitive (fresh
 // copies of the last step's buffers), each followed by its "_key" mask (all true, one array

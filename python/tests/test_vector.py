@@ -295,3 +295,23 @@ def test_stand_in_batch_space_and_multi_discrete():
     assert md == _gymlike_vector.MultiDiscrete([9, 9, 9])
     with pytest.raises(ValueError):
         _gymlike_vector.MultiDiscrete([3, 0])
+
+
+def test_advance_equals_that_many_steps_and_lists_who_ended():
+    config = aif.Config().set("task.max_steps", 60)
+    stepped = aif.EpisodeBatch(config, aif.Scene.default(), seeds=range(3), threads=2)
+    advanced = aif.EpisodeBatch(config, aif.Scene.default(), seeds=range(3), threads=2)
+    ended_by_step = []
+    for _ in range(130):
+        stepped.step()
+        ended_by_step += [(f["slot"], f["seed"], f["steps"], f["summary"]) for f in stepped.finished]
+    advanced.advance(130)
+    ended = [(f["slot"], f["seed"], f["steps"], f["summary"]) for f in advanced.finished]
+    assert ended == sorted(ended_by_step, key=lambda e: e[0])  # by slot, in order within one
+    assert len(ended) >= 6 and all(e[2] == 60 or e[3]["success"] for e in ended)
+    for k in OBS_KEYS + ("pose",):
+        assert advanced.observation[k].tobytes() == stepped.observation[k].tobytes()
+    for k, v in advanced.step_views.items():
+        assert v.tobytes() == stepped.step_views[k].tobytes()
+    with pytest.raises(ValueError, match="steps: expected an integer >= 1, got 0"):
+        advanced.advance(0)

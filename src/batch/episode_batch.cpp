@@ -199,6 +199,13 @@ void EpisodeBatch::step() {
   step_all(Mode::kAgent, nullptr, nullptr);
 }
 
+void EpisodeBatch::advance(int steps) {
+  check_usable();
+  if (steps < 1)
+    throw InputError("EpisodeBatch.advance: steps: expected an integer >= 1, got " + std::to_string(steps));
+  step_all(Mode::kAgent, nullptr, nullptr, steps);
+}
+
 void EpisodeBatch::step_primitives(std::span<const int32_t> primitives) {
   check_usable();
   if (primitives.size() != size())
@@ -228,12 +235,21 @@ void EpisodeBatch::step_commands(std::span<const double> commands) {
   step_all(Mode::kCommand, nullptr, commands.data());
 }
 
-void EpisodeBatch::step_all(Mode mode, const int32_t* primitives, const double* commands) {
+void EpisodeBatch::step_all(Mode mode, const int32_t* primitives, const double* commands,
+                            int steps) {
+  finished_.clear();
   try {
-    pool_->run(size(), [&](size_t i) { step_slot(i, mode, primitives, commands); });
+    pool_->run(size(), [&](size_t i) {
+      slots_[i].finished.clear();
+      for (int s = 0; s < steps; ++s) step_slot(i, mode, primitives, commands);
+    });
   } catch (...) {
     failed_ = true;
     throw;
+  }
+  for (Slot& slot : slots_) {
+    finished_.insert(finished_.end(), slot.finished.begin(), slot.finished.end());
+    slot.finished.clear();
   }
 }
 
@@ -288,6 +304,8 @@ void EpisodeBatch::step_slot(size_t i, Mode mode, const int32_t* primitives, con
   ended_.ended[i] = 1;
   for_each_episode_field(step_, ended_, [i](auto& step, auto& ended, auto) { ended[i] = step[i]; });
   ended_.summary[i] = e.summary();
+  slot.finished.push_back(FinishedEpisode{i, ended_.seed[i], ended_.steps[i], ended_.routine_steps[i],
+                                          ended_.episode_return[i], ended_.summary[i]});
   switch (options_.auto_reset) {
     case AutoReset::kSameStep: {
       copy_row(observation_, ended_.observation, i, ray_count_);

@@ -116,6 +116,16 @@ struct BatchEnded {
   std::vector<EpisodeSummary> summary;  // N: Episode::summary() at its end
 };
 
+// An episode that ended during the last call that stepped the batch (EpisodeBatch::finished).
+struct FinishedEpisode {
+  size_t slot = 0;
+  uint64_t seed = 0;
+  int32_t steps = 0;
+  int32_t routine_steps = 0;
+  double episode_return = 0.0;
+  EpisodeSummary summary;
+};
+
 class EpisodeBatch {
  public:
   // seeds.size() slots (>= 1); slot i runs in scenes[i], or all in scenes[0] when one is
@@ -134,6 +144,12 @@ class EpisodeBatch {
 
   // One step of every slot, its action chosen by the agent (Episode::step).
   void step();
+  // `steps` steps of every slot, each chosen by the agent: exactly what `steps` calls of step()
+  // leave in every buffer, but each slot takes its steps in a row on one thread, so its
+  // episode's memory stays in that core's cache and the threads meet once, not once a step
+  // (docs/benchmarks.md, "Batched episodes"). The episodes that ended on the way are in
+  // finished(). InputError for steps < 1.
+  void advance(int steps);
   // One step of every slot with primitive primitives[i] (an index into primitive_names()),
   // as Episode::step_primitive. InputError, before anything steps, for an index out of range.
   void step_primitives(std::span<const int32_t> primitives);
@@ -152,6 +168,9 @@ class EpisodeBatch {
   const BatchObservation& observation() const { return observation_; }
   const BatchStep& last_step() const { return step_; }
   const BatchEnded& ended() const { return ended_; }
+  // Every episode that ended during the last step(), step_primitives(), step_commands() or
+  // advance(): by slot, and within a slot in the order they ended.
+  const std::vector<FinishedEpisode>& finished() const { return finished_; }
   const Episode& episode(size_t i) const { return *slots_.at(i).episode; }
 
   // Bytes of the buffers above (without the summaries' heap), for the docs' memory figure.
@@ -162,13 +181,14 @@ class EpisodeBatch {
     const Scene* scene = nullptr;
     std::unique_ptr<Episode> episode;
     bool reset_pending = false;  // AutoReset::kNextStep: ended in the last step
+    std::vector<FinishedEpisode> finished;  // ended during the current call
   };
   enum class Mode { kAgent, kPrimitive, kCommand };
 
   void start(size_t i, uint64_t seed);     // a new episode in slot i, observed
   void observe(size_t i);                  // observation_ row i from slot i's episode
   void step_slot(size_t i, Mode mode, const int32_t* primitives, const double* commands);
-  void step_all(Mode mode, const int32_t* primitives, const double* commands);
+  void step_all(Mode mode, const int32_t* primitives, const double* commands, int steps = 1);
   void check_usable() const;
 
   Config config_;
@@ -180,6 +200,7 @@ class EpisodeBatch {
   BatchObservation observation_;
   BatchStep step_;
   BatchEnded ended_;
+  std::vector<FinishedEpisode> finished_;
   std::unique_ptr<batch::WorkerPool> pool_;
   bool failed_ = false;  // a step threw: reset() before the next step
 };
