@@ -218,7 +218,13 @@ std::pair<int, double> DistanceField::settle_around(Vec2 p) const {
     for (int k = 0; k < count; ++k) {
       const double dn = d_[static_cast<size_t>(cells[k])];
       if (!(dn < best)) continue;  // cannot win: the distance added is >= 0
-      if (std::isnan(offsets[k])) offsets[k] = std::hypot(p.x - cx[k], p.y - cy[k]);
+      if (std::isnan(offsets[k])) {
+        // hypot(dx, dy) >= max(|dx|, |dy|) (it is faithful, and max is a double), so when
+        // dn + max already exceeds the best the sum with the hypot does too: no need for it.
+        const double dx = std::abs(p.x - cx[k]), dy = std::abs(p.y - cy[k]);
+        if (dn + std::max(dx, dy) > best) continue;
+        offsets[k] = std::hypot(dx, dy);
+      }
       const double cand = dn + offsets[k];
       if (cand < best) {
         best = cand;

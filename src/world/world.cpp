@@ -341,9 +341,13 @@ double World::Impl::ray_fraction(Vec2 from, Vec2 to, double z) const {
 
 void World::Impl::place_robot(const RobotPlacement& p, bool teleport) {
   const Pose2& pose = p.pose;
+  // Every part shares the base's heading: its rotation, and the cos and sin that place the
+  // parts (to_world's numbers), are computed once for the four.
+  const btMatrix3x3 basis = planar_transform(0.0, 0.0, 0.0, pose.theta).getBasis();
+  const double cos_t = std::cos(pose.theta), sin_t = std::sin(pose.theta);
   auto part_transform = [&](double fx, double fy, double z) {
-    const Vec2 c = to_world(pose, fx, fy);
-    return planar_transform(c.x, c.y, z, pose.theta);
+    const Vec2 c{pose.x + cos_t * fx - sin_t * fy, pose.y + sin_t * fx + cos_t * fy};  // to_world
+    return btTransform(basis, vec(c.x, c.y, z));
   };
   const double tip = tip_forward(robot, arm, p.extension);
   const double arm_length = std::max(tip - arm.base_x, 1e-3);
