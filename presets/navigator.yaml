@@ -1,5 +1,6 @@
 # preset navigator: the default agent, navigating on its own map (beyond the paper). Each entry
-# is an addition listed in src/io/additions.cpp and described in docs/presets.md.
+# under voices and map is an addition listed in src/io/additions.cpp; all are described in
+# docs/presets.md.
 
 voices:
   goal:
@@ -10,3 +11,6 @@ voices:
 map:
   cell_size: 0.08333333333333333  # the paper's 6/72 m cells in rooms of any size
   contact_evidence: true   # a bump puts the obstacle it met into the map
+
+world:
+  object_starts_asleep: true  # the object at rest is asleep from the start (no dynamics until touched)

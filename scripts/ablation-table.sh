@@ -25,6 +25,7 @@ rows=(
   "navigator - field goal|--preset navigator --set voices.goal.distance=euclidean"
   "navigator - unseen penalty|--preset navigator --set voices.safety.unseen_penalty=0"
   "navigator - contact evidence|--preset navigator --set map.contact_evidence=false"
+  "navigator, object starting awake|--preset navigator --set world.object_starts_asleep=false"
 )
 cell() {  # summary.json -> "success% / SPL / blocked / escapes"
   jq -r '"\(.success_rate.value * 100 | . * 10 | round / 10)% / \(.metrics.spl.mean * 100 | round / 100) / \(.metrics.blocked_steps.mean * 10 | round / 10) / \(.metrics.escapes.mean * 100 | round / 100)"' "$1"

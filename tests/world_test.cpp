@@ -188,6 +188,47 @@ TEST(World, ObjectRestsOnTheFloor) {
   EXPECT_FALSE(w.object_held());
 }
 
+// world.object_starts_asleep: asleep, the object does not move at all until something touches
+// it (awake, Bullet's settling turns it by a few 1e-5 rad in the same time), and the robot's
+// push wakes it; a fault that moves it leaves it asleep where it lands.
+TEST(World, ObjectStartingAsleepStaysPutUntilTouched) {
+  Config c;
+  c.world.object_starts_asleep = true;
+  World asleep(small_scene(), c, {2.0, 0.8});
+  const ObjectPose start = asleep.object_pose();
+  Pose2 p{1.0, 0.8, kPi};  // the base's back 0.75 m from the cube's centre
+  asleep.set_robot(p, 0.0, c.grasp.finger_open_gap);
+  World settling(small_scene(), Config{}, {2.0, 0.8});
+  settling.set_robot(p, 0.0, c.grasp.finger_open_gap);
+  for (int i = 0; i < 30; ++i) {
+    asleep.step_physics();
+    settling.step_physics();
+  }
+  const ObjectPose still = asleep.object_pose();
+  EXPECT_EQ(still.x, start.x);
+  EXPECT_EQ(still.y, start.y);
+  EXPECT_EQ(still.z, start.z);
+  EXPECT_EQ(still.yaw, start.yaw);
+  EXPECT_NE(settling.object_pose().yaw, start.yaw);  // awake, Bullet settles it
+  // Reversing into it: the base's back meets it and pushes it along.
+  for (int i = 0; i < 50; ++i) {
+    p.x += 0.02;
+    asleep.set_robot(p, 0.0, c.grasp.finger_open_gap);
+    asleep.step_physics();
+  }
+  const ObjectPose pushed = asleep.object_pose();
+  EXPECT_GT(pushed.x, 2.1);
+  EXPECT_GT(pushed.x, p.x + c.robot.radius + 0.5 * c.object.size - 0.01);
+  // Moved by a fault, it lands asleep: the robot far away, it stays exactly there.
+  asleep.teleport_object({0.6, 3.4});
+  const ObjectPose landed = asleep.object_pose();
+  for (int i = 0; i < 10; ++i) asleep.step_physics();
+  EXPECT_EQ(asleep.object_pose().x, landed.x);
+  EXPECT_EQ(asleep.object_pose().z, landed.z);
+  EXPECT_EQ(asleep.object_pose().yaw, landed.yaw);
+  EXPECT_NEAR(landed.x, 0.6, 1e-6);
+}
+
 TEST(World, RobotBasePushesTheObject) {
   const Config c;
   World w(small_scene(), c, {2.0, 0.8});

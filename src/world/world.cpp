@@ -292,6 +292,9 @@ World::Impl::Impl(const Scene& scene, const Config& config, Vec2 object_start)
   info.m_friction = btScalar(object_config.friction);
   object = std::make_unique<btRigidBody>(info);
   dynamics.addRigidBody(object.get(), kGroupObject, kMaskObject);
+  // At rest on the floor, as it would be after Bullet's 2 s of settling (world.object_starts_asleep):
+  // the first touch wakes it (a kinematic robot body in contact activates what it touches).
+  if (world_config.object_starts_asleep) object->setActivationState(ISLAND_SLEEPING);
 
   // The robot's bodies wait below the floor until the first set_robot.
   for (KinematicPart* part : {&base, &arm_part, &finger_left, &finger_right}) {
@@ -586,7 +589,8 @@ void World::teleport_object(Vec2 position) {
   // Contacts from the old place are stale.
   w.dynamics.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
       o.getBroadphaseHandle(), w.dynamics.getDispatcher());
-  o.forceActivationState(ACTIVE_TAG);
+  // Placed at rest: asleep, as at the start (world.object_starts_asleep), or awake to settle.
+  o.forceActivationState(w.world_config.object_starts_asleep ? ISLAND_SLEEPING : ACTIVE_TAG);
   o.setDeactivationTime(0.0f);
   w.dynamics.updateSingleAabb(&o);
 }
