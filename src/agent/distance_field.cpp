@@ -219,10 +219,11 @@ std::pair<int, double> DistanceField::settle_around(Vec2 p) const {
       const double dn = d_[static_cast<size_t>(cells[k])];
       if (!(dn < best)) continue;  // cannot win: the distance added is >= 0
       if (std::isnan(offsets[k])) {
-        // hypot(dx, dy) >= max(|dx|, |dy|) (it is faithful, and max is a double), so when
-        // dn + max already exceeds the best the sum with the hypot does too: no need for it.
+        // hypot(dx, dy) is at least max(|dx|, |dy|) x (1 - 2^-51) (the true value is at least
+        // the max, and the result is within an ulp of it), so when dn plus that bound already
+        // exceeds the best, the sum with the hypot does too: no need for it.
         const double dx = std::abs(p.x - cx[k]), dy = std::abs(p.y - cy[k]);
-        if (dn + std::max(dx, dy) > best) continue;
+        if (dn + std::max(dx, dy) * (1.0 - 0x1p-51) > best) continue;
         offsets[k] = std::hypot(dx, dy);
       }
       const double cand = dn + offsets[k];

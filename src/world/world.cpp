@@ -213,10 +213,16 @@ struct World::Impl {
   bool robot_placed = false;
   RobotPlacement robot_now;     // where the bodies were at the end of the last step
   RobotPlacement robot_target;  // the latest set_robot
+  // Steps that skip Bullet (dynamics_idle) leave the bodies' transforms behind robot_now; the
+  // next step that runs Bullet teleports them there first. Nothing else reads them, and a
+  // teleport sets all a body's transforms, so placing them once then equals placing them at
+  // every idle step. (Their arm's length is applied at once: rescaling a shape rounds.)
+  bool bodies_behind = false;
 
   void add_static_box(double cx, double cy, double z0, double sx, double sy, double sz,
                       double yaw, int group, int mask);
   void place_robot(const RobotPlacement& p, bool teleport);
+  double apply_arm_length(const RobotPlacement& p);  // the arm box's scaling; returns the tip
   void place_held_object(const RobotPlacement& p);
   void set_object_transform(const btTransform& t);
   void contain_object();
@@ -352,12 +358,8 @@ void World::Impl::place_robot(const RobotPlacement& p, bool teleport) {
     const Vec2 c{pose.x + cos_t * fx - sin_t * fy, pose.y + sin_t * fx + cos_t * fy};  // to_world
     return btTransform(basis, vec(c.x, c.y, z));
   };
-  const double tip = tip_forward(robot, arm, p.extension);
-  const double arm_length = std::max(tip - arm.base_x, 1e-3);
-  if (arm_length != arm_length_applied) {
-    arm_part.shape->setLocalScaling(vec(arm_length, arm.width, arm.width));
-    arm_length_applied = arm_length;
-  }
+  const double tip = apply_arm_length(p);
+  const double arm_length = arm_length_applied;
   const double finger_y = 0.5 * p.gap + 0.5 * arm.finger_thickness;
   const double finger_x = tip + 0.5 * arm.finger_length;
   const btTransform tb = part_transform(0.0, 0.0, 0.5 * robot.height);
@@ -375,6 +377,16 @@ void World::Impl::place_robot(const RobotPlacement& p, bool teleport) {
     finger_left.drive(tl);
     finger_right.drive(tr);
   }
+}
+
+double World::Impl::apply_arm_length(const RobotPlacement& p) {
+  const double tip = tip_forward(robot, arm, p.extension);
+  const double arm_length = std::max(tip - arm.base_x, 1e-3);
+  if (arm_length != arm_length_applied) {
+    arm_part.shape->setLocalScaling(vec(arm_length, arm.width, arm.width));
+    arm_length_applied = arm_length;
+  }
+  return tip;
 }
 
 void World::Impl::place_held_object(const RobotPlacement& p) {
@@ -507,6 +519,7 @@ void World::teleport_robot(const Pose2& pose, double arm_extension, double finge
   Impl& w = *impl_;
   w.robot_target = RobotPlacement{pose, arm_extension, finger_gap};
   w.place_robot(w.robot_target, true);
+  w.bodies_behind = false;
   w.robot_now = w.robot_target;
   w.robot_placed = true;
   if (w.held) w.place_held_object(w.robot_target);
@@ -515,10 +528,16 @@ void World::teleport_robot(const Pose2& pose, double arm_extension, double finge
 void World::step_physics() {
   Impl& w = *impl_;
   if (w.dynamics_idle()) {
-    // Keep the bodies where they belong, without a velocity from the skipped motion.
-    w.place_robot(w.robot_target, true);
+    // The bodies belong at the target, without a velocity from the skipped motion: they are
+    // teleported there when Bullet next runs (bodies_behind).
+    w.apply_arm_length(w.robot_target);
+    w.bodies_behind = true;
     w.robot_now = w.robot_target;
     return;
+  }
+  if (w.bodies_behind) {
+    w.place_robot(w.robot_now, true);
+    w.bodies_behind = false;
   }
   const int n = std::max(1, w.world_config.substeps);
   const btScalar h = btScalar(w.world_config.dt / n);
