@@ -190,7 +190,8 @@ TEST(World, ObjectRestsOnTheFloor) {
 
 // world.object_starts_asleep: asleep, the object does not move at all until something touches
 // it (awake, Bullet's settling turns it by a few 1e-5 rad in the same time), and the robot's
-// push wakes it; a fault that moves it leaves it asleep where it lands.
+// push wakes it; a fault that moves it leaves it asleep where it lands, unless it reaches into
+// a box there.
 TEST(World, ObjectStartingAsleepStaysPutUntilTouched) {
   Config c;
   c.world.object_starts_asleep = true;
@@ -227,6 +228,14 @@ TEST(World, ObjectStartingAsleepStaysPutUntilTouched) {
   EXPECT_EQ(asleep.object_pose().z, landed.z);
   EXPECT_EQ(asleep.object_pose().yaw, landed.yaw);
   EXPECT_NEAR(landed.x, 0.6, 1e-6);
+  // Put where it reaches 2 cm into the box (its face at x = 1.5), it is not left asleep there:
+  // awake, it is pushed out as an awake object always was; the same for a start there.
+  asleep.teleport_object({1.48, 2.0});
+  for (int i = 0; i < 10; ++i) asleep.step_physics();
+  EXPECT_LE(asleep.object_pose().x, 1.5 - 0.5 * c.object.size + 0.003);
+  World inside(small_scene(), c, {1.48, 2.0});
+  for (int i = 0; i < 10; ++i) inside.step_physics();
+  EXPECT_LE(inside.object_pose().x, 1.5 - 0.5 * c.object.size + 0.003);
 }
 
 TEST(World, RobotBasePushesTheObject) {

@@ -70,9 +70,7 @@ BatchRun run_batch(const Config& config, const Scene& scene, const std::vector<u
     EpisodeBatch batch(config, {scene}, seeds, options);
     r.threads = batch.threads();
     for (long long s = 0; s < k; s += advance) {
-      const auto steps = static_cast<int>(std::min<long long>(advance, k - s));
-      if (steps == 1) batch.step();
-      else batch.advance(steps);
+      batch.advance(static_cast<int>(std::min<long long>(advance, k - s)));  // advance(1) is step()
       r.ended += static_cast<long long>(batch.finished().size());
     }
     r.resident_growth_kib = resident_kib() - rss_before;

@@ -24,9 +24,12 @@ inline double tip_forward(const RobotConfig& robot, const ArmGeometry& arm, doub
 }
 
 // Robot-frame -> world-frame.
-inline Vec2 to_world(const Pose2& pose, double fx, double fy) {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+// ... with c = cos(pose.theta), s = sin(pose.theta) given (several points of one pose).
+inline Vec2 to_world(const Pose2& pose, double c, double s, double fx, double fy) {
   return {pose.x + c * fx - s * fy, pose.y + s * fx + c * fy};
+}
+inline Vec2 to_world(const Pose2& pose, double fx, double fy) {
+  return to_world(pose, std::cos(pose.theta), std::sin(pose.theta), fx, fy);
 }
 
 // World-frame -> robot-frame.

@@ -1,7 +1,7 @@
 // The physical world on Bullet (sec 2): a btDiscreteDynamicsWorld holding the static room
 // (floor, walls, furniture boxes), the free object (a dynamic box under gravity) and the robot's
-// kinematic bodies (base, arm, two fingers) that are repositioned every step from the planar
-// state. Bullet types stay behind this interface (pimpl), so the agent code never sees them.
+// kinematic bodies (base, arm, two fingers) that follow the planar state (placed before every
+// Bullet step; a step that needs none leaves them until the next). Bullet types stay behind this interface (pimpl), so the agent code never sees them.
 //
 // Collision roles:
 //   - range rays and the motion check see only walls and furniture (not the floor, the robot's

@@ -64,6 +64,14 @@ class BatchHandle {
     f();
   }
 
+  // RuntimeError if a step runs on another thread (what it reads is being written).
+  void check_idle(const char* what) const {
+    if (busy_.load()) {
+      throw std::runtime_error(std::string("aif.EpisodeBatch.") + what +
+                               ": the batch is stepping on another thread; read it between steps");
+    }
+  }
+
  private:
   EpisodeBatch batch_;
   std::atomic<bool> busy_{false};
@@ -209,8 +217,11 @@ them, and they keep the batch alive. Results are the same whatever `threads` is.
            "steps x step() in one call, each slot taking its steps in a row on one thread: the same "
            "buffers afterwards as that many step() calls, faster (each episode stays in its core's "
            "cache, and the threads meet once). The episodes that ended on the way are in finished. "
-           "ValueError for steps < 1.")
-      .def_property_readonly("finished", [](py::object self) { return finished_episodes(handle(self).batch()); },
+           "ValueError for steps < 1 (TypeError for a number that is not an int of 32 bits).")
+      .def_property_readonly("finished", [](py::object self) {
+             handle(self).check_idle("finished");
+             return finished_episodes(handle(self).batch());
+           },
            "Every episode that ended during the last step(), step_primitives(), step_commands() or "
            "advance(), by slot and in order: dicts of slot, seed, steps, routine_steps, episode_return "
            "and summary (summary.json's dict).")

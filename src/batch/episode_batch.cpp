@@ -144,6 +144,7 @@ void EpisodeBatch::reset(std::span<const uint64_t> seeds, std::span<const uint8_
   if (mask.size() != size())
     throw InputError("EpisodeBatch.reset: expected a mask of " + std::to_string(size()) + ", got " +
                      std::to_string(mask.size()));
+  finished_.clear();  // finished() tells of the last step, and a reset is not one
   pool_->run(size(), [&](size_t i) {
     if (!mask[i]) return;
     ended_.ended[i] = 0;

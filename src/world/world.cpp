@@ -226,6 +226,7 @@ struct World::Impl {
   void place_held_object(const RobotPlacement& p);
   void set_object_transform(const btTransform& t);
   void contain_object();
+  bool object_in_static();  // does the free object reach into a wall or a box?
   void readd_object(int mask);
   bool dynamics_idle() const;
   // Fraction of the horizontal segment from -> to at height z to its first wall or furniture
@@ -300,7 +301,7 @@ World::Impl::Impl(const Scene& scene, const Config& config, Vec2 object_start)
   dynamics.addRigidBody(object.get(), kGroupObject, kMaskObject);
   // At rest on the floor, as it would be after Bullet's 2 s of settling (world.object_starts_asleep):
   // the first touch wakes it (a kinematic robot body in contact activates what it touches).
-  if (world_config.object_starts_asleep) object->setActivationState(ISLAND_SLEEPING);
+  if (world_config.object_starts_asleep && !object_in_static()) object->setActivationState(ISLAND_SLEEPING);
 
   // The robot's bodies wait below the floor until the first set_robot.
   for (KinematicPart* part : {&base, &arm_part, &finger_left, &finger_right}) {
@@ -355,7 +356,7 @@ void World::Impl::place_robot(const RobotPlacement& p, bool teleport) {
   const btMatrix3x3 basis = planar_transform(0.0, 0.0, 0.0, pose.theta).getBasis();
   const double cos_t = std::cos(pose.theta), sin_t = std::sin(pose.theta);
   auto part_transform = [&](double fx, double fy, double z) {
-    const Vec2 c{pose.x + cos_t * fx - sin_t * fy, pose.y + sin_t * fx + cos_t * fy};  // to_world
+    const Vec2 c = to_world(pose, cos_t, sin_t, fx, fy);
     return btTransform(basis, vec(c.x, c.y, z));
   };
   const double tip = apply_arm_length(p);
@@ -411,6 +412,28 @@ void World::Impl::contain_object() {
   set_object_transform(t);
   object->setLinearVelocity(btVector3(0, 0, 0));
   object->setAngularVelocity(btVector3(0, 0, 0));
+}
+
+// Asleep, an object reaching into a wall or a box would stay there until something touched it
+// (no contact is solved between a sleeping body and a static one, and contain_object skips it);
+// such an object starts awake instead, for Bullet and contain_object to push it out as they
+// always have. Overlap: a contact deeper than kContainSlack with anything but the floor.
+bool World::Impl::object_in_static() {
+  struct Probe : btCollisionWorld::ContactResultCallback {
+    const btCollisionObject* floor = nullptr;
+    bool found = false;
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                             const btCollisionObjectWrapper* b, int, int) override {
+      const bool floor_pair = a->getCollisionObject() == floor || b->getCollisionObject() == floor;
+      if (!floor_pair && cp.getDistance() < -btScalar(kContainSlack)) found = true;
+      return 0;
+    }
+  } probe;
+  probe.floor = static_bodies.front().get();
+  probe.m_collisionFilterGroup = kGroupObject;
+  probe.m_collisionFilterMask = kMaskObject & ~kGroupRobot;
+  dynamics.contactTest(object.get(), probe);
+  return probe.found;
 }
 
 void World::Impl::set_object_transform(const btTransform& t) {
@@ -608,10 +631,11 @@ void World::teleport_object(Vec2 position) {
   // Contacts from the old place are stale.
   w.dynamics.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
       o.getBroadphaseHandle(), w.dynamics.getDispatcher());
-  // Placed at rest: asleep, as at the start (world.object_starts_asleep), or awake to settle.
-  o.forceActivationState(w.world_config.object_starts_asleep ? ISLAND_SLEEPING : ACTIVE_TAG);
   o.setDeactivationTime(0.0f);
   w.dynamics.updateSingleAabb(&o);
+  // Placed at rest: asleep, as at the start (world.object_starts_asleep), or awake to settle.
+  const bool asleep = w.world_config.object_starts_asleep && !w.object_in_static();
+  o.forceActivationState(asleep ? ISLAND_SLEEPING : ACTIVE_TAG);
 }
 
 const ArmGeometry& World::arm() const { return impl_->arm; }

@@ -148,7 +148,9 @@ class EpisodeBatch {
   // leave in every buffer, but each slot takes its steps in a row on one thread, so its
   // episode's memory stays in that core's cache and the threads meet once, not once a step
   // (docs/benchmarks.md, "Batched episodes"). The episodes that ended on the way are in
-  // finished(). InputError for steps < 1.
+  // finished(). InputError for steps < 1. If an episode throws, the other slots still take all
+  // their steps, the exception of the lowest slot is rethrown, finished() is empty, and the
+  // batch must be reset() before it steps again (as after a step()).
   void advance(int steps);
   // One step of every slot with primitive primitives[i] (an index into primitive_names()),
   // as Episode::step_primitive. InputError, before anything steps, for an index out of range.
@@ -169,7 +171,7 @@ class EpisodeBatch {
   const BatchStep& last_step() const { return step_; }
   const BatchEnded& ended() const { return ended_; }
   // Every episode that ended during the last step(), step_primitives(), step_commands() or
-  // advance(): by slot, and within a slot in the order they ended.
+  // advance(): by slot, and within a slot in the order they ended (empty after a reset()).
   const std::vector<FinishedEpisode>& finished() const { return finished_; }
   const Episode& episode(size_t i) const { return *slots_.at(i).episode; }
 
