@@ -420,6 +420,48 @@ TEST(World, IdenticalRunsAreBitIdentical) {
   for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "entry " << i;
 }
 
+// Steps that skip Bullet (the object held) leave the robot's bodies to be placed when Bullet
+// next runs. A twin world that places them at every such step (teleport_robot: what those steps
+// did before) must push the released object along the same path, bit for bit; bodies left where
+// they were would be driven from there in the first substep and push it otherwise.
+TEST(World, BodiesLeftBehindByIdleStepsAreCaughtUpExactly) {
+  const Config c;
+  World lazy(small_scene(), c, {2.0, 0.8}), eager(small_scene(), c, {2.0, 0.8});
+  Pose2 p{1.4, 0.8, 0.0};
+  std::vector<double> a, b;
+  auto record = [](const World& w, std::vector<double>& out) {
+    const ObjectPose o = w.object_pose();
+    out.insert(out.end(), {o.x, o.y, o.z, o.yaw});
+  };
+  for (World* w : {&lazy, &eager}) {
+    w->set_robot(p, 0.05, 0.05);
+    w->hold_object();
+  }
+  for (int i = 0; i < 40; ++i) {  // held: every step skips Bullet; the robot drives a loop
+    p.x += 0.02 * std::cos(p.theta);
+    p.y += 0.02 * std::sin(p.theta);
+    p.theta += 0.08;
+    for (World* w : {&lazy, &eager}) w->set_robot(p, 0.05, 0.05);
+    lazy.step_physics();
+    eager.step_physics();
+    eager.teleport_robot(p, 0.05, 0.05);
+  }
+  for (World* w : {&lazy, &eager}) w->release_object();
+  for (int i = 0; i < 40; ++i) {  // then drive on into the released object
+    p.x += 0.02 * std::cos(p.theta);
+    p.y += 0.02 * std::sin(p.theta);
+    for (World* w : {&lazy, &eager}) {
+      w->set_robot(p, 0.0, 0.1);
+      w->step_physics();
+    }
+    record(lazy, a);
+    record(eager, b);
+  }
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "entry " << i;
+  EXPECT_GT(std::hypot(a[a.size() - 4] - a[0], a[a.size() - 3] - a[1]), 0.05);  // it was pushed
+}
+
 // The flat static query lists give exactly the hits of btCollisionWorld's broadphase queries on
 // the same objects: rays on the boxes' triangle twins, sweeps on the boxes.
 TEST(World, StaticQueriesMatchBulletsCollisionWorld) {
