@@ -129,29 +129,33 @@ void add_ended(const EpisodeBatch& b, py::dict& infos) {
 
 }  // namespace
 
+namespace {
+// summary.json's dict without the wall-clock fields: the batch does not time its episodes.
+py::object untimed_summary(const EpisodeSummary& s) {
+  nlohmann::ordered_json j = summary_to_json(s, 0.0);
+  j.erase("wall_time_s");
+  j.erase("steps_per_second");
+  return json_to_python(j);
+}
+}  // namespace
+
 py::object ended_summary(const EpisodeBatch& b, size_t i) {
   if (i >= b.size() || !b.ended().ended[i])
     throw py::index_error("EpisodeBatch.ended_summary: slot " + std::to_string(i) +
                           " did not end in the last step");
-  nlohmann::ordered_json j = summary_to_json(b.ended().summary[i], 0.0);
-  j.erase("wall_time_s");  // the batch does not time its episodes
-  j.erase("steps_per_second");
-  return json_to_python(j);
+  return untimed_summary(b.ended().summary[i]);
 }
 
 py::list finished_episodes(const EpisodeBatch& b) {
   py::list out;
   for (const FinishedEpisode& f : b.finished()) {
-    nlohmann::ordered_json j = summary_to_json(f.summary, 0.0);
-    j.erase("wall_time_s");  // as ended_summary: the batch does not time its episodes
-    j.erase("steps_per_second");
     py::dict d;
     d["slot"] = f.slot;
     d["seed"] = f.seed;
     d["steps"] = f.steps;
     d["routine_steps"] = f.routine_steps;
     d["episode_return"] = f.episode_return;
-    d["summary"] = json_to_python(j);
+    d["summary"] = untimed_summary(f.summary);
     out.append(d);
   }
   return out;

@@ -248,10 +248,8 @@ void EpisodeBatch::step_all(Mode mode, const int32_t* primitives, const double* 
     failed_ = true;
     throw;
   }
-  for (Slot& slot : slots_) {
-    finished_.insert(finished_.end(), slot.finished.begin(), slot.finished.end());
-    slot.finished.clear();
-  }
+  // (Each slot's list is emptied when its task starts, so a failed call leaves nothing stale.)
+  for (const Slot& slot : slots_) finished_.insert(finished_.end(), slot.finished.begin(), slot.finished.end());
 }
 
 void EpisodeBatch::step_slot(size_t i, Mode mode, const int32_t* primitives, const double* commands) {
