@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace aif {
 
 namespace detail {
@@ -57,20 +61,35 @@ void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, do
   // The number of cells is bounded by the Manhattan distance between the end cells, which
   // also guards against floating-point drift at the far end.
   int remaining = std::abs(i_end - i) + std::abs(j_end - j);
-  // What a step along x (index 1) or along y (index 0) adds. Indexing these by the comparison
-  // keeps it out of the branch predictor (on a diagonal ray it is a coin toss each cell, and
-  // compilers turn a ?: on doubles into a branch). Adding 0.0 leaves a t_max unchanged but
-  // for the sign of a zero, which no comparison sees.
+  // What a step along x (index 1) or along y (index 0) adds to the cell.
   const int add_i[2] = {0, step_i}, add_j[2] = {step_j, 0};
+  // The loop's longest chain is the parametric distances': compare them, then add to the
+  // nearer. Kept off the branch predictor (on a diagonal ray it is a coin toss each cell, and
+  // compilers turn a ?: on doubles into a branch) and as short as it can be: with SSE2 the
+  // comparison's mask selects the increment (compare, and, add); elsewhere a table indexed by
+  // the comparison does. Adding 0.0 leaves a t_max unchanged but for the sign of a zero, which
+  // no comparison sees.
+#if defined(__SSE2__)
+  __m128d tx = _mm_set_sd(t_max_x), ty = _mm_set_sd(t_max_y);
+  const __m128d dtx = _mm_set_sd(t_delta_x), dty = _mm_set_sd(t_delta_y);
+#else
   const double add_tx[2] = {0.0, t_delta_x}, add_ty[2] = {t_delta_y, 0.0};
+#endif
   visit(g.index(i, j));
   while (remaining-- > 0) {
     // Step along whichever axis reaches its next border first.
+#if defined(__SSE2__)
+    const __m128d nearer_x = _mm_cmplt_sd(tx, ty);  // all ones when x's border is nearer
+    const int along_x = _mm_movemask_pd(nearer_x) & 1;
+    tx = _mm_add_sd(tx, _mm_and_pd(nearer_x, dtx));
+    ty = _mm_add_sd(ty, _mm_andnot_pd(nearer_x, dty));
+#else
     const int along_x = t_max_x < t_max_y ? 1 : 0;
-    i += add_i[along_x];
-    j += add_j[along_x];
     t_max_x += add_tx[along_x];
     t_max_y += add_ty[along_x];
+#endif
+    i += add_i[along_x];
+    j += add_j[along_x];
     // Drift can step one axis past its end cell; fold it back onto the straight path. (With a
     // step of -1, 0 or +1, "past the end along the step" is (i - i_end) * step_i > 0: one
     // test instead of four.)

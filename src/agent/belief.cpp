@@ -6,6 +6,10 @@
 #include <cstring>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "aif/error.hpp"
 
 namespace aif {
@@ -92,31 +96,105 @@ void update_state_belief(Belief& b, const PlanarState& measured, double velocity
 }
 
 namespace {
-// Applies one log-odds increment (in lattice steps) to cell k. Written without branches on the
-// cell's state, which a scan's cells vary in unpredictably: every value is stored, changed or
-// not. An unchanged cell gets back the same bits: its log-odds and probability come from the
-// same tables as before, and a spent uncertainty stays 0 (max(0, 0 - decrement) = 0).
-inline void add_evidence(Belief& b, const MapConfig& cfg, int k, int32_t delta) {
-  const auto i = static_cast<size_t>(k);
-  const LogOddsLattice& l = b.lattice;
-  const int32_t q = b.logodds_steps[i];
-  const double u = b.uncertainty[i];
-  const int32_t updated = std::clamp(q + delta, l.min, l.max);
-  const auto at = static_cast<size_t>(updated - l.min);
-  const double u_next = std::max(0.0, u - cfg.uncertainty_decrement);
-  b.logodds_steps[i] = updated;
-  b.logodds[i] = l.values[at];
-  b.occupancy[i] = l.sigma[at];
-  b.uncertainty[i] = u_next;
-  // cell_class before and after: unknown while U >= 1, else occupied when L > 0. The class
-  // changed when the cell left (or entered) the unknown, or, known before, when the sign of L
-  // flipped. Evaluated with bitwise operators, not && and ||, so that the only branch is the
-  // rarely taken one of a change.
-  const bool unknown_before = u >= 1.0, unknown_after = u_next >= 1.0;
-  const bool occupied_flip = (q > 0) != (updated > 0);
-  const bool changed = (unknown_before != unknown_after) | (!unknown_before & occupied_flip);
-  if (b.journal_enabled & changed) [[unlikely]]
-    b.class_changes.push_back(k);
+// max(0, x), as std::max(0.0, x) gives it (0 for a NaN too), without the branch compilers
+// may make of it: in a scan, spent (0) and unspent cells alternate along each ray.
+inline double floor_at_zero(double x) {
+#if defined(__SSE2__)
+  return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(x), _mm_setzero_pd()));
+#else
+  return std::max(0.0, x);
+#endif
+}
+
+// Applies log-odds increments (in lattice steps) to cells, over the belief's arrays as raw
+// pointers taken once: through the belief's vectors, every store could (as far as the compiler
+// knows) change the belief's own int and double fields, so it reloaded each pointer and bound
+// after each cell. Written without branches on the cell's state, which a scan's cells vary in
+// unpredictably: every value is stored, changed or not. An unchanged cell gets back the same
+// bits: its log-odds and probability come from the same tables as before, and a spent
+// uncertainty stays 0 (max(0, 0 - decrement) = 0). kJournal: whether cells whose class changes
+// are journaled (the journal's test costs a few instructions a cell; without it, none).
+template <bool kJournal>
+class EvidenceWriter {
+ public:
+  EvidenceWriter(Belief& b, const MapConfig& cfg)
+      : steps_(b.logodds_steps.data()),
+        logodds_(b.logodds.data()),
+        occupancy_(b.occupancy.data()),
+        uncertainty_(b.uncertainty.data()),
+        values_(b.lattice.values.data() - b.lattice.min),
+        sigma_(b.lattice.sigma.data() - b.lattice.min),
+        min_(b.lattice.min),
+        max_(b.lattice.max),
+        decrement_(cfg.uncertainty_decrement),
+        journal_(b.class_changes) {}
+
+  void add(int k, int32_t delta) const {
+    const auto i = static_cast<size_t>(k);
+    const int32_t q = steps_[i];
+    const double u = uncertainty_[i];
+    const int32_t updated = std::clamp(q + delta, min_, max_);
+    const double u_next = floor_at_zero(u - decrement_);
+    steps_[i] = updated;
+    logodds_[i] = values_[updated];
+    occupancy_[i] = sigma_[updated];
+    uncertainty_[i] = u_next;
+    if constexpr (kJournal) {
+      // cell_class before and after: unknown while U >= 1, else occupied when L > 0. The
+      // class changed when the cell left (or entered) the unknown, or, known before, when the
+      // sign of L flipped. Evaluated with bitwise operators, not && and ||, so that the only
+      // branch is the rarely taken one of a change.
+      const bool unknown_before = u >= 1.0, unknown_after = u_next >= 1.0;
+      const bool occupied_flip = (q > 0) != (updated > 0);
+      const bool changed = (unknown_before != unknown_after) | (!unknown_before & occupied_flip);
+      if (changed) [[unlikely]]
+        journal_.push_back(k);
+    }
+  }
+
+ private:
+  int32_t* __restrict steps_;
+  double* __restrict logodds_;
+  double* __restrict occupancy_;
+  double* __restrict uncertainty_;
+  const double* values_;  // indexed by lattice steps, min_ .. max_
+  const double* sigma_;
+  int32_t min_, max_;
+  double decrement_;
+  std::vector<int>& journal_;
+};
+
+// Eqs (11)-(12) along one ray: free evidence for the cells it crossed, hit evidence for the
+// cell just behind the surface. The writer is taken by value: a copy of its pointers and bounds
+// whose address no one has stays in registers, where no store to the map can reach it.
+template <bool kJournal>
+void integrate_one_ray(EvidenceWriter<kJournal> w, const GridGeometry& g,
+                       const LogOddsLattice& l, Vec2 origin, double c, double s, double d,
+                       double range) {
+  const bool hit = d < range;
+  // The hit cell is the one just behind the surface: nudge the end point into the obstacle
+  // (walls lie outside the grid; the clamp maps them onto the border cells).
+  const double nudge = hit ? 1e-6 : 0.0;
+  const double ex = origin.x + (d + nudge) * c, ey = origin.y + (d + nudge) * s;
+  const int hit_cell = hit ? g.cell_index(ex, ey) : -1;
+  const int32_t free = l.free;
+  traverse_segment(g, origin.x, origin.y, ex, ey, [&](int k) {
+    if (k != hit_cell) w.add(k, free);  // (11)
+  });
+  if (hit) w.add(hit_cell, l.hit);  // (12)
+}
+
+template <bool kJournal>
+void integrate_scan_with(Belief& b, const MapConfig& cfg, const Pose2& pose, const RayFan& fan,
+                         std::span<const double> ranges, double range) {
+  const EvidenceWriter<kJournal> w(b, cfg);
+  // One sincos per scan: each ray's direction is its fan direction rotated by the heading.
+  const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
+  for (size_t r = 0; r < ranges.size(); ++r) {
+    const double ca = fan.cos[r], sa = fan.sin[r];
+    integrate_one_ray(w, b.grid, b.lattice, {pose.x, pose.y}, ch * ca - sh * sa,
+                      sh * ca + ch * sa, ranges[r], range);
+  }
 }
 }  // namespace
 
@@ -127,35 +205,25 @@ void integrate_ray(Belief& b, const MapConfig& cfg, Vec2 origin, double angle, d
 
 void integrate_ray_dir(Belief& b, const MapConfig& cfg, Vec2 origin, double c, double s,
                        double d, double range) {
-  const bool hit = d < range;
-  const GridGeometry& g = b.grid;
-  // The hit cell is the one just behind the surface: nudge the end point into the obstacle
-  // (walls lie outside the grid; the clamp maps them onto the border cells).
-  const double nudge = hit ? 1e-6 : 0.0;
-  const double ex = origin.x + (d + nudge) * c, ey = origin.y + (d + nudge) * s;
-  const int hit_cell = hit ? g.cell_index(ex, ey) : -1;
-  traverse_segment(g, origin.x, origin.y, ex, ey, [&](int k) {
-    if (k != hit_cell) add_evidence(b, cfg, k, b.lattice.free);  // (11)
-  });
-  if (hit) add_evidence(b, cfg, hit_cell, b.lattice.hit);  // (12)
+  if (b.journal_enabled)
+    integrate_one_ray(EvidenceWriter<true>(b, cfg), b.grid, b.lattice, origin, c, s, d, range);
+  else
+    integrate_one_ray(EvidenceWriter<false>(b, cfg), b.grid, b.lattice, origin, c, s, d, range);
 }
 
 void integrate_contact(Belief& b, const MapConfig& cfg, Vec2 contact, Vec2 direction) {
   // Nudged past the surface, as a ray's hit is (walls lie outside the grid: the clamp maps
   // them onto the border cells).
   const double nudge = 1e-3;
-  add_evidence(b, cfg, b.grid.cell_index(contact.x + nudge * direction.x, contact.y + nudge * direction.y),
-               b.lattice.hit);
+  const int k = b.grid.cell_index(contact.x + nudge * direction.x, contact.y + nudge * direction.y);
+  if (b.journal_enabled) EvidenceWriter<true>(b, cfg).add(k, b.lattice.hit);
+  else EvidenceWriter<false>(b, cfg).add(k, b.lattice.hit);
 }
 
 void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose, const RayFan& fan,
                     std::span<const double> ranges, double range) {
-  // One sincos per scan: each ray's direction is its fan direction rotated by the heading.
-  const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
-  for (size_t r = 0; r < ranges.size(); ++r) {
-    const double ca = fan.cos[r], sa = fan.sin[r];
-    integrate_ray_dir(b, cfg, {pose.x, pose.y}, ch * ca - sh * sa, sh * ca + ch * sa, ranges[r], range);
-  }
+  if (b.journal_enabled) integrate_scan_with<true>(b, cfg, pose, fan, ranges, range);
+  else integrate_scan_with<false>(b, cfg, pose, fan, ranges, range);
 }
 
 void update_visits(Belief& b, const MapConfig& cfg, Vec2 position) {
