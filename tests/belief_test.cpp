@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
 #include <vector>
 
 #include "aif/belief.hpp"
@@ -44,6 +46,85 @@ TEST(Traversal, EveryCellOnceAndConnected) {
   EXPECT_EQ(v.front(), 0);
   EXPECT_EQ(v.back(), 6 * 10 + 9);
   EXPECT_EQ(v.size(), 9u + 6u + 1u);  // Manhattan distance + 1
+}
+
+// The textbook walk (Amanatides & Woo), as traverse_segment ran it before its loop was
+// restructured: step along the axis whose border is nearer, and fold a step that drift carries
+// past an end cell back onto the other axis. `folds` counts those.
+std::vector<int> textbook_walk(const GridGeometry& g, double x0, double y0, double x1, double y1,
+                               int& folds) {
+  std::vector<int> v;
+  if (!detail::clip_segment_to_box(g.width, g.height, x0, y0, x1, y1)) return v;
+  const double cw = g.cell_w(), ch = g.cell_h();
+  int i = g.col(x0), j = g.row(y0);
+  const int i_end = g.col(x1), j_end = g.row(y1);
+  const double dx = x1 - x0, dy = y1 - y0;
+  const int step_i = dx > 0 ? 1 : (dx < 0 ? -1 : 0);
+  const int step_j = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double t_delta_x = step_i != 0 ? cw / std::abs(dx) : inf;
+  const double t_delta_y = step_j != 0 ? ch / std::abs(dy) : inf;
+  double t_max_x = inf, t_max_y = inf;
+  if (step_i > 0) t_max_x = ((i + 1) * cw - x0) / dx;
+  if (step_i < 0) t_max_x = (i * cw - x0) / dx;
+  if (step_j > 0) t_max_y = ((j + 1) * ch - y0) / dy;
+  if (step_j < 0) t_max_y = (j * ch - y0) / dy;
+  int remaining = std::abs(i_end - i) + std::abs(j_end - j);
+  v.push_back(g.index(i, j));
+  while (remaining-- > 0) {
+    if (t_max_x < t_max_y) {
+      i += step_i;
+      t_max_x += t_delta_x;
+    } else {
+      j += step_j;
+      t_max_y += t_delta_y;
+    }
+    if ((i - i_end) * step_i > 0) {
+      i = i_end;
+      j += step_j;
+      ++folds;
+    }
+    if ((j - j_end) * step_j > 0) {
+      j = j_end;
+      i += step_i;
+      ++folds;
+    }
+    v.push_back(g.index(i, j));
+  }
+  return v;
+}
+
+TEST(Traversal, SameCellsInTheSameOrderAsTheTextbookWalk) {
+  // The room's grid: 72 x 72 cells over 6 m, whose edge (1/12 m) no double holds exactly.
+  const GridGeometry g{72, 72, 6.0, 6.0};
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> coord(-0.5, 6.5), unit(0.0, 1.0);
+  std::uniform_int_distribution<int> cell(0, 72);
+  // A point anywhere, or on a cell border (where drift decides the last cell), or on a corner.
+  auto point = [&](int kind, double& x, double& y) {
+    x = coord(rng);
+    y = coord(rng);
+    if (kind & 1) x = cell(rng) * g.cell_w();
+    if (kind & 2) y = cell(rng) * g.cell_h();
+  };
+  int folds = 0, segments = 0;
+  for (int n = 0; n < 200000; ++n) {
+    double x0, y0, x1, y1;
+    point(n % 4, x0, y0);
+    point((n / 4) % 4, x1, y1);
+    if (n % 16 == 15) {  // short rays, as most of a scan's are near obstacles
+      x1 = x0 + 0.3 * (unit(rng) - 0.5);
+      y1 = y0 + 0.3 * (unit(rng) - 0.5);
+    }
+    if (n % 32 == 31) y1 = y0;  // along an axis
+    std::vector<int> v;
+    traverse_segment(g, x0, y0, x1, y1, [&](int k) { v.push_back(k); });
+    ASSERT_EQ(v, textbook_walk(g, x0, y0, x1, y1, folds))
+        << std::hexfloat << x0 << " " << y0 << " -> " << x1 << " " << y1;
+    segments += !v.empty();
+  }
+  EXPECT_GT(segments, 100000);
+  EXPECT_GT(folds, 0);  // the drift the fold corrects does occur among these
 }
 
 TEST(Belief, VelocityLowPass) {

@@ -58,50 +58,45 @@ void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, do
   if (step_j > 0) t_max_y = ((j + 1) * ch - y0) / dy;
   if (step_j < 0) t_max_y = (j * ch - y0) / dy;
 
-  // The number of cells is bounded by the Manhattan distance between the end cells, which
-  // also guards against floating-point drift at the far end.
-  int remaining = std::abs(i_end - i) + std::abs(j_end - j);
-  // What a step along x (index 1) or along y (index 0) adds to the cell.
-  const int add_i[2] = {0, step_i}, add_j[2] = {step_j, 0};
+  // The walk takes |i_end - i| steps along x and |j_end - j| along y, each toward the end
+  // cell: while both axes have steps left, along whichever reaches its next border first
+  // (ties along y); once one has none left (drift can leave its border nearer), along the
+  // other. Counting the steps left guards against floating-point drift at the far end.
+  int left_x = std::abs(i_end - i), left_y = std::abs(j_end - j);
+  // What a step along x (index 1) or along y (index 0) adds to the cell's index.
+  const int add_k[2] = {step_j * g.nx, step_i};
   // The loop's longest chain is the parametric distances': compare them, then add to the
   // nearer. Kept off the branch predictor (on a diagonal ray it is a coin toss each cell, and
   // compilers turn a ?: on doubles into a branch) and as short as it can be: with SSE2 the
   // comparison's mask selects the increment (compare, and, add); elsewhere a table indexed by
-  // the comparison does. Adding 0.0 leaves a t_max unchanged but for the sign of a zero, which
-  // no comparison sees.
+  // the comparison does. The distances follow the comparison alone, whether or not its axis
+  // has steps left (after that they decide nothing). Adding 0.0 leaves a t_max unchanged but
+  // for the sign of a zero, which no comparison sees.
 #if defined(__SSE2__)
   __m128d tx = _mm_set_sd(t_max_x), ty = _mm_set_sd(t_max_y);
   const __m128d dtx = _mm_set_sd(t_delta_x), dty = _mm_set_sd(t_delta_y);
 #else
   const double add_tx[2] = {0.0, t_delta_x}, add_ty[2] = {t_delta_y, 0.0};
 #endif
-  visit(g.index(i, j));
-  while (remaining-- > 0) {
-    // Step along whichever axis reaches its next border first.
+  int k = g.index(i, j);
+  visit(k);
+  while ((left_x | left_y) != 0) {
 #if defined(__SSE2__)
-    const __m128d nearer_x = _mm_cmplt_sd(tx, ty);  // all ones when x's border is nearer
-    const int along_x = _mm_movemask_pd(nearer_x) & 1;
-    tx = _mm_add_sd(tx, _mm_and_pd(nearer_x, dtx));
-    ty = _mm_add_sd(ty, _mm_andnot_pd(nearer_x, dty));
+    const __m128d nearer_mask = _mm_cmplt_sd(tx, ty);  // all ones when x's border is nearer
+    const int nearer_x = _mm_movemask_pd(nearer_mask) & 1;
+    tx = _mm_add_sd(tx, _mm_and_pd(nearer_mask, dtx));
+    ty = _mm_add_sd(ty, _mm_andnot_pd(nearer_mask, dty));
 #else
-    const int along_x = t_max_x < t_max_y ? 1 : 0;
-    t_max_x += add_tx[along_x];
-    t_max_y += add_ty[along_x];
+    const int nearer_x = t_max_x < t_max_y ? 1 : 0;
+    t_max_x += add_tx[nearer_x];
+    t_max_y += add_ty[nearer_x];
 #endif
-    i += add_i[along_x];
-    j += add_j[along_x];
-    // Drift can step one axis past its end cell; fold it back onto the straight path. (With a
-    // step of -1, 0 or +1, "past the end along the step" is (i - i_end) * step_i > 0: one
-    // test instead of four.)
-    if ((i - i_end) * step_i > 0) [[unlikely]] {
-      i = i_end;
-      j += step_j;
-    }
-    if ((j - j_end) * step_j > 0) [[unlikely]] {
-      j = j_end;
-      i += step_i;
-    }
-    visit(g.index(i, j));
+    // Bitwise, not logical, operators: no branch.
+    const int along_x = (left_x != 0) & ((left_y == 0) | nearer_x);
+    k += add_k[along_x];
+    left_x -= along_x;
+    left_y -= 1 - along_x;
+    visit(k);
   }
 }
 
