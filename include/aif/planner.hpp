@@ -76,6 +76,13 @@ class Planner {
   std::vector<Rollout> rollouts_;
   Evaluation evaluation_;
   std::vector<Evaluation> retired_;  // evaluations from before an add_voice, see there
+  // evaluate()'s scratch: the enabled voices' indices and weights, asked once a step rather
+  // than once a candidate (both are virtual calls).
+  struct ActiveVoice {
+    size_t index;
+    double weight;
+  };
+  std::vector<ActiveVoice> active_;
   int horizon_;
   double dt_;
   double drag_floor_;

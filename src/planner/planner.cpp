@@ -51,19 +51,23 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
   const size_t nk = primitives_.size(), nm = voices_.size();
   Evaluation& e = evaluation_;
   e.resize(nk, nm);
-  for (auto& v : voices_)
-    if (v->enabled()) v->prepare(ctx);
+  active_.clear();
+  for (size_t m = 0; m < nm; ++m)
+    if (voices_[m]->enabled()) {
+      voices_[m]->prepare(ctx);
+      active_.push_back({m, voices_[m]->weight()});
+    }
   for (size_t k = 0; k < nk; ++k) {
     Rollout& r = rollouts_[k];
     roll_out(r, model, ctx.belief.mu, primitives_[k].command, horizon_, dt_, drag_floor_);
-    for (size_t m = 0; m < nm; ++m) {
+    for (const ActiveVoice& a : active_) {
+      const size_t m = a.index;
       const Voice& v = *voices_[m];
-      if (!v.enabled()) continue;
       const double raw = v.score(r, ctx);
       const double before = e.total[k];
       e.raw_scores[k * nm + m] = raw;
-      e.weighted_scores[k * nm + m] = v.weight() * raw;
-      e.total[k] += v.weight() * raw;
+      e.weighted_scores[k * nm + m] = a.weight * raw;
+      e.total[k] += a.weight * raw;
       // A finite score too large for the sum would make every total inf and the choice
       // arbitrary, without a word: an error naming the voice (a NaN or inf score is not one,
       // see below).
