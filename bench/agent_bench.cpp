@@ -54,6 +54,24 @@ void BM_MapUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_MapUpdate);
 
+// The same scans with the change journal on, as the navigator's distance field keeps it (and
+// empties it each step).
+void BM_MapUpdateJournaled(benchmark::State& state) {
+  const Recording& r = recording();
+  const RayFan fan = make_ray_fan(r.config.sensing);
+  Belief b = make_belief(r.midway.grid);
+  b.journal_enabled = true;
+  size_t k = 0;
+  for (auto _ : state) {
+    const size_t i = k++ % r.poses.size();
+    if (i == 0) b = make_belief(r.midway.grid), b.journal_enabled = true;  // the map fills again
+    integrate_scan(b, r.config.map, r.poses[i], fan, r.scans[i], r.config.sensing.range);
+    b.class_changes.clear();
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_MapUpdateJournaled);
+
 void BM_VisitUpdate(benchmark::State& state) {
   const Recording& r = recording();
   Belief b = r.midway;
