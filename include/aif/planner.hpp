@@ -83,6 +83,11 @@ class Planner {
     double weight;
   };
   std::vector<ActiveVoice> active_;
+  // The primitives' distinct turn rates, each one's heading path (traced afresh every step),
+  // and each primitive's path.
+  std::vector<double> turn_rates_;
+  std::vector<HeadingPath> heading_paths_;
+  std::vector<size_t> path_of_;
   int horizon_;
   double dt_;
   double drag_floor_;

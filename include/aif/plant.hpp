@@ -35,6 +35,19 @@ double turn_drag(double omega_cmd, double d_turn, double drag_floor);
 PlanarState motion_step(const MotionParams& p, const PlanarState& s, Command u, double dt,
                         double drag_floor);
 
+// motion_step in its two halves, for rollouts that share the second (rollout.hpp). The turn,
+// eqs (3) and (6), depends on neither the speed nor the position: commands with one turn rate
+// go through the same headings from the same state.
+struct Turn {
+  double omega;  // omega_{t+1}
+  double theta;  // theta_{t+1}
+};
+Turn turn_step(const MotionParams& p, double omega, double theta, double omega_cmd, double dt);
+// The drive, eqs (1)-(2) and (4)-(5), given cos and sin of the heading at the step's start,
+// and the turn: the same state motion_step gives.
+PlanarState drive_step(const MotionParams& p, const PlanarState& s, Command u, double dt,
+                       double drag_floor, double cos_theta, double sin_theta, Turn turn);
+
 // A blocked step, eqs (7)-(10): position stays at `current`, the heading keeps its proposed
 // value, v <- v_factor * v_{t+1}, omega <- omega_factor * omega_{t+1}.
 PlanarState blocked_step(const PlanarState& current, const PlanarState& proposed, double v_factor,

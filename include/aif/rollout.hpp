@@ -17,4 +17,21 @@ struct Rollout {
 void roll_out(Rollout& r, const MotionParams& model, const PlanarState& start, Command u,
               int horizon, double dt, double drag_floor);
 
+// The same rollouts, with the turn computed once for every command of one turn rate. The turn
+// (turn_step: omega and the heading) depends on neither the speed nor the position, so from one
+// start all commands with the same omega_cmd go through the same headings, and need their cos
+// and sin once: the nine primitives have seven turn rates, and all share the start's heading.
+struct HeadingPath {
+  std::vector<Turn> turns;                // turns[h]: after step h + 1
+  std::vector<double> cos_theta, sin_theta;  // of the heading at the start of step h + 1
+};
+// The path of `omega_cmd` from `start`, given the cos and sin of start.theta.
+void trace_headings(HeadingPath& path, const MotionParams& model, const PlanarState& start,
+                    double omega_cmd, int horizon, double dt, double cos_start,
+                    double sin_start);
+// roll_out(r, model, start, u, path's horizon, dt, drag_floor), bit for bit, along the path
+// traced for u.omega from `start`.
+void roll_out_along(Rollout& r, const HeadingPath& path, const MotionParams& model,
+                    const PlanarState& start, Command u, double dt, double drag_floor);
+
 }  // namespace aif

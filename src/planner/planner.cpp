@@ -1,6 +1,8 @@
 #include "aif/planner.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -20,6 +22,15 @@ Planner::Planner(const Config& config, std::vector<Primitive> primitives,
     p.command = clip_command(p.command, config.plant.v_cmd_max, config.plant.omega_cmd_max);
   rollouts_.resize(primitives_.size());
   for (size_t k = 0; k < primitives_.size(); ++k) rollouts_[k].primitive = static_cast<int>(k);
+  // Turn rates equal to the bit (a -0 turns apart from a +0 in the last bit of a zero).
+  const auto bits = [](double x) { return std::bit_cast<uint64_t>(x); };
+  for (const Primitive& p : primitives_) {
+    size_t g = 0;
+    while (g < turn_rates_.size() && bits(turn_rates_[g]) != bits(p.command.omega)) ++g;
+    if (g == turn_rates_.size()) turn_rates_.push_back(p.command.omega);
+    path_of_.push_back(g);
+  }
+  heading_paths_.resize(turn_rates_.size());
 }
 
 void Planner::add_voice(std::unique_ptr<Voice> voice) {
@@ -57,9 +68,15 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
       voices_[m]->prepare(ctx);
       active_.push_back({m, voices_[m]->weight()});
     }
+  const PlanarState& start = ctx.belief.mu;
+  const double cos_start = std::cos(start.theta), sin_start = std::sin(start.theta);
+  for (size_t g = 0; g < turn_rates_.size(); ++g)
+    trace_headings(heading_paths_[g], model, start, turn_rates_[g], horizon_, dt_, cos_start,
+                   sin_start);
   for (size_t k = 0; k < nk; ++k) {
     Rollout& r = rollouts_[k];
-    roll_out(r, model, ctx.belief.mu, primitives_[k].command, horizon_, dt_, drag_floor_);
+    roll_out_along(r, heading_paths_[path_of_[k]], model, start, primitives_[k].command, dt_,
+                   drag_floor_);
     for (const ActiveVoice& a : active_) {
       const size_t m = a.index;
       const Voice& v = *voices_[m];
