@@ -1,5 +1,6 @@
 // Rollouts of sec 8: the planner's, which share the turn of commands with one turn rate
-// (rollout.hpp), equal the one-by-one rollouts of eqs (13)-(17) to the last bit.
+// (rollout.hpp), equal the one-by-one rollouts of eqs (13)-(17) to the last bit, and carry
+// their states' cells.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -81,9 +82,18 @@ TEST(Rollout, ThePlannersRolloutsAreEachPrimitivesOwn) {
       const Command u = clip_command(prims[k].command, cfg.plant.v_cmd_max, cfg.plant.omega_cmd_max);
       roll_out(expected, cfg.model.initial, start, u, cfg.planner.horizon, cfg.world.dt,
                cfg.plant.drag_floor);
-      for (size_t h = 0; h < expected.states.size(); ++h)
-        expect_same_bits(expected.states[h], planner.rollouts()[k].states[h],
-                         prims[k].name.c_str(), static_cast<int>(h));
+      const Rollout& r = planner.rollouts()[k];
+      ASSERT_EQ(r.cells.size(), expected.states.size());
+      for (size_t h = 0; h < expected.states.size(); ++h) {
+        expect_same_bits(expected.states[h], r.states[h], prims[k].name.c_str(),
+                         static_cast<int>(h));
+        // The cells the voices read are the states' own.
+        const GridGeometry& g = f.belief.grid;
+        const int i = g.col(r.states[h].x), j = g.row(r.states[h].y);
+        EXPECT_EQ(r.cells[h].i, i);
+        EXPECT_EQ(r.cells[h].j, j);
+        EXPECT_EQ(r.cells[h].k, g.index(i, j));
+      }
     }
   }
 }

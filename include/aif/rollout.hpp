@@ -3,15 +3,35 @@
 
 #include <vector>
 
+#include "aif/grid.hpp"
 #include "aif/plant.hpp"
 
 namespace aif {
+
+// A state's cell on the belief grid: column, row and index.
+struct RolloutCell {
+  int i = 0, j = 0, k = 0;
+};
 
 struct Rollout {
   int primitive = 0;           // index into the policy library
   Command command;             // held constant over the horizon
   std::vector<PlanarState> states;  // predicted states h = 1..H (states[0] is x_hat_1)
+  // Each state's cell on the grid of the belief the planner scores against, which fills them
+  // (locate_cells): the voices read these rather than each dividing the positions by the cell
+  // size again. Empty for a rollout made elsewhere (cell_of computes them then).
+  std::vector<RolloutCell> cells;
 };
+
+// Fills r.cells for the grid g.
+void locate_cells(Rollout& r, const GridGeometry& g);
+
+// The cell of state h on g: the planner's, or computed when r carries none.
+inline RolloutCell cell_of(const Rollout& r, size_t h, const GridGeometry& g) {
+  if (r.cells.size() == r.states.size()) return r.cells[h];
+  const int i = g.col(r.states[h].x), j = g.row(r.states[h].y);
+  return {i, j, g.index(i, j)};
+}
 
 // Rolls `u` forward `horizon` steps from `start` with the model; reuses r.states' storage.
 void roll_out(Rollout& r, const MotionParams& model, const PlanarState& start, Command u,

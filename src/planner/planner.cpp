@@ -77,6 +77,7 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
     Rollout& r = rollouts_[k];
     roll_out_along(r, heading_paths_[path_of_[k]], model, start, primitives_[k].command, dt_,
                    drag_floor_);
+    locate_cells(r, ctx.belief.grid);
     for (const ActiveVoice& a : active_) {
       const size_t m = a.index;
       const Voice& v = *voices_[m];

@@ -45,4 +45,12 @@ void roll_out_along(Rollout& r, const HeadingPath& path, const MotionParams& mod
   }
 }
 
+void locate_cells(Rollout& r, const GridGeometry& g) {
+  r.cells.resize(r.states.size());
+  for (size_t h = 0; h < r.states.size(); ++h) {
+    const int i = g.col(r.states[h].x), j = g.row(r.states[h].y);
+    r.cells[h] = {i, j, g.index(i, j)};
+  }
+}
+
 }  // namespace aif

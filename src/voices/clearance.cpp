@@ -12,8 +12,10 @@ double ClearanceVoice::score(const Rollout& r, const PlanningContext& ctx) const
   const int reach_i = static_cast<int>(std::ceil(radius / g.cell_w()));
   const int reach_j = static_cast<int>(std::ceil(radius / g.cell_h()));
   double sum = 0.0;
-  for (const PlanarState& s : r.states) {
-    const int ci = g.col(s.x), cj = g.row(s.y);
+  for (size_t h = 0; h < r.states.size(); ++h) {
+    const PlanarState& s = r.states[h];
+    const RolloutCell c = cell_of(r, h, g);
+    const int ci = c.i, cj = c.j;
     double nearest = radius;  // d_h, capped: beyond radius nothing is owed
     for (int j = cj - reach_j; j <= cj + reach_j; ++j) {
       for (int i = ci - reach_i; i <= ci + reach_i; ++i) {

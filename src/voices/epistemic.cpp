@@ -13,12 +13,12 @@ double EpistemicVoice::score(const Rollout& r, const PlanningContext& ctx) const
   const GridGeometry& g = ctx.belief.grid;
   RolloutCells seen;
   double ev = 0.0;
-  for (const PlanarState& s : r.states) {
-    const int i = g.col(s.x), j = g.row(s.y);
-    const double u = window_means_.get(g.index(i, j), [&] {
-      return window_mean(ctx.belief.uncertainty, g, i, j, params_.window);
+  for (size_t h = 0; h < r.states.size(); ++h) {
+    const RolloutCell c = cell_of(r, h, g);
+    const double u = window_means_.get(c.k, [&] {
+      return window_mean(ctx.belief.uncertainty, g, c.i, c.j, params_.window);
     });
-    ev += (seen.first_visit(g.index(i, j)) ? params_.novelty_new : params_.novelty_repeat) * u;
+    ev += (seen.first_visit(c.k) ? params_.novelty_new : params_.novelty_repeat) * u;
   }
   ev /= static_cast<double>(r.states.size());
   double j = -params_.gain * ev;

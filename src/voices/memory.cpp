@@ -8,8 +8,8 @@ double MemoryVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   const GridGeometry& g = ctx.belief.grid;
   RolloutCells seen;
   double sum = 0.0;
-  for (const PlanarState& s : r.states) {
-    const int k = g.cell_index(s.x, s.y);
+  for (size_t h = 0; h < r.states.size(); ++h) {
+    const int k = cell_of(r, h, g).k;
     const double factor = seen.first_visit(k) ? 1.0 : params_.repeat_factor;
     sum += factor * ctx.belief.visits[static_cast<size_t>(k)];
   }

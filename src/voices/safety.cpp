@@ -32,21 +32,19 @@ double unseen_share(const Belief& b, int i, int j, int w) {
 double SafetyVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   const GridGeometry& g = ctx.belief.grid;
   double sum = 0.0;
-  for (const PlanarState& s : r.states) {
-    const int i = g.col(s.x), j = g.row(s.y);
-    const double p = window_means_.get(g.index(i, j), [&] {
-      return window_mean(ctx.belief.occupancy, g, i, j, params_.window);
+  for (size_t h = 0; h < r.states.size(); ++h) {
+    const RolloutCell c = cell_of(r, h, g);
+    const double p = window_means_.get(c.k, [&] {
+      return window_mean(ctx.belief.occupancy, g, c.i, c.j, params_.window);
     });
     sum += params_.quadratic * p * p + params_.linear * p;
   }
   double j = sum / static_cast<double>(r.states.size());
   if (params_.unseen_penalty > 0.0) {  // ours: motion into what the rays never saw
     double unseen = 0.0;
-    for (const PlanarState& s : r.states) {
-      const int i = g.col(s.x), jj = g.row(s.y);
-      unseen += unseen_shares_.get(g.index(i, jj), [&] {
-        return unseen_share(ctx.belief, i, jj, params_.window);
-      });
+    for (size_t h = 0; h < r.states.size(); ++h) {
+      const RolloutCell c = cell_of(r, h, g);
+      unseen += unseen_shares_.get(c.k, [&] { return unseen_share(ctx.belief, c.i, c.j, params_.window); });
     }
     j += params_.unseen_penalty * unseen / static_cast<double>(r.states.size());
   }
