@@ -144,7 +144,12 @@ class AabbList {
 
   static constexpr btScalar kAabbPad = btScalar(1e-3);  // (m)
   static constexpr std::size_t kStackCandidates = 32;
-  using Candidate = std::pair<btScalar, std::size_t>;
+  // A plain struct, not a std::pair: a pair's default constructor zeroes, and the stack buffer
+  // of 32 would be cleared for every ray.
+  struct Candidate {
+    btScalar first;
+    std::size_t second;
+  };
 
   struct Bounds {
     btVector3 corner[2];  // min, max (as btRayAabb2 wants them)
