@@ -49,7 +49,9 @@ struct Belief {
 
   // The change journal, for consumers that keep something derived from the map up to date
   // (the navigator's distance field): with journal_enabled, every cell whose CellClass changes
-  // is appended to class_changes (possibly more than once); the consumer empties it.
+  // is appended to class_changes (possibly more than once, and, with a zero
+  // uncertainty_decrement, an updated cell that stays unknown: the consumer compares classes
+  // itself); the consumer empties it.
   bool journal_enabled = false;
   std::vector<int> class_changes;
 };

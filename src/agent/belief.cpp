@@ -140,13 +140,12 @@ class EvidenceWriter {
     occupancy_[i] = sigma_[updated];
     uncertainty_[i] = u_next;
     if constexpr (kJournal) {
-      // cell_class before and after: unknown while U >= 1, else occupied when L > 0. The
-      // class changed when the cell left (or entered) the unknown, or, known before, when the
-      // sign of L flipped. Evaluated with bitwise operators, not && and ||, so that the only
-      // branch is the rarely taken one of a change.
-      const bool unknown_before = u >= 1.0, unknown_after = u_next >= 1.0;
-      const bool occupied_flip = (q > 0) != (updated > 0);
-      const bool changed = (unknown_before != unknown_after) | (!unknown_before & occupied_flip);
+      // cell_class before and after: unknown while U >= 1, else occupied when L > 0. A cell
+      // known before stays known (U only falls), so its class changed exactly when the sign of
+      // L flipped; a cell unknown before is journaled whatever it became (with a positive
+      // decrement it became known; otherwise the consumer, which compares classes itself,
+      // finds no change). Bitwise operators, not || : the only branch is the rarely taken one.
+      const bool changed = (u >= 1.0) | ((q > 0) != (updated > 0));
       if (changed) [[unlikely]]
         journal_.push_back(k);
     }
