@@ -73,25 +73,42 @@ TEST(FlatBulletRays, EqualBulletsApiBitForBitOnRandomRays) {
 }
 
 TEST(FlatBulletRays, FansEqualBulletsApi) {
+  // A fan enters each box's frame once for all its rays (FlatBulletRays::fan_fractions): the
+  // answers must still be Bullet's, from starts of every kind (anywhere, inside a box, on a
+  // face, at an edge), in every test room and in one crowded past the fan's stack buffer.
   Config api_config;
   api_config.world.rays = RayBackend::kBulletApi;
   const Config flat_config;
   RayRng rng(22);
-  for (const Scene& s : test_scenes()) {
+  std::vector<Scene> scenes = test_scenes();
+  Scene crowded = rotated_boxes_scene(rng, 12.0);
+  while (crowded.obstacles.size() + 4 <= world_detail::FlatBulletRays::kFanBoxes) {
+    Obstacle o = crowded.obstacles[crowded.obstacles.size() % 6];
+    o.center = {uniform(rng, 0.0, crowded.width), uniform(rng, 0.0, crowded.height)};
+    o.yaw_deg = uniform(rng, 0.0, 360.0);
+    crowded.obstacles.push_back(o);
+  }
+  scenes.push_back(crowded);
+  long rays = 0;
+  for (const Scene& s : scenes) {
     const World flat(s, flat_config, {s.object[0], s.object[1]});
     const World api(s, api_config, {s.object[0], s.object[1]});
-    for (int i = 0; i < 50; ++i) {
-      const Pose2 pose{uniform(rng, 0.0, s.width), uniform(rng, 0.0, s.height),
-                       uniform(rng, -kPi, kPi)};
+    const std::vector<Box> boxes = boxes_of(s);
+    for (int i = 0; i < 60; ++i) {
+      const Ray start = draw_ray(rng, s, boxes, static_cast<Kind>(i % kKinds));
+      const Pose2 pose{start.from.x, start.from.y, start.heading};
       std::vector<double> angles(17);
       for (std::size_t j = 0; j < angles.size(); ++j) angles[j] = -kPi / 2 + kPi * double(j) / 16;
       std::vector<double> rf(17), ra(17);
       const double range = uniform(rng, 0.1, 6.0);
       flat.cast_rays(pose, angles, range, rf);
       api.cast_rays(pose, angles, range, ra);
-      for (std::size_t j = 0; j < rf.size(); ++j) EXPECT_TRUE(same_bits(rf[j], ra[j]));
+      for (std::size_t j = 0; j < rf.size(); ++j, ++rays)
+        EXPECT_TRUE(same_bits(rf[j], ra[j])) << "ray " << j << ": flat " << rf[j] << " api " << ra[j];
     }
   }
+  EXPECT_GT(boxes_of(crowded).size(), world_detail::FlatBulletRays::kFanBoxes);
+  EXPECT_GT(rays, 60000);
 }
 
 // Random boxes, any orientation, and segments in any direction: the class on its own against

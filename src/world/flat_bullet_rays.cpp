@@ -97,9 +97,8 @@ btScalar FlatBulletRays::triangle_hit(const Leaf& leaf, const btVector3& from,
 
 // btCollisionWorld::rayTestSingleInternal's concave branch for a btBvhTriangleMeshShape, then
 // btQuantizedBvh::walkStacklessQuantizedTreeAgainstRay (box-cast extents zero) on the leaves.
-btScalar FlatBulletRays::box_hit(const Box& box, const btVector3& from, const btVector3& to,
-                                 btScalar hit_fraction) const {
-  const btVector3 ray_source = box.world_to_local * from;
+btScalar FlatBulletRays::box_hit(const Box& box, const btVector3& ray_source,
+                                 const btVector3& to, btScalar hit_fraction) const {
   const btVector3 ray_target = box.world_to_local * to;
 
   btVector3 ray_direction = (ray_target - ray_source);
@@ -138,8 +137,28 @@ btScalar FlatBulletRays::ray_fraction(const btVector3& from, const btVector3& to
   btScalar closest = 1;  // ClosestRayResultCallback's m_closestHitFraction
   bounds_.visit_ray(
       from, to, [&] { return closest; },
-      [&](std::size_t i) { closest = box_hit(boxes_[i], from, to, closest); });
+      [&](std::size_t i) {
+        closest = box_hit(boxes_[i], boxes_[i].world_to_local * from, to, closest);
+      });
   return closest;
+}
+
+void FlatBulletRays::fan_fractions(const btVector3& from, std::span<const btVector3> to,
+                                   std::span<btScalar> out) const {
+  if (boxes_.size() > kFanBoxes) {
+    for (std::size_t r = 0; r < to.size(); ++r) out[r] = ray_fraction(from, to[r]);
+    return;
+  }
+  // The start in each box's frame: the same product rayTestSingle forms for every ray.
+  btVector3 source[kFanBoxes];
+  for (std::size_t i = 0; i < boxes_.size(); ++i) source[i] = boxes_[i].world_to_local * from;
+  for (std::size_t r = 0; r < to.size(); ++r) {
+    btScalar closest = 1;
+    bounds_.visit_ray(
+        from, to[r], [&] { return closest; },
+        [&](std::size_t i) { closest = box_hit(boxes_[i], source[i], to[r], closest); });
+    out[r] = closest;
+  }
 }
 
 }  // namespace aif::world_detail

@@ -29,6 +29,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "world/static_queries.hpp"
@@ -46,6 +47,15 @@ class FlatBulletRays {
   // Closest hit fraction in [0, 1] of the segment from -> to over every registered box, 1 when
   // nothing is hit: exactly StaticQueries::ray_fraction over the same twins.
   btScalar ray_fraction(const btVector3& from, const btVector3& to) const;
+
+  // ray_fraction(from, to[r]) for every r, bit for bit: a fan of rays from one point (the range
+  // sensor's), which enters each box's frame once for all its rays rather than once per ray
+  // and box. out.size() must equal to.size().
+  void fan_fractions(const btVector3& from, std::span<const btVector3> to,
+                     std::span<btScalar> out) const;
+  // Fans in rooms of at most this many boxes keep the starts on the stack; larger rooms go ray
+  // by ray.
+  static constexpr std::size_t kFanBoxes = 64;
 
  private:
   // One leaf of a box's tree: its triangle and the tree's bounds for it.
@@ -68,8 +78,9 @@ class FlatBulletRays {
   // processTriangle on one leaf: the new closest fraction.
   static btScalar triangle_hit(const Leaf& leaf, const btVector3& from, const btVector3& to,
                                btScalar hit_fraction);
-  // rayTestSingle on one box, with the callback's closest fraction so far.
-  btScalar box_hit(const Box& box, const btVector3& from, const btVector3& to,
+  // rayTestSingle on one box, with the callback's closest fraction so far; ray_source is
+  // box.world_to_local * from, the ray's start in the box's frame.
+  btScalar box_hit(const Box& box, const btVector3& ray_source, const btVector3& to,
                    btScalar hit_fraction) const;
 
   std::vector<Box> boxes_;

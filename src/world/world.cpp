@@ -478,6 +478,23 @@ void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles
     return;
   }
   const btVector3 bullet_from = vec(from.x, from.y, z);
+  if (impl_->ray_backend == RayBackend::kBullet) {
+    // The whole fan at once (it enters each box's frame once), in chunks on the stack.
+    constexpr std::size_t kChunk = 32;
+    btVector3 to[kChunk];
+    btScalar fractions[kChunk];
+    for (std::size_t first = 0; first < n; first += kChunk) {
+      const std::size_t m = std::min(kChunk, n - first);
+      for (std::size_t i = 0; i < m; ++i) {
+        const Vec2 e = end(first + i);
+        to[i] = vec(e.x, e.y, z);
+      }
+      impl_->flat_rays.fan_fractions(bullet_from, std::span<const btVector3>(to, m),
+                                     std::span<btScalar>(fractions, m));
+      for (std::size_t i = 0; i < m; ++i) ranges_out[first + i] = double(fractions[i]) * range;
+    }
+    return;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 to = end(i);
     const btScalar f = impl_->bullet_ray_fraction(bullet_from, vec(to.x, to.y, z));
