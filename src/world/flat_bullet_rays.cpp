@@ -149,14 +149,18 @@ void FlatBulletRays::fan_fractions(const btVector3& from, std::span<const btVect
     for (std::size_t r = 0; r < to.size(); ++r) out[r] = ray_fraction(from, to[r]);
     return;
   }
-  // The start in each box's frame: the same product rayTestSingle forms for every ray.
+  // The start in each box's frame, and the boxes' AABBs less the start: the same products and
+  // differences rayTestSingle and the AABB pass form for every ray.
   btVector3 source[kFanBoxes];
+  AabbList::Bounds relative[kFanBoxes];
   for (std::size_t i = 0; i < boxes_.size(); ++i) source[i] = boxes_[i].world_to_local * from;
+  bounds_.relative_corners(from, relative);
   for (std::size_t r = 0; r < to.size(); ++r) {
     btScalar closest = 1;
     bounds_.visit_ray(
         from, to[r], [&] { return closest; },
-        [&](std::size_t i) { closest = box_hit(boxes_[i], source[i], to[r], closest); });
+        [&](std::size_t i) { closest = box_hit(boxes_[i], source[i], to[r], closest); },
+        relative);
     out[r] = closest;
   }
 }

@@ -83,8 +83,19 @@ class AabbList {
   // Calls visit(i) for every entry whose AABB the segment from -> to crosses, nearest AABB
   // first, until the next AABB starts at or beyond closest() (the closest hit fraction so far:
   // a hit inside an AABB lies at or beyond its entry, so nothing further can win).
+  //
+  // `relative`, when given, holds relative_corners(from): the corners less the ray's start,
+  // which a fan of rays from one start shares (the same differences visit_ray forms otherwise).
+  struct Bounds {
+    btVector3 corner[2];  // min, max (as btRayAabb2 wants them)
+  };
+  void relative_corners(const btVector3& from, Bounds* out) const {
+    for (std::size_t i = 0; i < bounds_.size(); ++i)
+      out[i] = {{bounds_[i].corner[0] - from, bounds_[i].corner[1] - from}};
+  }
   template <class Closest, class Visit>
-  void visit_ray(const btVector3& from, const btVector3& to, Closest closest, Visit visit) const {
+  void visit_ray(const btVector3& from, const btVector3& to, Closest closest, Visit visit,
+                 const Bounds* relative = nullptr) const {
     const btVector3 d = to - from;
     if (d.fuzzyZero()) return;
     btVector3 inv;
@@ -104,7 +115,9 @@ class AabbList {
     std::size_t n = 0;
     for (std::size_t i = 0; i < bounds_.size(); ++i) {
       btScalar t_enter;
-      if (!ray_crosses(from, inv, sign, bounds_[i].corner, t_enter)) continue;
+      Bounds own;
+      if (!relative) own = {{bounds_[i].corner[0] - from, bounds_[i].corner[1] - from}};
+      if (!ray_crosses(relative ? relative[i].corner : own.corner, inv, sign, t_enter)) continue;
       t_enter = std::max(t_enter, btScalar(0));
       std::size_t j = n++;
       while (j > 0 && cand[j - 1].first > t_enter) {
@@ -122,18 +135,19 @@ class AabbList {
  private:
   // btRayAabb2(from, inv, sign, bounds, t_enter, 0, 1), the same operations in the same order,
   // but with its two early returns folded into the result: a ray's fan meets the boxes in no
-  // pattern a branch predictor learns. Where btRayAabb2 returns true, t_enter is its tmin.
-  static bool ray_crosses(const btVector3& from, const btVector3& inv, const unsigned int sign[3],
-                          const btVector3 bounds[2], btScalar& t_enter) {
-    btScalar tmin = (bounds[sign[0]].getX() - from.getX()) * inv.getX();
-    btScalar tmax = (bounds[1 - sign[0]].getX() - from.getX()) * inv.getX();
-    const btScalar tymin = (bounds[sign[1]].getY() - from.getY()) * inv.getY();
-    const btScalar tymax = (bounds[1 - sign[1]].getY() - from.getY()) * inv.getY();
+  // pattern a branch predictor learns. `relative` is the bounds less `from` (btRayAabb2's first
+  // operation). Where btRayAabb2 returns true, t_enter is its tmin.
+  static bool ray_crosses(const btVector3 relative[2], const btVector3& inv,
+                          const unsigned int sign[3], btScalar& t_enter) {
+    btScalar tmin = relative[sign[0]].getX() * inv.getX();
+    btScalar tmax = relative[1 - sign[0]].getX() * inv.getX();
+    const btScalar tymin = relative[sign[1]].getY() * inv.getY();
+    const btScalar tymax = relative[1 - sign[1]].getY() * inv.getY();
     bool crosses = !(tmin > tymax) & !(tymin > tmax);
     tmin = tymin > tmin ? tymin : tmin;
     tmax = tymax < tmax ? tymax : tmax;
-    const btScalar tzmin = (bounds[sign[2]].getZ() - from.getZ()) * inv.getZ();
-    const btScalar tzmax = (bounds[1 - sign[2]].getZ() - from.getZ()) * inv.getZ();
+    const btScalar tzmin = relative[sign[2]].getZ() * inv.getZ();
+    const btScalar tzmax = relative[1 - sign[2]].getZ() * inv.getZ();
     crosses = crosses & !(tmin > tzmax) & !(tzmin > tmax);
     tmin = tzmin > tmin ? tzmin : tmin;
     tmax = tzmax < tmax ? tzmax : tmax;
@@ -151,9 +165,6 @@ class AabbList {
     std::size_t second;
   };
 
-  struct Bounds {
-    btVector3 corner[2];  // min, max (as btRayAabb2 wants them)
-  };
   std::vector<Bounds> bounds_;
 };
 
