@@ -102,6 +102,9 @@ class DistanceField {
   // Can the robot's centre be at p (its cell not blocked)? Always current (follow()); the
   // values and descent() see the map as of the last repair().
   bool passable_at(Vec2 p) const { return passable(pad(col(p.x), row(p.y))); }
+  // The same for the grid cell (i, j) (in the grid), where p lies: passable_at without the
+  // divisions, for a caller that has the cell already.
+  bool passable_cell(int i, int j) const { return passable(pad(i, j)); }
 
   const GridGeometry& grid() const { return grid_; }
   // Finishes the search (every value final) and returns D(k) per grid cell, +inf where

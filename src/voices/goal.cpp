@@ -26,7 +26,20 @@ double GoalVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   const DistanceField& f = *ctx.field;
   const double unreached = robot_field_ + kUnreachedPenalty;
   bool collides = false;
-  for (const PlanarState& s : r.states) collides = collides || !f.passable_at({s.x, s.y});
+  // The rollout's cells are the field's when both grids are one (the navigator's is the
+  // belief's): then no position needs dividing by the cell size again.
+  const GridGeometry& g = ctx.belief.grid;
+  const GridGeometry& fg = f.grid();
+  const bool same_grid =
+      fg.nx == g.nx && fg.ny == g.ny && fg.width == g.width && fg.height == g.height;
+  for (size_t h = 0; h < r.states.size() && !collides; ++h) {
+    if (same_grid) {
+      const RolloutCell c = cell_of(r, h, g);
+      collides = !f.passable_cell(c.i, c.j);
+    } else {
+      collides = !f.passable_at({r.states[h].x, r.states[h].y});
+    }
+  }
   const auto or_unreached = [&](double d) { return std::isfinite(d) ? d : unreached; };
   const DistanceField::Answer at_end = f.query({last.x, last.y}, lookahead_);
   const double start_dist = or_unreached(f.distance({first.x, first.y}));  // (24) over the map
