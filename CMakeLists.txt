@@ -4,6 +4,14 @@ project(aif VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# No fused multiply-add contraction: a*b + c rounds twice, as written, on every target. Results
+# are then the same bits whether the compiler inlines a formula or not and on whichever CPU it
+# targets (GCC contracts by default where FMA exists, e.g. -march=native or aarch64), which the
+# exact speed-ups (shared rollout headings, ray fans) and the flat Bullet rays rely on. Baseline
+# x86-64 has no FMA, so there this changes nothing.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-ffp-contract=off)
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -94,12 +94,15 @@ std::vector<int> textbook_walk(const GridGeometry& g, double x0, double y0, doub
   return v;
 }
 
-TEST(Traversal, SameCellsInTheSameOrderAsTheTextbookWalk) {
-  // The room's grid: 72 x 72 cells over 6 m, whose edge (1/12 m) no double holds exactly.
-  const GridGeometry g{72, 72, 6.0, 6.0};
+class TraversalOnGrid : public ::testing::TestWithParam<GridGeometry> {};
+
+TEST_P(TraversalOnGrid, SameCellsInTheSameOrderAsTheTextbookWalk) {
+  // The room's grid, 72 x 72 cells over 6 m, whose edge (1/12 m) no double holds exactly, and
+  // a grid of unequal sides and cells (nx and ny not to be mixed up).
+  const GridGeometry g = GetParam();
   std::mt19937_64 rng(12);
-  std::uniform_real_distribution<double> coord(-0.5, 6.5), unit(0.0, 1.0);
-  std::uniform_int_distribution<int> cell(0, 72);
+  std::uniform_real_distribution<double> coord(-0.5, std::max(g.width, g.height) + 0.5), unit(0.0, 1.0);
+  std::uniform_int_distribution<int> cell(0, std::max(g.nx, g.ny));
   // A point anywhere, or on a cell border (where drift decides the last cell), or on a corner.
   auto point = [&](int kind, double& x, double& y) {
     x = coord(rng);
@@ -126,6 +129,10 @@ TEST(Traversal, SameCellsInTheSameOrderAsTheTextbookWalk) {
   EXPECT_GT(segments, 100000);
   EXPECT_GT(folds, 0);  // the drift the fold corrects does occur among these
 }
+
+INSTANTIATE_TEST_SUITE_P(Grids, TraversalOnGrid,
+                         ::testing::Values(GridGeometry{72, 72, 6.0, 6.0},
+                                           GridGeometry{50, 31, 7.3, 4.1}));
 
 TEST(Belief, VelocityLowPass) {
   Belief b = make_belief(kGrid);
@@ -180,6 +187,45 @@ TEST(Belief, WallHitLandsOnBorderCell) {
   integrate_ray(b, cfg, {0.5, 0.5}, 0.0, 9.5, 12.0);
   EXPECT_DOUBLE_EQ(b.logodds[9], 0.55);
   EXPECT_DOUBLE_EQ(b.logodds[8], -0.05);
+}
+
+TEST(Belief, JournalHoldsEveryClassChange) {
+  // Whatever the decrement (the config allows [0, 1]; an unchecked MapConfig may hold any
+  // number), every cell whose class an update changes is journaled, and any other entry is a
+  // cell unknown before and after (which the consumer, comparing classes, skips).
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const double decrement : {0.03, 0.0, 0.5, 1.0, -0.6, -0.03}) {
+    MapConfig cfg;
+    Belief b = make_belief(kGrid, cfg);
+    b.journal_enabled = true;
+    int changes = 0;
+    for (int n = 0; n < 400; ++n) {
+      // First some known cells (a decrement of 0.5), then the decrement under test: a
+      // negative one takes known cells back to the unknown.
+      cfg.uncertainty_decrement = n < 100 ? 0.5 : decrement;
+      std::vector<CellClass> before(b.uncertainty.size());
+      for (size_t k = 0; k < before.size(); ++k) before[k] = cell_class(b, k);
+      b.class_changes.clear();
+      const Vec2 origin{10.0 * unit(rng), 10.0 * unit(rng)};
+      if (n % 5 == 4)
+        integrate_contact(b, cfg, origin, {1.0, 0.0});
+      else
+        integrate_ray(b, cfg, origin, 6.3 * unit(rng), 6.0 * unit(rng), 5.0);
+      std::vector<int> journaled(before.size(), 0);
+      for (const int k : b.class_changes) journaled[static_cast<size_t>(k)] = 1;
+      for (size_t k = 0; k < before.size(); ++k) {
+        const CellClass now = cell_class(b, k);
+        if (now != before[k]) {
+          ++changes;
+          EXPECT_TRUE(journaled[k]) << "decrement " << decrement << ", update " << n << ", cell " << k;
+        } else if (journaled[k]) {
+          EXPECT_EQ(now, CellClass::kUnknown) << "decrement " << decrement << ", cell " << k;
+        }
+      }
+    }
+    EXPECT_GT(changes, 0) << decrement;
+  }
 }
 
 TEST(Belief, VisitDecay) {

@@ -81,13 +81,20 @@ TEST(FlatBulletRays, FansEqualBulletsApi) {
   const Config flat_config;
   RayRng rng(22);
   std::vector<Scene> scenes = test_scenes();
-  Scene crowded = rotated_boxes_scene(rng, 12.0);
-  while (crowded.obstacles.size() + 4 <= world_detail::FlatBulletRays::kFanBoxes) {
-    Obstacle o = crowded.obstacles[crowded.obstacles.size() % 6];
-    o.center = {uniform(rng, 0.0, crowded.width), uniform(rng, 0.0, crowded.height)};
-    o.yaw_deg = uniform(rng, 0.0, 360.0);
-    crowded.obstacles.push_back(o);
-  }
+  // Rooms of 48 boxes (more than the AABB pass's 32 candidates on the stack, fewer than the
+  // fan's 64) and of 68 (past the fan's stack buffer: ray by ray).
+  auto crowd = [&](std::size_t boxes) {
+    Scene s = rotated_boxes_scene(rng, 12.0);
+    while (s.obstacles.size() + 4 < boxes) {
+      Obstacle o = s.obstacles[s.obstacles.size() % 6];
+      o.center = {uniform(rng, 0.0, s.width), uniform(rng, 0.0, s.height)};
+      o.yaw_deg = uniform(rng, 0.0, 360.0);
+      s.obstacles.push_back(o);
+    }
+    return s;
+  };
+  const Scene crowded = crowd(world_detail::FlatBulletRays::kFanBoxes + 4);
+  scenes.push_back(crowd(48));
   scenes.push_back(crowded);
   long rays = 0;
   for (const Scene& s : scenes) {

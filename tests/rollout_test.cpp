@@ -3,7 +3,9 @@
 // their states' cells.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -36,6 +38,19 @@ TEST(Rollout, TheTurnAndTheDriveMakeTheMotionStep) {
                    "drive_step", 0);
 }
 
+// Eqs (1)-(6) as the paper writes them, in one expression each (the form motion_step had
+// before it was split into its turn and its drive).
+PlanarState paper_step(const MotionParams& p, const PlanarState& s, Command u, double dt,
+                       double drag_floor) {
+  PlanarState n;
+  n.v = p.a_v * s.v + p.b_v * u.v * std::max(drag_floor, 1.0 - p.d_turn * std::abs(u.omega));
+  n.omega = p.a_w * s.omega + p.b_w * u.omega;
+  n.x = s.x + n.v * std::cos(s.theta) * dt;
+  n.y = s.y + n.v * std::sin(s.theta) * dt;
+  n.theta = wrap_angle(s.theta + n.omega * dt);
+  return n;
+}
+
 TEST(Rollout, AlongSharedHeadingsEqualsOneByOne) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -55,9 +70,12 @@ TEST(Rollout, AlongSharedHeadingsEqualsOneByOne) {
       roll_out(one_by_one, m, start, {v, omega}, horizon, 0.1, 0.3);
       roll_out_along(along, path, m, start, {v, omega}, 0.1, 0.3);
       ASSERT_EQ(along.states.size(), static_cast<size_t>(horizon));
-      for (int h = 0; h < horizon; ++h)
-        expect_same_bits(one_by_one.states[static_cast<size_t>(h)],
-                         along.states[static_cast<size_t>(h)], "roll_out_along", h);
+      PlanarState paper = start;
+      for (int h = 0; h < horizon; ++h) {
+        paper = paper_step(m, paper, {v, omega}, 0.1, 0.3);
+        expect_same_bits(paper, one_by_one.states[static_cast<size_t>(h)], "roll_out", h);
+        expect_same_bits(paper, along.states[static_cast<size_t>(h)], "roll_out_along", h);
+      }
     }
   }
 }
@@ -96,6 +114,17 @@ TEST(Rollout, ThePlannersRolloutsAreEachPrimitivesOwn) {
       }
     }
   }
+}
+
+TEST(Rollout, CellsAreOnlyTrustedForTheirGrid) {
+  Rollout r;
+  r.states = {{1.05, 2.05, 0.0, 0.0, 0.0}, {1.15, 2.05, 0.0, 0.0, 0.0}};
+  const GridGeometry room{72, 72, 6.0, 6.0}, other{10, 10, 10.0, 10.0};
+  locate_cells(r, room);
+  EXPECT_EQ(CellsOn(r, room)[1].k, room.index(room.col(1.15), room.row(2.05)));
+  EXPECT_EQ(CellsOn(r, other)[1].k, other.index(1, 2));  // not the room's cell
+  roll_out(r, MotionParams{}, r.states[0], {1.0, 0.0}, 2, 0.1, 0.3);
+  EXPECT_TRUE(r.cells.empty());  // new states: the old cells are gone
 }
 
 }  // namespace

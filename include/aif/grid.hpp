@@ -35,6 +35,8 @@ struct GridGeometry {
   static int clamp_index(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
   double center_x(int i) const { return (i + 0.5) * cell_w(); }
   double center_y(int j) const { return (j + 0.5) * cell_h(); }
+
+  bool operator==(const GridGeometry&) const = default;
 };
 
 // Visits, in order, every cell the segment (x0,y0)->(x1,y1) passes through, both ends

@@ -17,21 +17,34 @@ struct Rollout {
   int primitive = 0;           // index into the policy library
   Command command;             // held constant over the horizon
   std::vector<PlanarState> states;  // predicted states h = 1..H (states[0] is x_hat_1)
-  // Each state's cell on the grid of the belief the planner scores against, which fills them
-  // (locate_cells): the voices read these rather than each dividing the positions by the cell
-  // size again. Empty for a rollout made elsewhere (cell_of computes them then).
+  // Each state's cell on cells_grid, the grid of the belief the planner scores against, which
+  // fills them (locate_cells): the voices read these rather than each dividing the positions
+  // by the cell size again. Emptied by every roll_out; cell_of computes the cells for a
+  // rollout without them, or for another grid.
   std::vector<RolloutCell> cells;
+  GridGeometry cells_grid;
 };
 
-// Fills r.cells for the grid g.
+// Fills r.cells for its states on the grid g.
 void locate_cells(Rollout& r, const GridGeometry& g);
 
-// The cell of state h on g: the planner's, or computed when r carries none.
-inline RolloutCell cell_of(const Rollout& r, size_t h, const GridGeometry& g) {
-  if (r.cells.size() == r.states.size()) return r.cells[h];
-  const int i = g.col(r.states[h].x), j = g.row(r.states[h].y);
-  return {i, j, g.index(i, j)};
-}
+// The cells of a rollout's states on g: the planner's when it located them on g (asked once,
+// not per state), else computed.
+class CellsOn {
+ public:
+  CellsOn(const Rollout& r, const GridGeometry& g)
+      : r_(r), g_(g), located_(r.cells.size() == r.states.size() && r.cells_grid == g) {}
+  RolloutCell operator[](size_t h) const {
+    if (located_) return r_.cells[h];
+    const int i = g_.col(r_.states[h].x), j = g_.row(r_.states[h].y);
+    return {i, j, g_.index(i, j)};
+  }
+
+ private:
+  const Rollout& r_;
+  const GridGeometry& g_;
+  bool located_;
+};
 
 // Rolls `u` forward `horizon` steps from `start` with the model; reuses r.states' storage.
 void roll_out(Rollout& r, const MotionParams& model, const PlanarState& start, Command u,

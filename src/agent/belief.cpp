@@ -112,9 +112,19 @@ inline double floor_at_zero(double x) {
 // after each cell. Written without branches on the cell's state, which a scan's cells vary in
 // unpredictably: every value is stored, changed or not. An unchanged cell gets back the same
 // bits: its log-odds and probability come from the same tables as before, and a spent
-// uncertainty stays 0 (max(0, 0 - decrement) = 0). kJournal: whether cells whose class changes
-// are journaled (the journal's test costs a few instructions a cell; without it, none).
-template <bool kJournal>
+// uncertainty stays 0 (max(0, 0 - decrement) = 0). kJournal: whether and how cells whose class
+// changes are journaled (the journal's test costs a few instructions a cell; without it, none).
+enum class Journal {
+  kOff,
+  kFalling,  // decrement >= 0 (the config's range): U never rises, a known cell stays known
+  kAny,      // any decrement (a negative or NaN one from an unchecked MapConfig)
+};
+Journal journal_for(const Belief& b, const MapConfig& cfg) {
+  if (!b.journal_enabled) return Journal::kOff;
+  return cfg.uncertainty_decrement >= 0.0 ? Journal::kFalling : Journal::kAny;
+}
+
+template <Journal kJournal>
 class EvidenceWriter {
  public:
   EvidenceWriter(Belief& b, const MapConfig& cfg)
@@ -139,13 +149,22 @@ class EvidenceWriter {
     logodds_[i] = values_[updated];
     occupancy_[i] = sigma_[updated];
     uncertainty_[i] = u_next;
-    if constexpr (kJournal) {
-      // cell_class before and after: unknown while U >= 1, else occupied when L > 0. A cell
-      // known before stays known (U only falls), so its class changed exactly when the sign of
-      // L flipped; a cell unknown before is journaled whatever it became (with a positive
-      // decrement it became known; otherwise the consumer, which compares classes itself,
-      // finds no change). Bitwise operators, not || : the only branch is the rarely taken one.
+    // cell_class before and after: unknown while U >= 1, else occupied when L > 0. Bitwise
+    // operators, not && and ||: the only branch is the rarely taken one of a change.
+    if constexpr (kJournal == Journal::kFalling) {
+      // U does not rise, so a cell known before stays known: its class changed exactly when
+      // the sign of L flipped. A cell unknown before is journaled whatever it became (with a
+      // positive decrement it became known; with 0 the consumer, which compares classes
+      // itself, finds no change).
       const bool changed = (u >= 1.0) | ((q > 0) != (updated > 0));
+      if (changed) [[unlikely]]
+        journal_.push_back(k);
+    } else if constexpr (kJournal == Journal::kAny) {
+      // The class changed when the cell left (or entered) the unknown, or, known before, when
+      // the sign of L flipped.
+      const bool unknown_before = u >= 1.0, unknown_after = u_next >= 1.0;
+      const bool occupied_flip = (q > 0) != (updated > 0);
+      const bool changed = (unknown_before != unknown_after) | (!unknown_before & occupied_flip);
       if (changed) [[unlikely]]
         journal_.push_back(k);
     }
@@ -166,7 +185,7 @@ class EvidenceWriter {
 // Eqs (11)-(12) along one ray: free evidence for the cells it crossed, hit evidence for the
 // cell just behind the surface. The writer is taken by value: a copy of its pointers and bounds
 // whose address no one has stays in registers, where no store to the map can reach it.
-template <bool kJournal>
+template <Journal kJournal>
 void integrate_one_ray(EvidenceWriter<kJournal> w, const GridGeometry& g,
                        const LogOddsLattice& l, Vec2 origin, double c, double s, double d,
                        double range) {
@@ -183,7 +202,7 @@ void integrate_one_ray(EvidenceWriter<kJournal> w, const GridGeometry& g,
   if (hit) w.add(hit_cell, l.hit);  // (12)
 }
 
-template <bool kJournal>
+template <Journal kJournal>
 void integrate_scan_with(Belief& b, const MapConfig& cfg, const Pose2& pose, const RayFan& fan,
                          std::span<const double> ranges, double range) {
   const EvidenceWriter<kJournal> w(b, cfg);
@@ -204,10 +223,14 @@ void integrate_ray(Belief& b, const MapConfig& cfg, Vec2 origin, double angle, d
 
 void integrate_ray_dir(Belief& b, const MapConfig& cfg, Vec2 origin, double c, double s,
                        double d, double range) {
-  if (b.journal_enabled)
-    integrate_one_ray(EvidenceWriter<true>(b, cfg), b.grid, b.lattice, origin, c, s, d, range);
-  else
-    integrate_one_ray(EvidenceWriter<false>(b, cfg), b.grid, b.lattice, origin, c, s, d, range);
+  switch (journal_for(b, cfg)) {
+    case Journal::kOff:
+      return integrate_one_ray(EvidenceWriter<Journal::kOff>(b, cfg), b.grid, b.lattice, origin, c, s, d, range);
+    case Journal::kFalling:
+      return integrate_one_ray(EvidenceWriter<Journal::kFalling>(b, cfg), b.grid, b.lattice, origin, c, s, d, range);
+    case Journal::kAny:
+      return integrate_one_ray(EvidenceWriter<Journal::kAny>(b, cfg), b.grid, b.lattice, origin, c, s, d, range);
+  }
 }
 
 void integrate_contact(Belief& b, const MapConfig& cfg, Vec2 contact, Vec2 direction) {
@@ -215,14 +238,20 @@ void integrate_contact(Belief& b, const MapConfig& cfg, Vec2 contact, Vec2 direc
   // them onto the border cells).
   const double nudge = 1e-3;
   const int k = b.grid.cell_index(contact.x + nudge * direction.x, contact.y + nudge * direction.y);
-  if (b.journal_enabled) EvidenceWriter<true>(b, cfg).add(k, b.lattice.hit);
-  else EvidenceWriter<false>(b, cfg).add(k, b.lattice.hit);
+  switch (journal_for(b, cfg)) {
+    case Journal::kOff: return EvidenceWriter<Journal::kOff>(b, cfg).add(k, b.lattice.hit);
+    case Journal::kFalling: return EvidenceWriter<Journal::kFalling>(b, cfg).add(k, b.lattice.hit);
+    case Journal::kAny: return EvidenceWriter<Journal::kAny>(b, cfg).add(k, b.lattice.hit);
+  }
 }
 
 void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose, const RayFan& fan,
                     std::span<const double> ranges, double range) {
-  if (b.journal_enabled) integrate_scan_with<true>(b, cfg, pose, fan, ranges, range);
-  else integrate_scan_with<false>(b, cfg, pose, fan, ranges, range);
+  switch (journal_for(b, cfg)) {
+    case Journal::kOff: return integrate_scan_with<Journal::kOff>(b, cfg, pose, fan, ranges, range);
+    case Journal::kFalling: return integrate_scan_with<Journal::kFalling>(b, cfg, pose, fan, ranges, range);
+    case Journal::kAny: return integrate_scan_with<Journal::kAny>(b, cfg, pose, fan, ranges, range);
+  }
 }
 
 void update_visits(Belief& b, const MapConfig& cfg, Vec2 position) {

@@ -9,6 +9,7 @@ namespace aif {
 void roll_out(Rollout& r, const MotionParams& model, const PlanarState& start, Command u,
               int horizon, double dt, double drag_floor) {
   r.command = u;
+  r.cells.clear();  // of the states before
   r.states.resize(static_cast<size_t>(horizon));
   PlanarState s = start;
   for (int h = 0; h < horizon; ++h) {
@@ -36,6 +37,7 @@ void trace_headings(HeadingPath& path, const MotionParams& model, const PlanarSt
 void roll_out_along(Rollout& r, const HeadingPath& path, const MotionParams& model,
                     const PlanarState& start, Command u, double dt, double drag_floor) {
   r.command = u;
+  r.cells.clear();  // of the states before
   r.states.resize(path.turns.size());
   PlanarState s = start;
   for (size_t h = 0; h < path.turns.size(); ++h) {
@@ -46,6 +48,7 @@ void roll_out_along(Rollout& r, const HeadingPath& path, const MotionParams& mod
 }
 
 void locate_cells(Rollout& r, const GridGeometry& g) {
+  r.cells_grid = g;
   r.cells.resize(r.states.size());
   for (size_t h = 0; h < r.states.size(); ++h) {
     const int i = g.col(r.states[h].x), j = g.row(r.states[h].y);

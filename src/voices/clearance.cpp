@@ -7,6 +7,7 @@ namespace aif {
 
 double ClearanceVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   const GridGeometry& g = ctx.belief.grid;
+  const CellsOn cells(r, g);
   const double radius = params_.radius;
   // The cells whose centres may lie within `radius`: a (2 reach + 1)^2 window.
   const int reach_i = static_cast<int>(std::ceil(radius / g.cell_w()));
@@ -14,7 +15,7 @@ double ClearanceVoice::score(const Rollout& r, const PlanningContext& ctx) const
   double sum = 0.0;
   for (size_t h = 0; h < r.states.size(); ++h) {
     const PlanarState& s = r.states[h];
-    const RolloutCell c = cell_of(r, h, g);
+    const RolloutCell c = cells[h];
     const int ci = c.i, cj = c.j;
     double nearest = radius;  // d_h, capped: beyond radius nothing is owed
     for (int j = cj - reach_j; j <= cj + reach_j; ++j) {

@@ -11,10 +11,11 @@ void EpistemicVoice::prepare(const PlanningContext& ctx) {
 
 double EpistemicVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   const GridGeometry& g = ctx.belief.grid;
+  const CellsOn cells(r, g);
   RolloutCells seen;
   double ev = 0.0;
   for (size_t h = 0; h < r.states.size(); ++h) {
-    const RolloutCell c = cell_of(r, h, g);
+    const RolloutCell c = cells[h];
     const double u = window_means_.get(c.k, [&] {
       return window_mean(ctx.belief.uncertainty, g, c.i, c.j, params_.window);
     });

@@ -29,12 +29,11 @@ double GoalVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   // The rollout's cells are the field's when both grids are one (the navigator's is the
   // belief's): then no position needs dividing by the cell size again.
   const GridGeometry& g = ctx.belief.grid;
-  const GridGeometry& fg = f.grid();
-  const bool same_grid =
-      fg.nx == g.nx && fg.ny == g.ny && fg.width == g.width && fg.height == g.height;
+  const CellsOn cells(r, g);
+  const bool same_grid = f.grid() == g;
   for (size_t h = 0; h < r.states.size() && !collides; ++h) {
     if (same_grid) {
-      const RolloutCell c = cell_of(r, h, g);
+      const RolloutCell c = cells[h];
       collides = !f.passable_cell(c.i, c.j);
     } else {
       collides = !f.passable_at({r.states[h].x, r.states[h].y});

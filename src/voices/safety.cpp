@@ -31,9 +31,10 @@ double unseen_share(const Belief& b, int i, int j, int w) {
 
 double SafetyVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   const GridGeometry& g = ctx.belief.grid;
+  const CellsOn cells(r, g);
   double sum = 0.0;
   for (size_t h = 0; h < r.states.size(); ++h) {
-    const RolloutCell c = cell_of(r, h, g);
+    const RolloutCell c = cells[h];
     const double p = window_means_.get(c.k, [&] {
       return window_mean(ctx.belief.occupancy, g, c.i, c.j, params_.window);
     });
@@ -43,7 +44,7 @@ double SafetyVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   if (params_.unseen_penalty > 0.0) {  // ours: motion into what the rays never saw
     double unseen = 0.0;
     for (size_t h = 0; h < r.states.size(); ++h) {
-      const RolloutCell c = cell_of(r, h, g);
+      const RolloutCell c = cells[h];
       unseen += unseen_shares_.get(c.k, [&] { return unseen_share(ctx.belief, c.i, c.j, params_.window); });
     }
     j += params_.unseen_penalty * unseen / static_cast<double>(r.states.size());
