@@ -119,10 +119,6 @@ enum class Journal {
   kFalling,  // decrement >= 0 (the config's range): U never rises, a known cell stays known
   kAny,      // any decrement (a negative or NaN one from an unchecked MapConfig)
 };
-Journal journal_for(const Belief& b, const MapConfig& cfg) {
-  if (!b.journal_enabled) return Journal::kOff;
-  return cfg.uncertainty_decrement >= 0.0 ? Journal::kFalling : Journal::kAny;
-}
 
 template <Journal kJournal>
 class EvidenceWriter {
@@ -151,20 +147,21 @@ class EvidenceWriter {
     uncertainty_[i] = u_next;
     // cell_class before and after: unknown while U >= 1, else occupied when L > 0. Bitwise
     // operators, not && and ||: the only branch is the rarely taken one of a change.
-    if constexpr (kJournal == Journal::kFalling) {
-      // U does not rise, so a cell known before stays known: its class changed exactly when
-      // the sign of L flipped. A cell unknown before is journaled whatever it became (with a
-      // positive decrement it became known; with 0 the consumer, which compares classes
-      // itself, finds no change).
-      const bool changed = (u >= 1.0) | ((q > 0) != (updated > 0));
-      if (changed) [[unlikely]]
-        journal_.push_back(k);
-    } else if constexpr (kJournal == Journal::kAny) {
-      // The class changed when the cell left (or entered) the unknown, or, known before, when
-      // the sign of L flipped.
-      const bool unknown_before = u >= 1.0, unknown_after = u_next >= 1.0;
-      const bool occupied_flip = (q > 0) != (updated > 0);
-      const bool changed = (unknown_before != unknown_after) | (!unknown_before & occupied_flip);
+    if constexpr (kJournal != Journal::kOff) {
+      bool changed;
+      if constexpr (kJournal == Journal::kFalling) {
+        // U does not rise, so a cell known before stays known: its class changed exactly when
+        // the sign of L flipped. A cell unknown before is journaled whatever it became (with a
+        // positive decrement it became known; with 0 the consumer, which compares classes
+        // itself, finds no change).
+        changed = (u >= 1.0) | ((q > 0) != (updated > 0));
+      } else {
+        // The class changed when the cell left (or entered) the unknown, or, known before,
+        // when the sign of L flipped.
+        const bool unknown_before = u >= 1.0, unknown_after = u_next >= 1.0;
+        const bool occupied_flip = (q > 0) != (updated > 0);
+        changed = (unknown_before != unknown_after) | (!unknown_before & occupied_flip);
+      }
       if (changed) [[unlikely]]
         journal_.push_back(k);
     }
@@ -181,6 +178,15 @@ class EvidenceWriter {
   double decrement_;
   std::vector<int>& journal_;
 };
+
+// Calls update(writer) with the belief's writer of the journal it needs: none, or the test
+// for a decrement in the config's range, or the full one.
+template <typename Update>
+void with_writer(Belief& b, const MapConfig& cfg, Update&& update) {
+  if (!b.journal_enabled) update(EvidenceWriter<Journal::kOff>(b, cfg));
+  else if (cfg.uncertainty_decrement >= 0.0) update(EvidenceWriter<Journal::kFalling>(b, cfg));
+  else update(EvidenceWriter<Journal::kAny>(b, cfg));
+}
 
 // Eqs (11)-(12) along one ray: free evidence for the cells it crossed, hit evidence for the
 // cell just behind the surface. The writer is taken by value: a copy of its pointers and bounds
@@ -202,18 +208,6 @@ void integrate_one_ray(EvidenceWriter<kJournal> w, const GridGeometry& g,
   if (hit) w.add(hit_cell, l.hit);  // (12)
 }
 
-template <Journal kJournal>
-void integrate_scan_with(Belief& b, const MapConfig& cfg, const Pose2& pose, const RayFan& fan,
-                         std::span<const double> ranges, double range) {
-  const EvidenceWriter<kJournal> w(b, cfg);
-  // One sincos per scan: each ray's direction is its fan direction rotated by the heading.
-  const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
-  for (size_t r = 0; r < ranges.size(); ++r) {
-    const double ca = fan.cos[r], sa = fan.sin[r];
-    integrate_one_ray(w, b.grid, b.lattice, {pose.x, pose.y}, ch * ca - sh * sa,
-                      sh * ca + ch * sa, ranges[r], range);
-  }
-}
 }  // namespace
 
 void integrate_ray(Belief& b, const MapConfig& cfg, Vec2 origin, double angle, double d,
@@ -223,14 +217,7 @@ void integrate_ray(Belief& b, const MapConfig& cfg, Vec2 origin, double angle, d
 
 void integrate_ray_dir(Belief& b, const MapConfig& cfg, Vec2 origin, double c, double s,
                        double d, double range) {
-  switch (journal_for(b, cfg)) {
-    case Journal::kOff:
-      return integrate_one_ray(EvidenceWriter<Journal::kOff>(b, cfg), b.grid, b.lattice, origin, c, s, d, range);
-    case Journal::kFalling:
-      return integrate_one_ray(EvidenceWriter<Journal::kFalling>(b, cfg), b.grid, b.lattice, origin, c, s, d, range);
-    case Journal::kAny:
-      return integrate_one_ray(EvidenceWriter<Journal::kAny>(b, cfg), b.grid, b.lattice, origin, c, s, d, range);
-  }
+  with_writer(b, cfg, [&](auto w) { integrate_one_ray(w, b.grid, b.lattice, origin, c, s, d, range); });
 }
 
 void integrate_contact(Belief& b, const MapConfig& cfg, Vec2 contact, Vec2 direction) {
@@ -238,20 +225,20 @@ void integrate_contact(Belief& b, const MapConfig& cfg, Vec2 contact, Vec2 direc
   // them onto the border cells).
   const double nudge = 1e-3;
   const int k = b.grid.cell_index(contact.x + nudge * direction.x, contact.y + nudge * direction.y);
-  switch (journal_for(b, cfg)) {
-    case Journal::kOff: return EvidenceWriter<Journal::kOff>(b, cfg).add(k, b.lattice.hit);
-    case Journal::kFalling: return EvidenceWriter<Journal::kFalling>(b, cfg).add(k, b.lattice.hit);
-    case Journal::kAny: return EvidenceWriter<Journal::kAny>(b, cfg).add(k, b.lattice.hit);
-  }
+  with_writer(b, cfg, [&](auto w) { w.add(k, b.lattice.hit); });
 }
 
 void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose, const RayFan& fan,
                     std::span<const double> ranges, double range) {
-  switch (journal_for(b, cfg)) {
-    case Journal::kOff: return integrate_scan_with<Journal::kOff>(b, cfg, pose, fan, ranges, range);
-    case Journal::kFalling: return integrate_scan_with<Journal::kFalling>(b, cfg, pose, fan, ranges, range);
-    case Journal::kAny: return integrate_scan_with<Journal::kAny>(b, cfg, pose, fan, ranges, range);
-  }
+  // One sincos per scan: each ray's direction is its fan direction rotated by the heading.
+  const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
+  with_writer(b, cfg, [&](auto w) {
+    for (size_t r = 0; r < ranges.size(); ++r) {
+      const double ca = fan.cos[r], sa = fan.sin[r];
+      integrate_one_ray(w, b.grid, b.lattice, {pose.x, pose.y}, ch * ca - sh * sa,
+                        sh * ca + ch * sa, ranges[r], range);
+    }
+  });
 }
 
 void update_visits(Belief& b, const MapConfig& cfg, Vec2 position) {
