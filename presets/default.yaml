@@ -10,3 +10,12 @@
 #   escape.blocked_is_contact: true     a blocked step counts as contact for the escape trigger
 #                                       (sec 11 counts touch events of the rays only), so traps
 #                                       behind the robot, outside the ray fan, are noticed.
+#
+# Its simulated world differs from the paper's (PyBullet's) in two settings that are not the
+# agent's (docs/presets.md, "The world"); preset paper sets them back:
+#
+#   world.rays: exact                   the range rays meet the boxes in double precision: the
+#                                       ranges agree with Bullet's float ray test to its float
+#                                       precision, at a third of its cost.
+#   world.object_starts_asleep: true    the object at rest is placed asleep, as Bullet leaves it
+#                                       after 2 s of settling: no dynamics step until touched.

@@ -11,6 +11,3 @@ voices:
 map:
   cell_size: 0.08333333333333333  # the paper's 6/72 m cells in rooms of any size
   contact_evidence: true   # a bump puts the obstacle it met into the map
-
-world:
-  object_starts_asleep: true  # the object at rest is asleep from the start (no dynamics until touched)

@@ -22,3 +22,9 @@ map:
 
 escape:
   blocked_is_contact: false   # sec 11: touch events are the rays' touch flag only
+
+# The simulated world as PyBullet gives it to the paper's code (not the agent: docs/presets.md,
+# "The world"): Bullet's float ray test (rayTestBatch), and the object created awake.
+world:
+  rays: bullet                # Bullet's triangle ray test, bit for bit; the default is exact
+  object_starts_asleep: false # Bullet creates bodies awake and settles them for 2 s

@@ -1,5 +1,5 @@
-// The default ray backend (world.rays: bullet, src/world/flat_bullet_rays.hpp) against Bullet's
-// own ray test (btCollisionWorld::rayTestSingle, world.rays: bullet-api): equal to the last bit
+// The Bullet ray backend (world.rays: bullet, the paper preset's, src/world/flat_bullet_rays.hpp)
+// against Bullet's own ray test (btCollisionWorld::rayTestSingle, world.rays: bullet-api): equal to the last bit
 // (==, not a tolerance) on 10^5 horizontal rays in rooms of every family and of random rotated
 // boxes, the motion check and the line of sight on the same rays, whole fans, and random 3D
 // segments (tops, bottoms and tilted boxes, which the world never casts but the class accepts).
@@ -33,7 +33,7 @@ TEST(FlatBulletRays, EqualBulletsApiBitForBitOnRandomRays) {
   const std::vector<Scene> scenes = test_scenes();
   Config flat_config;
   flat_config.plant.collision = CollisionMode::kRay;  // check_motion is the centre ray
-  ASSERT_EQ(flat_config.world.rays, RayBackend::kBullet);
+  flat_config.world.rays = RayBackend::kBullet;
   Config api_config = flat_config;
   api_config.world.rays = RayBackend::kBulletApi;
   const double z = flat_config.robot.sensor_height;
@@ -78,7 +78,8 @@ TEST(FlatBulletRays, FansEqualBulletsApi) {
   // face, at an edge), in every test room and in one crowded past the fan's stack buffer.
   Config api_config;
   api_config.world.rays = RayBackend::kBulletApi;
-  const Config flat_config;
+  Config flat_config;
+  flat_config.world.rays = RayBackend::kBullet;
   RayRng rng(22);
   std::vector<Scene> scenes = test_scenes();
   // Rooms of 48 boxes (more than the AABB pass's 32 candidates on the stack, fewer than the

@@ -199,7 +199,9 @@ TEST(World, ObjectStartingAsleepStaysPutUntilTouched) {
   const ObjectPose start = asleep.object_pose();
   Pose2 p{1.0, 0.8, kPi};  // the base's back 0.75 m from the cube's centre
   asleep.set_robot(p, 0.0, c.grasp.finger_open_gap);
-  World settling(small_scene(), Config{}, {2.0, 0.8});
+  Config awake = c;
+  awake.world.object_starts_asleep = false;
+  World settling(small_scene(), awake, {2.0, 0.8});
   settling.set_robot(p, 0.0, c.grasp.finger_open_gap);
   for (int i = 0; i < 30; ++i) {
     asleep.step_physics();

@@ -1,4 +1,4 @@
-// The range sensor's second backend (world.rays: exact): horizontal rays against the static
+// The range sensor's default backend (world.rays: exact): horizontal rays against the static
 // boxes (walls and furniture) in double precision, without Bullet. Bullet's ray test on the
 // boxes' triangle twins (static_queries.hpp) stays the reference; this one answers the same
 // question the same way, only exactly:

@@ -1,6 +1,6 @@
-// The range sensor's default backend (world.rays: bullet): Bullet's own ray test against the
-// static boxes' triangle twins (static_queries.hpp), evaluated by a flat loop instead of
-// Bullet's generic machinery, and bit-identical to it.
+// The range sensor's Bullet backend (world.rays: bullet, the paper preset's): Bullet's own ray
+// test against the static boxes' triangle twins (static_queries.hpp), evaluated by a flat loop
+// instead of Bullet's generic machinery, and bit-identical to it.
 //
 // btCollisionWorld::rayTestSingle on a btBvhTriangleMeshShape does, per ray and box: move the
 // ray into the box's frame, walk the mesh's quantised bounding-volume tree (a quantised
