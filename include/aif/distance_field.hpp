@@ -139,6 +139,7 @@ class DistanceField {
   size_t bucket_of(double value, int i, int j) const;  // the bucket of key D + h + modifier
   void schedule(int c, int i, int j) const;  // (re)queues c at its current value
   bool expand_lowest_bucket() const;  // false when the open list is empty
+  void relax_neighbours(const Entry& e, double dk) const;  // the steps out of an expanded cell
   // Advances the search until the 3 x 3 cells around p answer final; returns the cell that
   // reaches the goal cheapest from p and that cost (-1 and +inf when none does).
   std::pair<int, double> settle_around(Vec2 p) const;
@@ -159,6 +160,7 @@ class DistanceField {
     int offset;            // padded index offset
     int side_a, side_b;    // for a diagonal, the two cells beside it (offsets); else 0
     double length;
+    double half_length;    // length x 0.5 (exact), the factor of an edge's mean cost
   };
   Neighbour neighbours_[8];
   struct Offset {

@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
 namespace aif {
 
 namespace {
+
+// The straight neighbours beside each diagonal one, by index in neighbour order; -1 for a
+// straight neighbour (see relax_neighbours()).
+constexpr int kSideA[8] = {3, -1, 4, -1, -1, 3, -1, 4};
+constexpr int kSideB[8] = {1, -1, 1, -1, -1, 6, -1, 6};
 
 // The search stops when the lowest key in the open list exceeds what an answer needs by this
 // much: it absorbs the rounding of the sums, so "final" is never decided by the last bit.
@@ -25,9 +31,17 @@ DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams
     for (int di = -1; di <= 1; ++di) {
       if (di == 0 && dj == 0) continue;
       const bool diagonal = di != 0 && dj != 0;
+      const double length = std::hypot(std::abs(di) * cw, std::abs(dj) * ch);
       neighbours_[n++] = {di, dj, dj * stride_ + di, diagonal ? di : 0, diagonal ? dj * stride_ : 0,
-                          std::hypot(std::abs(di) * cw, std::abs(dj) * ch)};
+                          length, length * 0.5};
     }
+  for (int k = 0; k < 8; ++k) {  // relax_neighbours() relies on these
+    const Neighbour& nb = neighbours_[k];
+    const bool sides_match =
+        kSideA[k] < 0 ? nb.side_a == 0 && nb.side_b == 0
+                      : nb.side_a == neighbours_[kSideA[k]].offset && nb.side_b == neighbours_[kSideB[k]].offset;
+    if (!sides_match) throw std::logic_error("DistanceField: neighbour order and kSideA/kSideB disagree");
+  }
   // Offsets whose centres lie within the inflation (or lethal) radius of a cell's centre.
   const double reach = std::max(params.inflation, params.lethal);
   const int ri = static_cast<int>(std::ceil(reach / cw));
@@ -107,7 +121,7 @@ double DistanceField::best_from_neighbours(int v, int& from) const {
     // same guards folded in (expand_lowest_bucket()): an unreached or blocked u gives inf, a
     // diagonal past a blocked corner NaN, and neither compares below best.
     const double corner_block = 0.0 * (cost[v + nb.side_a] + cost[v + nb.side_b]);
-    const double cand = d_[static_cast<size_t>(u)] + nb.length * 0.5 * (cost[u] + cv) + corner_block;
+    const double cand = d_[static_cast<size_t>(u)] + nb.half_length * (cost[u] + cv) + corner_block;
     if (cand < best) {
       best = cand;
       from = u;
@@ -136,6 +150,36 @@ double DistanceField::best_from_neighbours(int v, int& from) const {
   buckets_[b].push_back({c, i, j});
 }
 
+// The step from e (value dk) to each neighbour, in neighbour order (row by row: see the
+// constructor), lowering the neighbour's value where it is cheaper. The eight costs around e are
+// loaded once: a diagonal's corner test reads the two straight neighbours beside it. A step
+// into a blocked cell (or the padding ring) costs inf, and a diagonal past a blocked corner
+// gets NaN from corner_block (0 x inf): neither compares below d[v], so neither needs a branch
+// of its own. Otherwise corner_block is 0 and adds nothing to the sum (x + 0 == x), and a
+// straight step has no corner: the sums are those of best_from_neighbours(), bit for bit.
+[[gnu::always_inline]] inline void DistanceField::relax_neighbours(const Entry& e, double dk) const {
+  const double* cost = search_cost_.data();
+  double* d = d_.data();
+  const int x = e.cell;
+  const double ck = cost[x];
+  double c[8];
+  for (int n = 0; n < 8; ++n) c[n] = cost[x + neighbours_[n].offset];
+  // Neighbour n's sides: 0 (-1,-1): 3 (-1,0) and 1 (0,-1); 2 (1,-1): 4 and 1; 5 (-1,1): 3 and
+  // 6; 7 (1,1): 4 and 6 (the constructor checks these against side_a and side_b).
+#pragma GCC unroll 8
+  for (int n = 0; n < 8; ++n) {
+    const Neighbour& nb = neighbours_[n];
+    double nd = dk + nb.half_length * (ck + c[n]);
+    if (kSideA[n] >= 0) nd += 0.0 * (c[kSideA[n]] + c[kSideB[n]]);
+    const int v = x + nb.offset;
+    if (nd < d[v]) {
+      d[v] = nd;
+      parent_[static_cast<size_t>(v)] = x;
+      schedule(v, e.i + nb.di, e.j + nb.dj);
+    }
+  }
+}
+
 // Dial's algorithm with A* keys: the lowest bucket's cells are expanded in any order; a cell
 // improved while its bucket is open rejoins it and is expanded again, so when the bucket
 // closes every value whose key lies below the next bucket is final.
@@ -162,24 +206,7 @@ bool DistanceField::expand_lowest_bucket() const {
     }
     queued_[ec] = -1;
     ++expanded_;
-    const double* cost = search_cost_.data();
-    double* d = d_.data();
-    const double ck = cost[ec];
-    for (const Neighbour& nb : neighbours_) {
-      const int v = e.cell + nb.offset;
-      // A step into a blocked cell (or the padding ring) costs inf, and a diagonal past a
-      // blocked corner gets NaN from corner_block (0 x inf): neither compares below d[v], so
-      // neither needs a branch of its own. Otherwise corner_block is 0 and adds nothing to the
-      // sum (x + 0 == x), so the values are those of the tested form. A straight step's sides
-      // are 0: the cell itself, which is passable.
-      const double corner_block = 0.0 * (cost[e.cell + nb.side_a] + cost[e.cell + nb.side_b]);
-      const double nd = dk + nb.length * 0.5 * (ck + cost[v]) + corner_block;
-      if (nd < d[v]) {
-        d[v] = nd;
-        parent_[static_cast<size_t>(v)] = e.cell;
-        schedule(v, e.i + nb.di, e.j + nb.dj);
-      }
-    }
+    relax_neighbours(e, dk);
   }
   buckets_[c].clear();
   ++current_;
