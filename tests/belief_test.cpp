@@ -9,6 +9,7 @@
 
 #include "aif/belief.hpp"
 #include "aif/error.hpp"
+#include "aif/observation.hpp"
 
 namespace aif {
 namespace {
@@ -178,6 +179,22 @@ TEST(Belief, LogOddsAndUncertaintyClip) {
   EXPECT_DOUBLE_EQ(b.logodds[0], -4.0);  // 90 x -0.05 = -4.5 clipped to -4
   EXPECT_DOUBLE_EQ(b.uncertainty[0], 0.0);  // 90 x 0.03 > 1: floored at 0
   EXPECT_NEAR(b.occupancy[0], 1.0 / (1.0 + std::exp(4.0)), 1e-15);
+}
+
+TEST(Belief, PositiveFreeIncrementStillClipsAtTheTop) {
+  // The config keeps logodds_free <= 0, and the map update then leaves out the upper clip on
+  // free cells; an unchecked MapConfig with a positive one must still be clipped at the top.
+  MapConfig cfg;
+  cfg.logodds_free = 0.05;
+  Belief b = make_belief(kGrid, cfg);
+  for (int n = 0; n < 100; ++n) integrate_ray(b, cfg, {0.5, 0.5}, 0.0, 3.7, 5.0);
+  EXPECT_DOUBLE_EQ(b.logodds[0], 4.0);  // 100 x 0.05 = 5 clipped to 4
+  const Pose2 pose{0.5, 0.5, 0.0};
+  const RayFan fan = make_ray_fan(SensingConfig{});
+  const std::vector<double> ranges(fan.cos.size(), 3.7);
+  for (int n = 0; n < 100; ++n) integrate_scan(b, cfg, pose, fan, ranges, 5.0);
+  for (size_t k = 0; k < b.logodds.size(); ++k) EXPECT_LE(b.logodds[k], 4.0) << k;
+  EXPECT_DOUBLE_EQ(b.logodds[0], 4.0);
 }
 
 TEST(Belief, WallHitLandsOnBorderCell) {

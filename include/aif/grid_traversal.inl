@@ -61,7 +61,8 @@ void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, do
   // The walk takes |i_end - i| steps along x and |j_end - j| along y, each toward the end
   // cell: while both axes have steps left, along whichever reaches its next border first
   // (ties along y); once one has none left (drift can leave its border nearer), along the
-  // other. Counting the steps left guards against floating-point drift at the far end.
+  // other, in a loop of its own. Counting the steps left guards against floating-point drift
+  // at the far end.
   int left_x = std::abs(i_end - i), left_y = std::abs(j_end - j);
   // What a step along x (index 1) or along y (index 0) adds to the cell's index.
   const int add_k[2] = {step_j * g.nx, step_i};
@@ -69,9 +70,8 @@ void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, do
   // nearer. Kept off the branch predictor (on a diagonal ray it is a coin toss each cell, and
   // compilers turn a ?: on doubles into a branch) and as short as it can be: with SSE2 the
   // comparison's mask selects the increment (compare, and, add); elsewhere a table indexed by
-  // the comparison does. The distances follow the comparison alone, whether or not its axis
-  // has steps left (after that they decide nothing). Adding 0.0 leaves a t_max unchanged but
-  // for the sign of a zero, which no comparison sees.
+  // the comparison does. Adding 0.0 leaves a t_max unchanged but for the sign of a zero,
+  // which no comparison sees.
 #if defined(__SSE2__)
   __m128d tx = _mm_set_sd(t_max_x), ty = _mm_set_sd(t_max_y);
   const __m128d dtx = _mm_set_sd(t_delta_x), dty = _mm_set_sd(t_delta_y);
@@ -80,7 +80,8 @@ void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, do
 #endif
   int k = g.index(i, j);
   visit(k);
-  while ((left_x | left_y) != 0) {
+  // While both axes have steps left, the comparison alone picks the axis.
+  while (left_x != 0 && left_y != 0) {
 #if defined(__SSE2__)
     const __m128d nearer_mask = _mm_cmplt_sd(tx, ty);  // all ones when x's border is nearer
     const int nearer_x = _mm_movemask_pd(nearer_mask) & 1;
@@ -91,11 +92,16 @@ void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, do
     t_max_x += add_tx[nearer_x];
     t_max_y += add_ty[nearer_x];
 #endif
-    // Bitwise, not logical, operators: no branch.
-    const int along_x = (left_x != 0) & ((left_y == 0) | nearer_x);
-    k += add_k[along_x];
-    left_x -= along_x;
-    left_y -= 1 - along_x;
+    k += add_k[nearer_x];
+    left_x -= nearer_x;
+    left_y -= 1 - nearer_x;
+    visit(k);
+  }
+  // Then straight along the axis that has (the distances decide nothing any more).
+  const int rest = left_x + left_y;
+  const int add_rest = add_k[left_x != 0 ? 1 : 0];
+  for (int n = 0; n < rest; ++n) {
+    k += add_rest;
     visit(k);
   }
 }

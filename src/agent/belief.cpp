@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -135,11 +136,14 @@ class EvidenceWriter {
         decrement_(cfg.uncertainty_decrement),
         journal_(b.class_changes) {}
 
+  // kFalls: delta <= 0, so q + delta <= q <= max (every stored q lies in [min, max]) and only
+  // the lower clip can act: the same value as the full clamp, one comparison less.
+  template <bool kFalls = false>
   void add(int k, int32_t delta) const {
     const auto i = static_cast<size_t>(k);
     const int32_t q = steps_[i];
     const double u = uncertainty_[i];
-    const int32_t updated = std::clamp(q + delta, min_, max_);
+    const int32_t updated = kFalls ? std::max(q + delta, min_) : std::clamp(q + delta, min_, max_);
     const double u_next = floor_at_zero(u - decrement_);
     steps_[i] = updated;
     logodds_[i] = values_[updated];
@@ -191,7 +195,9 @@ void with_writer(Belief& b, const MapConfig& cfg, Update&& update) {
 // Eqs (11)-(12) along one ray: free evidence for the cells it crossed, hit evidence for the
 // cell just behind the surface. The writer is taken by value: a copy of its pointers and bounds
 // whose address no one has stays in registers, where no store to the map can reach it.
-template <Journal kJournal>
+// kFreeFalls: the free increment is <= 0 (the config's range; an unchecked MapConfig may say
+// otherwise, and then takes the full clamp).
+template <bool kFreeFalls, Journal kJournal>
 void integrate_one_ray(EvidenceWriter<kJournal> w, const GridGeometry& g,
                        const LogOddsLattice& l, Vec2 origin, double c, double s, double d,
                        double range) {
@@ -203,7 +209,7 @@ void integrate_one_ray(EvidenceWriter<kJournal> w, const GridGeometry& g,
   const int hit_cell = hit ? g.cell_index(ex, ey) : -1;
   const int32_t free = l.free;
   traverse_segment(g, origin.x, origin.y, ex, ey, [&](int k) {
-    if (k != hit_cell) w.add(k, free);  // (11)
+    if (k != hit_cell) w.template add<kFreeFalls>(k, free);  // (11)
   });
   if (hit) w.add(hit_cell, l.hit);  // (12)
 }
@@ -217,7 +223,10 @@ void integrate_ray(Belief& b, const MapConfig& cfg, Vec2 origin, double angle, d
 
 void integrate_ray_dir(Belief& b, const MapConfig& cfg, Vec2 origin, double c, double s,
                        double d, double range) {
-  with_writer(b, cfg, [&](auto w) { integrate_one_ray(w, b.grid, b.lattice, origin, c, s, d, range); });
+  with_writer(b, cfg, [&](auto w) {
+    if (b.lattice.free <= 0) integrate_one_ray<true>(w, b.grid, b.lattice, origin, c, s, d, range);
+    else integrate_one_ray<false>(w, b.grid, b.lattice, origin, c, s, d, range);
+  });
 }
 
 void integrate_contact(Belief& b, const MapConfig& cfg, Vec2 contact, Vec2 direction) {
@@ -232,12 +241,17 @@ void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose, const Ra
                     std::span<const double> ranges, double range) {
   // One sincos per scan: each ray's direction is its fan direction rotated by the heading.
   const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
-  with_writer(b, cfg, [&](auto w) {
+  auto scan = [&](auto w, auto free_falls) {
     for (size_t r = 0; r < ranges.size(); ++r) {
       const double ca = fan.cos[r], sa = fan.sin[r];
-      integrate_one_ray(w, b.grid, b.lattice, {pose.x, pose.y}, ch * ca - sh * sa,
-                        sh * ca + ch * sa, ranges[r], range);
+      integrate_one_ray<decltype(free_falls)::value>(
+          w, b.grid, b.lattice, {pose.x, pose.y}, ch * ca - sh * sa, sh * ca + ch * sa, ranges[r],
+          range);
     }
+  };
+  with_writer(b, cfg, [&](auto w) {
+    if (b.lattice.free <= 0) scan(w, std::true_type{});
+    else scan(w, std::false_type{});
   });
 }
 
