@@ -43,8 +43,8 @@ struct GridGeometry {
 // included, after clipping the segment to the grid. `visit(index)` is called once per cell.
 // Exact: no sampling, so no cell is skipped and none is counted twice.
 template <typename Visit>
-void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, double y1,
-                      Visit&& visit);
+[[gnu::always_inline]] inline void traverse_segment(const GridGeometry& g, double x0, double y0,
+                                                    double x1, double y1, Visit&& visit);
 
 // Mean of `map` over the (2w+1)^2 window around cell (i, j), counting in-grid cells only.
 double window_mean(const std::vector<double>& map, const GridGeometry& g, int i, int j, int w);

@@ -37,9 +37,11 @@ inline bool clip_segment_to_box(double w, double h, double& x0, double& y0, doub
 }
 }  // namespace detail
 
+// Always inlined: the map update's writer (belief.cpp) then lives in registers through the
+// walk; called out of line, the visitor's state is reloaded from memory after every store.
 template <typename Visit>
-void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, double y1,
-                      Visit&& visit) {
+[[gnu::always_inline]] inline void traverse_segment(const GridGeometry& g, double x0, double y0,
+                                                    double x1, double y1, Visit&& visit) {
   if (!detail::clip_segment_to_box(g.width, g.height, x0, y0, x1, y1)) return;
   const double cw = g.cell_w(), ch = g.cell_h();
   int i = g.col(x0), j = g.row(y0);
@@ -80,8 +82,9 @@ void traverse_segment(const GridGeometry& g, double x0, double y0, double x1, do
 #endif
   int k = g.index(i, j);
   visit(k);
-  // While both axes have steps left, the comparison alone picks the axis.
-  while (left_x != 0 && left_y != 0) {
+  // While both axes have steps left, the comparison alone picks the axis. (Both counts are
+  // >= 0, so both are >= 1 exactly when (left_x - 1) | (left_y - 1) is not negative.)
+  while (((left_x - 1) | (left_y - 1)) >= 0) {
 #if defined(__SSE2__)
     const __m128d nearer_mask = _mm_cmplt_sd(tx, ty);  // all ones when x's border is nearer
     const int nearer_x = _mm_movemask_pd(nearer_mask) & 1;

@@ -97,15 +97,6 @@ void update_state_belief(Belief& b, const PlanarState& measured, double velocity
 }
 
 namespace {
-// max(0, x), as std::max(0.0, x) gives it (0 for a NaN too), without the branch compilers
-// may make of it: in a scan, spent (0) and unspent cells alternate along each ray.
-inline double floor_at_zero(double x) {
-#if defined(__SSE2__)
-  return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(x), _mm_setzero_pd()));
-#else
-  return std::max(0.0, x);
-#endif
-}
 
 // Applies log-odds increments (in lattice steps) to cells, over the belief's arrays as raw
 // pointers taken once: through the belief's vectors, every store could (as far as the compiler
@@ -142,13 +133,24 @@ class EvidenceWriter {
   void add(int k, int32_t delta) const {
     const auto i = static_cast<size_t>(k);
     const int32_t q = steps_[i];
-    const double u = uncertainty_[i];
     const int32_t updated = kFalls ? std::max(q + delta, min_) : std::clamp(q + delta, min_, max_);
-    const double u_next = floor_at_zero(u - decrement_);
     steps_[i] = updated;
     logodds_[i] = values_[updated];
     occupancy_[i] = sigma_[updated];
+    // U = max(0, U - decrement), as std::max(0.0, x) gives it (0 for a NaN too), without the
+    // branch compilers make of it (in a scan, spent (0) and unspent cells alternate along each
+    // ray): with SSE2, maxsd on the register the load filled (a double made into a vector would
+    // cost an instruction to clear its upper half).
+#if defined(__SSE2__)
+    const __m128d u_vec = _mm_load_sd(uncertainty_ + i);
+    const __m128d u_next_vec = _mm_max_sd(_mm_sub_sd(u_vec, _mm_set_sd(decrement_)), _mm_setzero_pd());
+    _mm_store_sd(uncertainty_ + i, u_next_vec);
+    [[maybe_unused]] const double u = _mm_cvtsd_f64(u_vec), u_next = _mm_cvtsd_f64(u_next_vec);
+#else
+    const double u = uncertainty_[i];
+    const double u_next = std::max(0.0, u - decrement_);
     uncertainty_[i] = u_next;
+#endif
     // cell_class before and after: unknown while U >= 1, else occupied when L > 0. Bitwise
     // operators, not && and ||: the only branch is the rarely taken one of a change.
     if constexpr (kJournal != Journal::kOff) {
