@@ -71,15 +71,49 @@ inline double box_fraction(const ExactRayTargets::Box& b, const StartInBox& s, d
   return nearer(face_crossing(s.ny1, inv_y, slope_y, s.px, b.hx_grown), best);
 }
 
-// box_fraction for rays i = 0 .. m-1 of a fan. With SSE2 two rays go side by side through the
-// very same operations (the same IEEE results: the compiler does not fuse or reorder them), as
-// the compiler does not find minpd and the or-select by itself.
-void fan_box_fractions(const ExactRayTargets::Box& b, const StartInBox& s, const double* dx,
-                       const double* dy, double* best, std::size_t m) {
+// The rays of a fan as boxes of one rotation see them: each ray's displacement in the boxes'
+// frame, the reciprocals and the slopes (box_fraction's first lines). Boxes of the same yaw
+// (most rooms have every wall and most furniture at yaw 0) form the same numbers from the same
+// operands, so a fan forms them once per rotation, not once per box.
+struct FanInFrame {
+  static constexpr std::size_t kLanes = 32;
+  double inv_x[kLanes], inv_y[kLanes], slope_x[kLanes], slope_y[kLanes];
+};
+
+// With SSE2 two rays go side by side through the very same operations as box_fraction's (the
+// same IEEE results: the compiler does not fuse or reorder them), as the compiler does not find
+// minpd and the or-select by itself.
+void fan_in_frame(double c, double sn, const double* dx, const double* dy, std::size_t m,
+                  FanInFrame& f) {
   std::size_t i = 0;
 #if defined(__SSE2__)
-  const __m128d c = _mm_set1_pd(b.c), sn = _mm_set1_pd(b.s);
-  const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
+  const __m128d cv = _mm_set1_pd(c), sv = _mm_set1_pd(sn), one = _mm_set1_pd(1.0);
+  for (; i + 2 <= m; i += 2) {
+    const __m128d x = _mm_loadu_pd(dx + i), y = _mm_loadu_pd(dy + i);
+    const __m128d qx = _mm_add_pd(_mm_mul_pd(cv, x), _mm_mul_pd(sv, y));
+    const __m128d qy = _mm_sub_pd(_mm_mul_pd(cv, y), _mm_mul_pd(sv, x));
+    const __m128d inv_x = _mm_div_pd(one, qx), inv_y = _mm_div_pd(one, qy);
+    _mm_storeu_pd(f.inv_x + i, inv_x);
+    _mm_storeu_pd(f.inv_y + i, inv_y);
+    _mm_storeu_pd(f.slope_x + i, _mm_mul_pd(qy, inv_x));
+    _mm_storeu_pd(f.slope_y + i, _mm_mul_pd(qx, inv_y));
+  }
+#endif
+  for (; i < m; ++i) {
+    const double qx = c * dx[i] + sn * dy[i], qy = c * dy[i] - sn * dx[i];
+    f.inv_x[i] = 1.0 / qx;
+    f.inv_y[i] = 1.0 / qy;
+    f.slope_x[i] = qy * f.inv_x[i];
+    f.slope_y[i] = qx * f.inv_y[i];
+  }
+}
+
+// box_fraction's face tests for rays i = 0 .. m-1 of a fan, the rays in the box's frame given.
+void fan_box_fractions(const ExactRayTargets::Box& b, const StartInBox& s, const FanInFrame& f,
+                       double* best, std::size_t m) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd();
   const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffll));
   const __m128d px = _mm_set1_pd(s.px), py = _mm_set1_pd(s.py);
   const __m128d lim_x = _mm_set1_pd(b.hx_grown), lim_y = _mm_set1_pd(b.hy_grown);
@@ -94,11 +128,8 @@ void fan_box_fractions(const ExactRayTargets::Box& b, const StartInBox& s, const
     return _mm_min_pd(_mm_or_pd(t, miss), nearest);  // minpd returns `nearest` for a NaN
   };
   for (; i + 2 <= m; i += 2) {
-    const __m128d x = _mm_loadu_pd(dx + i), y = _mm_loadu_pd(dy + i);
-    const __m128d qx = _mm_add_pd(_mm_mul_pd(c, x), _mm_mul_pd(sn, y));
-    const __m128d qy = _mm_sub_pd(_mm_mul_pd(c, y), _mm_mul_pd(sn, x));
-    const __m128d inv_x = _mm_div_pd(one, qx), inv_y = _mm_div_pd(one, qy);
-    const __m128d slope_x = _mm_mul_pd(qy, inv_x), slope_y = _mm_mul_pd(qx, inv_y);
+    const __m128d inv_x = _mm_loadu_pd(f.inv_x + i), inv_y = _mm_loadu_pd(f.inv_y + i);
+    const __m128d slope_x = _mm_loadu_pd(f.slope_x + i), slope_y = _mm_loadu_pd(f.slope_y + i);
     __m128d nearest = _mm_loadu_pd(best + i);
     nearest = crossing(nx0, inv_x, slope_x, py, lim_y, nearest);
     nearest = crossing(nx1, inv_x, slope_x, py, lim_y, nearest);
@@ -107,7 +138,18 @@ void fan_box_fractions(const ExactRayTargets::Box& b, const StartInBox& s, const
     _mm_storeu_pd(best + i, nearest);
   }
 #endif
-  for (; i < m; ++i) best[i] = box_fraction(b, s, dx[i], dy[i], best[i]);
+  for (; i < m; ++i) {
+    double nearest = best[i];
+    nearest = nearer(face_crossing(s.nx0, f.inv_x[i], f.slope_x[i], s.py, b.hy_grown), nearest);
+    nearest = nearer(face_crossing(s.nx1, f.inv_x[i], f.slope_x[i], s.py, b.hy_grown), nearest);
+    nearest = nearer(face_crossing(s.ny0, f.inv_y[i], f.slope_y[i], s.px, b.hx_grown), nearest);
+    best[i] = nearer(face_crossing(s.ny1, f.inv_y[i], f.slope_y[i], s.px, b.hx_grown), nearest);
+  }
+}
+
+bool same_rotation(const ExactRayTargets::Box& a, const ExactRayTargets::Box& b) {
+  return std::bit_cast<unsigned long long>(a.c) == std::bit_cast<unsigned long long>(b.c) &&
+         std::bit_cast<unsigned long long>(a.s) == std::bit_cast<unsigned long long>(b.s);
 }
 
 bool too_short(double dx, double dy) {
@@ -129,7 +171,12 @@ void ExactRayTargets::add_box(double cx, double cy, double z0, double sx, double
   b.hy_grown = b.hy * (1.0 + kBulletEdgeTolerance);
   b.cz = z0 + 0.5 * sz;
   b.hz_grown = 0.5 * sz * (1.0 + kBulletEdgeTolerance);
-  boxes_.push_back(b);
+  // Boxes of one rotation stay together (after the last of them), so that a fan forms its rays'
+  // frame once per rotation. The order of the boxes changes no answer: the nearest crossing is
+  // a minimum.
+  auto last_same = std::find_if(boxes_.rbegin(), boxes_.rend(),
+                                [&](const Box& other) { return same_rotation(other, b); });
+  boxes_.insert(last_same.base(), b);
 }
 
 double ExactRayTargets::ray_fraction(Vec2 from, Vec2 to, double z) const {
@@ -147,8 +194,9 @@ void ExactRayTargets::fan_fractions(Vec2 from, std::span<const Vec2> to, double 
   // Chunks of a fixed size keep the displacements on the stack, one array per coordinate. An
   // odd chunk gets a zero displacement as its last lane, so that the rays go in pairs (the
   // tests fail for it without a trap: IEEE infinities and NaNs).
-  constexpr std::size_t kChunk = 32;
+  constexpr std::size_t kChunk = FanInFrame::kLanes;
   double dx[kChunk], dy[kChunk], best[kChunk];
+  FanInFrame frame;
   for (std::size_t first = 0; first < n; first += kChunk) {
     const std::size_t m = std::min(kChunk, n - first), lanes = (m + 1) & ~std::size_t{1};
     for (std::size_t i = 0; i < lanes; ++i) {
@@ -156,8 +204,13 @@ void ExactRayTargets::fan_fractions(Vec2 from, std::span<const Vec2> to, double 
       dy[i] = i < m ? to[first + i].y - from.y : 0.0;
       best[i] = 1.0;
     }
-    for (const Box& b : boxes_)
-      if (spans_height(b, z)) fan_box_fractions(b, start_in_box(b, from), dx, dy, best, lanes);
+    const Box* framed = nullptr;  // the box whose rotation `frame` holds
+    for (const Box& b : boxes_) {
+      if (!spans_height(b, z)) continue;
+      if (framed == nullptr || !same_rotation(*framed, b)) fan_in_frame(b.c, b.s, dx, dy, lanes, frame);
+      framed = &b;
+      fan_box_fractions(b, start_in_box(b, from), frame, best, lanes);
+    }
     for (std::size_t i = 0; i < m; ++i)
       fractions_out[first + i] = too_short(dx[i], dy[i]) ? 1.0 : best[i];
   }
