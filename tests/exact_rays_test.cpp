@@ -275,5 +275,38 @@ TEST(ExactRays, FanEqualsSingleRays) {
   }
 }
 
+// Fans shaped like the sensor's (rays over a wedge, in order) skip the boxes wholly outside
+// their wedge: still exactly the single rays' answers, from starts of every kind (inside boxes,
+// on faces, beside edges), for wedges up to and past 180 degrees and for rays out of order.
+TEST(ExactRays, WedgeFansEqualSingleRays) {
+  RayRng rng(6);
+  const double spreads[] = {kPi / 2, 0.5, 1e-8, kPi - 1e-3, kPi, 1.2 * kPi, 2.0 * kPi};
+  long rays = 0;
+  for (const Scene& s : test_scenes()) {
+    const std::vector<Box> boxes = boxes_of(s);
+    world_detail::ExactRayTargets targets;
+    for (const Box& b : boxes) targets.add_box(b.cx, b.cy, 0.0, 2.0 * b.hx, 2.0 * b.hy, 0.5, b.yaw);
+    for (int fan = 0; fan < 60; ++fan) {
+      const Ray centre = draw_ray(rng, s, boxes, static_cast<Kind>(fan % kKinds));
+      const double spread = spreads[static_cast<std::size_t>(fan / kKinds) % std::size(spreads)];
+      const std::size_t n = 2 + static_cast<std::size_t>(uniform(rng, 0.0, 30.0));
+      const bool shuffled = fan % 11 == 10;
+      std::vector<Vec2> to(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double k = shuffled ? uniform(rng, 0.0, 1.0) : double(i) / double(n - 1);
+        const double a = centre.heading - 0.5 * spread + k * spread;
+        const double r = fan % 3 == 0 ? uniform(rng, 0.01, 6.0) : centre.length;
+        to[i] = {centre.from.x + r * std::cos(a), centre.from.y + r * std::sin(a)};
+      }
+      std::vector<double> got(n);
+      targets.fan_fractions(centre.from, to, 0.1, got);
+      for (std::size_t i = 0; i < n; ++i, ++rays)
+        ASSERT_EQ(got[i], targets.ray_fraction(centre.from, to[i], 0.1))
+            << kKindNames[fan % kKinds] << " spread " << spread << " ray " << i;
+    }
+  }
+  EXPECT_GT(rays, 30000);
+}
+
 }  // namespace
 }  // namespace aif

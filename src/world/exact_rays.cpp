@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -147,6 +148,62 @@ void fan_box_fractions(const ExactRayTargets::Box& b, const StartInBox& s, const
   }
 }
 
+// The wedge a fan's rays span, when they span one of less than 180 degrees: every ray's
+// displacement d lies between a and b (cross(a, d) >= 0 and cross(d, b) >= 0), and so ahead
+// along their bisector h. A box wholly beyond one of those three lines (the two edges and the
+// line through the start across h) cannot be met by any ray of the fan: every point of every
+// segment lies in the wedge, and a crossing the face test accepts lies on the box grown by the
+// tolerance. "Wholly beyond" is asked of the grown box's support along the line's normal,
+// less kWedgeMargin, far beyond the rounding of any of these products: the rays met and their
+// fractions are exactly those of testing every box.
+struct FanWedge {
+  bool valid = false;
+  // The three lines' inward normals n (unit): a point q of the wedge has n . (q - from) >= 0.
+  double nx[3] = {0.0, 0.0, 0.0}, ny[3] = {0.0, 0.0, 0.0};
+};
+
+constexpr double kWedgeMargin = 1e-6;  // m
+
+FanWedge fan_wedge(const double* dx, const double* dy, std::size_t m) {
+  FanWedge w;
+  if (m < 2) return w;
+  double ax = dx[0], ay = dy[0], bx = dx[m - 1], by = dy[m - 1];
+  const double turn = ax * by - ay * bx;
+  if (!(turn != 0.0)) return w;  // parallel (or NaN): no wedge below 180 degrees
+  if (turn < 0.0) {
+    std::swap(ax, bx);
+    std::swap(ay, by);
+  }
+  for (std::size_t i = 0; i < m; ++i)
+    if (!(ax * dy[i] - ay * dx[i] >= 0.0) || !(dx[i] * by - dy[i] * bx >= 0.0)) return w;
+  const double la = std::sqrt(ax * ax + ay * ay), lb = std::sqrt(bx * bx + by * by);
+  ax /= la, ay /= la, bx /= lb, by /= lb;
+  const double hx = ax + bx, hy = ay + by, lh = std::sqrt(hx * hx + hy * hy);
+  // |h| = 2 cos(half the wedge's angle): near 180 degrees h is the rounding of a difference,
+  // and its direction means nothing. Up to about 174 degrees it is well defined (and the
+  // sensor's 90 degrees give 1.41).
+  if (!(lh >= 0.1)) return w;
+  w.valid = true;
+  w.nx[0] = -ay, w.ny[0] = ax;  // n . q = cross(a, q)
+  w.nx[1] = by, w.ny[1] = -bx;  // n . q = cross(q, b)
+  w.nx[2] = hx / lh, w.ny[2] = hy / lh;
+  return w;
+}
+
+// Is the box (grown by the tolerance and the margin) wholly beyond one of the wedge's lines?
+bool outside_wedge(const FanWedge& w, const ExactRayTargets::Box& b, Vec2 from) {
+  if (!w.valid) return false;
+  const double px = b.cx - from.x, py = b.cy - from.y;
+  for (int k = 0; k < 3; ++k) {
+    // The box's axes are u = (c, s) and v = (-s, c): its farthest point along n lies
+    // hx |n . u| + hy |n . v| beyond its centre.
+    const double nu = w.nx[k] * b.c + w.ny[k] * b.s, nv = w.ny[k] * b.c - w.nx[k] * b.s;
+    const double reach = b.hx_grown * std::abs(nu) + b.hy_grown * std::abs(nv) + kWedgeMargin;
+    if (w.nx[k] * px + w.ny[k] * py < -reach) return true;
+  }
+  return false;
+}
+
 bool same_rotation(const ExactRayTargets::Box& a, const ExactRayTargets::Box& b) {
   return std::bit_cast<unsigned long long>(a.c) == std::bit_cast<unsigned long long>(b.c) &&
          std::bit_cast<unsigned long long>(a.s) == std::bit_cast<unsigned long long>(b.s);
@@ -204,9 +261,10 @@ void ExactRayTargets::fan_fractions(Vec2 from, std::span<const Vec2> to, double 
       dy[i] = i < m ? to[first + i].y - from.y : 0.0;
       best[i] = 1.0;
     }
+    const FanWedge wedge = fan_wedge(dx, dy, m);
     const Box* framed = nullptr;  // the box whose rotation `frame` holds
     for (const Box& b : boxes_) {
-      if (!spans_height(b, z)) continue;
+      if (!spans_height(b, z) || outside_wedge(wedge, b, from)) continue;
       if (framed == nullptr || !same_rotation(*framed, b)) fan_in_frame(b.c, b.s, dx, dy, lanes, frame);
       framed = &b;
       fan_box_fractions(b, start_in_box(b, from), frame, best, lanes);
