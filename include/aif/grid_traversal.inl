@@ -82,12 +82,17 @@ template <typename Visit>
 #endif
   int k = g.index(i, j);
   visit(k);
-  // While both axes have steps left, the comparison alone picks the axis. (Both counts are
-  // >= 0, so both are >= 1 exactly when (left_x - 1) | (left_y - 1) is not negative.)
-  while (((left_x - 1) | (left_y - 1)) >= 0) {
+  // While both axes have steps left, the comparison alone picks the axis. The loop counts the
+  // steps left less one (both are >= 1 exactly when neither count less one is negative, so
+  // when their bitwise or is not).
+  int more_x = left_x - 1, more_y = left_y - 1;
+  while ((more_x | more_y) >= 0) {
 #if defined(__SSE2__)
     const __m128d nearer_mask = _mm_cmplt_sd(tx, ty);  // all ones when x's border is nearer
-    const int nearer_x = _mm_movemask_pd(nearer_mask) & 1;
+    // The upper lanes of tx and ty hold +0.0 throughout (_mm_set_sd, and the _sd operations
+    // pass the first operand's upper lane through), so the mask's upper sign bit is 0.
+    const int nearer_x = _mm_movemask_pd(nearer_mask);
+    if (nearer_x > 1) __builtin_unreachable();
     tx = _mm_add_sd(tx, _mm_and_pd(nearer_mask, dtx));
     ty = _mm_add_sd(ty, _mm_andnot_pd(nearer_mask, dty));
 #else
@@ -96,10 +101,12 @@ template <typename Visit>
     t_max_y += add_ty[nearer_x];
 #endif
     k += add_k[nearer_x];
-    left_x -= nearer_x;
-    left_y -= 1 - nearer_x;
+    more_x -= nearer_x;
+    more_y -= 1 - nearer_x;
     visit(k);
   }
+  left_x = more_x + 1;
+  left_y = more_y + 1;
   // Then straight along the axis that has (the distances decide nothing any more).
   const int rest = left_x + left_y;
   const int add_rest = add_k[left_x != 0 ? 1 : 0];
