@@ -2,7 +2,9 @@
 // visit decay, and the exact grid traversal.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -47,6 +49,58 @@ TEST(Traversal, EveryCellOnceAndConnected) {
   EXPECT_EQ(v.front(), 0);
   EXPECT_EQ(v.back(), 6 * 10 + 9);
   EXPECT_EQ(v.size(), 9u + 6u + 1u);  // Manhattan distance + 1
+}
+
+// Liang-Barsky as the clip was written before it skipped the divisions for a segment inside
+// the box: the reference for ClipInsideTheBoxGivesLiangBarskysNumbers.
+bool liang_barsky(double w, double h, double& x0, double& y0, double& x1, double& y1) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = x1 - x0, dy = y1 - y0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {x0, w - x0, y0, h - y0};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return false;
+    } else {
+      const double t = q[k] / p[k];
+      if (p[k] < 0.0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+    }
+  }
+  if (t0 > t1) return false;
+  const double ax = x0 + t0 * dx, ay = y0 + t0 * dy;
+  x1 = x0 + t1 * dx;
+  y1 = y0 + t1 * dy;
+  x0 = ax;
+  y0 = ay;
+  return true;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(Traversal, ClipInsideTheBoxGivesLiangBarskysNumbers) {
+  // Ends anywhere near the box, on its sides, at its corners, at -0.0, along an axis: the same
+  // answer and the same bits of all four ends as the full computation.
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> coord(-0.5, 6.5), unit(0.0, 1.0);
+  const double w = 6.0, h = 5.0;
+  const double special[] = {0.0, -0.0, w, h, 1e-300, w - 1e-15, 3.0};
+  int inside = 0;
+  for (int n = 0; n < 200000; ++n) {
+    double e[4];
+    for (double& v : e) v = unit(rng) < 0.2 ? special[static_cast<size_t>(unit(rng) * 7)] : coord(rng);
+    if (n % 8 == 7) e[3] = e[1];
+    double a[4] = {e[0], e[1], e[2], e[3]}, b[4] = {e[0], e[1], e[2], e[3]};
+    const bool got = detail::clip_segment_to_box(w, h, a[0], a[1], a[2], a[3]);
+    const bool want = liang_barsky(w, h, b[0], b[1], b[2], b[3]);
+    ASSERT_EQ(got, want) << n;
+    if (!got) continue;
+    for (int k = 0; k < 4; ++k)
+      ASSERT_TRUE(same_bits(a[k], b[k])) << n << " end " << k << ": " << a[k] << " vs " << b[k];
+    inside += e[0] >= 0.0 && e[0] <= w && e[2] >= 0.0 && e[2] <= w && e[1] >= 0.0 && e[1] <= h &&
+              e[3] >= 0.0 && e[3] <= h;
+  }
+  EXPECT_GT(inside, 50000);  // the shortcut is taken often
 }
 
 // The textbook walk (Amanatides & Woo), as traverse_segment ran it before its loop was

@@ -16,6 +16,18 @@ inline bool clip_segment_to_box(double w, double h, double& x0, double& y0, doub
                                 double& y1) {
   double t0 = 0.0, t1 = 1.0;
   const double dx = x1 - x0, dy = y1 - y0;
+  // Both ends in the box (most of the sensor's rays): the four quotients below would give
+  // t0 = +0 and t1 = 1 (a side behind the start gives q / p <= 0; a side ahead, q >= p > 0 as
+  // rounding is monotone, so q / p >= 1), and the ends come out as x0 + 0 dx and x0 + 1 dx.
+  // The same numbers, without the divisions.
+  if (x0 >= 0.0 && x0 <= w && x1 >= 0.0 && x1 <= w && y0 >= 0.0 && y0 <= h && y1 >= 0.0 &&
+      y1 <= h) {
+    x1 = x0 + dx;
+    y1 = y0 + dy;
+    x0 = x0 + 0.0 * dx;
+    y0 = y0 + 0.0 * dy;
+    return true;
+  }
   const double p[4] = {-dx, dx, -dy, dy};
   const double q[4] = {x0, w - x0, y0, h - y0};
   for (int k = 0; k < 4; ++k) {
