@@ -26,6 +26,8 @@ rows=(
   "navigator - unseen penalty|--preset navigator --set voices.safety.unseen_penalty=0"
   "navigator - contact evidence|--preset navigator --set map.contact_evidence=false"
   "navigator, object starting awake|--preset navigator --set world.object_starts_asleep=false"
+  "default, Bullet rays and object awake|--preset default --set world.rays=bullet --set world.object_starts_asleep=false"
+  "navigator, Bullet rays|--preset navigator --set world.rays=bullet"
 )
 cell() {  # summary.json -> "success% / SPL / blocked / escapes"
   jq -r '"\(.success_rate.value * 100 | . * 10 | round / 10)% / \(.metrics.spl.mean * 100 | round / 100) / \(.metrics.blocked_steps.mean * 10 | round / 10) / \(.metrics.escapes.mean * 100 | round / 100)"' "$1"
