@@ -242,12 +242,13 @@ TEST(Belief, PositiveFreeIncrementStillClipsAtTheTop) {
   cfg.logodds_free = 0.05;
   Belief b = make_belief(kGrid, cfg);
   for (int n = 0; n < 100; ++n) integrate_ray(b, cfg, {0.5, 0.5}, 0.0, 3.7, 5.0);
-  EXPECT_DOUBLE_EQ(b.logodds[0], 4.0);  // 100 x 0.05 = 5 clipped to 4
+  ASSERT_EQ(b.logodds_steps[0], b.lattice.max);  // 100 x 0.05 = 5 clipped to 4
+  EXPECT_DOUBLE_EQ(b.logodds[0], 4.0);
   const Pose2 pose{0.5, 0.5, 0.0};
   const RayFan fan = make_ray_fan(SensingConfig{});
   const std::vector<double> ranges(fan.cos.size(), 3.7);
   for (int n = 0; n < 100; ++n) integrate_scan(b, cfg, pose, fan, ranges, 5.0);
-  for (size_t k = 0; k < b.logodds.size(); ++k) EXPECT_LE(b.logodds[k], 4.0) << k;
+  for (size_t k = 0; k < b.logodds.size(); ++k) ASSERT_LE(b.logodds_steps[k], b.lattice.max) << k;
   EXPECT_DOUBLE_EQ(b.logodds[0], 4.0);
 }
 

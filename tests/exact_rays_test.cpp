@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "aif/config.hpp"
+#include "aif/observation.hpp"
 #include "aif/random_scene.hpp"
 #include "aif/scene.hpp"
 #include "aif/world.hpp"
@@ -280,7 +281,7 @@ TEST(ExactRays, FanEqualsSingleRays) {
 // on faces, beside edges), for wedges up to and past 180 degrees and for rays out of order.
 TEST(ExactRays, WedgeFansEqualSingleRays) {
   RayRng rng(6);
-  const double spreads[] = {kPi / 2, 0.5, 1e-8, kPi - 1e-3, kPi, 1.2 * kPi, 2.0 * kPi};
+  const double spreads[] = {kPi / 2, 0.5, 1e-8, 2.5, 3.0, kPi - 1e-3, kPi, 1.2 * kPi, 2.0 * kPi};
   long rays = 0;
   for (const Scene& s : test_scenes()) {
     const std::vector<Box> boxes = boxes_of(s);
@@ -289,7 +290,8 @@ TEST(ExactRays, WedgeFansEqualSingleRays) {
     for (int fan = 0; fan < 60; ++fan) {
       const Ray centre = draw_ray(rng, s, boxes, static_cast<Kind>(fan % kKinds));
       const double spread = spreads[static_cast<std::size_t>(fan / kKinds) % std::size(spreads)];
-      const std::size_t n = 2 + static_cast<std::size_t>(uniform(rng, 0.0, 30.0));
+      // Mostly sensor-sized fans; some past the 32 rays of a chunk (a wedge per chunk).
+      const std::size_t n = 2 + static_cast<std::size_t>(uniform(rng, 0.0, fan % 7 == 6 ? 70.0 : 30.0));
       const bool shuffled = fan % 11 == 10;
       std::vector<Vec2> to(n);
       for (std::size_t i = 0; i < n; ++i) {
@@ -306,6 +308,56 @@ TEST(ExactRays, WedgeFansEqualSingleRays) {
     }
   }
   EXPECT_GT(rays, 30000);
+}
+
+// Fans that once fooled the wedge (found by review): first and last rays a rounding apart with a
+// ray pointing back between them; rays too long and too short for their squares; a room far
+// from the origin; and, through the world, a 360-degree fan of three rays. Each ray as the
+// single ray answers it.
+TEST(ExactRays, WedgeFansAtTheEdgesEqualSingleRays) {
+  struct Case {
+    Vec2 from;
+    std::vector<Vec2> to;
+    Vec2 box_centre;
+    double half, yaw;
+  };
+  const std::vector<Case> cases = {
+      {{0.0, 0.0},
+       {{1.7620294373546139, -1.4937850456559498}, {-0.78549175269132565, 0.66591159533519317},
+        {1.7620294373546139, -1.4937850456559496}},
+       {-0.39274587634566283, 0.33295579766759659}, 0.05, 0.0},
+      {{0.0, 0.0}, {{2e154, -2e153}, {0.0, 5.0}}, {10.0, -1.0}, 0.2, 0.0},
+      {{0.0, 0.0},
+       {{2.646e-162 * std::cos(-87.0 * kPi / 180), 2.646e-162 * std::sin(-87.0 * kPi / 180)},
+        {5.0 * std::cos(87.0 * kPi / 180), 5.0 * std::sin(87.0 * kPi / 180)}},
+       {0.157, 2.996}, 0.1, 0.0},
+      {{-38393202795.350693, -31192264649.93512},
+       {{54979904147.887268, 52626159568.721191}, {-94588853222.314331, 80995587686.324921}},
+       {-9800347899.5517025, -5525259238.2852201}, 0.50186, 0.74634},
+  };
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const Case& k = cases[c];
+    world_detail::ExactRayTargets targets;
+    targets.add_box(k.box_centre.x, k.box_centre.y, 0.0, 2.0 * k.half, 2.0 * k.half, 0.5, k.yaw);
+    std::vector<double> got(k.to.size());
+    targets.fan_fractions(k.from, k.to, 0.1, got);
+    for (std::size_t i = 0; i < k.to.size(); ++i)
+      EXPECT_EQ(got[i], targets.ray_fraction(k.from, k.to[i], 0.1)) << "case " << c << " ray " << i;
+  }
+  // The 360-degree fan of three rays (sensing.fov_deg allows 360): the forward ray's answer
+  // from the fan and alone.
+  Config config;
+  config.sensing.rays = 3;
+  config.sensing.fov_deg = 360.0;
+  const Scene scene = default_scene();
+  const World world(scene, config, {scene.object[0], scene.object[1]});
+  const std::vector<double> angles = ray_angles(config.sensing);
+  const Pose2 pose{0.7143200787560422, 0.87429767458543739, -1.2450226423186137};
+  std::vector<double> fan(angles.size());
+  world.cast_rays(pose, angles, config.sensing.range, fan);
+  for (std::size_t i = 0; i < angles.size(); ++i)
+    EXPECT_EQ(fan[i], cast(world, {{pose.x, pose.y}, pose.theta + angles[i], config.sensing.range}))
+        << "ray " << i;
 }
 
 }  // namespace

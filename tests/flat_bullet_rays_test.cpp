@@ -1,6 +1,6 @@
 // The Bullet ray backend (world.rays: bullet, the paper preset's, src/world/flat_bullet_rays.hpp)
-// against Bullet's own ray test (btCollisionWorld::rayTestSingle, world.rays: bullet-api): equal to the last bit
-// (==, not a tolerance) on 10^5 horizontal rays in rooms of every family and of random rotated
+// against Bullet's own ray test (btCollisionWorld::rayTestSingle, world.rays: bullet-api): equal
+// to the last bit (==, not a tolerance) on 10^5 horizontal rays in rooms of every family and of random rotated
 // boxes, the motion check and the line of sight on the same rays, whole fans, and random 3D
 // segments (tops, bottoms and tilted boxes, which the world never casts but the class accepts).
 #include "world/flat_bullet_rays.hpp"

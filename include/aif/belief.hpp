@@ -36,7 +36,9 @@ struct Belief {
   GridGeometry grid;
   PlanarState mu;                  // mean state, sec 6.1
   LogOddsLattice lattice;
-  std::vector<int32_t> logodds_steps;  // L(i,j) in lattice steps
+  // L(i,j) in lattice steps. Every entry lies in [lattice.min, lattice.max] (the map update
+  // clips what it writes, and relies on it: a free cell's update clips only from below).
+  std::vector<int32_t> logodds_steps;
   std::vector<double> logodds;     // L(i,j) in [min, max], sec 6.2 (= steps / denominator)
   std::vector<double> occupancy;   // P(i,j) = sigma(L(i,j)), kept in step with logodds
   std::vector<double> uncertainty; // U(i,j) in [0,1], starts at 1, sec 6.3

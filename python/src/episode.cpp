@@ -41,7 +41,7 @@ class EpisodeHandle {
 
   std::string reason() const { return run_.episode().reason(); }
 
-  // The ranges the rays read from the current pose (a fresh Bullet ray test that leaves the
+  // The ranges the rays read from the current pose (a fresh ray test of the world that leaves the
   // belief alone: what the next step will sense first).
   py::array current_rays() const {
     const Episode& e = run_.episode();

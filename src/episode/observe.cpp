@@ -1,4 +1,4 @@
-// Steps 1-2 of sec 14: the robot senses. Ranges come from Bullet ray tests in the world (with
+// Steps 1-2 of sec 14: the robot senses. Ranges come from the world's ray tests (world.rays; with
 // any injected noise), the goal's distance and bearing from the task wrapper (sec 5). In the
 // object search (task.object_known false) the wrapper gives no goal cue for the object: the
 // detector reports what it sees instead, and the infer stage derives the goal from the belief.

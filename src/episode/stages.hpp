@@ -1,7 +1,7 @@
 // The stages of one control step (sec 14), in the order Episode::advance_once runs them:
 //
 //   inject_faults  scheduled one-off faults (faults.cpp; before the robot senses)
-//   observe        1-2. rays from the Bullet world, the goal cue of the task wrapper (sec 5)
+//   observe        1-2. rays from the world (world.rays), the goal cue of the task wrapper (sec 5)
 //   infer          3.   state belief, occupancy, uncertainty, visits (sec 6); progress (sec 11);
 //                       in the object search the belief over the object's place and the goal
 //   decide         4-6. a scripted routine (grasp, post-pickup, escape) or the controller

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <utility>
 
 #if defined(__SSE2__)
@@ -16,6 +17,7 @@ namespace {
 
 // A NaN with every bit set: "no hit" for a face, and a select against it is a bitwise or.
 const double kNoHit = std::bit_cast<double>(~0ull);
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // A box as one ray start sees it: the start in the box's frame, and the offsets from it to the
 // face lines along each axis (the numerators of the crossing fractions). A fan shares them.
@@ -148,45 +150,63 @@ void fan_box_fractions(const ExactRayTargets::Box& b, const StartInBox& s, const
   }
 }
 
-// The wedge a fan's rays span, when they span one of less than 180 degrees: every ray's
-// displacement d lies between a and b (cross(a, d) >= 0 and cross(d, b) >= 0), and so ahead
-// along their bisector h. A box wholly beyond one of those three lines (the two edges and the
-// line through the start across h) cannot be met by any ray of the fan: every point of every
-// segment lies in the wedge, and a crossing the face test accepts lies on the box grown by the
-// tolerance. "Wholly beyond" is asked of the grown box's support along the line's normal,
-// less kWedgeMargin, far beyond the rounding of any of these products: the rays met and their
-// fractions are exactly those of testing every box.
+// The wedge a fan's rays span, when they span one of less than about 174 degrees: three lines
+// through the start (the first and last rays' and the one across their bisector h) such that
+// every ray's displacement d, as computed, lies on the inner side of each (n . d >= 0 for the
+// three inward normals n, within a slack far below the margin; checked ray by ray, so rounding
+// cannot let a ray through that points elsewhere). A box wholly beyond one of the lines cannot be met by any ray of the fan: every
+// point of every segment lies on the inner side, and a crossing the face test accepts lies on
+// the box grown by the tolerance. "Wholly beyond" is asked of the grown box's support along the
+// line's normal, less a margin far beyond the rounding of these products at the box's and the
+// rays' scale: the rays met and their fractions are exactly those of testing every box. Rays
+// shorter than kMinRayLength are answered 1 whatever the boxes, and are not asked.
 struct FanWedge {
   bool valid = false;
-  // The three lines' inward normals n (unit): a point q of the wedge has n . (q - from) >= 0.
+  // The three lines' inward normals n (unit): a ray's point q has n . (q - from) >= 0.
   double nx[3] = {0.0, 0.0, 0.0}, ny[3] = {0.0, 0.0, 0.0};
+  double scale = 0.0;  // the longest ray's |dx| + |dy| (m), for the margin
 };
 
-constexpr double kWedgeMargin = 1e-6;  // m
+constexpr double kWedgeMargin = 1e-6;         // m, absolute
+constexpr double kWedgeMarginRelative = 1e-9;  // of the box's distance, its size and the rays'
+constexpr double kWedgeSlack = 1e-12;          // a ray's n . d may fall below 0 by this x |d|
+
+bool too_short(double dx, double dy) {
+  return !(dx * dx + dy * dy >= kMinRayLength * kMinRayLength);
+}
 
 FanWedge fan_wedge(const double* dx, const double* dy, std::size_t m) {
   FanWedge w;
-  if (m < 2) return w;
-  double ax = dx[0], ay = dy[0], bx = dx[m - 1], by = dy[m - 1];
+  if (m < 2 || too_short(dx[0], dy[0]) || too_short(dx[m - 1], dy[m - 1])) return w;
+  // Not too short, so the squares do not underflow; past ~1e154 m they overflow: no wedge.
+  const double la = std::sqrt(dx[0] * dx[0] + dy[0] * dy[0]);
+  const double lb = std::sqrt(dx[m - 1] * dx[m - 1] + dy[m - 1] * dy[m - 1]);
+  if (!(la < kInfinity && lb < kInfinity)) return w;
+  double ax = dx[0] / la, ay = dy[0] / la, bx = dx[m - 1] / lb, by = dy[m - 1] / lb;
   const double turn = ax * by - ay * bx;
   if (!(turn != 0.0)) return w;  // parallel (or NaN): no wedge below 180 degrees
   if (turn < 0.0) {
     std::swap(ax, bx);
     std::swap(ay, by);
   }
-  for (std::size_t i = 0; i < m; ++i)
-    if (!(ax * dy[i] - ay * dx[i] >= 0.0) || !(dx[i] * by - dy[i] * bx >= 0.0)) return w;
-  const double la = std::sqrt(ax * ax + ay * ay), lb = std::sqrt(bx * bx + by * by);
-  ax /= la, ay /= la, bx /= lb, by /= lb;
+  // |h| = 2 cos(half the wedge's angle): near 180 degrees h is the rounding of a difference, and
+  // its direction means little. The sensor's 90 degrees give 1.41.
   const double hx = ax + bx, hy = ay + by, lh = std::sqrt(hx * hx + hy * hy);
-  // |h| = 2 cos(half the wedge's angle): near 180 degrees h is the rounding of a difference,
-  // and its direction means nothing. Up to about 174 degrees it is well defined (and the
-  // sensor's 90 degrees give 1.41).
   if (!(lh >= 0.1)) return w;
-  w.valid = true;
-  w.nx[0] = -ay, w.ny[0] = ax;  // n . q = cross(a, q)
-  w.nx[1] = by, w.ny[1] = -bx;  // n . q = cross(q, b)
+  w.nx[0] = -ay, w.ny[0] = ax;  // n . d = cross(a, d)
+  w.nx[1] = by, w.ny[1] = -bx;  // n . d = cross(d, b)
   w.nx[2] = hx / lh, w.ny[2] = hy / lh;
+  for (std::size_t i = 0; i < m; ++i) {
+    if (too_short(dx[i], dy[i])) continue;
+    // The edge rays themselves give n . d of the order of their rounding, either sign: a ray
+    // counts as inside within kWedgeSlack of its length, a thousandth of the margin's part
+    // for the rays' scale (a ray pointing elsewhere misses by far more).
+    const double length = std::abs(dx[i]) + std::abs(dy[i]);
+    for (int k = 0; k < 3; ++k)
+      if (!(w.nx[k] * dx[i] + w.ny[k] * dy[i] >= -kWedgeSlack * length)) return w;
+    w.scale = std::max(w.scale, length);
+  }
+  w.valid = w.scale < kInfinity;
   return w;
 }
 
@@ -194,11 +214,15 @@ FanWedge fan_wedge(const double* dx, const double* dy, std::size_t m) {
 bool outside_wedge(const FanWedge& w, const ExactRayTargets::Box& b, Vec2 from) {
   if (!w.valid) return false;
   const double px = b.cx - from.x, py = b.cy - from.y;
+  const double size = b.hx_grown + b.hy_grown;
+  const double margin =
+      kWedgeMargin + kWedgeMarginRelative * (std::abs(px) + std::abs(py) + size + w.scale);
+  if (!(margin < kInfinity)) return false;
   for (int k = 0; k < 3; ++k) {
     // The box's axes are u = (c, s) and v = (-s, c): its farthest point along n lies
     // hx |n . u| + hy |n . v| beyond its centre.
     const double nu = w.nx[k] * b.c + w.ny[k] * b.s, nv = w.ny[k] * b.c - w.nx[k] * b.s;
-    const double reach = b.hx_grown * std::abs(nu) + b.hy_grown * std::abs(nv) + kWedgeMargin;
+    const double reach = b.hx_grown * std::abs(nu) + b.hy_grown * std::abs(nv) + margin;
     if (w.nx[k] * px + w.ny[k] * py < -reach) return true;
   }
   return false;
@@ -209,9 +233,6 @@ bool same_rotation(const ExactRayTargets::Box& a, const ExactRayTargets::Box& b)
          std::bit_cast<unsigned long long>(a.s) == std::bit_cast<unsigned long long>(b.s);
 }
 
-bool too_short(double dx, double dy) {
-  return !(dx * dx + dy * dy >= kMinRayLength * kMinRayLength);
-}
 
 }  // namespace
 
@@ -228,9 +249,9 @@ void ExactRayTargets::add_box(double cx, double cy, double z0, double sx, double
   b.hy_grown = b.hy * (1.0 + kBulletEdgeTolerance);
   b.cz = z0 + 0.5 * sz;
   b.hz_grown = 0.5 * sz * (1.0 + kBulletEdgeTolerance);
-  // Boxes of one rotation stay together (after the last of them), so that a fan forms its rays'
-  // frame once per rotation. The order of the boxes changes no answer: the nearest crossing is
-  // a minimum.
+  // Boxes of one rotation stay together (a box joins the last of its rotation; the first of a
+  // rotation goes to the front), so that a fan forms its rays' frame once per rotation. The
+  // order of the boxes changes no answer: the nearest crossing is a minimum.
   auto last_same = std::find_if(boxes_.rbegin(), boxes_.rend(),
                                 [&](const Box& other) { return same_rotation(other, b); });
   boxes_.insert(last_same.base(), b);

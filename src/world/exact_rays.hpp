@@ -13,11 +13,12 @@
 //
 // Per box the 2D frame is precomputed (centre, cos and sin of the yaw, half extents); a ray is
 // moved into each box's frame, where the faces are the lines x = +-hx and y = +-hy, and all
-// four are tested without branches. There is no allocation and no bounding-volume pass: a room
+// four are tested without branches. There is no allocation and no bounding-volume tree: a room
 // has about ten boxes, and the face test costs little more than a bounding-box test would. The
-// sensor's fan shares its start, so each box's frame is entered once per fan and the rays go
-// through the box two at a time (docs/benchmarks.md, "Ray backends", has the costs and the
-// agreement with Bullet).
+// sensor's fan shares its start: each box's frame is entered once per fan, the rays' frame
+// (their reciprocals and slopes) is formed once per rotation the boxes share, the boxes wholly
+// outside the fan's wedge are skipped, and the rays go through the box two at a time
+// (docs/benchmarks.md, "Ray backends", has the costs and the agreement with Bullet).
 #pragma once
 
 #include <span>
@@ -52,8 +53,9 @@ class ExactRayTargets {
   double ray_fraction(Vec2 from, Vec2 to, double z) const;
 
   // The same for rays sharing one start (the sensor's fan): fractions_out[i] is exactly
-  // ray_fraction(from, to[i], z), but each box's frame is entered once per fan and the rays
-  // are tested side by side (the loop is vectorised).
+  // ray_fraction(from, to[i], z), but each box's frame is entered once per fan, the rays' frame
+  // formed once per rotation, boxes outside a fan's wedge skipped, and the rays tested side by
+  // side (the loop is vectorised).
   void fan_fractions(Vec2 from, std::span<const Vec2> to, double z,
                      std::span<double> fractions_out) const;
 
