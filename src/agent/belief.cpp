@@ -216,6 +216,16 @@ void integrate_one_ray(EvidenceWriter<kJournal> w, const GridGeometry& g,
   if (hit) w.add(hit_cell, l.hit);  // (12)
 }
 
+// with_writer for the rays' walks: update(writer, free_falls), free_falls std::true_type when
+// the free increment is <= 0 (integrate_one_ray's kFreeFalls), std::false_type otherwise.
+template <typename Update>
+void with_ray_writer(Belief& b, const MapConfig& cfg, Update&& update) {
+  with_writer(b, cfg, [&](auto w) {
+    if (b.lattice.free <= 0) update(w, std::true_type{});
+    else update(w, std::false_type{});
+  });
+}
+
 }  // namespace
 
 void integrate_ray(Belief& b, const MapConfig& cfg, Vec2 origin, double angle, double d,
@@ -225,9 +235,8 @@ void integrate_ray(Belief& b, const MapConfig& cfg, Vec2 origin, double angle, d
 
 void integrate_ray_dir(Belief& b, const MapConfig& cfg, Vec2 origin, double c, double s,
                        double d, double range) {
-  with_writer(b, cfg, [&](auto w) {
-    if (b.lattice.free <= 0) integrate_one_ray<true>(w, b.grid, b.lattice, origin, c, s, d, range);
-    else integrate_one_ray<false>(w, b.grid, b.lattice, origin, c, s, d, range);
+  with_ray_writer(b, cfg, [&](auto w, auto free_falls) {
+    integrate_one_ray<decltype(free_falls)::value>(w, b.grid, b.lattice, origin, c, s, d, range);
   });
 }
 
@@ -243,17 +252,13 @@ void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose, const Ra
                     std::span<const double> ranges, double range) {
   // One sincos per scan: each ray's direction is its fan direction rotated by the heading.
   const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
-  auto scan = [&](auto w, auto free_falls) {
+  with_ray_writer(b, cfg, [&](auto w, auto free_falls) {
     for (size_t r = 0; r < ranges.size(); ++r) {
       const double ca = fan.cos[r], sa = fan.sin[r];
       integrate_one_ray<decltype(free_falls)::value>(
           w, b.grid, b.lattice, {pose.x, pose.y}, ch * ca - sh * sa, sh * ca + ch * sa, ranges[r],
           range);
     }
-  };
-  with_writer(b, cfg, [&](auto w) {
-    if (b.lattice.free <= 0) scan(w, std::true_type{});
-    else scan(w, std::false_type{});
   });
 }
 

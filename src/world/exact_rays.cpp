@@ -58,24 +58,38 @@ inline double face_crossing(double n, double inv, double slope, double p_v, doub
 // t if it is nearer than best, else best (also for t = NaN): SSE2's minpd.
 inline double nearer(double t, double best) { return t < best ? t : best; }
 
-// The nearest fraction below `best` at which the segment along the world displacement
-// (dx, dy) from the start meets the box, or `best`. Every face line the segment crosses is
-// tested, as Bullet tests every triangle, and the nearest crossing wins: from outside the box
-// that is where the ray enters (or grazes a face's tolerance zone), from inside where it
-// leaves. No branches.
-inline double box_fraction(const ExactRayTargets::Box& b, const StartInBox& s, double dx,
-                           double dy, double best) {
-  const double qx = b.c * dx + b.s * dy, qy = b.c * dy - b.s * dx;  // displacement, box frame
+// A ray as boxes of one rotation (cos c, sin sn) see it: the reciprocals of its displacement
+// in their frame, and the slopes dv/du along each face's normal.
+struct RayInFrame {
+  double inv_x, inv_y, slope_x, slope_y;
+};
+
+inline RayInFrame ray_in_frame(double c, double sn, double dx, double dy) {
+  const double qx = c * dx + sn * dy, qy = c * dy - sn * dx;  // displacement, box frame
   const double inv_x = 1.0 / qx, inv_y = 1.0 / qy;
-  const double slope_x = qy * inv_x, slope_y = qx * inv_y;  // dv/du along each face's normal
-  best = nearer(face_crossing(s.nx0, inv_x, slope_x, s.py, b.hy_grown), best);
-  best = nearer(face_crossing(s.nx1, inv_x, slope_x, s.py, b.hy_grown), best);
-  best = nearer(face_crossing(s.ny0, inv_y, slope_y, s.px, b.hx_grown), best);
-  return nearer(face_crossing(s.ny1, inv_y, slope_y, s.px, b.hx_grown), best);
+  return {inv_x, inv_y, qy * inv_x, qx * inv_y};
 }
 
-// The rays of a fan as boxes of one rotation see them: each ray's displacement in the boxes'
-// frame, the reciprocals and the slopes (box_fraction's first lines). Boxes of the same yaw
+// The nearest fraction below `best` at which the ray meets the box, or `best`. Every face line
+// the segment crosses is tested, as Bullet tests every triangle, and the nearest crossing wins:
+// from outside the box that is where the ray enters (or grazes a face's tolerance zone), from
+// inside where it leaves. No branches.
+inline double face_fraction(const ExactRayTargets::Box& b, const StartInBox& s,
+                            const RayInFrame& r, double best) {
+  best = nearer(face_crossing(s.nx0, r.inv_x, r.slope_x, s.py, b.hy_grown), best);
+  best = nearer(face_crossing(s.nx1, r.inv_x, r.slope_x, s.py, b.hy_grown), best);
+  best = nearer(face_crossing(s.ny0, r.inv_y, r.slope_y, s.px, b.hx_grown), best);
+  return nearer(face_crossing(s.ny1, r.inv_y, r.slope_y, s.px, b.hx_grown), best);
+}
+
+// The same for the segment along the world displacement (dx, dy) from the start.
+inline double box_fraction(const ExactRayTargets::Box& b, const StartInBox& s, double dx,
+                           double dy, double best) {
+  return face_fraction(b, s, ray_in_frame(b.c, b.s, dx, dy), best);
+}
+
+// The rays of a fan as boxes of one rotation see them (ray_in_frame for each, one array per
+// quantity, so that two rays load side by side). Boxes of the same yaw
 // (most rooms have every wall and most furniture at yaw 0) form the same numbers from the same
 // operands, so a fan forms them once per rotation, not once per box.
 struct FanInFrame {
@@ -103,15 +117,15 @@ void fan_in_frame(double c, double sn, const double* dx, const double* dy, std::
   }
 #endif
   for (; i < m; ++i) {
-    const double qx = c * dx[i] + sn * dy[i], qy = c * dy[i] - sn * dx[i];
-    f.inv_x[i] = 1.0 / qx;
-    f.inv_y[i] = 1.0 / qy;
-    f.slope_x[i] = qy * f.inv_x[i];
-    f.slope_y[i] = qx * f.inv_y[i];
+    const RayInFrame r = ray_in_frame(c, sn, dx[i], dy[i]);
+    f.inv_x[i] = r.inv_x;
+    f.inv_y[i] = r.inv_y;
+    f.slope_x[i] = r.slope_x;
+    f.slope_y[i] = r.slope_y;
   }
 }
 
-// box_fraction's face tests for rays i = 0 .. m-1 of a fan, the rays in the box's frame given.
+// face_fraction for rays i = 0 .. m-1 of a fan, the rays in the box's frame given.
 void fan_box_fractions(const ExactRayTargets::Box& b, const StartInBox& s, const FanInFrame& f,
                        double* best, std::size_t m) {
   std::size_t i = 0;
@@ -141,13 +155,8 @@ void fan_box_fractions(const ExactRayTargets::Box& b, const StartInBox& s, const
     _mm_storeu_pd(best + i, nearest);
   }
 #endif
-  for (; i < m; ++i) {
-    double nearest = best[i];
-    nearest = nearer(face_crossing(s.nx0, f.inv_x[i], f.slope_x[i], s.py, b.hy_grown), nearest);
-    nearest = nearer(face_crossing(s.nx1, f.inv_x[i], f.slope_x[i], s.py, b.hy_grown), nearest);
-    nearest = nearer(face_crossing(s.ny0, f.inv_y[i], f.slope_y[i], s.px, b.hx_grown), nearest);
-    best[i] = nearer(face_crossing(s.ny1, f.inv_y[i], f.slope_y[i], s.px, b.hx_grown), nearest);
-  }
+  for (; i < m; ++i)
+    best[i] = face_fraction(b, s, {f.inv_x[i], f.inv_y[i], f.slope_x[i], f.slope_y[i]}, best[i]);
 }
 
 // The wedge a fan's rays span, when they span one of less than about 174 degrees: three lines
