@@ -1,12 +1,16 @@
 // The agent's per-step costs beside the rays: the map update (sec 6.2-6.4) and the planner
-// (sec 8-9), on beliefs recorded from a real episode of the default room.
+// (sec 8-9), on beliefs recorded from a real episode of the default room; and the navigator's
+// questions to its distance field, on a belief recorded from a navigator episode.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <vector>
 
 #include "aif/belief.hpp"
+#include "aif/distance_field.hpp"
 #include "aif/episode.hpp"
 #include "aif/planner.hpp"
+#include "aif/presets.hpp"
 
 namespace aif {
 namespace {
@@ -14,20 +18,22 @@ namespace {
 // Poses and scans of one default episode, and the belief halfway through it.
 struct Recording {
   Config config;
+  int midway_step = 150;
   std::vector<Pose2> poses;
   std::vector<std::vector<double>> scans;
   Belief midway = make_belief(GridGeometry{});
   Observation observation;
   Vec2 goal;
 
-  Recording() {
+  Recording() : Recording(Config{}, 150) {}
+  Recording(const Config& c, int at) : config(c), midway_step(at) {
     Episode e(config, default_scene(), 3);
     e.calibrate();
     while (!e.done()) {
       poses.push_back(e.plant_state().pose());
       e.step();
       scans.push_back(e.observation().ranges);
-      if (e.steps_taken() == 150) {
+      if (e.steps_taken() == midway_step) {
         midway = e.belief();
         observation = e.observation();
         goal = e.goal();
@@ -39,6 +45,30 @@ struct Recording {
 const Recording& recording() {
   static const Recording r;
   return r;
+}
+
+// A navigator episode (its episodes are shorter: 120 steps or so to the object).
+const Recording& navigator_recording() {
+  static const Recording r = [] {
+    Config c;
+    apply_preset("navigator", c);
+    return Recording(c, 60);
+  }();
+  return r;
+}
+
+// The navigator's field over the recorded belief, toward the recorded goal, aimed at the
+// robot as the planner aims it and finished (every value final): what the questions cost
+// when no search is left to do.
+DistanceField settled_field(const Recording& r) {
+  const NavigationConfig& nav = r.config.navigation;
+  DistanceField f(r.midway.grid, DistanceFieldParams{nav.lethal, nav.inflation,
+                                                     nav.inflation_cost, nav.unknown_cost,
+                                                     nav.goal_reach});
+  f.reset(r.midway, r.goal);
+  f.aim({r.midway.mu.x, r.midway.mu.y}, 0.3);
+  benchmark::DoNotOptimize(f.values());
+  return f;
 }
 
 void BM_MapUpdate(benchmark::State& state) {
@@ -94,6 +124,34 @@ void BM_Planner(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Planner);
+
+// The navigator's planner (the goal voice asks the field about every rollout) over a settled
+// field: the questions and the voices, no search.
+void BM_NavigatorPlanner(benchmark::State& state) {
+  const Recording& r = navigator_recording();
+  const DistanceField field = settled_field(r);
+  Planner planner(r.config, make_primitives(r.config.primitives));
+  const PlanningContext ctx{r.midway, r.observation, r.goal, 0, &field};
+  for (auto _ : state) {
+    const Evaluation& e = planner.evaluate(ctx, r.config.model.initial);
+    benchmark::DoNotOptimize(e.best);
+  }
+}
+BENCHMARK(BM_NavigatorPlanner);
+
+// One question of the goal voice, distance and direction at once, at points around the robot.
+void BM_FieldQuery(benchmark::State& state) {
+  const Recording& r = navigator_recording();
+  const DistanceField field = settled_field(r);
+  const int lookahead = r.config.navigation.lookahead;
+  int k = 0;
+  for (auto _ : state) {
+    const double a = 0.7 * (k++ % 9);  // nine points 0.1 m from the robot
+    const Vec2 p{r.midway.mu.x + 0.1 * std::cos(a), r.midway.mu.y + 0.1 * std::sin(a)};
+    benchmark::DoNotOptimize(field.query(p, lookahead));
+  }
+}
+BENCHMARK(BM_FieldQuery);
 
 void BM_EpisodeStep(benchmark::State& state) {
   const Config config;
