@@ -228,9 +228,9 @@ std::pair<int, double> DistanceField::settle_around(Vec2 p) const {
   double hmax = 0.0;
   // Inside the aim box every heuristic is 0 (the usual case: the box is where questions come from).
   const bool in_box = i - 1 >= aim_i0_ && i + 1 <= aim_i1_ && j - 1 >= aim_j0_ && j + 1 <= aim_j1_;
+  // Cells outside the grid are the padding ring's, blocked: no bounds to check.
   for (int dj = -1; dj <= 1; ++dj)
     for (int di = -1; di <= 1; ++di) {
-      if (!grid_.inside(i + di, j + dj)) continue;
       const int n = pad(i + di, j + dj);
       if (!search_passable(n)) continue;  // never reached
       if (!in_box) hmax = std::max(hmax, heuristic(i + di, j + dj));
