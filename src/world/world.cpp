@@ -451,6 +451,27 @@ World::World(const Scene& scene, const Config& config, Vec2 object_start)
 
 World::~World() = default;
 
+namespace {
+
+// A fan's rays cast together, in chunks whose ends and fractions stay on the stack: end_of(i) is
+// ray i's end in the backend's point type, fractions(ends, out) fills each ray's hit fraction,
+// and each range is that fraction times `range`.
+template <class Point, class Fraction, class EndOf, class Fractions>
+void cast_fan_in_chunks(std::size_t n, double range, std::span<double> ranges_out, EndOf&& end_of,
+                        Fractions&& fractions) {
+  constexpr std::size_t kChunk = 32;
+  Point to[kChunk];
+  Fraction f[kChunk];
+  for (std::size_t first = 0; first < n; first += kChunk) {
+    const std::size_t m = std::min(kChunk, n - first);
+    for (std::size_t i = 0; i < m; ++i) to[i] = end_of(first + i);
+    fractions(std::span<const Point>(to, m), std::span<Fraction>(f, m));
+    for (std::size_t i = 0; i < m; ++i) ranges_out[first + i] = double(f[i]) * range;
+  }
+}
+
+}  // namespace
+
 void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles, double range,
                       std::span<double> ranges_out) const {
   const std::size_t n = std::min(relative_angles.size(), ranges_out.size());
@@ -465,34 +486,25 @@ void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles
     return Vec2{pose.x + range * std::cos(a), pose.y + range * std::sin(a)};
   };
   if (impl_->ray_backend == RayBackend::kExact) {
-    // The whole fan at once, in chunks that keep the ends on the stack.
-    constexpr std::size_t kChunk = 32;
-    Vec2 to[kChunk];
-    for (std::size_t first = 0; first < n; first += kChunk) {
-      const std::size_t m = std::min(kChunk, n - first);
-      for (std::size_t i = 0; i < m; ++i) to[i] = end(first + i);
-      const std::span<double> out = ranges_out.subspan(first, m);
-      impl_->exact_rays.fan_fractions(from, std::span<const Vec2>(to, m), z, out);
-      for (double& r : out) r *= range;
-    }
+    cast_fan_in_chunks<Vec2, double>(
+        n, range, ranges_out, [&](std::size_t i) { return end(i); },
+        [&](std::span<const Vec2> to, std::span<double> fractions) {
+          impl_->exact_rays.fan_fractions(from, to, z, fractions);
+        });
     return;
   }
   const btVector3 bullet_from = vec(from.x, from.y, z);
   if (impl_->ray_backend == RayBackend::kBullet) {
-    // The whole fan at once (it enters each box's frame once), in chunks on the stack.
-    constexpr std::size_t kChunk = 32;
-    btVector3 to[kChunk];
-    btScalar fractions[kChunk];
-    for (std::size_t first = 0; first < n; first += kChunk) {
-      const std::size_t m = std::min(kChunk, n - first);
-      for (std::size_t i = 0; i < m; ++i) {
-        const Vec2 e = end(first + i);
-        to[i] = vec(e.x, e.y, z);
-      }
-      impl_->flat_rays.fan_fractions(bullet_from, std::span<const btVector3>(to, m),
-                                     std::span<btScalar>(fractions, m));
-      for (std::size_t i = 0; i < m; ++i) ranges_out[first + i] = double(fractions[i]) * range;
-    }
+    // The fan enters each box's frame once.
+    cast_fan_in_chunks<btVector3, btScalar>(
+        n, range, ranges_out,
+        [&](std::size_t i) {
+          const Vec2 e = end(i);
+          return vec(e.x, e.y, z);
+        },
+        [&](std::span<const btVector3> to, std::span<btScalar> fractions) {
+          impl_->flat_rays.fan_fractions(bullet_from, to, fractions);
+        });
     return;
   }
   for (std::size_t i = 0; i < n; ++i) {
