@@ -279,6 +279,49 @@ TEST(DistanceField, LazyAnswersEqualACompleteSearch) {
   }
 }
 
+// distance(p) by its definition, near the grid's edges and corners too, where some of the 3 x 3
+// cells around p's cell lie outside the grid (the field's padding ring stands for them).
+TEST(DistanceField, DistanceIsTheMinimumOverTheCellsAroundEvenAtTheEdges) {
+  Rng rng(31);
+  const GridGeometry g{30, 24, 3.0, 2.4};
+  const double cw = g.cell_w(), ch = g.cell_h();
+  int finite = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    Belief b = random_belief(g, rng, 0.02, 0.5);
+    DistanceFieldParams p;
+    p.lethal = 0.05;  // cells next to the room's edge stay passable
+    p.inflation = 0.1;
+    // The goal anywhere, or along an edge (then the cheapest cells around a point near that
+    // edge are often the ones beside it, on the grid's border).
+    Vec2 goal{rng.uniform(0.2, 2.8), rng.uniform(0.2, 2.2)};
+    if (trial % 2) goal.x = trial % 4 == 1 ? 0.06 : 2.94;
+    if (trial >= 4) goal.y = trial % 4 < 2 ? 0.06 : 2.34;
+    DistanceField f(g, p);
+    f.update(b, goal);
+    const std::vector<double> v = f.values();
+    for (int n = 0; n < 1000; ++n) {
+      // Along a side, or in a corner, or anywhere; exactly on the edge now and then.
+      Vec2 at{rng.uniform(0.0, g.width), rng.uniform(0.0, g.height)};
+      if (n % 4 != 3) at.x = n % 2 ? rng.uniform(0.0, 1.5 * cw) : g.width - rng.uniform(0.0, 1.5 * cw);
+      if (n % 4 >= 2) at.y = n % 8 < 4 ? rng.uniform(0.0, 1.5 * ch) : g.height - rng.uniform(0.0, 1.5 * ch);
+      if (n % 16 == 0) at.x = n % 32 ? 0.0 : g.width;
+      const int i = g.col(at.x), j = g.row(at.y);
+      double want = kInf;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          if (!g.inside(i + di, j + dj)) continue;
+          const double d = v[static_cast<size_t>(g.index(i + di, j + dj))];
+          if (d < kInf)
+            want = std::min(want, d + std::hypot(at.x - g.center_x(i + di), at.y - g.center_y(j + dj)));
+        }
+      finite += want < kInf;
+      EXPECT_EQ(f.distance(at), want) << "trial " << trial << std::hexfloat << " " << at.x << " " << at.y;
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+  EXPECT_GT(finite, 6000);
+}
+
 // The point of the laziness: with the goal and the robot close together in a large open room,
 // answering about the robot expands a small part of what a complete search does.
 TEST(DistanceField, ALazySearchExpandsOnlyWhatTheQuestionsNeed) {
