@@ -28,7 +28,6 @@ std::vector<Pose2> free_poses(const Scene& scene, double radius) {
   return poses;
 }
 
-std::vector<double> fan_angles(const Config& c) { return ray_angles(c.sensing); }
 
 // One observation: 17 rays over 90 deg, 4 m.
 void BM_Rays17(benchmark::State& state) {
@@ -36,11 +35,11 @@ void BM_Rays17(benchmark::State& state) {
   const Scene scene = default_scene();
   const World world(scene, c, {scene.object[0], scene.object[1]});
   const std::vector<Pose2> poses = free_poses(scene, c.robot.radius);
-  const std::vector<double> angles = fan_angles(c);
-  std::vector<double> ranges(angles.size());
+  const RayFan fan = make_ray_fan(c.sensing);  // as the episode casts them
+  std::vector<double> ranges(fan.angles.size());
   size_t k = 0;
   for (auto _ : state) {
-    world.cast_rays(poses[k++ % poses.size()], angles, c.sensing.range, ranges);
+    world.cast_fan(poses[k++ % poses.size()], fan, c.sensing.range, ranges);
     benchmark::DoNotOptimize(ranges.data());
     benchmark::ClobberMemory();
   }

@@ -11,7 +11,7 @@
 #                                       (sec 11 counts touch events of the rays only), so traps
 #                                       behind the robot, outside the ray fan, are noticed.
 #
-# Its simulated world differs from the paper's (PyBullet's) in two settings that are not the
+# Its simulated world differs from the paper's (PyBullet's) in three settings that are not the
 # agent's (docs/presets.md, "The world"); preset paper sets them back:
 #
 #   world.rays: exact                   the range rays meet the boxes in double precision: the
@@ -19,3 +19,7 @@
 #                                       precision, at a third of its cost.
 #   world.object_starts_asleep: true    the object at rest is placed asleep, as Bullet leaves it
 #                                       after 2 s of settling: no dynamics step until touched.
+#   world.fan_by_rotation: true         each range ray's direction is its fan direction turned
+#                                       by the heading (one sincos a scan), the direction the
+#                                       map walks; the paper's code takes cos and sin of heading
+#                                       plus angle per ray: the two differ by a rounding.

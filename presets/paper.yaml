@@ -24,7 +24,9 @@ escape:
   blocked_is_contact: false   # sec 11: touch events are the rays' touch flag only
 
 # The simulated world as PyBullet gives it to the paper's code (not the agent: docs/presets.md,
-# "The world"): Bullet's float ray test (rayTestBatch), and the object created awake.
+# "The world"): Bullet's float ray test (rayTestBatch), the object created awake, and the rays'
+# ends computed per ray.
 world:
   rays: bullet                # Bullet's triangle ray test, bit for bit; the default is exact
   object_starts_asleep: false # Bullet creates bodies awake and settles them for 2 s
+  fan_by_rotation: false      # each ray's end from cos and sin of heading plus its angle

@@ -59,5 +59,22 @@ TEST(Presets, PaperSwitchesEveryAdditionOff) {
   }
 }
 
+// The world's settings (docs/presets.md, "The world"): paper runs in PyBullet's world, the
+// others in the built-in one.
+TEST(Presets, PaperRunsInPyBulletsWorld) {
+  Config paper;
+  apply_preset("paper", paper);
+  EXPECT_EQ(paper.world.rays, RayBackend::kBullet);
+  EXPECT_FALSE(paper.world.object_starts_asleep);
+  EXPECT_FALSE(paper.world.fan_by_rotation);
+  for (const char* name : {"default", "navigator"}) {
+    Config c;
+    apply_preset(name, c);
+    EXPECT_EQ(c.world.rays, RayBackend::kExact) << name;
+    EXPECT_TRUE(c.world.object_starts_asleep) << name;
+    EXPECT_TRUE(c.world.fan_by_rotation) << name;
+  }
+}
+
 }  // namespace
 }  // namespace aif

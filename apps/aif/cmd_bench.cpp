@@ -51,8 +51,8 @@ int bench(const BenchOptions& o) {
   // The floor: the same ray fans at the same poses, with nothing else. Each episode's replay
   // runs right after it, so both see the same machine state (clock, caches, neighbours).
   World floor_world(scene, config, {scene.object[0], scene.object[1]});
-  const std::vector<double> angles = ray_angles(config.sensing);
-  std::vector<double> ranges(angles.size());
+  const RayFan fan = make_ray_fan(config.sensing);
+  std::vector<double> ranges(fan.angles.size());
   double sink = 0.0;
 
   long long steps = 0;
@@ -69,7 +69,7 @@ int bench(const BenchOptions& o) {
     }
     const auto t1 = Clock::now();
     for (const Pose2& p : poses) {
-      floor_world.cast_rays(p, angles, config.sensing.range, ranges);
+      floor_world.cast_fan(p, fan, config.sensing.range, ranges);
       sink += ranges[0];
     }
     const auto t2 = Clock::now();
@@ -119,7 +119,7 @@ int bench(const BenchOptions& o) {
     std::printf("episodes          %d (%lld steps)\n", o.episodes, steps);
     std::printf("agent steps/s     %.0f\n", sps);
     std::printf("step              %.2f us\n", step_us);
-    std::printf("ray floor (%zu rays) %.2f us\n", angles.size(), ray_us);
+    std::printf("ray floor (%zu rays) %.2f us\n", fan.angles.size(), ray_us);
     std::printf("ratio             %.2f\n", step_us / ray_us);
     std::printf("shares of a step (timed again, with its row logged: %.2f us)\n",
                 1e6 * profiled_seconds / static_cast<double>(steps));

@@ -60,6 +60,7 @@ class Episode {
   const Belief& belief() const { return state_.belief; }
   const Observation& observation() const { return state_.observation; }
   const std::vector<double>& ray_angles() const { return setup_.ray_fan.angles; }
+  const RayFan& ray_fan() const { return setup_.ray_fan; }
   const MotionParams& model() const { return state_.model; }
   Planner& planner() { return planner_; }
   const Planner& planner() const { return planner_; }

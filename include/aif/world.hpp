@@ -16,6 +16,7 @@
 
 #include "aif/config.hpp"
 #include "aif/math.hpp"
+#include "aif/observation.hpp"
 #include "aif/robot_geometry.hpp"
 #include "aif/scene.hpp"
 
@@ -37,8 +38,15 @@ class World {
   // Casts one horizontal ray per entry of `relative_angles` (rad, relative to pose.theta) from
   // the robot centre at the sensor height; writes the hit distance, or `range` when nothing is
   // hit, into `ranges_out` (same size). Sees walls and furniture only.
+  // The rays point along pose.theta + angle (world.fan_by_rotation false), or along the
+  // angle's direction turned by the heading (true: see cast_fan()).
   void cast_rays(const Pose2& pose, std::span<const double> relative_angles, double range,
                  std::span<double> ranges_out) const;
+  // The same rays for a fan whose cos and sin are known (make_ray_fan): with
+  // world.fan_by_rotation, each ray's direction is (cos a, sin a) turned by the heading, one
+  // sincos for the whole fan, as the map update takes it (integrate_scan()).
+  void cast_fan(const Pose2& pose, const RayFan& fan, double range,
+                std::span<double> ranges_out) const;
 
   // Does the horizontal segment from `from` to `to` at height z (m) meet no wall or furniture?
   // The grasp asks it of the robot centre and the object: the gripper does not reach through.
@@ -80,6 +88,11 @@ class World {
   const ArmGeometry& arm() const;
 
  private:
+  // The n rays of cast_rays() and cast_fan(), ray i along the unit vector direction(i).
+  template <class Direction>
+  void cast_along(const Pose2& pose, std::size_t n, double range, std::span<double> ranges_out,
+                  Direction&& direction) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

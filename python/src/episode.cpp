@@ -45,10 +45,10 @@ class EpisodeHandle {
   // belief alone: what the next step will sense first).
   py::array current_rays() const {
     const Episode& e = run_.episode();
-    const std::vector<double>& angles = e.ray_angles();
-    py::array_t<double> out(static_cast<py::ssize_t>(angles.size()));
-    e.world().cast_rays(e.plant_state().pose(), angles, e.config().sensing.range,
-                        std::span<double>(out.mutable_data(), angles.size()));
+    const RayFan& fan = e.ray_fan();
+    py::array_t<double> out(static_cast<py::ssize_t>(fan.angles.size()));
+    e.world().cast_fan(e.plant_state().pose(), fan, e.config().sensing.range,
+                       std::span<double>(out.mutable_data(), fan.angles.size()));
     return out;
   }
 

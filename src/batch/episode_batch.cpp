@@ -174,8 +174,8 @@ void EpisodeBatch::observe(size_t i) {
   if (options_.rays == BatchRays::kSensed && e.steps_taken() > 0) {
     std::copy_n(e.observation().ranges.begin(), ray_count_, rays);
   } else {
-    e.world().cast_rays(s.pose(), e.ray_angles(), e.config().sensing.range,
-                        std::span<double>(rays, ray_count_));
+    e.world().cast_fan(s.pose(), e.ray_fan(), e.config().sensing.range,
+                       std::span<double>(rays, ray_count_));
   }
   // As aif.gym's CollectReturnEnv._observe.
   const Vec2 goal = e.goal();

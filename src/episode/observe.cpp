@@ -18,7 +18,7 @@ Vec2 observe(const EpisodeSetup& setup, EpisodeState& s, const World& world) {
   const Vec2 goal = current_goal(setup, s, world);
   {
     const PartTimer timer(s.profile, StepPart::kRays);
-    world.cast_rays(s.plant.pose(), setup.ray_fan.angles, sensing.range, s.observation.ranges);
+    world.cast_fan(s.plant.pose(), setup.ray_fan, sensing.range, s.observation.ranges);
   }
   perturb_ranges(setup.config.faults, sensing.range, s.fault_rng, s.observation.ranges);
   complete_observation(s.observation, sensing, s.plant, goal);

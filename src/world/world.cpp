@@ -453,6 +453,12 @@ World::~World() = default;
 
 namespace {
 
+// The direction (ca, sa) turned by the heading whose cos and sin are (ch, sh): the products and
+// their order of integrate_scan(), which walks the map along the same directions.
+Vec2 turned(double ch, double sh, double ca, double sa) {
+  return {ch * ca - sh * sa, sh * ca + ch * sa};
+}
+
 // A fan's rays cast together, in chunks whose ends and fractions stay on the stack: end_of(i) is
 // ray i's end in the backend's point type, fractions(ends, out) fills each ray's hit fraction,
 // and each range is that fraction times `range`.
@@ -475,6 +481,40 @@ void cast_fan_in_chunks(std::size_t n, double range, std::span<double> ranges_ou
 void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles, double range,
                       std::span<double> ranges_out) const {
   const std::size_t n = std::min(relative_angles.size(), ranges_out.size());
+  if (impl_->world_config.fan_by_rotation) {
+    // The fan's directions as make_ray_fan() forms them, turned as cast_fan() turns them.
+    const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
+    cast_along(pose, n, range, ranges_out, [&](std::size_t i) {
+      return turned(ch, sh, std::cos(relative_angles[i]), std::sin(relative_angles[i]));
+    });
+    return;
+  }
+  cast_along(pose, n, range, ranges_out, [&](std::size_t i) {
+    const double a = pose.theta + relative_angles[i];
+    return Vec2{std::cos(a), std::sin(a)};
+  });
+}
+
+void World::cast_fan(const Pose2& pose, const RayFan& fan, double range,
+                     std::span<double> ranges_out) const {
+  const std::size_t n = std::min(fan.angles.size(), ranges_out.size());
+  if (!impl_->world_config.fan_by_rotation) {
+    cast_along(pose, n, range, ranges_out, [&](std::size_t i) {
+      const double a = pose.theta + fan.angles[i];
+      return Vec2{std::cos(a), std::sin(a)};
+    });
+    return;
+  }
+  // One sincos for the fan: each direction turned by the heading, as integrate_scan() turns
+  // them (the same products in the same order, so the rays and the map walk one direction).
+  const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
+  cast_along(pose, n, range, ranges_out,
+             [&](std::size_t i) { return turned(ch, sh, fan.cos[i], fan.sin[i]); });
+}
+
+template <class Direction>
+void World::cast_along(const Pose2& pose, std::size_t n, double range,
+                       std::span<double> ranges_out, Direction&& direction) const {
   const double z = impl_->robot.sensor_height;
   const Vec2 from{pose.x, pose.y};
   if (!(range > 0.0)) {
@@ -482,8 +522,8 @@ void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles
     return;
   }
   const auto end = [&](std::size_t i) {
-    const double a = pose.theta + relative_angles[i];
-    return Vec2{pose.x + range * std::cos(a), pose.y + range * std::sin(a)};
+    const Vec2 u = direction(i);
+    return Vec2{pose.x + range * u.x, pose.y + range * u.y};
   };
   if (impl_->ray_backend == RayBackend::kExact) {
     cast_fan_in_chunks<Vec2, double>(
