@@ -19,6 +19,7 @@ namespace {
 struct Recording {
   Config config;
   int midway_step = 150;
+  bool reached = false;  // the episode lasted to midway_step
   std::vector<Pose2> poses;
   std::vector<std::vector<double>> scans;
   Belief midway = make_belief(GridGeometry{});
@@ -34,6 +35,7 @@ struct Recording {
       e.step();
       scans.push_back(e.observation().ranges);
       if (e.steps_taken() == midway_step) {
+        reached = true;
         midway = e.belief();
         observation = e.observation();
         goal = e.goal();
@@ -129,6 +131,7 @@ BENCHMARK(BM_Planner);
 // field: the questions and the voices, no search.
 void BM_NavigatorPlanner(benchmark::State& state) {
   const Recording& r = navigator_recording();
+  if (!r.reached) return state.SkipWithError("the navigator episode ended before its midway step");
   const DistanceField field = settled_field(r);
   Planner planner(r.config, make_primitives(r.config.primitives));
   const PlanningContext ctx{r.midway, r.observation, r.goal, 0, &field};
@@ -142,6 +145,7 @@ BENCHMARK(BM_NavigatorPlanner);
 // One question of the goal voice, distance and direction at once, at points around the robot.
 void BM_FieldQuery(benchmark::State& state) {
   const Recording& r = navigator_recording();
+  if (!r.reached) return state.SkipWithError("the navigator episode ended before its midway step");
   const DistanceField field = settled_field(r);
   const int lookahead = r.config.navigation.lookahead;
   int k = 0;

@@ -349,6 +349,7 @@ TEST(ExactRays, WedgeFansAtTheEdgesEqualSingleRays) {
   Config config;
   config.sensing.rays = 3;
   config.sensing.fov_deg = 360.0;
+  config.world.fan_by_rotation = false;  // the fan's rays along heading plus angle, as cast() casts
   const Scene scene = default_scene();
   const World world(scene, config, {scene.object[0], scene.object[1]});
   const std::vector<double> angles = ray_angles(config.sensing);

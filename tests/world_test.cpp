@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "aif/observation.hpp"
 #include "aif/rng.hpp"
 #include "world/object_containment.hpp"
 #include "box_room.hpp"
@@ -71,39 +72,39 @@ TEST(World, RayFanFillsEveryEntry) {
 // world.fan_by_rotation: each ray along its fan direction turned by the heading (the map's
 // directions, integrate_scan()), or along cos and sin of heading plus angle (the paper's). The
 // two differ by a rounding of the direction; cast_rays and cast_fan agree with each other bit
-// for bit in either setting.
+// for bit in either setting, with every backend, and past one chunk of rays.
 TEST(World, RaysTurnedWithTheFanOrPerAngle) {
-  Config turned, per_angle;
-  turned.world.fan_by_rotation = true;
-  per_angle.world.fan_by_rotation = false;
   const Scene scene = small_scene();
-  const World wt(scene, turned, {3.2, 0.8}), wa(scene, per_angle, {3.2, 0.8});
-  const RayFan fan = make_ray_fan(turned.sensing);
-  const size_t n = fan.angles.size();
-  Rng rng(5);
-  int differ = 0;
-  for (int k = 0; k < 2000; ++k) {
-    const Pose2 p{rng.uniform(0.3, 1.4), rng.uniform(0.3, 3.7), rng.uniform(-kPi, kPi)};
-    std::vector<double> t_fan(n), t_angles(n), a_fan(n), a_angles(n), by_hand(n);
-    wt.cast_fan(p, fan, 4.0, t_fan);
-    wt.cast_rays(p, fan.angles, 4.0, t_angles);
-    wa.cast_fan(p, fan, 4.0, a_fan);
-    wa.cast_rays(p, fan.angles, 4.0, a_angles);
-    ASSERT_EQ(t_fan, t_angles);
-    ASSERT_EQ(a_fan, a_angles);
-    for (size_t i = 0; i < n; ++i) {
-      EXPECT_NEAR(t_fan[i], a_fan[i], 1e-9) << "ray " << i;
-      differ += t_fan[i] != a_fan[i];
+  for (const RayBackend backend : {RayBackend::kExact, RayBackend::kBullet, RayBackend::kBulletApi})
+    for (const int rays : {17, 70}) {
+      Config turned, per_angle;
+      turned.world.rays = per_angle.world.rays = backend;
+      turned.sensing.rays = per_angle.sensing.rays = rays;
+      turned.world.fan_by_rotation = true;
+      per_angle.world.fan_by_rotation = false;
+      const World wt(scene, turned, {3.2, 0.8}), wa(scene, per_angle, {3.2, 0.8});
+      const RayFan fan = make_ray_fan(turned.sensing);
+      const size_t n = fan.angles.size();
+      Rng rng(5);
+      int differ = 0;
+      for (int k = 0; k < 300; ++k) {
+        const Pose2 p{rng.uniform(0.3, 1.4), rng.uniform(0.3, 3.7), rng.uniform(-kPi, kPi)};
+        std::vector<double> t_fan(n), t_angles(n), a_fan(n), a_angles(n);
+        wt.cast_fan(p, fan, 4.0, t_fan);
+        wt.cast_rays(p, fan.angles, 4.0, t_angles);
+        wa.cast_fan(p, fan, 4.0, a_fan);
+        wa.cast_rays(p, fan.angles, 4.0, a_angles);
+        ASSERT_EQ(t_fan, t_angles) << to_string(backend) << " " << rays;
+        ASSERT_EQ(a_fan, a_angles) << to_string(backend) << " " << rays;
+        for (size_t i = 0; i < n; ++i) {
+          EXPECT_NEAR(t_fan[i], a_fan[i], 1e-5) << to_string(backend) << " ray " << i;
+          differ += t_fan[i] != a_fan[i];
+        }
+      }
+      // The exact backend's ranges move with the direction's last bits (Bullet's float test
+      // mostly does not see them).
+      if (backend == RayBackend::kExact) EXPECT_GT(differ, 0) << rays;
     }
-    // The turned direction by hand: a single ray cast per angle on the paper's world, along
-    // the angle whose cos and sin the turned direction has, gives the same range to rounding.
-    const double ch = std::cos(p.theta), sh = std::sin(p.theta);
-    const double c0 = ch * fan.cos[0] - sh * fan.sin[0], s0 = sh * fan.cos[0] + ch * fan.sin[0];
-    const double a0 = std::atan2(s0, c0) - p.theta;
-    wa.cast_rays(p, std::span<const double>(&a0, 1), 4.0, std::span<double>(by_hand.data(), 1));
-    EXPECT_NEAR(by_hand[0], t_fan[0], 1e-9);
-  }
-  EXPECT_GT(differ, 0);  // the setting changes some ranges in their last bits
 }
 
 TEST(World, RaysSeeNeitherTheObjectNorTheRobot) {

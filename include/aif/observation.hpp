@@ -28,6 +28,13 @@ struct RayFan {
 };
 RayFan make_ray_fan(const SensingConfig& sensing);
 
+// A fan direction (ca, sa) turned by the heading whose cos and sin are (ch, sh): the direction
+// the map update walks each ray along, and (world.fan_by_rotation) the one the world casts it
+// along. One place for the products and their order, so that both are the same bits.
+inline Vec2 turn_direction(double ch, double sh, double ca, double sa) {
+  return {ch * ca - sh * sa, sh * ca + ch * sa};
+}
+
 // Fills every field but the ranges (already measured) from the state and the goal.
 void complete_observation(Observation& o, const SensingConfig& sensing, const PlanarState& s,
                           Vec2 goal);

@@ -11,7 +11,7 @@
 namespace aif {
 
 enum class StepPart {
-  kRays,      // the range rays (World::cast_rays, sec 5)
+  kRays,      // the range rays (World::cast_fan, sec 5)
   kMap,       // the belief's map and visit memory (sec 6)
   kField,     // the navigator's distance field following the map (infer; its searches run
               // inside the goal voice's questions, under planner)

@@ -16,11 +16,12 @@
 
 #include "aif/config.hpp"
 #include "aif/math.hpp"
-#include "aif/observation.hpp"
 #include "aif/robot_geometry.hpp"
 #include "aif/scene.hpp"
 
 namespace aif {
+
+struct RayFan;  // observation.hpp
 
 struct ObjectPose {
   double x = 0.0, y = 0.0, z = 0.0;

@@ -254,10 +254,9 @@ void integrate_scan(Belief& b, const MapConfig& cfg, const Pose2& pose, const Ra
   const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
   with_ray_writer(b, cfg, [&](auto w, auto free_falls) {
     for (size_t r = 0; r < ranges.size(); ++r) {
-      const double ca = fan.cos[r], sa = fan.sin[r];
-      integrate_one_ray<decltype(free_falls)::value>(
-          w, b.grid, b.lattice, {pose.x, pose.y}, ch * ca - sh * sa, sh * ca + ch * sa, ranges[r],
-          range);
+      const Vec2 u = turn_direction(ch, sh, fan.cos[r], fan.sin[r]);
+      integrate_one_ray<decltype(free_falls)::value>(w, b.grid, b.lattice, {pose.x, pose.y}, u.x,
+                                                     u.y, ranges[r], range);
     }
   });
 }

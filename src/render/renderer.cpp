@@ -307,15 +307,24 @@ struct Renderer::Impl {
       if (s.blocked) batch.disc(v3(s.position.x, s.position.y, kTrailZ + 0.001), 0.03f, {0.1f, 0.1f, 0.1f, 0.85f}, 8);
   }
 
+  // Ray i's direction from pose p, as the world cast it (World::cast_fan).
+  static Vec2 ray_direction(const Episode& e, const Pose2& p, size_t i) {
+    const RayFan& fan = e.ray_fan();
+    if (e.config().world.fan_by_rotation)
+      return turn_direction(std::cos(p.theta), std::sin(p.theta), fan.cos[i], fan.sin[i]);
+    const double a = p.theta + fan.angles[i];
+    return {std::cos(a), std::sin(a)};
+  }
+
   void build_rays(const Episode& e, const StepRecord& last) {
     const auto& ranges = e.observation().ranges;
     const auto& angles = e.ray_angles();
     const auto z = static_cast<float>(config.robot.sensor_height);
     const Pose2 p = last.state.pose();
     for (size_t i = 0; i < ranges.size() && i < angles.size(); ++i) {
-      const double a = p.theta + angles[i];
+      const Vec2 u = ray_direction(e, p, i);
       const Vec3f from = v3(p.x, p.y, z);
-      const Vec3f to = v3(p.x + ranges[i] * std::cos(a), p.y + ranges[i] * std::sin(a), z);
+      const Vec3f to = v3(p.x + ranges[i] * u.x, p.y + ranges[i] * u.y, z);
       const bool hit = ranges[i] < config.sensing.range - 1e-9;
       batch.segment(from, to, 0.01f, rgba(palette::kRay, hit ? 0.55f : 0.25f));
     }
@@ -328,9 +337,9 @@ struct Renderer::Impl {
     const Pose2 p = last.state.pose();
     for (size_t i = 0; i < ranges.size() && i < angles.size(); ++i) {
       if (ranges[i] >= config.sensing.range - 1e-9) continue;
-      const double a = p.theta + angles[i];
+      const Vec2 u = ray_direction(e, p, i);
       solid(sphere,
-            Mat4::translation(v3(p.x + ranges[i] * std::cos(a), p.y + ranges[i] * std::sin(a), z)) *
+            Mat4::translation(v3(p.x + ranges[i] * u.x, p.y + ranges[i] * u.y, z)) *
                 Mat4::scale({0.03f, 0.03f, 0.03f}),
             rgba(palette::kRayHit), true);
     }

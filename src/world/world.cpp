@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "aif/observation.hpp"
 #include "world/exact_rays.hpp"
 #include "world/flat_bullet_rays.hpp"
 #include "world/object_containment.hpp"
@@ -453,12 +454,6 @@ World::~World() = default;
 
 namespace {
 
-// The direction (ca, sa) turned by the heading whose cos and sin are (ch, sh): the products and
-// their order of integrate_scan(), which walks the map along the same directions.
-Vec2 turned(double ch, double sh, double ca, double sa) {
-  return {ch * ca - sh * sa, sh * ca + ch * sa};
-}
-
 // A fan's rays cast together, in chunks whose ends and fractions stay on the stack: end_of(i) is
 // ray i's end in the backend's point type, fractions(ends, out) fills each ray's hit fraction,
 // and each range is that fraction times `range`.
@@ -485,7 +480,7 @@ void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles
     // The fan's directions as make_ray_fan() forms them, turned as cast_fan() turns them.
     const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
     cast_along(pose, n, range, ranges_out, [&](std::size_t i) {
-      return turned(ch, sh, std::cos(relative_angles[i]), std::sin(relative_angles[i]));
+      return turn_direction(ch, sh, std::cos(relative_angles[i]), std::sin(relative_angles[i]));
     });
     return;
   }
@@ -497,19 +492,17 @@ void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles
 
 void World::cast_fan(const Pose2& pose, const RayFan& fan, double range,
                      std::span<double> ranges_out) const {
-  const std::size_t n = std::min(fan.angles.size(), ranges_out.size());
   if (!impl_->world_config.fan_by_rotation) {
-    cast_along(pose, n, range, ranges_out, [&](std::size_t i) {
-      const double a = pose.theta + fan.angles[i];
-      return Vec2{std::cos(a), std::sin(a)};
-    });
+    cast_rays(pose, fan.angles, range, ranges_out);
     return;
   }
   // One sincos for the fan: each direction turned by the heading, as integrate_scan() turns
-  // them (the same products in the same order, so the rays and the map walk one direction).
+  // them, so the rays and the map walk one direction.
+  const std::size_t n =
+      std::min({fan.angles.size(), fan.cos.size(), fan.sin.size(), ranges_out.size()});
   const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
   cast_along(pose, n, range, ranges_out,
-             [&](std::size_t i) { return turned(ch, sh, fan.cos[i], fan.sin[i]); });
+             [&](std::size_t i) { return turn_direction(ch, sh, fan.cos[i], fan.sin[i]); });
 }
 
 template <class Direction>
