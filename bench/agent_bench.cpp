@@ -116,14 +116,18 @@ void BM_VisitUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_VisitUpdate);
 
-void BM_Planner(benchmark::State& state) {
-  const Recording& r = recording();
+// Evaluates the nine candidates over and over (BM_Planner, BM_NavigatorPlanner).
+void evaluate_repeatedly(benchmark::State& state, const Recording& r, const PlanningContext& ctx) {
   Planner planner(r.config, make_primitives(r.config.primitives));
-  const PlanningContext ctx{r.midway, r.observation, r.goal};
   for (auto _ : state) {
     const Evaluation& e = planner.evaluate(ctx, r.config.model.initial);
     benchmark::DoNotOptimize(e.best);
   }
+}
+
+void BM_Planner(benchmark::State& state) {
+  const Recording& r = recording();
+  evaluate_repeatedly(state, r, PlanningContext{r.midway, r.observation, r.goal});
 }
 BENCHMARK(BM_Planner);
 
@@ -133,12 +137,7 @@ void BM_NavigatorPlanner(benchmark::State& state) {
   const Recording& r = navigator_recording();
   if (!r.reached) return state.SkipWithError("the navigator episode ended before its midway step");
   const DistanceField field = settled_field(r);
-  Planner planner(r.config, make_primitives(r.config.primitives));
-  const PlanningContext ctx{r.midway, r.observation, r.goal, 0, &field};
-  for (auto _ : state) {
-    const Evaluation& e = planner.evaluate(ctx, r.config.model.initial);
-    benchmark::DoNotOptimize(e.best);
-  }
+  evaluate_repeatedly(state, r, PlanningContext{r.midway, r.observation, r.goal, 0, &field});
 }
 BENCHMARK(BM_NavigatorPlanner);
 
@@ -148,11 +147,12 @@ void BM_FieldQuery(benchmark::State& state) {
   if (!r.reached) return state.SkipWithError("the navigator episode ended before its midway step");
   const DistanceField field = settled_field(r);
   const int lookahead = r.config.navigation.lookahead;
+  Vec2 points[9];  // nine points 0.1 m from the robot, formed outside the timed loop
+  for (int k = 0; k < 9; ++k)
+    points[k] = {r.midway.mu.x + 0.1 * std::cos(0.7 * k), r.midway.mu.y + 0.1 * std::sin(0.7 * k)};
   int k = 0;
   for (auto _ : state) {
-    const double a = 0.7 * (k++ % 9);  // nine points 0.1 m from the robot
-    const Vec2 p{r.midway.mu.x + 0.1 * std::cos(a), r.midway.mu.y + 0.1 * std::sin(a)};
-    benchmark::DoNotOptimize(field.query(p, lookahead));
+    benchmark::DoNotOptimize(field.query(points[k++ % 9], lookahead));
   }
 }
 BENCHMARK(BM_FieldQuery);
