@@ -182,6 +182,8 @@ class DistanceField {
   std::vector<double> source_;          // source values near the goal, inf elsewhere
   std::vector<int> source_cells_;       // where source_ is finite
   std::vector<int> pending_raised_, pending_lowered_;  // cost changes not yet repaired
+  // repair()'s scratch, kept so that it does not allocate each time.
+  std::vector<int> repaired_raised_, repaired_lowered_, repair_invalid_, repair_stack_;
   double diag_ = 0.0;      // diagonal length of a cell
   // The heuristic's lattice steps, times the cheapest cell cost.
   double h_straight_x_ = 0.0, h_straight_y_ = 0.0, h_diagonal_ = 0.0;

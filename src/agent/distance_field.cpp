@@ -222,8 +222,9 @@ bool DistanceField::expand_lowest_bucket() const {
 std::pair<int, double> DistanceField::settle_around(Vec2 p) const {
   const int i = col(p.x), j = row(p.y);
   int cells[9];
-  double offsets[9];  // |p - centre|, computed when first needed (NaN until then)
-  double cx[9], cy[9];
+  double offsets[9];  // |p - centre| (hypot), computed when first needed (NaN until then)
+  double dxs[9], dys[9];
+  double bounds[9];   // a lower bound of each offset, from sqrt
   int count = 0;
   double hmax = 0.0;
   // Inside the aim box every heuristic is 0 (the usual case: the box is where questions come from).
@@ -235,30 +236,49 @@ std::pair<int, double> DistanceField::settle_around(Vec2 p) const {
       if (!search_passable(n)) continue;  // never reached
       if (!in_box) hmax = std::max(hmax, heuristic(i + di, j + dj));
       cells[count] = n;
-      cx[count] = center_x(i + di);
-      cy[count] = center_y(j + dj);
+      dxs[count] = std::abs(p.x - center_x(i + di));
+      dys[count] = std::abs(p.y - center_y(j + dj));
       offsets[count++] = std::numeric_limits<double>::quiet_NaN();
     }
+  // sqrt(dx^2 + dy^2), rounded three times, lies within 2 ulps of the true length, and hypot
+  // within 1: shrunk by 2^-49 it is below hypot's result (the offsets are at most a cell's
+  // diagonal, far from underflow and overflow). It is far cheaper than hypot, so it sorts out
+  // the candidates that cannot win before any hypot is taken.
+  for (int k = 0; k < count; ++k)
+    bounds[k] = std::sqrt(dxs[k] * dxs[k] + dys[k] * dys[k]) * (1.0 - 0x1p-49);
   for (;;) {
-    double best = kInf;
-    int cell = -1;
+    // The candidate with the lowest bound first: its sum is usually the best, so the others
+    // are mostly rejected by their bounds. Taken out of row order, it keeps its place among
+    // equals: a cell before it in row order wins a tie, one after it does not.
+    int first = -1;
+    double first_bound = kInf;
     for (int k = 0; k < count; ++k) {
-      const double dn = d_[static_cast<size_t>(cells[k])];
-      if (!(dn < best)) continue;  // cannot win: the distance added is >= 0
-      if (std::isnan(offsets[k])) {
-        // hypot(dx, dy) is at least max(|dx|, |dy|) x (1 - 2^-51) (the true value is at least
-        // the max, and the result is within an ulp of it), so when dn plus that bound already
-        // exceeds the best, the sum with the hypot does too: no need for it.
-        const double dx = std::abs(p.x - cx[k]), dy = std::abs(p.y - cy[k]);
-        if (dn + std::max(dx, dy) * (1.0 - 0x1p-51) > best) continue;
-        offsets[k] = std::hypot(dx, dy);
-      }
-      const double cand = dn + offsets[k];
-      if (cand < best) {
-        best = cand;
-        cell = cells[k];
+      const double lb = d_[static_cast<size_t>(cells[k])] + bounds[k];
+      if (lb < first_bound) {
+        first_bound = lb;
+        first = k;
       }
     }
+    double best = kInf;
+    int winner = -1;
+    if (first >= 0) {
+      if (std::isnan(offsets[first])) offsets[first] = std::hypot(dxs[first], dys[first]);
+      best = d_[static_cast<size_t>(cells[first])] + offsets[first];
+      winner = first;
+      for (int k = 0; k < count; ++k) {
+        if (k == first) continue;
+        const double dn = d_[static_cast<size_t>(cells[k])];
+        // dn + bound <= dn + offset (rounding is monotonic): above the best, it cannot win or tie.
+        if (!(dn < kInf) || dn + bounds[k] > best) continue;
+        if (std::isnan(offsets[k])) offsets[k] = std::hypot(dxs[k], dys[k]);
+        const double cand = dn + offsets[k];
+        if (cand < best || (cand == best && k < winner)) {
+          best = cand;
+          winner = k;
+        }
+      }
+    }
+    const int cell = winner >= 0 ? cells[winner] : -1;
     if (count == 0 || !open_below(best + hmax + key_modifier_ + kSettleMargin)) return {cell, best};
     expand_lowest_bucket();
   }
@@ -410,8 +430,9 @@ void DistanceField::restart_search() {
 
 void DistanceField::refresh_costs(const Belief& b, std::vector<int>& raised,
                                   std::vector<int>& lowered) {
-  // Cells whose class changed move the occupied counts of their stencil; every cell those
-  // touch may change its cost. Collect them once each (mark_, padded), then price them.
+  // Cells whose class changed move the occupied counts of their stencil; the changed cells and
+  // those whose counts crossed zero may change their cost. Collect them once each (mark_,
+  // padded), then price them.
   std::vector<std::pair<int, int>>& touched = touched_;  // (grid index, padded index)
   touched.clear();
   auto touch = [&](int k, int c) {
@@ -433,11 +454,15 @@ void DistanceField::refresh_costs(const Belief& b, std::vector<int>& raised,
     // The whole stencil inside the grid (the usual case): no bounds to check.
     const bool inside = i - stencil_reach_i_ >= 0 && i + stencil_reach_i_ < grid_.nx &&
                         j - stencil_reach_j_ >= 0 && j + stencil_reach_j_ < grid_.ny;
+    // A cell's cost reads only whether its counts are zero: only a count that crosses zero
+    // can change it (most do not: an obstacle's cells are near each other).
     for (const Offset& o : stencil_) {
       if (!inside && !grid_.inside(i + o.di, j + o.dj)) continue;
       const int k = x + o.grid_offset;
-      (o.lethal ? near_lethal_ : near_inflated_)[static_cast<size_t>(k)] += delta;
-      touch(k, c + o.padded_offset);
+      int& count = (o.lethal ? near_lethal_ : near_inflated_)[static_cast<size_t>(k)];
+      const bool was_zero = count == 0;
+      count += delta;
+      if (was_zero != (count == 0)) touch(k, c + o.padded_offset);
     }
   }
   for (const auto& [k, c] : touched) {
@@ -477,7 +502,12 @@ bool DistanceField::follow(Belief& b, Vec2 goal, double goal_move) {
 }
 
 void DistanceField::repair() {
-  std::vector<int> raised, lowered;
+  // The lists trade places with last repair's (emptied), so no repair allocates once the
+  // buffers have grown.
+  std::vector<int>& raised = repaired_raised_;
+  std::vector<int>& lowered = repaired_lowered_;
+  raised.clear();
+  lowered.clear();
   raised.swap(pending_raised_);
   lowered.swap(pending_lowered_);
   if (raised.empty() && lowered.empty()) return;
@@ -488,7 +518,10 @@ void DistanceField::repair() {
   // A raised cell changes its own edges and the diagonals past its corners: every cell whose
   // path to the goal starts through one of them (the subtree below it in the search tree) is
   // invalidated. Cells not reached yet have nothing to invalidate.
-  std::vector<int> invalid, stack;
+  std::vector<int>& invalid = repair_invalid_;
+  std::vector<int>& stack = repair_stack_;
+  invalid.clear();
+  stack.clear();
   auto mark = [&](int c) {
     if (!mark_[static_cast<size_t>(c)] && d_[static_cast<size_t>(c)] < kInf) {
       mark_[static_cast<size_t>(c)] = 1;
