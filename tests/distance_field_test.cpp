@@ -322,6 +322,59 @@ TEST(DistanceField, DistanceIsTheMinimumOverTheCellsAroundEvenAtTheEdges) {
   EXPECT_GT(finite, 6000);
 }
 
+// The cell a question starts from (the one its direction points at with no steps down the path)
+// is the first in row order among the cells around p that give the least sum, also when several
+// tie. On a grid of binary cell sizes, with the goal at a cell centre and p at cell corners and
+// edge midpoints, symmetric cells tie exactly.
+TEST(DistanceField, AQuestionStartsFromTheFirstOfEqualCells) {
+  const GridGeometry g{24, 24, 3.0, 3.0};  // 0.125 m cells
+  Rng rng(37);
+  int ties = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    Belief b = trial == 0 ? make_belief(g) : random_belief(g, rng, 0.03, 0.5);
+    DistanceFieldParams p;
+    p.lethal = 0.05;
+    p.inflation = 0.1;
+    const Vec2 goal{g.center_x(11), g.center_y(12)};
+    DistanceField f(g, p);
+    f.update(b, goal);
+    const std::vector<double> v = f.values();
+    for (int qj = 1; qj < 4 * g.ny; ++qj)
+      for (int qi = 1; qi < 4 * g.nx; ++qi) {
+        const Vec2 at{qi * 0.03125, qj * 0.03125};  // quarter cells: corners, midpoints, centres
+        const int i = g.col(at.x), j = g.row(at.y);
+        double best = kInf;
+        int bi = 0, bj = 0, equal = 0;
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            if (!g.inside(i + di, j + dj)) continue;
+            const double d = v[static_cast<size_t>(g.index(i + di, j + dj))];
+            if (!(d < kInf)) continue;
+            const double sum = d + std::hypot(std::abs(at.x - g.center_x(i + di)),
+                                              std::abs(at.y - g.center_y(j + dj)));
+            if (sum < best) {
+              best = sum;
+              bi = i + di;
+              bj = j + dj;
+              equal = 1;
+            } else if (sum == best) {
+              ++equal;
+            }
+          }
+        if (!(best < kInf)) continue;
+        ties += equal > 1;
+        const double dx = g.center_x(bi) - at.x, dy = g.center_y(bj) - at.y, r = std::hypot(dx, dy);
+        const Vec2 want = r > 1e-9 ? Vec2{dx / r, dy / r} : Vec2{1.0, 0.0};
+        const DistanceField::Answer a = f.query(at, 0);
+        EXPECT_EQ(a.distance, best) << "trial " << trial << " at " << at.x << " " << at.y;
+        EXPECT_EQ(a.direction.x, want.x) << "trial " << trial << " at " << at.x << " " << at.y;
+        EXPECT_EQ(a.direction.y, want.y) << "trial " << trial << " at " << at.x << " " << at.y;
+        if (::testing::Test::HasFailure()) return;
+      }
+  }
+  EXPECT_GT(ties, 200);
+}
+
 // The point of the laziness: with the goal and the robot close together in a large open room,
 // answering about the robot expands a small part of what a complete search does.
 TEST(DistanceField, ALazySearchExpandsOnlyWhatTheQuestionsNeed) {
