@@ -8,9 +8,19 @@ namespace aif {
 
 void GoalVoice::prepare(const PlanningContext& ctx) {
   use_field_ = false;
+  start_memo_size_ = 0;
   if (params_.distance != GoalDistance::kField || !ctx.field || !ctx.field->has_sources()) return;
   robot_field_ = ctx.field->distance({ctx.belief.mu.x, ctx.belief.mu.y});
   use_field_ = std::isfinite(robot_field_);
+}
+
+double GoalVoice::start_distance(const DistanceField& field, Vec2 p) const {
+  // The same position bit for bit gives the same answer; a field question is a search.
+  for (int k = 0; k < start_memo_size_; ++k)
+    if (start_memo_[k].at.x == p.x && start_memo_[k].at.y == p.y) return start_memo_[k].distance;
+  const double d = field.distance(p);
+  if (start_memo_size_ < kStartMemo) start_memo_[start_memo_size_++] = {p, d};
+  return d;
 }
 
 double GoalVoice::score(const Rollout& r, const PlanningContext& ctx) const {
@@ -41,7 +51,7 @@ double GoalVoice::score(const Rollout& r, const PlanningContext& ctx) const {
   }
   const auto or_unreached = [&](double d) { return std::isfinite(d) ? d : unreached; };
   const DistanceField::Answer at_end = f.query({last.x, last.y}, lookahead_);
-  const double start_dist = or_unreached(f.distance({first.x, first.y}));  // (24) over the map
+  const double start_dist = or_unreached(start_distance(f, {first.x, first.y}));  // (24) over the map
   const double end_dist = collides ? unreached : or_unreached(at_end.distance);  // (25)
   const double progress = start_dist - end_dist;  // (26)
   const Vec2 way = at_end.direction;

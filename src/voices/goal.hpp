@@ -29,9 +29,21 @@ class GoalVoice final : public ParamVoice<GoalVoiceConfig> {
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 
  private:
+  // The field's distance at a rollout's first position, for this planning step: rollouts that
+  // differ only in their turn share it (the first step moves along the start heading), so
+  // each position is asked of the field once.
+  double start_distance(const DistanceField& field, Vec2 p) const;
+
   int lookahead_;
   bool use_field_ = false;    // this step: the field reaches the robot
   double robot_field_ = 0.0;  // the field's distance at the robot (m)
+  struct Asked {
+    Vec2 at;
+    double distance;
+  };
+  static constexpr int kStartMemo = 16;
+  mutable Asked start_memo_[kStartMemo];
+  mutable int start_memo_size_ = 0;
 };
 
 }  // namespace aif
