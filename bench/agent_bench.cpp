@@ -157,6 +157,32 @@ void BM_FieldQuery(benchmark::State& state) {
 }
 BENCHMARK(BM_FieldQuery);
 
+// The navigator's field made afresh over the recorded belief (its costs from the map, the
+// sources at the goal), with (range(0) = 1) or without (0) the search a question about the
+// robot then runs: the two differ by the search, the work of a new goal. Reports the cells
+// the search expands, so that time over expansions is the cost of one.
+void BM_FieldSearch(benchmark::State& state) {
+  const Recording& r = navigator_recording();
+  if (!r.reached) return state.SkipWithError("the navigator episode ended before its midway step");
+  const NavigationConfig& nav = r.config.navigation;
+  DistanceField f(r.midway.grid, DistanceFieldParams{nav.lethal, nav.inflation,
+                                                     nav.inflation_cost, nav.unknown_cost,
+                                                     nav.goal_reach});
+  const Vec2 robot{r.midway.mu.x, r.midway.mu.y};
+  f.aim(robot, 0.3);
+  const bool ask = state.range(0) != 0;
+  long long expanded = 0;
+  for (auto _ : state) {
+    const long long before = f.expanded_cells();
+    f.reset(r.midway, r.goal);
+    if (ask) benchmark::DoNotOptimize(f.distance(robot));
+    expanded += f.expanded_cells() - before;
+  }
+  state.counters["expanded"] =
+      benchmark::Counter(static_cast<double>(expanded), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_FieldSearch)->Arg(0)->Arg(1);
+
 void BM_EpisodeStep(benchmark::State& state) {
   const Config config;
   const Scene scene = default_scene();
