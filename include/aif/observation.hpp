@@ -1,6 +1,9 @@
 // The observation tuple of sec 5: o_t = (ranges, touch, goal bearing, goal distance, [v, w]).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "aif/config.hpp"
@@ -34,6 +37,34 @@ RayFan make_ray_fan(const SensingConfig& sensing);
 inline Vec2 turn_direction(double ch, double sh, double ca, double sa) {
   return {ch * ca - sh * sa, sh * ca + ch * sa};
 }
+
+// The directions of a fan's rays from one heading theta, as the world casts them: each fan
+// direction turned by the heading (by_rotation, world.fan_by_rotation: one sincos for the
+// fan), or cos and sin of theta plus the ray's angle (the paper's code). The world's rays and
+// the viewer's drawing of them take their directions here.
+class RayDirections {
+ public:
+  RayDirections(const RayFan& fan, double theta, bool by_rotation)
+      : fan_(fan), theta_(theta), by_rotation_(by_rotation) {
+    if (by_rotation_) {
+      ch_ = std::cos(theta);
+      sh_ = std::sin(theta);
+    }
+  }
+  Vec2 operator()(size_t r) const {
+    if (by_rotation_) return turn_direction(ch_, sh_, fan_.cos[r], fan_.sin[r]);
+    const double a = theta_ + fan_.angles[r];
+    return {std::cos(a), std::sin(a)};
+  }
+  // How many rays the fan has directions for (its arrays' common length).
+  size_t size() const { return std::min({fan_.angles.size(), fan_.cos.size(), fan_.sin.size()}); }
+
+ private:
+  const RayFan& fan_;
+  double theta_;
+  bool by_rotation_;
+  double ch_ = 1.0, sh_ = 0.0;
+};
 
 // Fills every field but the ranges (already measured) from the state and the goal.
 void complete_observation(Observation& o, const SensingConfig& sensing, const PlanarState& s,

@@ -307,22 +307,13 @@ struct Renderer::Impl {
       if (s.blocked) batch.disc(v3(s.position.x, s.position.y, kTrailZ + 0.001), 0.03f, {0.1f, 0.1f, 0.1f, 0.85f}, 8);
   }
 
-  // Ray i's direction from pose p, as the world cast it (World::cast_fan).
-  static Vec2 ray_direction(const Episode& e, const Pose2& p, size_t i) {
-    const RayFan& fan = e.ray_fan();
-    if (e.config().world.fan_by_rotation)
-      return turn_direction(std::cos(p.theta), std::sin(p.theta), fan.cos[i], fan.sin[i]);
-    const double a = p.theta + fan.angles[i];
-    return {std::cos(a), std::sin(a)};
-  }
-
   void build_rays(const Episode& e, const StepRecord& last) {
     const auto& ranges = e.observation().ranges;
-    const auto& angles = e.ray_angles();
     const auto z = static_cast<float>(config.robot.sensor_height);
     const Pose2 p = last.state.pose();
-    for (size_t i = 0; i < ranges.size() && i < angles.size(); ++i) {
-      const Vec2 u = ray_direction(e, p, i);
+    const RayDirections direction(e.ray_fan(), p.theta, e.config().world.fan_by_rotation);
+    for (size_t i = 0; i < ranges.size() && i < direction.size(); ++i) {
+      const Vec2 u = direction(i);
       const Vec3f from = v3(p.x, p.y, z);
       const Vec3f to = v3(p.x + ranges[i] * u.x, p.y + ranges[i] * u.y, z);
       const bool hit = ranges[i] < config.sensing.range - 1e-9;
@@ -332,12 +323,12 @@ struct Renderer::Impl {
 
   void draw_ray_hits(const Episode& e, const StepRecord& last) {
     const auto& ranges = e.observation().ranges;
-    const auto& angles = e.ray_angles();
     const auto z = static_cast<float>(config.robot.sensor_height);
     const Pose2 p = last.state.pose();
-    for (size_t i = 0; i < ranges.size() && i < angles.size(); ++i) {
+    const RayDirections direction(e.ray_fan(), p.theta, e.config().world.fan_by_rotation);
+    for (size_t i = 0; i < ranges.size() && i < direction.size(); ++i) {
       if (ranges[i] >= config.sensing.range - 1e-9) continue;
-      const Vec2 u = ray_direction(e, p, i);
+      const Vec2 u = direction(i);
       solid(sphere,
             Mat4::translation(v3(p.x + ranges[i] * u.x, p.y + ranges[i] * u.y, z)) *
                 Mat4::scale({0.03f, 0.03f, 0.03f}),

@@ -492,17 +492,10 @@ void World::cast_rays(const Pose2& pose, std::span<const double> relative_angles
 
 void World::cast_fan(const Pose2& pose, const RayFan& fan, double range,
                      std::span<double> ranges_out) const {
-  if (!impl_->world_config.fan_by_rotation) {
-    cast_rays(pose, fan.angles, range, ranges_out);
-    return;
-  }
-  // One sincos for the fan: each direction turned by the heading, as integrate_scan() turns
-  // them, so the rays and the map walk one direction.
-  const std::size_t n =
-      std::min({fan.angles.size(), fan.cos.size(), fan.sin.size(), ranges_out.size()});
-  const double ch = std::cos(pose.theta), sh = std::sin(pose.theta);
-  cast_along(pose, n, range, ranges_out,
-             [&](std::size_t i) { return turn_direction(ch, sh, fan.cos[i], fan.sin[i]); });
+  // With fan_by_rotation, one sincos for the fan: each direction turned by the heading, as
+  // integrate_scan() turns them, so the rays and the map walk one direction.
+  const RayDirections directions(fan, pose.theta, impl_->world_config.fan_by_rotation);
+  cast_along(pose, std::min(directions.size(), ranges_out.size()), range, ranges_out, directions);
 }
 
 template <class Direction>
