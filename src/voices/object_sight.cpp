@@ -14,25 +14,59 @@ void ObjectSight::begin(size_t cells) {
   ++now_;
 }
 
+std::vector<double> ObjectSight::cell_edges(int n, double cell) {
+  std::vector<double> edges(static_cast<size_t>(n) + 1);
+  const double down = -std::numeric_limits<double>::infinity();
+  const double up = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= n; ++i) {
+    double x = i * cell;  // within an ulp or two of the edge: walk to it
+    while (GridGeometry::floor_to_int(x / cell) >= i) x = std::nextafter(x, down);
+    while (GridGeometry::floor_to_int(x / cell) < i) x = std::nextafter(x, up);
+    edges[static_cast<size_t>(i)] = x;
+  }
+  return edges;
+}
+
+void ObjectSight::take_grid(const GridGeometry& g) {
+  if (g == grid_ && !edges_x_.empty()) return;
+  grid_ = g;
+  edges_x_ = cell_edges(g.nx, g.cell_w());
+  edges_y_ = cell_edges(g.ny, g.cell_h());
+}
+
 double ObjectSight::look(const Belief& map, const DetectionConfig& cfg, const Pose2& pose,
                          std::span<const double> probability) {
   const GridGeometry& g = map.grid;
   if (stamp_.size() != static_cast<size_t>(g.size())) begin(static_cast<size_t>(g.size()));
+  take_grid(g);
   const double cell = std::min(g.cell_w(), g.cell_h());
   const double fov = deg_to_rad(cfg.fov_deg);
   const double step = 0.5 * cell;
   const int rays = std::max(2, static_cast<int>(std::ceil(fov * cfg.range / cell)) + 1);
   const int samples = static_cast<int>(std::floor(cfg.range / step));
   const double cw = g.cell_w(), ch = g.cell_h();
+  const double* ex = edges_x_.data();
+  const double* ey = edges_y_.data();
   double mass = 0.0;
   for (int r = 0; r < rays; ++r) {
     const double a = pose.theta - 0.5 * fov + fov * r / static_cast<double>(rays - 1);
     const double c = std::cos(a), s = std::sin(a);
+    if (samples < 1) continue;
+    // The first sample's cell by division; each next one's by walking the edges from the
+    // last: the same cells as floor(x / cw), floor(y / ch) (cell_edges()).
+    const double x1 = pose.x + 1 * step * c, y1 = pose.y + 1 * step * s;
+    int i = GridGeometry::floor_to_int(x1 / cw);
+    int j = GridGeometry::floor_to_int(y1 / ch);
     int last_i = std::numeric_limits<int>::min(), last_j = last_i;  // no cell yet
     for (int k = 1; k <= samples; ++k) {
       const double x = pose.x + k * step * c, y = pose.y + k * step * s;
-      const int i = GridGeometry::floor_to_int(x / cw);
-      const int j = GridGeometry::floor_to_int(y / ch);
+      if (k > 1) {
+        // The last cell was inside the grid (else the march stopped), so its edges exist.
+        while (i < g.nx && x >= ex[i + 1]) ++i;
+        while (i >= 0 && x < ex[i]) --i;
+        while (j < g.ny && y >= ey[j + 1]) ++j;
+        while (j >= 0 && y < ey[j]) --j;
+      }
       // Half-cell steps land about twice in each cell: a repeat is already marked, and not
       // occupied (the ray would have stopped), so it changes nothing.
       if (i == last_i && j == last_j) continue;

@@ -33,8 +33,16 @@ class ObjectSight {
   }
 
  private:
+  // The smallest x with floor_to_int(x / cell) >= i, for i = 0 .. n: floor(x / cell) is i exactly
+  // when edges[i] <= x < edges[i + 1] (x / cell, rounded, does not fall as x grows), so a march
+  // finds its cells by comparisons instead of a division per sample.
+  static std::vector<double> cell_edges(int n, double cell);
+  void take_grid(const GridGeometry& g);
+
   std::vector<uint32_t> stamp_;
   uint32_t now_ = 0;
+  GridGeometry grid_{0, 0, 0.0, 0.0};  // whose edges these are
+  std::vector<double> edges_x_, edges_y_;
 };
 
 }  // namespace aif
