@@ -3,11 +3,14 @@
 // by hand, the visible region per the belief map, and the voice's use of it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "aif/belief.hpp"
 #include "aif/object_belief.hpp"
+#include "aif/rng.hpp"
 #include "voices/epistemic.hpp"
 #include "voices/object_sight.hpp"
 
@@ -117,6 +120,83 @@ TEST(ObjectSight, RangeFieldOfViewAndTheMapsObstacles) {
   EXPECT_DOUBLE_EQ(sight.look(m, det, {0.5, 5.5, 0.0}, uniform), 0.0);
   sight.begin(100);
   EXPECT_FALSE(sight.marked(m.grid.index(1, 5)));
+}
+
+// look() by its definition: each sample's cell as floor(x / cell width), floor(y / cell height),
+// the march stopped by the first cell outside the grid or believed occupied. Returns the cells
+// marked, in order, and the mass they hold.
+std::pair<std::vector<int>, double> look_by_division(const Belief& map, const DetectionConfig& cfg,
+                                                     const Pose2& pose,
+                                                     const std::vector<double>& probability) {
+  const GridGeometry& g = map.grid;
+  const double cell = std::min(g.cell_w(), g.cell_h());
+  const double fov = deg_to_rad(cfg.fov_deg);
+  const double step = 0.5 * cell;
+  const int rays = std::max(2, static_cast<int>(std::ceil(fov * cfg.range / cell)) + 1);
+  const int samples = static_cast<int>(std::floor(cfg.range / step));
+  std::vector<char> marked(probability.size(), 0);
+  std::vector<int> order;
+  double mass = 0.0;
+  for (int r = 0; r < rays; ++r) {
+    const double a = pose.theta - 0.5 * fov + fov * r / static_cast<double>(rays - 1);
+    const double c = std::cos(a), s = std::sin(a);
+    for (int k = 1; k <= samples; ++k) {
+      const double x = pose.x + k * step * c, y = pose.y + k * step * s;
+      const int i = static_cast<int>(std::floor(x / g.cell_w()));
+      const int j = static_cast<int>(std::floor(y / g.cell_h()));
+      if (!g.inside(i, j)) break;
+      const auto u = static_cast<size_t>(g.index(i, j));
+      if (!marked[u]) {
+        marked[u] = 1;
+        order.push_back(static_cast<int>(u));
+        mass += probability[u];
+      }
+      if (cell_class(map, u) == CellClass::kOccupied) break;
+    }
+  }
+  return {order, mass};
+}
+
+// The march finds its cells by walking the grid's cell edges rather than dividing: the same
+// cells, in the same order, so the same mass to the bit, on grids whose cells are not binary
+// fractions, from poses anywhere (on cell edges, outside the grid) and headings along the axes.
+TEST(ObjectSight, LookMarksTheCellsOfADivisionPerSample) {
+  Rng rng(41);
+  const GridGeometry grids[] = {{72, 72, 6.0, 6.0}, {37, 23, 5.3, 3.1}, {10, 10, 10.0, 10.0}};
+  int cells = 0;
+  for (const GridGeometry& g : grids)
+    for (int trial = 0; trial < 40; ++trial) {
+      Belief m = make_belief(g);
+      for (size_t k = 0; k < m.logodds_steps.size(); ++k)
+        if (rng.uniform01() < 0.03) {
+          m.logodds_steps[k] = 10;
+          m.uncertainty[k] = 0.0;
+        }
+      std::vector<double> probability(static_cast<size_t>(g.size()));
+      for (double& p : probability) p = rng.uniform01();
+      DetectionConfig det;
+      det.range = rng.uniform(0.5, 4.0);
+      det.fov_deg = rng.uniform(10.0, 180.0);
+      ObjectSight sight;
+      for (int look = 0; look < 10; ++look) {
+        Pose2 pose{rng.uniform(-0.2, g.width + 0.2), rng.uniform(-0.2, g.height + 0.2),
+                   rng.uniform(-kPi, kPi)};
+        if (look % 3 == 0) pose.x = g.cell_w() * static_cast<int>(rng.uniform(0.0, g.nx));
+        if (look % 4 == 0) pose.y = g.cell_h() * static_cast<int>(rng.uniform(0.0, g.ny));
+        if (look % 5 == 0) pose.theta = kPi / 2 * static_cast<int>(rng.uniform(-2.0, 2.0));
+        sight.begin(probability.size());
+        const double mass = sight.look(m, det, pose, probability);
+        const auto [want, want_mass] = look_by_division(m, det, pose, probability);
+        int marked = 0;
+        for (int k = 0; k < g.size(); ++k) marked += sight.marked(k);
+        EXPECT_EQ(marked, static_cast<int>(want.size()));
+        for (int k : want) EXPECT_TRUE(sight.marked(k)) << "cell " << k;
+        EXPECT_EQ(mass, want_mass);  // the same cells in the same order: the same sum
+        cells += marked;
+        if (::testing::Test::HasFailure()) return;
+      }
+    }
+  EXPECT_GT(cells, 50000);
 }
 
 TEST(ObjectSight, TheEpistemicVoicePrefersTheRolloutThatLooksWhereTheMassIs) {
