@@ -88,11 +88,16 @@ DistanceField::DistanceField(const GridGeometry& grid, const DistanceFieldParams
   aim_j1_ = grid.ny - 1;
 }
 
-double DistanceField::cell_cost(int k) const {
+// Without branches (selects): a map's cells vary unpredictably between the cases, and the
+// fresh costs of recompute() price every cell.
+[[gnu::always_inline]] inline double DistanceField::cell_cost(int k) const {
   const auto i = static_cast<size_t>(k);
-  if (edge_near_[i] == 2 || near_lethal_[i] > 0) return kInf;
+  const uint8_t edge = edge_near_[i];
+  const bool blocked = (edge == 2) | (near_lethal_[i] > 0);
+  const bool inflated = (edge == 1) | (near_inflated_[i] > 0);
   const double base = class_[i] == CellClass::kUnknown ? params_.unknown_cost : 1.0;
-  return edge_near_[i] == 1 || near_inflated_[i] > 0 ? base * params_.inflation_cost : base;
+  const double cost = inflated ? base * params_.inflation_cost : base;
+  return blocked ? kInf : cost;
 }
 
 double DistanceField::source_value(int c) const {
@@ -390,15 +395,21 @@ void DistanceField::recompute(const Belief& b) {
   std::fill(near_inflated_.begin(), near_inflated_.end(), 0);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      if (class_[static_cast<size_t>(grid_.index(i, j))] != CellClass::kOccupied) continue;
+      const int x = grid_.index(i, j);
+      if (class_[static_cast<size_t>(x)] != CellClass::kOccupied) continue;
+      // The whole stencil inside the grid (the usual case): no bounds to check.
+      const bool inside = i - stencil_reach_i_ >= 0 && i + stencil_reach_i_ < nx &&
+                          j - stencil_reach_j_ >= 0 && j + stencil_reach_j_ < ny;
       for (const Offset& o : stencil_) {
-        if (!grid_.inside(i + o.di, j + o.dj)) continue;
-        const auto k = static_cast<size_t>(grid_.index(i + o.di, j + o.dj));
-        ++(o.lethal ? near_lethal_ : near_inflated_)[k];
+        if (!inside && !grid_.inside(i + o.di, j + o.dj)) continue;
+        ++(o.lethal ? near_lethal_ : near_inflated_)[static_cast<size_t>(x + o.grid_offset)];
       }
     }
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) cost_[static_cast<size_t>(pad(i, j))] = cell_cost(grid_.index(i, j));
+  for (int j = 0; j < ny; ++j) {
+    double* row = cost_.data() + pad(0, j);
+    const int k0 = grid_.index(0, j);
+    for (int i = 0; i < nx; ++i) row[i] = cell_cost(k0 + i);
+  }
   search_cost_ = cost_;
   pending_raised_.clear();
   pending_lowered_.clear();
