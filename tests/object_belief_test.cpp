@@ -286,5 +286,72 @@ TEST(ObjectBelief, VisibleRegionEndsWhereTheScanSaw) {
   EXPECT_FALSE(seen(3.5, 0.4));
 }
 
+// visible_cells by its definition, every cell of the range's box tested in full (hypot, atan2,
+// asin), without the shortcuts that skip cells too far or behind.
+std::vector<int> visible_by_definition(const GridGeometry& g, const DetectionConfig& cfg,
+                                       const Pose2& pose, const RayFan& fan,
+                                       const std::vector<double>& ranges, double slack,
+                                       double body_radius) {
+  std::vector<int> out;
+  const size_t n = std::min(fan.angles.size(), ranges.size());
+  const double margin = 0.5 * std::hypot(g.cell_w(), g.cell_h());
+  const double half_fov = 0.5 * deg_to_rad(cfg.fov_deg);
+  const double a0 = fan.angles.front(), a1 = fan.angles[n - 1];
+  const double step = n > 1 ? (a1 - a0) / static_cast<double>(n - 1) : 0.0;
+  for (int j = g.row(pose.y - cfg.range); j <= g.row(pose.y + cfg.range); ++j)
+    for (int i = g.col(pose.x - cfg.range); i <= g.col(pose.x + cfg.range); ++i) {
+      const double dx = g.center_x(i) - pose.x, dy = g.center_y(j) - pose.y;
+      const double r = std::hypot(dx, dy);
+      if (r + margin <= body_radius) {
+        out.push_back(g.index(i, j));
+        continue;
+      }
+      if (r <= margin || r + margin > cfg.range) continue;
+      const double phi = wrap_angle(std::atan2(dy, dx) - pose.theta);
+      const double spread = std::asin(std::min(1.0, margin / r));
+      if (std::abs(phi) + spread > half_fov) continue;
+      if (phi - spread < a0 || phi + spread > a1) continue;
+      int lo = 0, hi = 0;
+      if (n > 1) {
+        lo = std::clamp(static_cast<int>(std::floor((phi - spread - a0) / step)), 0, static_cast<int>(n) - 1);
+        hi = std::clamp(static_cast<int>(std::ceil((phi + spread - a0) / step)), 0, static_cast<int>(n) - 1);
+      }
+      double reach = std::numeric_limits<double>::infinity();
+      for (int k = lo; k <= hi; ++k) reach = std::min(reach, ranges[static_cast<size_t>(k)]);
+      if (r + margin > reach + slack) continue;
+      out.push_back(g.index(i, j));
+    }
+  return out;
+}
+
+// The shortcuts change no cell: random poses, ranges, fields of view (narrow, the scan's, wider
+// than it, all round) and body radii (none, the robot's, past the range), scans of random ranges.
+TEST(ObjectBelief, VisibleRegionSkipsOnlyCellsItsTestsWouldSkip) {
+  Rng rng(43);
+  const GridGeometry grids[] = {{72, 72, 6.0, 6.0}, {41, 29, 5.0, 3.5}};
+  const double fovs[] = {0.05, 30.0, 90.0, 179.9, 240.0, 360.0};
+  size_t cells = 0;
+  for (const GridGeometry& g : grids)
+    for (int trial = 0; trial < 300; ++trial) {
+      SensingConfig sensing;
+      sensing.fov_deg = rng.uniform(60.0, 300.0);
+      const RayFan fan = make_ray_fan(sensing);
+      std::vector<double> ranges(fan.angles.size());
+      for (double& r : ranges) r = rng.uniform(0.1, 4.0);
+      DetectionConfig det;
+      det.fov_deg = fovs[trial % 6];
+      det.range = trial % 7 == 0 ? 0.05 : rng.uniform(0.3, 4.0);
+      const double body = trial % 5 == 0 ? 0.0 : (trial % 5 == 1 ? 5.0 : 0.25);
+      const Pose2 pose{rng.uniform(0.0, g.width), rng.uniform(0.0, g.height), rng.uniform(-kPi, kPi)};
+      std::vector<int> v;
+      visible_cells(g, det, pose, fan, ranges, 0.04, body, v);
+      const std::vector<int> want = visible_by_definition(g, det, pose, fan, ranges, 0.04, body);
+      EXPECT_EQ(v, want) << "trial " << trial << " fov " << det.fov_deg << " range " << det.range;
+      cells += want.size();
+      if (::testing::Test::HasFailure()) return;
+    }
+  EXPECT_GT(cells, 20000u);
+}
+
 }  // namespace
 }  // namespace aif

@@ -87,9 +87,24 @@ void visible_cells(const GridGeometry& g, const DetectionConfig& cfg, const Pose
   const double step = n > 1 ? (a1 - a0) / static_cast<double>(n - 1) : 0.0;
   const int i0 = g.col(pose.x - cfg.range), i1 = g.col(pose.x + cfg.range);
   const int j0 = g.row(pose.y - cfg.range), j1 = g.row(pose.y + cfg.range);
+  // Two tests that only skip cells the tests below would skip, without their hypot, atan2 and
+  // asin; each leaves a margin far beyond the rounding of either side. Far: a squared distance
+  // past (range - margin) (1 + 1e-9) squared puts r + margin past the range (and past the
+  // body's radius, when it is within the range). Behind: a direction more than half the field
+  // of view plus 1e-6 rad off the heading (its cos below that angle's) puts |phi| past half
+  // the field of view, whatever the spread.
+  const bool cull_far = cfg.range > 2.0 * margin && body_radius <= cfg.range;
+  const double far = (cfg.range - margin) * (1.0 + 1e-9);
+  const double far_squared = cull_far ? far * far : std::numeric_limits<double>::infinity();
+  const double cull_angle = half_fov + 1e-6;
+  const bool cull_behind = cull_angle > 1e-3 && cull_angle < kPi - 1e-3;
+  const double cos_cull = std::cos(cull_angle);
+  const double hx = std::cos(pose.theta), hy = std::sin(pose.theta);
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
       const double dx = g.center_x(i) - pose.x, dy = g.center_y(j) - pose.y;
+      const double squared = dx * dx + dy * dy;
+      if (squared > far_squared) continue;
       const double r = std::hypot(dx, dy);
       // Under the robot's body, which would push the object away: known not to hold it.
       if (r + margin <= body_radius) {
@@ -98,6 +113,7 @@ void visible_cells(const GridGeometry& g, const DetectionConfig& cfg, const Pose
       }
       // The whole cell within range (cells at the centre have no bearing to speak of).
       if (r <= margin || r + margin > cfg.range) continue;
+      if (cull_behind && dx * hx + dy * hy < std::sqrt(squared) * cos_cull) continue;
       const double phi = wrap_angle(std::atan2(dy, dx) - pose.theta);
       const double spread = std::asin(std::min(1.0, margin / r));  // the cell's half-angle
       if (std::abs(phi) + spread > half_fov) continue;
