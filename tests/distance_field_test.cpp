@@ -339,9 +339,15 @@ TEST(DistanceField, AQuestionStartsFromTheFirstOfEqualCells) {
     DistanceField f(g, p);
     f.update(b, goal);
     const std::vector<double> v = f.values();
+    // Quarter cells (corners, midpoints, centres), then points far outside the grid (their
+    // cells are the border's; past 1.34e154 the squared offsets overflow).
+    std::vector<Vec2> points;
     for (int qj = 1; qj < 4 * g.ny; ++qj)
-      for (int qi = 1; qi < 4 * g.nx; ++qi) {
-        const Vec2 at{qi * 0.03125, qj * 0.03125};  // quarter cells: corners, midpoints, centres
+      for (int qi = 1; qi < 4 * g.nx; ++qi) points.push_back({qi * 0.03125, qj * 0.03125});
+    for (double far : {1e200, -1e200, 1e160, 1.4e154, 1e154, -7.0, 40.0})
+      points.insert(points.end(), {{far, 1.0}, {1.0, far}, {far, far}, {far, -far}});
+    for (const Vec2 at : points) {
+      {
         const int i = g.col(at.x), j = g.row(at.y);
         double best = kInf;
         int bi = 0, bj = 0, equal = 0;
@@ -371,6 +377,7 @@ TEST(DistanceField, AQuestionStartsFromTheFirstOfEqualCells) {
         EXPECT_EQ(a.direction.y, want.y) << "trial " << trial << " at " << at.x << " " << at.y;
         if (::testing::Test::HasFailure()) return;
       }
+    }
   }
   EXPECT_GT(ties, 200);
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -122,7 +123,8 @@ TEST(ObjectSight, RangeFieldOfViewAndTheMapsObstacles) {
   EXPECT_FALSE(sight.marked(m.grid.index(1, 5)));
 }
 
-// look() by its definition: each sample's cell as floor(x / cell width), floor(y / cell height),
+// look() by its definition: each sample's cell as floor(x / cell width), floor(y / cell height)
+// (floor_to_int: a NaN lies outside),
 // the march stopped by the first cell outside the grid or believed occupied. Returns the cells
 // marked, in order, and the mass they hold.
 std::pair<std::vector<int>, double> look_by_division(const Belief& map, const DetectionConfig& cfg,
@@ -142,8 +144,8 @@ std::pair<std::vector<int>, double> look_by_division(const Belief& map, const De
     const double c = std::cos(a), s = std::sin(a);
     for (int k = 1; k <= samples; ++k) {
       const double x = pose.x + k * step * c, y = pose.y + k * step * s;
-      const int i = static_cast<int>(std::floor(x / g.cell_w()));
-      const int j = static_cast<int>(std::floor(y / g.cell_h()));
+      const int i = GridGeometry::floor_to_int(x / g.cell_w());
+      const int j = GridGeometry::floor_to_int(y / g.cell_h());
       if (!g.inside(i, j)) break;
       const auto u = static_cast<size_t>(g.index(i, j));
       if (!marked[u]) {
@@ -158,14 +160,17 @@ std::pair<std::vector<int>, double> look_by_division(const Belief& map, const De
 }
 
 // The march finds its cells by walking the grid's cell edges rather than dividing: the same
-// cells, in the same order, so the same mass to the bit, on grids whose cells are not binary
-// fractions, from poses anywhere (on cell edges, outside the grid) and headings along the axes.
+// cells, and the same mass to the bit, on grids whose cells are not binary fractions (one
+// ObjectSight over all of them, in turns, so its edges must follow the grid), from poses
+// anywhere (on cell edges, outside the grid) and headings along the axes.
 TEST(ObjectSight, LookMarksTheCellsOfADivisionPerSample) {
   Rng rng(41);
   const GridGeometry grids[] = {{72, 72, 6.0, 6.0}, {37, 23, 5.3, 3.1}, {10, 10, 10.0, 10.0}};
   int cells = 0;
-  for (const GridGeometry& g : grids)
-    for (int trial = 0; trial < 40; ++trial) {
+  ObjectSight sight;
+  for (int trial = 0; trial < 120; ++trial) {
+    const GridGeometry& g = grids[trial % 3];
+    {
       Belief m = make_belief(g);
       for (size_t k = 0; k < m.logodds_steps.size(); ++k)
         if (rng.uniform01() < 0.03) {
@@ -177,7 +182,6 @@ TEST(ObjectSight, LookMarksTheCellsOfADivisionPerSample) {
       DetectionConfig det;
       det.range = rng.uniform(0.5, 4.0);
       det.fov_deg = rng.uniform(10.0, 180.0);
-      ObjectSight sight;
       for (int look = 0; look < 10; ++look) {
         Pose2 pose{rng.uniform(-0.2, g.width + 0.2), rng.uniform(-0.2, g.height + 0.2),
                    rng.uniform(-kPi, kPi)};
@@ -185,17 +189,19 @@ TEST(ObjectSight, LookMarksTheCellsOfADivisionPerSample) {
         if (look % 4 == 0) pose.y = g.cell_h() * static_cast<int>(rng.uniform(0.0, g.ny));
         if (look % 5 == 0) pose.theta = kPi / 2 * static_cast<int>(rng.uniform(-2.0, 2.0));
         sight.begin(probability.size());
+        if (look == 9) pose.theta = std::numeric_limits<double>::quiet_NaN();  // sees nothing
         const double mass = sight.look(m, det, pose, probability);
         const auto [want, want_mass] = look_by_division(m, det, pose, probability);
         int marked = 0;
         for (int k = 0; k < g.size(); ++k) marked += sight.marked(k);
         EXPECT_EQ(marked, static_cast<int>(want.size()));
         for (int k : want) EXPECT_TRUE(sight.marked(k)) << "cell " << k;
-        EXPECT_EQ(mass, want_mass);  // the same cells in the same order: the same sum
+        EXPECT_EQ(mass, want_mass);  // the same cells, summed in the same order
         cells += marked;
         if (::testing::Test::HasFailure()) return;
       }
     }
+  }
   EXPECT_GT(cells, 50000);
 }
 

@@ -26,9 +26,10 @@ struct GridGeometry {
   int row(double y) const { return clamp_index(floor_to_int(y / cell_h()), ny); }
   int cell_index(double x, double y) const { return index(col(x), row(y)); }
   // floor() for the grid's range of values, without the libm call baseline x86-64 makes;
-  // values beyond int range saturate first.
+  // values beyond int range saturate first, and a NaN is taken as -1e9 (outside any grid),
+  // never converted.
   static int floor_to_int(double q) {
-    q = q < -1e9 ? -1e9 : (q > 1e9 ? 1e9 : q);
+    q = q >= -1e9 ? (q <= 1e9 ? q : 1e9) : -1e9;
     const int i = static_cast<int>(q);
     return q < i ? i - 1 : i;
   }

@@ -41,7 +41,8 @@ inline Vec2 turn_direction(double ch, double sh, double ca, double sa) {
 // The directions of a fan's rays from one heading theta, as the world casts them: each fan
 // direction turned by the heading (by_rotation, world.fan_by_rotation: one sincos for the
 // fan), or cos and sin of theta plus the ray's angle (the paper's code). The world's rays and
-// the viewer's drawing of them take their directions here.
+// the viewer's drawing of them take their directions here. It refers to the fan, which must
+// outlive it.
 class RayDirections {
  public:
   RayDirections(const RayFan& fan, double theta, bool by_rotation)
@@ -51,13 +52,18 @@ class RayDirections {
       sh_ = std::sin(theta);
     }
   }
+  RayDirections(RayFan&&, double, bool) = delete;  // a temporary fan would be gone
   Vec2 operator()(size_t r) const {
     if (by_rotation_) return turn_direction(ch_, sh_, fan_.cos[r], fan_.sin[r]);
     const double a = theta_ + fan_.angles[r];
     return {std::cos(a), std::sin(a)};
   }
-  // How many rays the fan has directions for (its arrays' common length).
-  size_t size() const { return std::min({fan_.angles.size(), fan_.cos.size(), fan_.sin.size()}); }
+  // How many rays the fan has directions for: its angles, and with by_rotation only as many
+  // as it has cos and sin for.
+  size_t size() const {
+    return by_rotation_ ? std::min({fan_.angles.size(), fan_.cos.size(), fan_.sin.size()})
+                        : fan_.angles.size();
+  }
 
  private:
   const RayFan& fan_;

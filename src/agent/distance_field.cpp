@@ -245,15 +245,20 @@ std::pair<int, double> DistanceField::settle_around(Vec2 p) const {
       dys[count] = std::abs(p.y - center_y(j + dj));
       offsets[count++] = std::numeric_limits<double>::quiet_NaN();
     }
-  // sqrt(dx^2 + dy^2), rounded four times, lies within 2 ulps of the true length, and hypot
-  // within 1: shrunk by 2^-49 it is below hypot's result. That holds while the squares are
-  // normal numbers (the offsets are at most a cell's diagonal, so they cannot overflow); for
-  // offsets too small for that the bound is 0. It is far cheaper than hypot, so it sorts out
-  // the candidates that cannot win before any hypot is taken.
-  for (int k = 0; k < count; ++k)
-    bounds[k] = std::max(dxs[k], dys[k]) < 0x1p-500
-                    ? 0.0
-                    : std::sqrt(dxs[k] * dxs[k] + dys[k] * dys[k]) * (1.0 - 0x1p-49);
+  // A lower bound of each offset, far cheaper than hypot, to sort out the candidates that
+  // cannot win before any hypot is taken: sqrt(dx^2 + dy^2), its squares, sum and root
+  // rounded, lies within 2 ulps of the true length and hypot's result within 1, so shrunk by
+  // 2^-49 (one more rounding) it is below hypot's result. That holds while the larger square
+  // is a normal number: below that (offsets under 2^-500) the bound is 0, and where the
+  // squares overflow (a point far outside the grid: its cells are the border's) it is the
+  // larger offset shrunk by 2^-51, as hypot is never below that.
+  for (int k = 0; k < count; ++k) {
+    const double larger = std::max(dxs[k], dys[k]);
+    const double squares = dxs[k] * dxs[k] + dys[k] * dys[k];
+    bounds[k] = larger < 0x1p-500            ? 0.0
+                : squares < kInf             ? std::sqrt(squares) * (1.0 - 0x1p-49)
+                                             : larger * (1.0 - 0x1p-51);
+  }
   for (;;) {
     // The candidate with the lowest bound first: its sum is usually the best, so the others
     // are mostly rejected by their bounds. Taken out of row order, it keeps its place among

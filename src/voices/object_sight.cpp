@@ -57,6 +57,9 @@ double ObjectSight::look(const Belief& map, const DetectionConfig& cfg, const Po
     const double x1 = pose.x + 1 * step * c, y1 = pose.y + 1 * step * s;
     int i = GridGeometry::floor_to_int(x1 / cw);
     int j = GridGeometry::floor_to_int(y1 / ch);
+    // A ray whose first sample lies outside the grid (or is not a number) sees nothing: the
+    // march would stop there. So the walk below always starts from a cell inside the grid.
+    if (!g.inside(i, j)) continue;
     int last_i = std::numeric_limits<int>::min(), last_j = last_i;  // no cell yet
     for (int k = 1; k <= samples; ++k) {
       const double x = pose.x + k * step * c, y = pose.y + k * step * s;
