@@ -161,8 +161,9 @@ std::pair<std::vector<int>, double> look_by_division(const Belief& map, const De
 
 // The march finds its cells by walking the grid's cell edges rather than dividing: the same
 // cells, and the same mass to the bit, on grids whose cells are not binary fractions (one
-// ObjectSight over all of them, in turns, so its edges must follow the grid), from poses
-// anywhere (on cell edges, outside the grid) and headings along the axes.
+// ObjectSight over all of them, in turns, so its edges and the ray fans it keeps per heading
+// must follow the grid and the detector), from poses anywhere (on cell edges, outside the
+// grid), headings along the axes and headings looked along before.
 TEST(ObjectSight, LookMarksTheCellsOfADivisionPerSample) {
   Rng rng(41);
   const GridGeometry grids[] = {{72, 72, 6.0, 6.0}, {37, 23, 5.3, 3.1}, {10, 10, 10.0, 10.0}};
@@ -182,9 +183,12 @@ TEST(ObjectSight, LookMarksTheCellsOfADivisionPerSample) {
       DetectionConfig det;
       det.range = rng.uniform(0.5, 4.0);
       det.fov_deg = rng.uniform(10.0, 180.0);
+      Pose2 before{0.0, 0.0, 0.0};
       for (int look = 0; look < 10; ++look) {
         Pose2 pose{rng.uniform(-0.2, g.width + 0.2), rng.uniform(-0.2, g.height + 0.2),
                    rng.uniform(-kPi, kPi)};
+        if (look == 8) pose.theta = before.theta;  // a heading looked along before (kept fans)
+        before = pose;
         if (look % 3 == 0) pose.x = g.cell_w() * static_cast<int>(rng.uniform(0.0, g.nx));
         if (look % 4 == 0) pose.y = g.cell_h() * static_cast<int>(rng.uniform(0.0, g.ny));
         if (look % 5 == 0) pose.theta = kPi / 2 * static_cast<int>(rng.uniform(-2.0, 2.0));

@@ -34,6 +34,24 @@ void ObjectSight::take_grid(const GridGeometry& g) {
   edges_y_ = cell_edges(g.ny, g.cell_h());
 }
 
+const std::vector<Vec2>& ObjectSight::directions(double theta, double fov, int rays) {
+  // The same numbers bit for bit give the same directions (a NaN matches nothing: computed
+  // afresh each time, as it was).
+  for (const Fan& f : fans_)
+    if (f.rays == rays && f.theta == theta && f.fov == fov) return f.dirs;
+  Fan& f = fans_[next_fan_];
+  next_fan_ = (next_fan_ + 1) % kFans;
+  f.theta = theta;
+  f.fov = fov;
+  f.rays = rays;
+  f.dirs.resize(static_cast<size_t>(rays));
+  for (int r = 0; r < rays; ++r) {
+    const double a = theta - 0.5 * fov + fov * r / static_cast<double>(rays - 1);
+    f.dirs[static_cast<size_t>(r)] = {std::cos(a), std::sin(a)};
+  }
+  return f.dirs;
+}
+
 double ObjectSight::look(const Belief& map, const DetectionConfig& cfg, const Pose2& pose,
                          std::span<const double> probability) {
   const GridGeometry& g = map.grid;
@@ -48,9 +66,9 @@ double ObjectSight::look(const Belief& map, const DetectionConfig& cfg, const Po
   const double* ex = edges_x_.data();
   const double* ey = edges_y_.data();
   double mass = 0.0;
+  const std::vector<Vec2>& dirs = directions(pose.theta, fov, rays);
   for (int r = 0; r < rays; ++r) {
-    const double a = pose.theta - 0.5 * fov + fov * r / static_cast<double>(rays - 1);
-    const double c = std::cos(a), s = std::sin(a);
+    const double c = dirs[static_cast<size_t>(r)].x, s = dirs[static_cast<size_t>(r)].y;
     if (samples < 1) continue;
     // The first sample's cell by division; each next one's by walking the edges from the
     // last: the same cells as floor(x / cw), floor(y / ch) (cell_edges()).

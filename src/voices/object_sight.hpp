@@ -39,10 +39,22 @@ class ObjectSight {
   static std::vector<double> cell_edges(int n, double cell);
   void take_grid(const GridGeometry& g);
 
+  // The rays' directions (cos and sin of each ray's angle) for a heading: rollouts that share
+  // their turn share their headings step by step, so most looks find theirs here.
+  const std::vector<Vec2>& directions(double theta, double fov, int rays);
+
   std::vector<uint32_t> stamp_;
   uint32_t now_ = 0;
   GridGeometry grid_{0, 0, 0.0, 0.0};  // whose edges these are
   std::vector<double> edges_x_, edges_y_;
+  struct Fan {
+    double theta = 0.0, fov = 0.0;
+    int rays = -1;  // -1: empty
+    std::vector<Vec2> dirs;
+  };
+  static constexpr size_t kFans = 32;
+  Fan fans_[kFans];
+  size_t next_fan_ = 0;  // the one replaced next
 };
 
 }  // namespace aif
