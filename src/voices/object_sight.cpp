@@ -66,12 +66,13 @@ double ObjectSight::look(const Belief& map, const DetectionConfig& cfg, const Po
   const double* ex = edges_x_.data();
   const double* ey = edges_y_.data();
   double mass = 0.0;
+  if (samples < 1) return mass;
   const std::vector<Vec2>& dirs = directions(pose.theta, fov, rays);
   for (int r = 0; r < rays; ++r) {
     const double c = dirs[static_cast<size_t>(r)].x, s = dirs[static_cast<size_t>(r)].y;
-    if (samples < 1) continue;
-    // The first sample's cell by division; each next one's by walking the edges from the
-    // last: the same cells as floor(x / cw), floor(y / ch) (cell_edges()).
+    // The first sample's cell by division; each sample's by walking the edges from the last
+    // one's (for the first, where it already is): the same cells as floor(x / cw),
+    // floor(y / ch) (cell_edges()).
     const double x1 = pose.x + 1 * step * c, y1 = pose.y + 1 * step * s;
     int i = GridGeometry::floor_to_int(x1 / cw);
     int j = GridGeometry::floor_to_int(y1 / ch);
@@ -81,13 +82,11 @@ double ObjectSight::look(const Belief& map, const DetectionConfig& cfg, const Po
     int last_i = std::numeric_limits<int>::min(), last_j = last_i;  // no cell yet
     for (int k = 1; k <= samples; ++k) {
       const double x = pose.x + k * step * c, y = pose.y + k * step * s;
-      if (k > 1) {
-        // The last cell was inside the grid (else the march stopped), so its edges exist.
-        while (i < g.nx && x >= ex[i + 1]) ++i;
-        while (i >= 0 && x < ex[i]) --i;
-        while (j < g.ny && y >= ey[j + 1]) ++j;
-        while (j >= 0 && y < ey[j]) --j;
-      }
+      // The last cell was inside the grid (else the march stopped), so its edges exist.
+      while (i < g.nx && x >= ex[i + 1]) ++i;
+      while (i >= 0 && x < ex[i]) --i;
+      while (j < g.ny && y >= ey[j + 1]) ++j;
+      while (j >= 0 && y < ey[j]) --j;
       // Half-cell steps land about twice in each cell: a repeat is already marked, and not
       // occupied (the ray would have stopped), so it changes nothing.
       if (i == last_i && j == last_j) continue;
