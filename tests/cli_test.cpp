@@ -483,6 +483,32 @@ TEST_F(Cli, HelpOnEverySubcommand) {
   }
 }
 
+// aif bench: steps and episodes per second, and the shares of a step, the planner's split into
+// its rollouts and its voices (the navigator's goal voice holds its field's searches).
+TEST_F(Cli, BenchSplitsThePlannerIntoRolloutsAndVoices) {
+  const CliResult r = run("bench --preset navigator --episodes 1 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::ordered_json::parse(r.out);  // in the printed order
+  EXPECT_EQ(j["episodes"], 1);
+  // One episode: its steps over its time, and 1 over the same time.
+  EXPECT_NEAR(j["episodes_per_second"].get<double>() * j["steps"].get<double>(),
+              j["steps_per_second"].get<double>(), 1e-9 * j["steps_per_second"].get<double>());
+  std::vector<std::string> parts;
+  double inside = 0.0;
+  for (const auto& [name, share] : j["planner_shares"].items()) {
+    parts.push_back(name);
+    inside += share.get<double>();
+  }
+  EXPECT_EQ(parts, (std::vector<std::string>{"rollouts", "goal", "safety", "epistemic", "efficiency",
+                                             "memory", "rest"}));
+  // The planner's parts add up to the planner's share (rest is what is left, not below 0).
+  EXPECT_NEAR(inside, j["shares"]["planner"].get<double>(), 1e-12);
+  const CliResult text = run("bench --episodes 1");
+  ASSERT_EQ(text.status, 0) << text.err;
+  for (const char* row : {"episodes/s", "\n  planner ", "\n    rollouts ", "\n    goal ", "\n    rest "})
+    EXPECT_NE(text.out.find(row), std::string::npos) << row << " in " << text.out;
+}
+
 // aif bench --batch: alternating rounds (one speed-up per round, the median reported) and the
 // memory per slot in the JSON.
 TEST_F(Cli, BatchBenchAlternatesRoundsAndReportsMemoryPerSlot) {

@@ -102,9 +102,19 @@ int bench(const BenchOptions& o) {
   const double step_us = 1e6 * step_seconds / static_cast<double>(steps);
   const double ray_us = 1e6 * ray_seconds / static_cast<double>(steps);
   const double sps = static_cast<double>(steps) / step_seconds;
+  // Episodes per second as well: an agent that finishes in fewer steps spreads its per-episode
+  // work (the first searches, the grasp) over fewer of them.
+  const double eps = o.episodes / step_seconds;
+  // The planner's own part: what neither the rollouts nor the voices take (commitment, the
+  // field's aim, the context).
+  double planner_inside = profile.rollout_seconds;
+  for (const StepProfile::VoiceTime& v : profile.voice_seconds) planner_inside += v.seconds;
+  const double planner_rest =
+      std::max(0.0, profile.seconds[static_cast<std::size_t>(StepPart::kPlanner)] - planner_inside);
   if (o.json) {
     nlohmann::ordered_json j{{"rays", to_string(config.world.rays)},
-                             {"steps_per_second", sps}, {"ray_floor_us", ray_us},
+                             {"steps_per_second", sps}, {"episodes_per_second", eps},
+                             {"ray_floor_us", ray_us},
                              {"step_us", step_us}, {"ratio", step_us / ray_us},
                              {"steps", steps}, {"episodes", o.episodes}};
     nlohmann::ordered_json shares;
@@ -112,23 +122,36 @@ int bench(const BenchOptions& o) {
       shares[kStepPartNames[k]] = share(profile.seconds[k]);
     shares["other"] = share(other_seconds);
     j["shares"] = shares;
+    nlohmann::ordered_json planner{{"rollouts", share(profile.rollout_seconds)}};
+    for (const StepProfile::VoiceTime& v : profile.voice_seconds) planner[v.name] = share(v.seconds);
+    planner["rest"] = share(planner_rest);
+    j["planner_shares"] = planner;
     j["profiled_step_us"] = 1e6 * profiled_seconds / static_cast<double>(steps);
     std::printf("%s\n", j.dump().c_str());
   } else {
     std::printf("rays backend      %s\n", to_string(config.world.rays));
     std::printf("episodes          %d (%lld steps)\n", o.episodes, steps);
     std::printf("agent steps/s     %.0f\n", sps);
+    std::printf("episodes/s        %.1f\n", eps);
     std::printf("step              %.2f us\n", step_us);
     std::printf("ray floor (%zu rays) %.2f us\n", fan.angles.size(), ray_us);
     std::printf("ratio             %.2f\n", step_us / ray_us);
     std::printf("shares of a step (timed again, with its row logged: %.2f us)\n",
                 1e6 * profiled_seconds / static_cast<double>(steps));
     const auto row = [&](const char* name, double seconds) {
-      std::printf("  %-9s %5.1f%%  %6.2f us\n", name, 100.0 * share(seconds),
+      std::printf("  %-12s %5.1f%%  %6.2f us\n", name, 100.0 * share(seconds),
                   1e6 * seconds / static_cast<double>(steps));
     };
-    for (std::size_t k = 0; k < kStepPartNames.size(); ++k)
+    for (std::size_t k = 0; k < kStepPartNames.size(); ++k) {
       row(kStepPartNames[k], profile.seconds[k]);
+      if (static_cast<StepPart>(k) != StepPart::kPlanner) continue;
+      const auto sub = [&](const std::string& name, double seconds) {
+        row(("  " + name).c_str(), seconds);
+      };
+      sub("rollouts", profile.rollout_seconds);
+      for (const StepProfile::VoiceTime& v : profile.voice_seconds) sub(v.name, v.seconds);
+      sub("rest", planner_rest);
+    }
     row("other", other_seconds);
   }
   return sink < 0 ? 1 : 0;  // keeps the ray loop from being optimised away

@@ -48,7 +48,10 @@ class Episode {
   bool done() const { return state_.task.done; }
   // Adds the wall-clock time of each part of every later step to `profile` (nullptr: stop).
   // It must outlive the steps it times. Timing never changes what the episode does.
-  void set_profile(StepProfile* profile) { state_.profile = profile; }
+  void set_profile(StepProfile* profile) {
+    state_.profile = profile;
+    planner_.set_profile(profile);
+  }
   bool success() const { return state_.summary.success; }
   EpisodeSummary summary() const;  // with the final model and map scores filled in
 

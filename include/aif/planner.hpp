@@ -12,6 +12,7 @@
 #include "aif/config.hpp"
 #include "aif/primitives.hpp"
 #include "aif/rollout.hpp"
+#include "aif/step_profile.hpp"
 #include "aif/voice.hpp"
 #include "aif/voice_registry.hpp"
 
@@ -68,6 +69,9 @@ class Planner {
   // the next call.
   const Evaluation& evaluate(const PlanningContext& context, const MotionParams& model);
   const Evaluation& last_evaluation() const { return evaluation_; }
+  // Times the rollouts and each voice of every later evaluate() into `profile` (nullptr: stop).
+  // Timing never changes what the planner does.
+  void set_profile(StepProfile* profile) { profile_ = profile; }
   const std::vector<Rollout>& rollouts() const { return rollouts_; }
 
  private:
@@ -91,6 +95,7 @@ class Planner {
   int horizon_;
   double dt_;
   double drag_floor_;
+  StepProfile* profile_ = nullptr;
 };
 
 }  // namespace aif

@@ -7,6 +7,8 @@
 #include <array>
 #include <chrono>
 #include <cstddef>
+#include <string>
+#include <vector>
 
 namespace aif {
 
@@ -30,9 +32,33 @@ struct StepProfile {
   using Clock = std::chrono::steady_clock;
   std::array<double, static_cast<std::size_t>(StepPart::kCount)> seconds{};  // per part
 
+  // Inside the planner part (Planner::evaluate, which times them when given the profile): the
+  // rollouts, and each voice (its prepare() and its scores of every candidate), by voice name
+  // in the planner's order.
+  // A voice's time includes what its questions compute lazily: for the navigator's goal voice,
+  // the distance field's search.
+  struct VoiceTime {
+    std::string name;
+    double seconds = 0.0;
+  };
+  double rollout_seconds = 0.0;
+  std::vector<VoiceTime> voice_seconds;
+
   void add(StepPart part, Clock::time_point since) {
-    seconds[static_cast<std::size_t>(part)] +=
-        std::chrono::duration<double>(Clock::now() - since).count();
+    seconds[static_cast<std::size_t>(part)] += since_seconds(since);
+  }
+  // Adds to the voice named `name`, found first at `hint` (its index in the planner).
+  void add_voice(std::size_t hint, const std::string& name, Clock::time_point since) {
+    const double t = since_seconds(since);
+    if (hint >= voice_seconds.size() || voice_seconds[hint].name != name) {
+      hint = 0;
+      while (hint < voice_seconds.size() && voice_seconds[hint].name != name) ++hint;
+      if (hint == voice_seconds.size()) voice_seconds.push_back({name, 0.0});
+    }
+    voice_seconds[hint].seconds += t;
+  }
+  static double since_seconds(Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
   }
   double sum() const {
     double t = 0.0;

@@ -62,13 +62,17 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
   const size_t nk = primitives_.size(), nm = voices_.size();
   Evaluation& e = evaluation_;
   e.resize(nk, nm);
+  const auto now = [&] { return profile_ ? StepProfile::Clock::now() : StepProfile::Clock::time_point{}; };
   active_.clear();
   for (size_t m = 0; m < nm; ++m)
     if (voices_[m]->enabled()) {
+      const auto prepare_start = now();
       voices_[m]->prepare(ctx);
+      if (profile_) profile_->add_voice(m, voices_[m]->name(), prepare_start);
       active_.push_back({m, voices_[m]->weight()});
     }
   const PlanarState& start = ctx.belief.mu;
+  const auto rollouts_start = now();
   const double cos_start = std::cos(start.theta), sin_start = std::sin(start.theta);
   for (size_t g = 0; g < turn_rates_.size(); ++g)
     trace_headings(heading_paths_[g], model, start, turn_rates_[g], horizon_, dt_, cos_start,
@@ -78,10 +82,17 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
     roll_out_along(r, heading_paths_[path_of_[k]], model, start, primitives_[k].command, dt_,
                    drag_floor_);
     locate_cells(r, ctx.belief.grid);
-    for (const ActiveVoice& a : active_) {
-      const size_t m = a.index;
-      const Voice& v = *voices_[m];
-      const double raw = v.score(r, ctx);
+  }
+  if (profile_) profile_->rollout_seconds += StepProfile::since_seconds(rollouts_start);
+  // Voice by voice, each over every candidate: each candidate's total still sums its voices in
+  // the listed order (the same sum, bit for bit, as candidate by candidate), and a profile can
+  // time each voice whole.
+  for (const ActiveVoice& a : active_) {
+    const size_t m = a.index;
+    const Voice& v = *voices_[m];
+    const auto voice_start = now();
+    for (size_t k = 0; k < nk; ++k) {
+      const double raw = v.score(rollouts_[k], ctx);
       const double before = e.total[k];
       e.raw_scores[k * nm + m] = raw;
       e.weighted_scores[k * nm + m] = a.weight * raw;
@@ -93,10 +104,12 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
         throw std::overflow_error(overflow_message(v, raw, primitives_[k].name));
       if (v.vetoes(raw)) e.vetoed[k] = 1;
     }
-    // A NaN compares false with everything, so it would win the argmin at k = 0 and never be
-    // displaced by commitment; -inf would always win. Such a candidate is simply not chosen.
-    if (!std::isfinite(e.total[k])) e.total[k] = std::numeric_limits<double>::infinity();
+    if (profile_) profile_->add_voice(m, v.name(), voice_start);
   }
+  // A NaN compares false with everything, so it would win the argmin at k = 0 and never be
+  // displaced by commitment; -inf would always win. Such a candidate is simply not chosen.
+  for (size_t k = 0; k < nk; ++k)
+    if (!std::isfinite(e.total[k])) e.total[k] = std::numeric_limits<double>::infinity();
   e.best = 0;
   for (size_t k = 1; k < nk; ++k)
     if (e.total[k] < e.total[static_cast<size_t>(e.best)]) e.best = static_cast<int>(k);
