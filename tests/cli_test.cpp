@@ -486,13 +486,13 @@ TEST_F(Cli, HelpOnEverySubcommand) {
 // aif bench: steps and episodes per second, and the shares of a step, the planner's split into
 // its rollouts and its voices (the navigator's goal voice holds its field's searches).
 TEST_F(Cli, BenchSplitsThePlannerIntoRolloutsAndVoices) {
-  const CliResult r = run("bench --preset navigator --episodes 1 --json");
+  const CliResult r = run("bench --preset navigator --episodes 2 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::ordered_json::parse(r.out);  // in the printed order
-  EXPECT_EQ(j["episodes"], 1);
-  // One episode: its steps over its time, and 1 over the same time.
+  EXPECT_EQ(j["episodes"], 2);
+  // The steps over the time the steps took, and the 2 episodes over the same time.
   EXPECT_NEAR(j["episodes_per_second"].get<double>() * j["steps"].get<double>(),
-              j["steps_per_second"].get<double>(), 1e-9 * j["steps_per_second"].get<double>());
+              2.0 * j["steps_per_second"].get<double>(), 1e-9 * j["steps_per_second"].get<double>());
   std::vector<std::string> parts;
   double inside = 0.0;
   for (const auto& [name, share] : j["planner_shares"].items()) {

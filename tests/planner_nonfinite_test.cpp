@@ -113,5 +113,26 @@ TEST(PlannerNonFinite, AScoreThatOverflowsTheTotalIsAnError) {
   EXPECT_EQ(s.evaluate({1, kInf, 2, 3, 4, 5, 6, 7, 8}).best, 0);
 }
 
+// The planner asks its voices in turn, each about every candidate: of two voices that overflow
+// the total, the first listed raises, even where the second fails at an earlier candidate.
+TEST(PlannerNonFinite, TheFirstVoiceToOverflowRaisesWhateverTheCandidate) {
+  ScoredPlanner s;
+  std::vector<double> second(9, 1.0);
+  second[2] = 1e308;
+  s.planner.add_voice(std::make_unique<FixedVoice>(&second, false));
+  // Both are named "fixed": tell them apart by weight (2 and 3).
+  s.planner.voices()[s.planner.voices().size() - 2]->set_weight(2.0);
+  s.planner.voices().back()->set_weight(3.0);
+  try {
+    s.evaluate({1, 1, 1, 1, 1, 1e308, 1, 1, 1});
+    ADD_FAILURE() << "no error";
+  } catch (const std::overflow_error& e) {
+    EXPECT_NE(std::string(e.what()).find("for primitive \"" + s.planner.primitives()[5].name +
+                                         "\", times its weight 2,"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace aif

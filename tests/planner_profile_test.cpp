@@ -2,6 +2,7 @@
 // of every candidate) into a StepProfile, for `aif bench`'s shares, without changing a score.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -55,6 +56,12 @@ TEST(PlannerProfile, TimingChangesNoScore) {
   EXPECT_EQ(timed.total, plain.total);
   EXPECT_EQ(timed.vetoed, plain.vetoed);
   EXPECT_EQ(timed.best, plain.best);
+  // Voice by voice, each total is still its voices' weighted scores summed left to right.
+  for (size_t k = 0; k < timed.candidates; ++k) {
+    double t = 0.0;
+    for (size_t m = 0; m < timed.voices; ++m) t += timed.weighted(k, m);
+    EXPECT_EQ(timed.total[k], t) << k;
+  }
   // Every enabled voice, in the planner's order; a disabled one gets no entry.
   std::vector<std::string> enabled;
   for (const auto& v : f.planner.voices())
@@ -66,31 +73,47 @@ TEST(PlannerProfile, TimingChangesNoScore) {
   f.planner.set_profile(&second);
   f.evaluate();
   EXPECT_EQ(names(second), std::vector<std::string>(enabled.begin() + 1, enabled.end()));
-  f.planner.set_profile(nullptr);  // stops: nothing more is added
+  // Stopped, it adds nothing: neither to the times nor a new entry (with the first voice back).
+  const StepProfile kept = second;
+  f.planner.set_profile(nullptr);
+  f.planner.find_voice(enabled[0])->set_enabled(true);
   f.evaluate();
-  EXPECT_EQ(names(second).size(), enabled.size() - 1);
+  EXPECT_EQ(second.rollout_seconds, kept.rollout_seconds);
+  ASSERT_EQ(names(second), names(kept));
+  for (size_t m = 0; m < kept.voice_seconds.size(); ++m)
+    EXPECT_EQ(second.voice_seconds[m].seconds, kept.voice_seconds[m].seconds) << m;
 }
 
 // The time goes to the voice that spends it: a voice holding the clock 1 ms a candidate (and
-// 1 ms in prepare) gets at least 10 ms of a step, and the rollouts and the other voices none
-// of it. Lower bounds on what the voice itself waited, so no machine makes them fail.
+// 1 ms in prepare) gets at least 10 ms a step, and the rollouts and the other voices, whose
+// work takes microseconds, none of it: in the quickest of five steps they take under 1 ms (a
+// lower bound on what the voice itself waited, and a minimum over steps, so that a machine
+// pausing the test now and then does not fail it).
 TEST(PlannerProfile, EachVoiceGetsTheTimeItSpends) {
   testing_fixtures::PlannerFixture f;
   f.planner.add_voice(std::make_unique<HoldingVoice>(std::chrono::microseconds(1000), true));
   StepProfile profile;
   f.planner.set_profile(&profile);
-  const Evaluation& e = f.evaluate();
-  ASSERT_EQ(e.candidates, 9u);
-  ASSERT_EQ(profile.voice_seconds.back().name, "holding");
-  EXPECT_GE(profile.voice_seconds.back().seconds, 10e-3);  // 9 scores and one prepare
-  double others = profile.rollout_seconds;
-  for (size_t m = 0; m + 1 < profile.voice_seconds.size(); ++m) others += profile.voice_seconds[m].seconds;
-  EXPECT_LT(others, profile.voice_seconds.back().seconds);
-  // A second step adds to the same entries.
-  const double first = profile.voice_seconds.back().seconds;
-  f.evaluate();
-  EXPECT_EQ(names(profile).size(), profile.voice_seconds.size());
-  EXPECT_GE(profile.voice_seconds.back().seconds, first + 10e-3);
+  const auto others = [&] {
+    double t = profile.rollout_seconds;
+    for (size_t m = 0; m + 1 < profile.voice_seconds.size(); ++m) t += profile.voice_seconds[m].seconds;
+    return t;
+  };
+  ASSERT_EQ(f.evaluate().candidates, 9u);
+  const std::vector<std::string> first_names = names(profile);
+  ASSERT_EQ(first_names.back(), "holding");
+  double holding = profile.voice_seconds.back().seconds, other = others();
+  EXPECT_GE(holding, 10e-3);  // 9 scores and one prepare
+  double quickest_others = other;
+  for (int step = 0; step < 4; ++step) {
+    f.evaluate();
+    EXPECT_EQ(names(profile), first_names);  // the same entries, added to
+    EXPECT_GE(profile.voice_seconds.back().seconds - holding, 10e-3);
+    quickest_others = std::min(quickest_others, others() - other);
+    holding = profile.voice_seconds.back().seconds;
+    other = others();
+  }
+  EXPECT_LT(quickest_others, 1e-3);
 }
 
 }  // namespace

@@ -33,8 +33,8 @@ struct StepProfile {
   std::array<double, static_cast<std::size_t>(StepPart::kCount)> seconds{};  // per part
 
   // Inside the planner part (Planner::evaluate, which times them when given the profile): the
-  // rollouts, and each voice (its prepare() and its scores of every candidate), by voice name
-  // in the planner's order.
+  // rollouts, and each voice (its prepare() and its scores of every candidate), by voice name,
+  // in the order the names were first timed (the planner's, unless a voice was enabled later).
   // A voice's time includes what its questions compute lazily: for the navigator's goal voice,
   // the distance field's search.
   struct VoiceTime {
@@ -47,9 +47,9 @@ struct StepProfile {
   void add(StepPart part, Clock::time_point since) {
     seconds[static_cast<std::size_t>(part)] += since_seconds(since);
   }
-  // Adds to the voice named `name`, found first at `hint` (its index in the planner).
-  void add_voice(std::size_t hint, const std::string& name, Clock::time_point since) {
-    const double t = since_seconds(since);
+  // Adds `t` seconds to the voice named `name`, looked for first at `hint` (its index in the
+  // planner, where it usually is).
+  void add_voice(std::size_t hint, const std::string& name, double t) {
     if (hint >= voice_seconds.size() || voice_seconds[hint].name != name) {
       hint = 0;
       while (hint < voice_seconds.size() && voice_seconds[hint].name != name) ++hint;

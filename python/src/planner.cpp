@@ -302,6 +302,8 @@ by every voice. Reach it as episode.planner.)doc")
           py::return_value_policy::reference_internal, R"doc(
 Adds a voice written in Python: fn(rollout, belief) -> float (lower is better) is called for
 every candidate at every planning step and enters J with `weight`, like the built-in voices.
+The planner asks its voices in turn, each about all candidates (in the library's order) before
+the next voice: a voice's calls come together, after every earlier voice's.
 fn may take a third argument, the PlanningContext (goal, rays, ...); an object with a
 prepare(belief, context) method has it called once per planning step first, and one with a
 vetoes(score) -> bool method may veto a candidate (commitment then drops it, as it does one the

@@ -1,6 +1,7 @@
 #include "aif/planner.hpp"
 
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -62,17 +63,23 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
   const size_t nk = primitives_.size(), nm = voices_.size();
   Evaluation& e = evaluation_;
   e.resize(nk, nm);
-  const auto now = [&] { return profile_ ? StepProfile::Clock::now() : StepProfile::Clock::time_point{}; };
+  // With a profile, one clock read at each boundary: the end of one part is the start of the next.
+  StepProfile::Clock::time_point mark{};
+  if (profile_) mark = StepProfile::Clock::now();
+  const auto lap = [&] {
+    const auto t = StepProfile::Clock::now();
+    const double seconds = std::chrono::duration<double>(t - mark).count();
+    mark = t;
+    return seconds;
+  };
   active_.clear();
   for (size_t m = 0; m < nm; ++m)
     if (voices_[m]->enabled()) {
-      const auto prepare_start = now();
       voices_[m]->prepare(ctx);
-      if (profile_) profile_->add_voice(m, voices_[m]->name(), prepare_start);
+      if (profile_) profile_->add_voice(m, voices_[m]->name(), lap());
       active_.push_back({m, voices_[m]->weight()});
     }
   const PlanarState& start = ctx.belief.mu;
-  const auto rollouts_start = now();
   const double cos_start = std::cos(start.theta), sin_start = std::sin(start.theta);
   for (size_t g = 0; g < turn_rates_.size(); ++g)
     trace_headings(heading_paths_[g], model, start, turn_rates_[g], horizon_, dt_, cos_start,
@@ -83,14 +90,14 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
                    drag_floor_);
     locate_cells(r, ctx.belief.grid);
   }
-  if (profile_) profile_->rollout_seconds += StepProfile::since_seconds(rollouts_start);
+  if (profile_) profile_->rollout_seconds += lap();
   // Voice by voice, each over every candidate: each candidate's total still sums its voices in
   // the listed order (the same sum, bit for bit, as candidate by candidate), and a profile can
-  // time each voice whole.
+  // time each voice whole. So a voice scores all candidates before the next voice scores any,
+  // and of several errors the first voice's (at its first failing candidate) is the one thrown.
   for (const ActiveVoice& a : active_) {
     const size_t m = a.index;
     const Voice& v = *voices_[m];
-    const auto voice_start = now();
     for (size_t k = 0; k < nk; ++k) {
       const double raw = v.score(rollouts_[k], ctx);
       const double before = e.total[k];
@@ -104,7 +111,7 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
         throw std::overflow_error(overflow_message(v, raw, primitives_[k].name));
       if (v.vetoes(raw)) e.vetoed[k] = 1;
     }
-    if (profile_) profile_->add_voice(m, v.name(), voice_start);
+    if (profile_) profile_->add_voice(m, v.name(), lap());
   }
   // A NaN compares false with everything, so it would win the argmin at k = 0 and never be
   // displaced by commitment; -inf would always win. Such a candidate is simply not chosen.
