@@ -105,8 +105,8 @@ int bench(const BenchOptions& o) {
   // Episodes per second as well: an agent that finishes in fewer steps spreads its per-episode
   // work (the first searches, the grasp) over fewer of them.
   const double eps = o.episodes / step_seconds;
-  // The planner's own part: what neither the rollouts nor the voices take (commitment, the
-  // field's aim, the context).
+  // The planner's rest: what a planned step does besides the rollouts and the voices (the goal,
+  // the routines' triggers, the field's aim, commitment, the timers' own reads).
   double planner_inside = profile.rollout_seconds;
   for (const StepProfile::VoiceTime& v : profile.voice_seconds) planner_inside += v.seconds;
   const double planner_rest =

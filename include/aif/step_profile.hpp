@@ -47,8 +47,8 @@ struct StepProfile {
   void add(StepPart part, Clock::time_point since) {
     seconds[static_cast<std::size_t>(part)] += since_seconds(since);
   }
-  // Adds `t` seconds to the voice named `name`, looked for first at `hint` (its index in the
-  // planner, where it usually is).
+  // Adds `t` seconds to the voice named `name`, looked for first at `hint` (its place among the
+  // enabled voices, where it is unless a voice was enabled or disabled since the first step).
   void add_voice(std::size_t hint, const std::string& name, double t) {
     if (hint >= voice_seconds.size() || voice_seconds[hint].name != name) {
       hint = 0;

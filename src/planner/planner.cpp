@@ -76,7 +76,7 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
   for (size_t m = 0; m < nm; ++m)
     if (voices_[m]->enabled()) {
       voices_[m]->prepare(ctx);
-      if (profile_) profile_->add_voice(m, voices_[m]->name(), lap());
+      if (profile_) profile_->add_voice(active_.size(), voices_[m]->name(), lap());
       active_.push_back({m, voices_[m]->weight()});
     }
   const PlanarState& start = ctx.belief.mu;
@@ -95,7 +95,8 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
   // the listed order (the same sum, bit for bit, as candidate by candidate), and a profile can
   // time each voice whole. So a voice scores all candidates before the next voice scores any,
   // and of several errors the first voice's (at its first failing candidate) is the one thrown.
-  for (const ActiveVoice& a : active_) {
+  for (size_t slot = 0; slot < active_.size(); ++slot) {
+    const ActiveVoice& a = active_[slot];
     const size_t m = a.index;
     const Voice& v = *voices_[m];
     for (size_t k = 0; k < nk; ++k) {
@@ -111,7 +112,7 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
         throw std::overflow_error(overflow_message(v, raw, primitives_[k].name));
       if (v.vetoes(raw)) e.vetoed[k] = 1;
     }
-    if (profile_) profile_->add_voice(m, v.name(), lap());
+    if (profile_) profile_->add_voice(slot, v.name(), lap());
   }
   // A NaN compares false with everything, so it would win the argmin at k = 0 and never be
   // displaced by commitment; -inf would always win. Such a candidate is simply not chosen.
