@@ -275,7 +275,7 @@ TEST(EpisodeBatch, AutoResetModes) {
     b->step();  // the 40th: the cap
     EXPECT_TRUE(b->ended().ended[0]);
     EXPECT_EQ(b->ended().steps[0], 40);
-    EXPECT_EQ(b->ended().summary[0].reason, "step_cap");
+    EXPECT_EQ(b->ended().summary[0].reason(), "step_cap");
     EXPECT_EQ(b->last_step().truncated[0], 1);
     EXPECT_EQ(b->last_step().terminated[0], 0);
     return b;

@@ -51,7 +51,7 @@ TEST(EpisodeError, ThrowingStepEndsTheEpisodeAndIsNotAppliedTwice) {
   EXPECT_TRUE(e.done());
   EXPECT_FALSE(e.success());
   EXPECT_EQ(e.reason(), "error: boom");
-  EXPECT_EQ(e.summary().reason, "error: boom");
+  EXPECT_EQ(e.summary().reason(), "error: boom");
   EXPECT_EQ(e.steps_taken(), steps);  // the failed step is not counted
   EXPECT_NE(e.belief().visits, visits);  // ... though it had already fed the belief
 

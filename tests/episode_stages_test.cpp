@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "aif/episode.hpp"
+#include "aif/primitives.hpp"
 #include "episode/stages.hpp"
 
 namespace aif {
@@ -46,25 +47,107 @@ TEST(EpisodeStages, FinishedGraspStartsPostPickupOnlyWithTheObject) {
 TEST(EpisodeStages, DoneAtHomeWithTheObjectOrAtTheStepCap) {
   Fixture f;
   // At home (the start position) without the object: not done.
-  f.state.task.step = 10;
-  stages::check_done(f.setup, f.state, f.world, 9);
+  stages::check_done(f.setup, f.state, 9);
   EXPECT_FALSE(f.state.task.done);
   // With it, 0.39 m from home (radius 0.40): success, this step's row is home_step.
   f.state.task.has_object = true;
   f.state.plant.x = f.setup.start.home.x + 0.39;
   f.state.plant.y = f.setup.start.home.y;
-  stages::check_done(f.setup, f.state, f.world, 9);
+  stages::check_done(f.setup, f.state, 9);
   EXPECT_TRUE(f.state.task.done);
   EXPECT_TRUE(f.state.summary.success);
-  EXPECT_EQ(f.state.summary.reason, "success");
+  EXPECT_EQ(f.state.summary.end, EndReason::kSuccess);
+  EXPECT_EQ(f.state.summary.reason(), "success");
   EXPECT_EQ(f.state.summary.home_step, 9);
+  EXPECT_EQ(f.state.task.step, 0);  // counting the step is account's
 
+  // Rows 0 .. max_steps - 1: row max_steps - 2 is not the last, row max_steps - 1 is.
   Fixture g;
-  g.state.task.step = g.setup.config.task.max_steps;
-  stages::check_done(g.setup, g.state, g.world, g.state.task.step - 1);
+  const int cap = g.setup.config.task.max_steps;
+  stages::check_done(g.setup, g.state, cap - 2);
+  EXPECT_FALSE(g.state.task.done);
+  stages::check_done(g.setup, g.state, cap - 1);
   EXPECT_TRUE(g.state.task.done);
   EXPECT_FALSE(g.state.summary.success);
-  EXPECT_EQ(g.state.summary.reason, "step_cap");
+  EXPECT_EQ(g.state.summary.end, EndReason::kStepCap);
+  EXPECT_EQ(g.state.summary.reason(), "step_cap");
+}
+
+TEST(EpisodeStages, AccountCountsTheStepAndMarksItsStart) {
+  Fixture f;
+  stages::Transition t;
+  t.before = PlanarState{1.0, 1.0, 0.0, 0.0, 0.0};
+  t.after = PlanarState{1.3, 1.4, 0.0, 0.0, 0.0};  // 0.5 m
+  t.blocked = false;
+  f.state.summary.path_length_m = 2.0;
+  stages::account(f.state, 50, stages::RoutineStarts{false, true}, t);
+  EXPECT_EQ(f.state.task.step, 51);
+  EXPECT_EQ(f.state.summary.escapes, 1);
+  EXPECT_EQ(f.state.summary.grasp_attempts, 0);
+  EXPECT_DOUBLE_EQ(f.state.summary.path_length_m, 2.5);
+  // Step 50 is on the trace's stride: its mark holds the start, the path before the step and
+  // the escape it started.
+  ASSERT_EQ(f.state.trace.marks.size(), 1u);
+  const MotionTrace::Mark& m = f.state.trace.marks[0];
+  EXPECT_EQ(m.step, 50);
+  EXPECT_EQ(m.position.x, 1.0);
+  EXPECT_EQ(m.path_m, 2.0);
+  EXPECT_EQ(m.escapes, 1);
+  // A blocked step off the stride: counted, no mark.
+  t.after = t.before;
+  t.blocked = true;
+  stages::account(f.state, 51, stages::RoutineStarts{true, false}, t);
+  EXPECT_EQ(f.state.task.step, 52);
+  EXPECT_EQ(f.state.summary.blocked_steps, 1);
+  EXPECT_EQ(f.state.summary.grasp_attempts, 1);
+  EXPECT_EQ(f.state.trace.marks.size(), 1u);
+}
+
+TEST(EpisodeStages, RoutinesStartOnlyWhenAllowedAndNotWhileAnotherHolds) {
+  Fixture f;
+  // Trapped: no progress for longer than the trigger count, an obstacle near.
+  f.state.progress.no_progress = f.setup.config.escape.trigger_count + 1;
+  f.state.observation.min_range = 0.1;
+  EXPECT_FALSE(stages::trigger_routines(f.setup, f.state, f.world, false).escape);
+  EXPECT_FALSE(f.state.escape.active());
+  f.state.post_pickup.stage = PostPickupStage::kReverse;  // disengaging holds the robot
+  EXPECT_FALSE(stages::trigger_routines(f.setup, f.state, f.world, true).escape);
+  f.state.post_pickup = PostPickupRoutine{};
+  const stages::RoutineStarts started = stages::trigger_routines(f.setup, f.state, f.world, true);
+  EXPECT_TRUE(started.escape);
+  EXPECT_FALSE(started.grasp);
+  EXPECT_TRUE(f.state.escape.active());
+  // Counting the start is account's, not the trigger's.
+  EXPECT_EQ(f.state.summary.escapes, 0);
+  // The running escape acts, flagged as a routine.
+  Planner planner(f.setup.config, make_primitives(f.setup.config.primitives));
+  const stages::Decision d = stages::decide(f.setup, f.state, f.world, planner, nullptr, true);
+  EXPECT_TRUE(d.routine);
+  EXPECT_FALSE(d.planned);
+  EXPECT_EQ(d.phase, Phase::kEscape);
+}
+
+TEST(EpisodeStages, TheGoalIsTheCueUnlessTheBeliefGivesIt) {
+  Fixture f;
+  f.state.observation.goal_distance = 4.0;
+  const Vec2 g = stages::choose_goal(f.setup, f.state, Vec2{4.5, 4.5});
+  EXPECT_EQ(g.x, 4.5);
+  EXPECT_EQ(g.y, 4.5);
+  EXPECT_EQ(f.state.observation.goal_distance, 4.0);  // the cue stands
+
+  // The object search, seeking, the object seen: the goal is the belief's estimate, and the
+  // goal cue is completed from it.
+  Config cfg;
+  cfg.task.object_known = false;
+  Episode e(cfg, default_scene(), 1);
+  EpisodeSetup setup = e.setup();
+  EpisodeState state = e.state();
+  state.search->belief.tracking = true;
+  state.search->belief.estimate = Vec2{state.plant.x + 3.0, state.plant.y + 4.0};
+  const Vec2 s = stages::choose_goal(setup, state, Vec2{0.0, 0.0});
+  EXPECT_EQ(s.x, state.plant.x + 3.0);
+  EXPECT_DOUBLE_EQ(state.observation.goal_distance, 5.0);
+  EXPECT_EQ(state.search->goal.y, state.plant.y + 4.0);
 }
 
 TEST(EpisodeStages, PlantChangeFaultScalesThePlantAtItsStep) {
@@ -99,8 +182,9 @@ TEST(EpisodeStages, BlockedStepStaysPutAndDampsTheVelocities) {
   // eq (3): omega = 0.82 * 0.4 = 0.328; eq (10): 0.75 * 0.328.
   EXPECT_DOUBLE_EQ(f.state.plant.omega, 0.75 * 0.328);
   EXPECT_EQ(f.state.task.blocked_direction, 1);
-  EXPECT_EQ(f.state.summary.blocked_steps, 1);
-  EXPECT_EQ(f.state.task.step, 1);
+  // Counting is account's: act only moves (or not).
+  EXPECT_EQ(f.state.summary.blocked_steps, 0);
+  EXPECT_EQ(f.state.task.step, 0);
 }
 
 TEST(EpisodeStages, RecordShowsPhaseAndCommitmentAsEnums) {
@@ -112,7 +196,9 @@ TEST(EpisodeStages, RecordShowsPhaseAndCommitmentAsEnums) {
   EXPECT_EQ(r.commitment, CommitmentReason::kNew);
   EXPECT_STREQ(to_string(r.commitment), "new");
   EXPECT_EQ(r.voice_terms.size(), e.planner().voices().size());
+  EXPECT_FALSE(r.routine);
   const StepRecord& r2 = e.step_with(Command{0.1, 0.0});
+  EXPECT_FALSE(r2.routine);
   EXPECT_FALSE(r2.planned);
   EXPECT_EQ(r2.commitment, CommitmentReason::kNone);
   EXPECT_STREQ(to_string(r2.commitment), "");
@@ -128,7 +214,7 @@ namespace {
 
 EpisodeSummary failed(int steps, double displacement, double path, int blocked, int escapes) {
   EpisodeSummary s;
-  s.reason = "step_cap";
+  s.end = EndReason::kStepCap;
   s.closest_to_object_m = 2.0;
   s.recent = RecentMotion{steps, displacement, path, blocked, escapes};
   return s;
@@ -140,7 +226,9 @@ TEST(FailureClasses, EachIsToldApartInOrder) {
   ok.success = true;
   EXPECT_EQ(stages::classify_failure(ok, cfg), FailureClass::kNone);
   EpisodeSummary error = failed(300, 0.0, 0.0, 0, 0);
-  error.reason = "error: ValueError";
+  error.end = EndReason::kError;
+  error.error = "ValueError";
+  EXPECT_EQ(error.reason(), "error: ValueError");
   EXPECT_EQ(stages::classify_failure(error, cfg), FailureClass::kError);
   EpisodeSummary grasp = failed(300, 0.0, 0.0, 200, 5);
   grasp.grasp_attempts = 3;

@@ -30,7 +30,7 @@ TEST(Episode, DefaultSceneSucceedsForAtLeast19Of20Seeds) {
     e.run();
     const EpisodeSummary s = e.summary();
     if (s.success) ++successes;
-    else failures += " " + std::to_string(seed) + "(" + s.reason + ")";
+    else failures += " " + std::to_string(seed) + "(" + s.reason() + ")";
     EXPECT_LE(s.steps, cfg.task.max_steps);
   }
   EXPECT_GE(successes, 19) << "failed seeds:" << failures;

@@ -37,7 +37,7 @@ TEST(EvalMetrics, SoftSplCreditsTheTaskDone) {
 TEST(EvalMetrics, EpisodeMetricsFromASummary) {
   EpisodeSummary s;
   s.success = true;
-  s.reason = "success";
+  s.end = EndReason::kSuccess;
   s.steps = 400;
   s.path_length_m = 12.5;
   s.blocked_steps = 3;

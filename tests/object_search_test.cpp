@@ -107,7 +107,7 @@ TEST(ObjectSearch, DefaultAgentFindsTheObjectAndSucceeds) {
   for (uint64_t seed : {0u, 1u, 2u, 3u}) {
     const SearchRun r = run_search(cfg, seed);
     const EpisodeSummary& s = r.summary;
-    EXPECT_TRUE(s.success) << "seed " << seed << ": " << s.reason;
+    EXPECT_TRUE(s.success) << "seed " << seed << ": " << s.reason();
     ASSERT_GE(s.detection_step, 0) << "seed " << seed;
     EXPECT_LT(s.detection_step, s.pickup_step) << "seed " << seed;
     EXPECT_EQ(r.grasp_before_detection, 0) << "seed " << seed;
@@ -123,7 +123,7 @@ TEST(ObjectSearch, NavigatorFindsTheObjectAndSucceeds) {
   const Config cfg = search_config("navigator");
   for (uint64_t seed : {0u, 1u}) {
     const SearchRun r = run_search(cfg, seed);
-    EXPECT_TRUE(r.summary.success) << "seed " << seed << ": " << r.summary.reason;
+    EXPECT_TRUE(r.summary.success) << "seed " << seed << ": " << r.summary.reason();
     EXPECT_GE(r.summary.detection_step, 0) << "seed " << seed;
   }
 }
@@ -135,7 +135,7 @@ TEST(ObjectSearch, ASlippedObjectIsFetchedAgain) {
     const SearchRun r = run_search(cfg, seed);
     ASSERT_EQ(r.summary.faults.size(), 1u) << "seed " << seed;
     EXPECT_EQ(r.summary.faults[0].kind, FaultKind::kSlip);
-    EXPECT_TRUE(r.summary.success) << "seed " << seed << ": " << r.summary.reason;
+    EXPECT_TRUE(r.summary.success) << "seed " << seed << ": " << r.summary.reason();
     EXPECT_GE(r.summary.grasp_attempts, 2);
   }
 }

@@ -179,7 +179,7 @@ int render_episode(const RenderOptions& o) {
       const auto ms = [&](Clock::duration d) { return frames ? 1000.0 * seconds(d) / frames : 0.0; };
       const EpisodeSummary s = play.episode().summary();
       std::printf("%s after %d steps; %d frames at %dx%d (%s) in %.2f s: %.1f fps, %.2fx real time\n",
-                  s.success ? "success" : s.reason.c_str(), s.steps, frames, o.width, o.height,
+                  s.reason().c_str(), s.steps, frames, o.width, o.height,
                   video ? codec.c_str() : "png", wall, wall > 0 ? frames / wall : 0.0,
                   wall > 0 ? frames / wall / kFps : 0.0);
       std::printf("  %s\n", egl.description().c_str());

@@ -54,7 +54,7 @@ int run(const RunOptions& o) {
 
   if (!o.quiet) {
     std::printf("%s after %d steps (%.1f s simulated, %.2f s wall, %.0f steps/s)\n",
-                s.success ? "success" : s.reason.c_str(), s.steps, s.sim_time_s, wall,
+                s.reason().c_str(), s.steps, s.sim_time_s, wall,
                 wall > 0 ? s.steps / wall : 0.0);
     std::printf("  pickup step %d, home step %d, path %.2f m, blocked %d, escapes %d, grasps %d\n",
                 s.pickup_step, s.home_step, s.path_length_m, s.blocked_steps, s.escapes,

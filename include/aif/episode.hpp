@@ -74,7 +74,7 @@ class Episode {
   const PostPickupRoutine& post_pickup() const { return state_.post_pickup; }
   // The true plant now (config.plant.params until a faults.plant_change).
   const MotionParams& plant_params() const { return state_.plant_params; }
-  const std::string& reason() const { return state_.summary.reason; }
+  std::string reason() const { return state_.summary.reason(); }
   bool has_object() const { return state_.task.has_object; }
   Vec2 home() const { return setup_.start.home; }
   Vec2 goal() const;

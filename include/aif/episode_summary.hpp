@@ -31,6 +31,15 @@ struct FaultEvent {
                      // for plant_change
 };
 
+// How an episode ended, or that it is still running: summary.json's `reason` is its word
+// (running | success | step_cap | error: <message>).
+enum class EndReason {
+  kRunning,  // no end yet
+  kSuccess,  // home with the object (sec 13)
+  kStepCap,  // task.max_steps taken
+  kError,    // a step raised (EpisodeSummary::error says what)
+};
+
 // How an episode ended, when it did not succeed (failure.cpp says how each is told apart).
 enum class FailureClass {
   kNone,             // a success
@@ -57,7 +66,10 @@ inline constexpr int kObjectEntropyEvery = 10;
 
 struct EpisodeSummary {
   bool success = false;
-  std::string reason;           // "success" | "step_cap" | "running" | "error: <message>"
+  EndReason end = EndReason::kRunning;
+  std::string error;            // with EndReason::kError: the exception's first line
+  // summary.json's reason: "running" | "success" | "step_cap" | "error: <error>"
+  std::string reason() const;
   int steps = 0;
   double sim_time_s = 0.0;
   // The `step` (steps.csv row) of the step in which the object was captured / home was

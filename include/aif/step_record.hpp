@@ -20,6 +20,7 @@ struct StepRecord {
   Command command;                // clipped command applied
   bool blocked = false;
   std::string policy;             // primitive name, or "<routine>:<stage>", "reactive", "external"
+  bool routine = false;           // a scripted routine (grasp, post-pickup, escape) acted
   bool has_object = false;        // at the start of the step
   Vec2 goal;
   double goal_distance = 0.0;

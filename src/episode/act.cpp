@@ -15,16 +15,6 @@ Transition act(const EpisodeSetup& setup, EpisodeState& s, World& world, Command
   // The fingers closed on the object this step: from now on it follows the gripper (sec 12).
   if (grasp_event == GraspEvent::kCaptured) world.hold_object();
 
-  if (s.task.step % MotionTrace::kTraceEvery == 0)
-  {
-    auto& marks = s.trace.marks;
-    marks.push_back({s.task.step, {s.plant.x, s.plant.y}, s.summary.path_length_m,
-                     s.summary.blocked_steps, s.summary.escapes});
-    // Only the newest mark a whole window back is ever read: older ones go (flat memory).
-    while (marks.size() >= 2 && marks[1].step <= s.task.step - MotionTrace::kWindow)
-      marks.erase(marks.begin());
-  }
-
   const Command applied = perturb_command(cfg, s.fault_rng, u);
   const PlanarState proposed = motion_step(s.plant_params, s.plant, applied, cfg.world.dt,
                                            pc.drag_floor);
@@ -45,15 +35,12 @@ Transition act(const EpisodeSetup& setup, EpisodeState& s, World& world, Command
   const Transition t{s.plant, next, u, blocked};
 
   s.task.blocked_direction = blocked ? static_cast<int>(sign(u.v)) : 0;
-  s.summary.path_length_m += distance({s.plant.x, s.plant.y}, {next.x, next.y});
-  if (blocked) ++s.summary.blocked_steps;
   s.plant = next;
   {
     const PartTimer timer(s.profile, StepPart::kPhysics);
     world.set_robot(s.plant.pose(), s.grasp.arm_extension, s.grasp.finger_gap);
     world.step_physics();
   }
-  ++s.task.step;
   return t;
 }
 

@@ -1,6 +1,7 @@
-// Steps 4-6 of sec 14: who acts this step. A scripted routine when one is running or
-// triggers (grasp, sec 12; post-pickup, sec 12; escape, sec 11), otherwise the controller:
-// the active-inference planner (sec 8-10) or a baseline, or an outside controller's choice.
+// Steps 4-6 of sec 14: who acts this step. A scripted routine starts when it triggers (grasp,
+// sec 12; escape, sec 11; post-pickup follows a grasp, task.cpp); a running one acts, otherwise
+// the controller: the active-inference planner (sec 8-10) or a baseline, or an outside
+// controller's choice.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -46,6 +47,7 @@ bool grasp_triggers(const EpisodeSetup& setup, const EpisodeState& s, const Worl
 Decision grasp(const EpisodeSetup& setup, EpisodeState& s, const World& world, Vec2 goal) {
   Decision d;
   d.phase = Phase::kGrasp;
+  d.routine = true;
   d.policy = routine_label("grasp", s.grasp.stage);
   // Closing, the fingers capture nothing through an obstacle.
   const bool closing = s.grasp.stage == GraspStage::kClose;
@@ -59,6 +61,7 @@ Decision grasp(const EpisodeSetup& setup, EpisodeState& s, const World& world, V
 Decision post_pickup(const EpisodeSetup& setup, EpisodeState& s) {
   Decision d;
   d.phase = Phase::kPostPickup;
+  d.routine = true;
   d.policy = routine_label("post_pickup", s.post_pickup.stage);
   d.command = post_pickup_step(s.post_pickup, setup.config, s.plant, s.model,
                                bearing_to(s.plant.pose(), setup.start.home));
@@ -69,6 +72,7 @@ Decision post_pickup(const EpisodeSetup& setup, EpisodeState& s) {
 Decision escape(const EpisodeSetup& setup, EpisodeState& s) {
   Decision d;
   d.phase = Phase::kEscape;
+  d.routine = true;
   d.policy = routine_label("escape", s.escape.stage);
   d.command = escape_step(s.escape, setup.config.escape, setup.ray_fan.angles,
                           s.observation.ranges);
@@ -134,11 +138,30 @@ Decision plan_random(const EpisodeSetup& setup, EpisodeState& s, const Planner& 
 
 }  // namespace
 
+RoutineStarts trigger_routines(const EpisodeSetup& setup, EpisodeState& s, const World& world,
+                               bool routines) {
+  RoutineStarts started;
+  if (!s.grasp.active()) tick_grasp_cooldown(s.grasp);
+  if (!routines) return started;
+  if (grasp_triggers(setup, s, world, current_goal(setup, s, world))) {
+    start_grasp(s.grasp);
+    s.escape = EscapeRoutine{};  // the object is in reach: no more need to escape
+    started.grasp = true;
+  }
+  // A running grasp or post-pickup routine holds the robot: no escape from it.
+  if (!s.grasp.active() && !s.post_pickup.active() && !s.escape.active() &&
+      escape_triggered(s.progress, setup.config.escape, s.observation.min_range,
+                       s.task.blocked_direction != 0)) {
+    start_escape(s.escape);
+    started.escape = true;
+  }
+  return started;
+}
+
 Decision decide(const EpisodeSetup& setup, EpisodeState& s, const World& world,
                 Planner& planner, const ExternalChoice* external, bool routines) {
   Decision d;
   d.phase = s.task.has_object ? Phase::kReturn : Phase::kSeek;
-  if (!s.grasp.active()) tick_grasp_cooldown(s.grasp);
   const auto outside = [&] {
     d.policy = external->policy;
     d.command = external->command;
@@ -146,30 +169,19 @@ Decision decide(const EpisodeSetup& setup, EpisodeState& s, const World& world,
   };
   if (external && !routines) return outside();
 
-  const Vec2 goal = current_goal(setup, s, world);
-  if (grasp_triggers(setup, s, world, goal)) {
-    start_grasp(s.grasp);
-    s.escape = EscapeRoutine{};  // the object is in reach: no more need to escape
-    ++s.summary.grasp_attempts;
-  }
-  if (s.grasp.active()) return grasp(setup, s, world, goal);
+  if (s.grasp.active()) return grasp(setup, s, world, current_goal(setup, s, world));
   if (s.post_pickup.active()) return post_pickup(setup, s);
-  if (!s.escape.active() && escape_triggered(s.progress, setup.config.escape,
-                                             s.observation.min_range,
-                                             s.task.blocked_direction != 0)) {
-    start_escape(s.escape);
-    ++s.summary.escapes;
-  }
   if (s.escape.active()) return escape(setup, s);
 
   if (external) return outside();
   const ControllerConfig& c = setup.config.controller;
   switch (c.kind) {
-    case ControllerKind::kActiveInference: return plan(setup, s, planner, goal, d);
+    case ControllerKind::kActiveInference:
+      return plan(setup, s, planner, current_goal(setup, s, world), d);
     case ControllerKind::kRandom: return plan_random(setup, s, planner, d);
     case ControllerKind::kReactive:
-    case ControllerKind::kFrontier:  // its goal (the frontier's waypoint) is set by infer
-    case ControllerKind::kCoverage:  // its goal (the sweep's waypoint) is set by infer
+    case ControllerKind::kFrontier:  // its goal (the frontier's waypoint) is set by choose_goal
+    case ControllerKind::kCoverage:  // its goal (the sweep's waypoint) is set by choose_goal
       d.policy = kControllerKindWords[static_cast<size_t>(c.kind)];  // the controller's word
       d.command = reactive_command(c, setup.config.sensing, setup.ray_fan, s.observation);
       return d;

@@ -74,7 +74,6 @@ EpisodeState make_state(const EpisodeSetup& m) {
     });
   }
   EpisodeSummary& sum = s.summary;
-  sum.reason = "running";
   sum.seed = seed;
   sum.home = m.start.home;
   sum.object_start = m.start.object;
@@ -159,42 +158,17 @@ const StepRecord& Episode::advance(const External* external, bool routines) {
 void Episode::end_with_error(const std::string& message) {
   state_.task.done = true;
   state_.summary.success = false;
+  state_.summary.end = EndReason::kError;
   // One line, as every other reason (a Python message may carry a traceback after it).
-  state_.summary.reason = "error: " + message.substr(0, message.find('\n'));
+  state_.summary.error = message.substr(0, message.find('\n'));
 }
 
-const StepRecord& Episode::advance_once(const External* external, bool routines) {
-  using namespace stages;
-  const EpisodeSetup& m = setup_;
-  EpisodeState& s = state_;
-  const Config& cfg = m.config;
-  const int step = s.task.step;
+namespace {
 
-  // Faults first, so the row's state is the one the robot senses and acts from this step (a
-  // kidnap or slip shows as a jump between rows, not as rays cast from elsewhere).
-  inject_faults(m, s, world_);
-  const PlanarState start = s.plant;
-  const bool had_object = s.task.has_object;
-
-  const Vec2 goal = infer(m, s, observe(m, s, world_));
-  ExternalChoice outside;
-  if (external) {
-    outside.command = external->command;
-    outside.policy = external->primitive >= 0
-                         ? std::string_view(planner_.primitives()[static_cast<size_t>(external->primitive)].name)
-                         : std::string_view("external");
-  }
-  const auto decide_start = s.profile ? StepProfile::Clock::now() : StepProfile::Clock::time_point{};
-  const Decision d = decide(m, s, world_, planner_, external ? &outside : nullptr, routines);
-  if (s.profile) s.profile->add(d.planned ? StepPart::kPlanner : StepPart::kRoutines, decide_start);
-  const Command u = clip_command(d.command, cfg.plant.v_cmd_max, cfg.plant.omega_cmd_max);
-  const Transition t = act(m, s, world_, u, d.grasp_event);
-  adapt(m, s, t);
-  switch_goal(s, d.grasp_event, step);
-  check_done(m, s, world_, step);
-
-  // The record of the step, from what the stages returned.
-  StepRecord& r = record_;
+// The record of one step (a row of steps.csv), from what the stages returned.
+void fill_record(StepRecord& r, int step, const Config& cfg, const EpisodeState& s, const PlanarState& start,
+                 bool had_object, Vec2 goal, const stages::Decision& d, Command u, const stages::Transition& t,
+                 const Planner& planner) {
   r.step = step;
   r.t = step * cfg.world.dt;
   r.phase = d.phase;
@@ -202,6 +176,7 @@ const StepRecord& Episode::advance_once(const External* external, bool routines)
   r.command = u;
   r.blocked = t.blocked;
   r.policy.assign(d.policy);
+  r.routine = d.routine;
   r.has_object = had_object;
   r.goal = goal;
   r.goal_distance = s.observation.goal_distance;
@@ -214,15 +189,57 @@ const StepRecord& Episode::advance_once(const External* external, bool routines)
   r.voice_terms.clear();
   r.total = 0.0;
   if (d.planned) {
-    const Evaluation& e = planner_.last_evaluation();
+    const Evaluation& e = planner.last_evaluation();
     const auto k = static_cast<size_t>(d.primitive);
     r.voice_terms.assign(e.weighted_row(k), e.weighted_row(k) + e.voices);
     r.total = e.total[k];
   }
   r.model = s.model;
   r.object_entropy = s.search ? s.search->belief.entropy_bits : 0.0;
-  if (s.search && r.step % kObjectEntropyEvery == 0) s.summary.object_entropy.push_back(r.object_entropy);
-  return r;
+}
+
+}  // namespace
+
+const StepRecord& Episode::advance_once(const External* external, bool routines) {
+  using namespace stages;
+  const EpisodeSetup& m = setup_;
+  EpisodeState& s = state_;
+  const Config& cfg = m.config;
+  const int step = s.task.step;  // this step's row
+  // Without an outside choice the routines always act; with one, as the caller says.
+  const bool routines_act = routines || external == nullptr;
+
+  // Faults first, so the row's state is the one the robot senses and acts from this step (a
+  // kidnap or slip shows as a jump between rows, not as rays cast from elsewhere).
+  inject_faults(m, s, world_);
+  const PlanarState start = s.plant;
+  const bool had_object = s.task.has_object;
+
+  const Vec2 cue = observe(m, s, world_);
+  infer(m, s);
+  const Vec2 goal = choose_goal(m, s, cue);
+  monitor_progress(m, s, goal);
+  const RoutineStarts started = trigger_routines(m, s, world_, routines_act);
+  ExternalChoice outside;
+  if (external) {
+    outside.command = external->command;
+    outside.policy = external->primitive >= 0
+                         ? std::string_view(planner_.primitives()[static_cast<size_t>(external->primitive)].name)
+                         : std::string_view("external");
+  }
+  const auto decide_start = s.profile ? StepProfile::Clock::now() : StepProfile::Clock::time_point{};
+  const Decision d = decide(m, s, world_, planner_, external ? &outside : nullptr, routines_act);
+  if (s.profile) s.profile->add(d.planned ? StepPart::kPlanner : StepPart::kRoutines, decide_start);
+  const Command u = clip_command(d.command, cfg.plant.v_cmd_max, cfg.plant.omega_cmd_max);
+  const Transition t = act(m, s, world_, u, d.grasp_event);
+  adapt(m, s, t);
+  switch_goal(s, d.grasp_event, step);
+  check_done(m, s, step);
+  if (s.summary.success && cfg.task.place_at_home) place_object(m, s, world_);
+  account(s, step, started, t);
+
+  fill_record(record_, step, cfg, s, start, had_object, goal, d, u, t, planner_);
+  return record_;
 }
 
 EpisodeSummary Episode::summary() const {

@@ -16,6 +16,16 @@
 
 namespace aif {
 
+std::string EpisodeSummary::reason() const {
+  switch (end) {
+    case EndReason::kRunning: return "running";
+    case EndReason::kSuccess: return "success";
+    case EndReason::kStepCap: return "step_cap";
+    case EndReason::kError: return "error: " + error;
+  }
+  return "?";
+}
+
 const char* to_string(FailureClass f) {
   switch (f) {
     case FailureClass::kNone: return "";
@@ -48,7 +58,7 @@ RecentMotion recent_motion(const MotionTrace& trace, const EpisodeState& s) {
 
 FailureClass classify_failure(const EpisodeSummary& s, const Config& cfg) {
   if (s.success) return FailureClass::kNone;
-  if (s.reason.rfind("error", 0) == 0) return FailureClass::kError;
+  if (s.end == EndReason::kError) return FailureClass::kError;
   if (s.pickup_step < 0 && s.grasp_attempts > 0 &&
       s.closest_to_object_m <= cfg.grasp.range + 0.1)
     return FailureClass::kGraspFailed;

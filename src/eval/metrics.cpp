@@ -28,7 +28,7 @@ EpisodeMetrics episode_metrics(const EpisodeSummary& s, double oracle_length_m,
   EpisodeMetrics m;
   m.seed = s.seed;
   m.success = s.success;
-  m.reason = s.reason;
+  m.reason = s.reason();
   m.failure = to_string(s.failure);
   m.steps = s.steps;
   m.pickup_step = s.pickup_step;

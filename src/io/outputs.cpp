@@ -163,7 +163,7 @@ nlohmann::ordered_json params_to_json(const MotionParams& p) {
 nlohmann::ordered_json summary_to_json(const EpisodeSummary& s, double wall_time_s) {
   nlohmann::ordered_json j;
   j["success"] = s.success;
-  j["reason"] = s.reason;
+  j["reason"] = s.reason();
   if (s.failure == FailureClass::kNone) j["failure"] = nullptr;
   else j["failure"] = to_string(s.failure);
   j["steps"] = s.steps;

@@ -810,7 +810,7 @@ void write_topdown(const std::string& dir, const Episode& e, const EpisodeSummar
                    const TopdownPath& path) {
   char head[96];
   std::snprintf(head, sizeof head, "seed %llu: %s, %d steps",
-                static_cast<unsigned long long>(s.seed), s.success ? "success" : s.reason.c_str(), s.steps);
+                static_cast<unsigned long long>(s.seed), s.reason().c_str(), s.steps);
   std::string caption = head;
   if (path.detection) caption += "; first seen in step " + std::to_string(s.detection_step);
   const TopdownFigure f{e.scene(), e.config(), e.belief(), s.home, s.object_start, path, caption};
