@@ -106,8 +106,8 @@ target_link_libraries(aif_io PUBLIC aif_core nlohmann_json::nlohmann_json
 
 add_library(aif_eval STATIC ${AIF_EVAL_SOURCES})
 target_include_directories(aif_eval PRIVATE ${CMAKE_SOURCE_DIR}/src)
-# `aif eval` runs episodes on worker threads and locks its run folder; its plots use cairo.
-target_link_libraries(aif_eval PUBLIC aif_io Threads::Threads PRIVATE PkgConfig::CAIRO)
+# `aif eval` runs episodes on the batch's worker pool and locks its run folder; its plots use cairo.
+target_link_libraries(aif_eval PUBLIC aif_io Threads::Threads PRIVATE aif_batch PkgConfig::CAIRO)
 
 add_library(aif_batch STATIC ${AIF_BATCH_SOURCES})
 target_include_directories(aif_batch PRIVATE ${CMAKE_SOURCE_DIR}/src)

@@ -1,6 +1,7 @@
 #include "worker_pool.hpp"
 
 #include <chrono>
+#include <stdexcept>
 #include <system_error>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -66,13 +67,46 @@ WorkerPool::~WorkerPool() {
 
 void WorkerPool::run(size_t n, const std::function<void(size_t)>& task) {
   if (n == 0) return;
+  publish(n, task, 0);
+  drain(0);
+  if (!workers_.empty()) {
+    const auto done = [&] { return busy_.load(std::memory_order_acquire) == 0; };
+    if (!spin_until(done)) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      finished_.wait(lock, done);
+    }
+  }
+  finish();
+}
+
+void WorkerPool::run_watched(size_t n, const std::function<void(size_t)>& task,
+                             std::chrono::milliseconds period, const std::function<void(bool)>& watch) {
+  if (n > 0) {
+    if (workers_.empty()) throw std::logic_error("WorkerPool::run_watched: no started thread");
+    publish(n, task, 1);
+    const auto done = [&] { return busy_.load(std::memory_order_acquire) == 0; };
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        if (finished_.wait_for(lock, period, done)) break;
+      }
+      watch(false);
+    }
+  }
+  watch(true);
+  if (n > 0) finish();
+}
+
+void WorkerPool::publish(size_t n, const std::function<void(size_t)>& task, size_t first) {
   const auto t = static_cast<size_t>(threads());
   {
     std::lock_guard<std::mutex> lock(mutex_);
     task_ = &task;
     for (size_t p = 0; p < t; ++p) {
-      shares_[p].next.store(p * n / t, std::memory_order_relaxed);
-      shares_[p].end = (p + 1) * n / t;
+      const size_t q = p < first ? 0 : p - first;
+      const size_t sharing = t - first;
+      shares_[p].next.store(p < first ? 0 : q * n / sharing, std::memory_order_relaxed);
+      shares_[p].end = p < first ? 0 : (q + 1) * n / sharing;
     }
     error_ = nullptr;
     error_index_ = SIZE_MAX;
@@ -83,14 +117,9 @@ void WorkerPool::run(size_t n, const std::function<void(size_t)>& task) {
     }
   }
   if (!workers_.empty()) wake_.notify_all();
-  drain(0);
-  if (!workers_.empty()) {
-    const auto done = [&] { return busy_.load(std::memory_order_acquire) == 0; };
-    if (!spin_until(done)) {
-      std::unique_lock<std::mutex> lock(mutex_);
-      finished_.wait(lock, done);
-    }
-  }
+}
+
+void WorkerPool::finish() {
   task_ = nullptr;
   if (error_) {
     std::exception_ptr e = error_;

@@ -1,13 +1,15 @@
-// The batch's threads: a fixed set of workers that run one parallel loop at a time over
-// indices 0..n-1, the calling thread working too. Each thread first takes the indices of its own
-// share (thread t of T: [t n / T, (t + 1) n / T)), so that from one loop to the next an index
-// tends to run on the same thread and its episode's memory stays in that core's cache; a thread
-// done with its share then takes what is left of the others'. Which thread runs an index is
-// thus decided at run time, so the work of one index must not depend on the thread: the batch's
-// episodes share nothing, which is what makes it deterministic whatever the count.
+// The project's threads (the batch's episodes, aif eval's): a fixed set of workers that run one
+// parallel loop at a time over indices 0..n-1, the calling thread working too (run) or watching
+// (run_watched). Each thread first takes the indices of its own share (thread t of T:
+// [t n / T, (t + 1) n / T)), so that from one loop to the next an index tends to run on the
+// same thread and its episode's memory stays in that core's cache; a thread done with its share
+// then takes what is left of the others'. Which thread runs an index is thus decided at run
+// time, so the work of one index must not depend on the thread: the batch's episodes share
+// nothing, which is what makes it deterministic whatever the count.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -38,7 +40,17 @@ class WorkerPool {
   // Not reentrant: one run() at a time, from one thread.
   void run(size_t n, const std::function<void(size_t)>& task);
 
+  // The same loop on the started threads alone, the caller watching: it runs no task itself but
+  // calls watch(false) about every `period` while they work, and watch(true) once all have
+  // finished (n == 0 included). A loop with indices needs a started thread (std::logic_error
+  // without). For long tasks whose progress the caller reports.
+  void run_watched(size_t n, const std::function<void(size_t)>& task, std::chrono::milliseconds period,
+                   const std::function<void(bool finished)>& watch);
+
  private:
+  // Sets up a loop over [0, n) shared among threads first .. threads() - 1 and wakes them.
+  void publish(size_t n, const std::function<void(size_t)>& task, size_t first);
+  void finish();           // ends the loop: rethrows the kept exception
   void work(int self);     // worker `self`'s loop (1 .. threads - 1; the caller is 0)
   void drain(int self);    // takes indices until none are left, its own share first
   void run_one(size_t i);  // task(i), its exception kept
