@@ -10,179 +10,18 @@
 #include <set>
 #include <span>
 
+#include "world/polygon_geometry.hpp"
+
 namespace aif {
 
-namespace {
-
-constexpr double kInsideEps = 1e-7;  // a point this close to a polygon's edge is on it (m)
-
-double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
-// The parameter t in [lo, hi] of the point of segment a + t (b - a) nearest to p.
-double nearest_parameter(Vec2 p, Vec2 a, Vec2 b, double lo = 0.0, double hi = 1.0) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  const double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  return std::clamp(t, lo, hi);
-}
-
-Vec2 at_parameter(Vec2 a, Vec2 b, double t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; }
-
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  return distance(p, at_parameter(a, b, nearest_parameter(p, a, b)));
-}
-
-// Projections of a polygon on an axis.
-std::pair<double, double> project(const std::array<Vec2, 4>& poly, Vec2 axis) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const Vec2& v : poly) {
-    const double s = v.x * axis.x + v.y * axis.y;
-    lo = std::min(lo, s);
-    hi = std::max(hi, s);
-  }
-  return {lo, hi};
-}
-
-// The parameters [t0, t1] (within [0, 1]) of the part of segment a + t (b - a) inside the
-// convex CCW polygon shrunk by `shrink` (Cyrus-Beck clipping); t0 > t1 when there is none.
-// normal(i) is the outward unit normal of edge i (from vertex i), or nothing for an edge that
-// does not count (of no length).
-template <class Normal>
-std::pair<double, double> cyrus_beck(std::span<const Vec2> poly, Vec2 a, Vec2 b, double shrink, Normal&& normal) {
-  double t0 = 0.0, t1 = 1.0;
-  const Vec2 d{b.x - a.x, b.y - a.y};
-  for (size_t i = 0; i < poly.size(); ++i) {
-    const std::optional<Vec2> nrm = normal(i);
-    if (!nrm) continue;
-    const Vec2 v = poly[i];
-    const double num = nrm->x * (a.x - v.x) + nrm->y * (a.y - v.y) + shrink;
-    const double den = nrm->x * d.x + nrm->y * d.y;
-    if (den == 0.0) {
-      if (num >= 0.0) return {1.0, 0.0};
-      continue;
-    }
-    const double t = -num / den;
-    if (den < 0.0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
-    if (t0 >= t1) return {1.0, 0.0};
-  }
-  return {t0, t1};
-}
-
-// cyrus_beck with the edges' normals computed on the way.
-std::pair<double, double> clip_segment(std::span<const Vec2> poly, Vec2 a, Vec2 b, double shrink) {
-  return cyrus_beck(poly, a, b, shrink, [poly](size_t i) -> std::optional<Vec2> {
-    const Vec2 v = poly[i], w = poly[(i + 1) % poly.size()];
-    const double len = distance(v, w);
-    if (len <= 0.0) return std::nullopt;
-    // Outward unit normal of edge v->w of a CCW polygon.
-    return Vec2{(w.y - v.y) / len, -(w.x - v.x) / len};
-  });
-}
-
-// Does the segment a-b run through the interior of the convex CCW polygon (clipping against
-// the polygon shrunk by kInsideEps)? Grazing an edge or a vertex is not a crossing.
-bool segment_crosses(std::span<const Vec2> poly, Vec2 a, Vec2 b) {
-  const auto [t0, t1] = clip_segment(poly, a, b, kInsideEps);
-  return t1 - t0 > 1e-12;
-}
-
-// Removes the open interval (lo, hi) from a list of closed intervals.
-void subtract(std::vector<std::pair<double, double>>& pieces, double lo, double hi) {
-  std::vector<std::pair<double, double>> out;
-  for (const auto& [a, b] : pieces) {
-    if (hi <= a || lo >= b) {
-      out.push_back({a, b});
-      continue;
-    }
-    if (lo > a) out.push_back({a, lo});
-    if (hi < b) out.push_back({hi, b});
-  }
-  pieces = std::move(out);
-}
-
-}  // namespace
-
-std::array<Vec2, 4> footprint_corners(const Obstacle& o) {
-  const double c = std::cos(deg_to_rad(o.yaw_deg)), s = std::sin(deg_to_rad(o.yaw_deg));
-  const double hx = 0.5 * o.size[0], hy = 0.5 * o.size[1];
-  const double lx[4] = {-hx, hx, hx, -hx}, ly[4] = {-hy, -hy, hy, hy};
-  std::array<Vec2, 4> out;
-  for (int k = 0; k < 4; ++k)
-    out[k] = {o.center[0] + c * lx[k] - s * ly[k], o.center[1] + s * lx[k] + c * ly[k]};
-  return out;
-}
-
-bool line_clear_of_furniture(const Scene& scene, Vec2 a, Vec2 b) {
-  for (const Obstacle& o : scene.obstacles)
-    if (segment_crosses(footprint_corners(o), a, b)) return false;
-  return true;
-}
-
-double footprint_distance(const Obstacle& a, const Obstacle& b) {
-  const auto pa = footprint_corners(a), pb = footprint_corners(b);
-  // Separating-axis test over the four edge normals.
-  bool separated = false;
-  for (const auto* poly : {&pa, &pb})
-    for (int k = 0; k < 2 && !separated; ++k) {
-      const Vec2 e{(*poly)[k + 1].x - (*poly)[k].x, (*poly)[k + 1].y - (*poly)[k].y};
-      const Vec2 axis{-e.y, e.x};
-      const auto [alo, ahi] = project(pa, axis);
-      const auto [blo, bhi] = project(pb, axis);
-      if (ahi <= blo || bhi <= alo) separated = true;
-    }
-  if (!separated) return 0.0;
-  double d = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
-      d = std::min(d, point_segment_distance(pa[i], pb[j], pb[(j + 1) % 4]));
-      d = std::min(d, point_segment_distance(pb[i], pa[j], pa[(j + 1) % 4]));
-    }
-  return d;
-}
-
-std::array<double, 4> footprint_wall_distances(const Obstacle& o, double width, double height) {
-  std::array<double, 4> d;
-  d.fill(std::numeric_limits<double>::infinity());
-  for (const Vec2& p : footprint_corners(o)) {
-    d[0] = std::min(d[0], p.x);
-    d[1] = std::min(d[1], width - p.x);
-    d[2] = std::min(d[2], p.y);
-    d[3] = std::min(d[3], height - p.y);
-  }
-  return d;
-}
-
-double floor_coverage(const Scene& scene) {
-  constexpr double kCell = 0.02;
-  const int nx = std::max(1, static_cast<int>(std::lround(scene.width / kCell)));
-  const int ny = std::max(1, static_cast<int>(std::lround(scene.height / kCell)));
-  const double cx = scene.width / nx, cy = scene.height / ny;
-  std::vector<char> covered(static_cast<size_t>(nx) * static_cast<size_t>(ny), 0);
-  for (const Obstacle& o : scene.obstacles) {
-    // Only the cells under the box's bounding square can be covered by it.
-    double bx0 = o.center[0], bx1 = o.center[0], by0 = o.center[1], by1 = o.center[1];
-    for (const Vec2& v : footprint_corners(o)) {
-      bx0 = std::min(bx0, v.x), bx1 = std::max(bx1, v.x);
-      by0 = std::min(by0, v.y), by1 = std::max(by1, v.y);
-    }
-    // Cell indices clamped in double first: a box far outside the room (x = 1e12) would
-    // overflow the int cast.
-    const auto cell = [](double v, double size, int n) {
-      return static_cast<int>(std::fmin(std::fmax(std::floor(v / size), -1.0), static_cast<double>(n)));
-    };
-    const int i0 = std::max(0, cell(bx0, cx, nx));
-    const int i1 = std::min(nx - 1, cell(bx1, cx, nx));
-    const int j0 = std::max(0, cell(by0, cy, ny));
-    const int j1 = std::min(ny - 1, cell(by1, cy, ny));
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i)
-        if (obstacle_contains(o, {(i + 0.5) * cx, (j + 0.5) * cy}))
-          covered[static_cast<size_t>(j) * static_cast<size_t>(nx) + static_cast<size_t>(i)] = 1;
-  }
-  const long n = std::count(covered.begin(), covered.end(), 1);
-  return static_cast<double>(n) / (static_cast<double>(nx) * ny);
-}
+using polygon::at_parameter;
+using polygon::clip_segment;
+using polygon::cross;
+using polygon::cyrus_beck;
+using polygon::kInsideEps;
+using polygon::nearest_parameter;
+using polygon::point_segment_distance;
+using polygon::subtract;
 
 Oracle::Oracle(const Scene& scene, double radius, int arc_segments)
     : x0_(radius), y0_(radius), x1_(scene.width - radius), y1_(scene.height - radius) {
