@@ -34,7 +34,8 @@ TEST(VoiceRegistry, HasThePapersFiveFirstAndTheDefaultListsThem) {
   ASSERT_GE(names.size(), kPaper.size());
   EXPECT_TRUE(std::equal(kPaper.begin(), kPaper.end(), names.begin()));
   EXPECT_EQ(Config{}.planner.voices, kPaper);
-  for (const std::string& n : names) EXPECT_TRUE(builtin_voices().contains(n)) << n;
+  for (const char* n : {"goal", "safety", "epistemic", "efficiency", "memory", "clearance"})
+    EXPECT_TRUE(builtin_voices().contains(n)) << n;
   EXPECT_FALSE(builtin_voices().contains("foo"));
 }
 

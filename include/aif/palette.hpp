@@ -4,11 +4,12 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
-#include <utility>
 
 #include "aif/phase.hpp"
+#include "aif/voice_names.hpp"
 
 namespace aif::render::palette {
 
@@ -43,21 +44,22 @@ inline constexpr std::array<Rgb, kPhaseCount> kPhase{{
     {0.835f, 0.369f, 0.000f},  // escape: vermillion (213, 94, 0)
 }};
 
-// The paper's five voices, by name: a voice has its colour wherever it sits in planner.voices.
-inline constexpr std::array<std::pair<std::string_view, Rgb>, 5> kVoice{{
-    {"goal", {0.20f, 0.63f, 0.17f}},
-    {"safety", {0.89f, 0.10f, 0.11f}},
-    {"epistemic", {0.12f, 0.47f, 0.71f}},
-    {"efficiency", {1.00f, 0.50f, 0.00f}},
-    {"memory", {0.42f, 0.24f, 0.60f}},
+// The paper's five voices' colours, in the order of voice_names::kPaper: a voice has its colour
+// wherever it sits in planner.voices.
+inline constexpr std::array<Rgb, voice_names::kPaper.size()> kVoice{{
+    {0.20f, 0.63f, 0.17f},  // goal
+    {0.89f, 0.10f, 0.11f},  // safety
+    {0.12f, 0.47f, 0.71f},  // epistemic
+    {1.00f, 0.50f, 0.00f},  // efficiency
+    {0.42f, 0.24f, 0.60f},  // memory
 }};
 
 // A voice's colour: the paper's five from kVoice; any other voice (a built-in example, a Python
 // voice) a colour of its own derived from its name (FNV-1a hash -> hue; fixed saturation and
 // value), the same in every run and every view.
 inline Rgb voice_color(std::string_view name) {
-  for (const auto& [known, rgb] : kVoice)
-    if (known == name) return rgb;
+  for (size_t k = 0; k < kVoice.size(); ++k)
+    if (voice_names::kPaper[k] == name) return kVoice[k];
   uint32_t h = 2166136261u;
   for (const char c : name) h = (h ^ static_cast<uint8_t>(c)) * 16777619u;
   const float hue = static_cast<float>(h % 360u) / 60.0f;  // [0, 6)

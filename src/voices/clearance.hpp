@@ -6,12 +6,13 @@
 
 #include "aif/config.hpp"
 #include "aif/voice.hpp"
+#include "aif/voice_names.hpp"
 
 namespace aif {
 
 class ClearanceVoice final : public ParamVoice<ClearanceVoiceConfig> {
  public:
-  explicit ClearanceVoice(const ClearanceVoiceConfig& params) : ParamVoice("clearance", params) {}
+  explicit ClearanceVoice(const ClearanceVoiceConfig& params) : ParamVoice(voice_names::kClearance, params) {}
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 };
 

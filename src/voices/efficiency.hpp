@@ -4,13 +4,14 @@
 
 #include "aif/config.hpp"
 #include "aif/voice.hpp"
+#include "aif/voice_names.hpp"
 
 namespace aif {
 
 class EfficiencyVoice final : public ParamVoice<EfficiencyVoiceConfig> {
  public:
   explicit EfficiencyVoice(const EfficiencyVoiceConfig& params)
-      : ParamVoice("efficiency", params) {}
+      : ParamVoice(voice_names::kEfficiency, params) {}
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 };
 

@@ -9,6 +9,7 @@
 
 #include "aif/config.hpp"
 #include "aif/voice.hpp"
+#include "aif/voice_names.hpp"
 #include "cell_memo.hpp"
 #include "object_sight.hpp"
 
@@ -16,7 +17,7 @@ namespace aif {
 
 class EpistemicVoice final : public ParamVoice<EpistemicVoiceConfig> {
  public:
-  explicit EpistemicVoice(const EpistemicVoiceConfig& params) : ParamVoice("epistemic", params) {}
+  explicit EpistemicVoice(const EpistemicVoiceConfig& params) : ParamVoice(voice_names::kEpistemic, params) {}
   void prepare(const PlanningContext& context) override;
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 

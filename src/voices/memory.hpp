@@ -4,12 +4,13 @@
 
 #include "aif/config.hpp"
 #include "aif/voice.hpp"
+#include "aif/voice_names.hpp"
 
 namespace aif {
 
 class MemoryVoice final : public ParamVoice<MemoryVoiceConfig> {
  public:
-  explicit MemoryVoice(const MemoryVoiceConfig& params) : ParamVoice("memory", params) {}
+  explicit MemoryVoice(const MemoryVoiceConfig& params) : ParamVoice(voice_names::kMemory, params) {}
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 };
 
