@@ -377,7 +377,9 @@ TEST_F(EpisodeBatchTest, BadInputChangesNothing) {
 }
 
 TEST(EpisodeBatch, NextSeedIsFixedAnd53Bits) {
-  EXPECT_EQ(next_episode_seed(5), next_episode_seed(5));
+  // A batch's later episodes, and the Python environment's, rely on these never changing.
+  EXPECT_EQ(next_episode_seed(5), 7738239348756336ull);
+  EXPECT_EQ(next_episode_seed(0), 8746015278458442ull);
   EXPECT_NE(next_episode_seed(5), next_episode_seed(6));
   for (uint64_t s : {0ull, 1ull, ~0ull}) EXPECT_LT(next_episode_seed(s), 1ull << 53);
 }

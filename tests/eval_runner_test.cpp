@@ -82,7 +82,10 @@ class EvalRunner : public ::testing::Test {
 };
 
 TEST_F(EvalRunner, SeedsComeFromTheRunSeedAndTheIndexAlone) {
-  EXPECT_EQ(episode_seed(42, 3), episode_seed(42, 3));
+  // Resumed runs and shards rely on these never changing: the values every build has given.
+  EXPECT_EQ(episode_seed(42, 0), 1091674724617541ull);
+  EXPECT_EQ(episode_seed(42, 3), 7108008020616546ull);
+  EXPECT_EQ(scene_seed(42, 3), 3197358627795450ull);
   EXPECT_NE(episode_seed(42, 3), episode_seed(42, 4));
   EXPECT_NE(episode_seed(42, 3), episode_seed(43, 3));
   EXPECT_NE(episode_seed(42, 3), scene_seed(42, 3));
