@@ -26,8 +26,10 @@ Action register_scene(CLI::App& app) {
   check->add_option("file", o->check_path, "scene YAML file")->required();
   add_config_options(*check, o->common);
   const Action random = register_scene_random(*cmd);  // aif scene random (cmd_scene_random.cpp)
-  return [o, def, check, random] {
+  const Action import = register_scene_import(*cmd);  // aif scene import (cmd_scene_import.cpp)
+  return [o, def, check, random, import] {
     if (const int status = random(); status >= 0) return status;
+    if (const int status = import(); status >= 0) return status;
     if (def->parsed()) {
       std::fputs(scene_to_yaml(default_scene()).c_str(), stdout);
       return 0;

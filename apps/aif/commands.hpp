@@ -20,5 +20,6 @@ Action register_eval(CLI::App& app);    // cmd_eval.cpp (many episodes)
 Action register_report(CLI::App& app);  // cmd_report.cpp (tables and plots)
 // `aif scene random` under the scene command; its action returns -1 unless it was parsed.
 Action register_scene_random(CLI::App& scene);  // cmd_scene_random.cpp
+Action register_scene_import(CLI::App& scene);  // cmd_scene_import.cpp (floor plans), as random
 
 }  // namespace aif::cli
