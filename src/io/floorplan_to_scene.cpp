@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "aif/error.hpp"
@@ -67,42 +68,55 @@ struct FreeGrid {
   Vec2 centre(int c) const { return {(c % nx + 0.5) * kCell, (c / nx + 0.5) * kCell}; }
 };
 
+// The cells whose centres lie in [lo, hi] along one axis of `n` cells, as [first, last].
+std::pair<int, int> cells_within(double lo, double hi, int n) {
+  return {std::max(0, static_cast<int>(std::ceil(lo / kCell - 0.5))),
+          std::min(n - 1, static_cast<int>(std::floor(hi / kCell - 0.5)))};
+}
+
 // Marks false in `cells` every centre within `margin` of a wall or inside a box grown by it.
 void mark_blocked(const Scene& s, double margin, const FreeGrid& g, std::vector<char>& cells) {
-  cells.assign(static_cast<size_t>(g.nx) * static_cast<size_t>(g.ny), 1);
-  for (int c = 0; c < g.nx * g.ny; ++c) {
-    const Vec2 p = g.centre(c);
-    if (p.x < margin || p.x > s.width - margin || p.y < margin || p.y > s.height - margin) cells[c] = 0;
-  }
+  cells.assign(static_cast<size_t>(g.nx) * static_cast<size_t>(g.ny), 0);
+  const auto [fi, li] = cells_within(margin, s.width - margin, g.nx);
+  const auto [fj, lj] = cells_within(margin, s.height - margin, g.ny);
+  for (int j = fj; j <= lj; ++j)
+    for (int i = fi; i <= li; ++i) cells[static_cast<size_t>(j * g.nx + i)] = 1;
   for (const Obstacle& o : s.obstacles) {
+    if (o.yaw_deg == 0.0) {  // the cells of the grown rectangle, without a test each
+      const auto [i0, i1] = cells_within(o.center[0] - 0.5 * o.size[0] - margin, o.center[0] + 0.5 * o.size[0] + margin, g.nx);
+      const auto [j0, j1] = cells_within(o.center[1] - 0.5 * o.size[1] - margin, o.center[1] + 0.5 * o.size[1] + margin, g.ny);
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) cells[static_cast<size_t>(j * g.nx + i)] = 0;
+      continue;
+    }
     const double a = deg_to_rad(o.yaw_deg), c = std::abs(std::cos(a)), sn = std::abs(std::sin(a));
     const double hx = 0.5 * (c * o.size[0] + sn * o.size[1]) + margin, hy = 0.5 * (sn * o.size[0] + c * o.size[1]) + margin;
-    const int i0 = std::max(0, static_cast<int>(std::floor((o.center[0] - hx) / kCell)));
-    const int i1 = std::min(g.nx - 1, static_cast<int>(std::ceil((o.center[0] + hx) / kCell)));
-    const int j0 = std::max(0, static_cast<int>(std::floor((o.center[1] - hy) / kCell)));
-    const int j1 = std::min(g.ny - 1, static_cast<int>(std::ceil((o.center[1] + hy) / kCell)));
+    const auto [i0, i1] = cells_within(o.center[0] - hx, o.center[0] + hx, g.nx);
+    const auto [j0, j1] = cells_within(o.center[1] - hy, o.center[1] + hy, g.ny);
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
-        const int cell = j * g.nx + i;
+        const size_t cell = static_cast<size_t>(j * g.nx + i);
         if (cells[cell] && obstacle_contains(o, {(i + 0.5) * kCell, (j + 0.5) * kCell}, margin)) cells[cell] = 0;
       }
   }
 }
 
-// The cells of the largest 4-connected region of passable cells (the first found, in row order,
-// of equal ones).
-std::vector<int> largest_region(const FreeGrid& g) {
-  std::vector<int> label(g.passable.size(), -1), best, current, stack;
-  int next = 0;
+// Each passable cell's region (-1 for the others), and the largest region (the first found, in
+// row order, of equal ones); 4-connected.
+int largest_region(const FreeGrid& g, std::vector<int>& label, size_t& cells) {
+  label.assign(g.passable.size(), -1);
+  std::vector<int> stack;
+  int next = 0, best = -1;
+  cells = 0;
   for (int start = 0; start < g.nx * g.ny; ++start) {
     if (!g.passable[start] || label[start] >= 0) continue;
-    current.clear();
+    size_t size = 0;
     stack.assign(1, start);
     label[start] = next;
     while (!stack.empty()) {
       const int c = stack.back();
       stack.pop_back();
-      current.push_back(c);
+      ++size;
       const int i = c % g.nx, j = c / g.nx;
       const int around[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
       for (const auto& n : around) {
@@ -114,10 +128,9 @@ std::vector<int> largest_region(const FreeGrid& g) {
         }
       }
     }
+    if (size > cells) cells = size, best = next;
     ++next;
-    if (current.size() > best.size()) best.swap(current);
   }
-  std::sort(best.begin(), best.end());
   return best;
 }
 
@@ -152,11 +165,13 @@ ImportedScene floorplan_to_scene(const FloorPlan& plan, const Config& config, co
   g.ny = std::max(1, static_cast<int>(std::floor(height / kCell)));
   mark_blocked(s, radius, g, g.passable);
   mark_blocked(s, margin, g, g.placeable);
-  const std::vector<int> region = largest_region(g);
-  out.free_area = static_cast<double>(region.size()) * kCell * kCell;
+  std::vector<int> label;
+  size_t region_cells = 0;
+  const int region = largest_region(g, label, region_cells);
+  out.free_area = static_cast<double>(region_cells) * kCell * kCell;
   std::vector<int> places;
-  for (int c : region)
-    if (g.placeable[c]) places.push_back(c);
+  for (int c = 0; c < g.nx * g.ny; ++c)
+    if (g.placeable[c] && label[c] == region) places.push_back(c);
   if (places.empty()) {
     throw InputError(source + ": no place for home and the object: the largest free region (" +
                      format_short(mm(out.free_area)) + " m^2) has no point " + format_short(margin) +
