@@ -129,6 +129,26 @@ TEST(FloorPlanR2V, ASlantedWallIsARotatedBox) {
   expect_box(s.obstacles[0], {6.95, 2.95}, {2.928, 0.1}, 135.0);
 }
 
+TEST(FloorPlanR2V, TheOutsideOfAnLShapedOutlineIsABoxAndItsEntranceLeadsNowhere) {
+  // An L, 8 x 4 m at 50 px/m, without its corner x 4-8 m, y 2-4 m (x 200-400 px, y 0-100 px), and
+  // an entrance door x 5-6 m on the wall y = 2 m that faces the outside.
+  const std::string plan = "0 0 200 0 wall 1 1\n200 0 200 100 wall 1 1\n200 100 400 100 wall 1 1\n"
+                           "400 100 400 200 wall 1 1\n400 200 0 200 wall 1 1\n0 200 0 0 wall 1 1\n"
+                           "250 100 300 100 door 1 1\n";
+  const FloorPlan p = read_r2v(plan, "l.txt", at_50_px_per_m());
+  EXPECT_EQ(p.doors, 1);
+  const Scene s = to_scene(p, 0, 2.0).scene;
+  // In the room (from (0.05, 0.05), 7.9 x 3.9 m): the wall x = 3.95 from y 1.9 to the top; the wall
+  // y = 1.95 from x 3.9 less the door (x 4.95-5.95); the outside: x 4.05-8.1 m, y 2.05-4.1 m
+  // beyond those walls' faces (to the grid's edge, past the outer walls), in the room
+  // x 4.0-7.9, y 2.0-3.9.
+  ASSERT_EQ(s.obstacles.size(), 4u);
+  expect_box(s.obstacles[0], {3.95, 2.9}, {0.1, 2.0});
+  expect_box(s.obstacles[1], {4.425, 1.95}, {1.05, 0.1});
+  expect_box(s.obstacles[2], {6.925, 1.95}, {1.95, 0.1});
+  expect_box(s.obstacles[3], {5.95, 2.95}, {3.9, 1.9});
+}
+
 TEST(FloorPlanR2V, BadFilesAreRefusedWithTheLine) {
   const FloorPlanOptions o = at_50_px_per_m();
   EXPECT_EQ(error_of([&] { read_r2v("", "empty.txt", o); }),

@@ -170,6 +170,104 @@ Obstacle wall_box(const OnLine& line, Interval piece, const FloorPlanOptions& o)
   return box;
 }
 
+// The outside of a plan whose outline is not a rectangle: the cells of a grid through every wall's
+// faces that are reached from beyond the outer walls without crossing a wall (the doors shut, so
+// the entrance lets nothing in), merged row by row into boxes. Left as floor when a wall is
+// slanted (the grid follows the axes) or when the outside would reach more than half the floor
+// (an outline drawn open): the boxes then stand for nothing real. Returns the boxes.
+std::vector<Obstacle> outside_boxes(const std::vector<WallLine>& lines, double width, double height,
+                                    const FloorPlanOptions& o) {
+  const double half = 0.5 * o.wall_thickness;
+  struct Rect {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Rect> walls;
+  std::vector<double> xs = {-2.0 * half, width + 2.0 * half}, ys = {-2.0 * half, height + 2.0 * half};
+  for (const WallLine& w : lines) {
+    if (w.line.slanted) return {};
+    for (const Interval& i : w.walls) {
+      const Rect r = w.line.angle_deg == 0.0
+                         ? Rect{i.lo - half, w.line.offset - half, i.hi + half, w.line.offset + half}
+                         : Rect{w.line.offset - half, i.lo - half, w.line.offset + half, i.hi + half};
+      walls.push_back(r);
+      xs.push_back(r.x0), xs.push_back(r.x1), ys.push_back(r.y0), ys.push_back(r.y1);
+    }
+  }
+  const auto lines_of = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end(), [](double a, double b) { return b - a <= 1e-9; }), v.end());
+    return v;
+  };
+  xs = lines_of(std::move(xs));
+  ys = lines_of(std::move(ys));
+  const int nx = static_cast<int>(xs.size()) - 1, ny = static_cast<int>(ys.size()) - 1;
+  std::vector<char> blocked(static_cast<size_t>(nx) * static_cast<size_t>(ny), 0), out(blocked.size(), 0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double x = 0.5 * (xs[i] + xs[i + 1]), y = 0.5 * (ys[j] + ys[j + 1]);
+      for (const Rect& r : walls)
+        if (x > r.x0 && x < r.x1 && y > r.y0 && y < r.y1) {
+          blocked[static_cast<size_t>(j * nx + i)] = 1;
+          break;
+        }
+    }
+  std::vector<int> stack;
+  for (int i = 0; i < nx; ++i) stack.push_back(i), stack.push_back((ny - 1) * nx + i);
+  for (int j = 0; j < ny; ++j) stack.push_back(j * nx), stack.push_back(j * nx + nx - 1);
+  double floor_area = 0.0, outside_area = 0.0;
+  while (!stack.empty()) {
+    const int c = stack.back();
+    stack.pop_back();
+    if (blocked[static_cast<size_t>(c)] || out[static_cast<size_t>(c)]) continue;
+    out[static_cast<size_t>(c)] = 1;
+    const int i = c % nx, j = c / nx;
+    if (i > 0) stack.push_back(c - 1);
+    if (i + 1 < nx) stack.push_back(c + 1);
+    if (j > 0) stack.push_back(c - nx);
+    if (j + 1 < ny) stack.push_back(c + nx);
+  }
+  // Only the part inside the outer walls' inner faces counts (the converter clips to it).
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double cx = 0.5 * (xs[i] + xs[i + 1]), cy = 0.5 * (ys[j] + ys[j + 1]);
+      if (cx < half || cx > width - half || cy < half || cy > height - half) continue;
+      const double a = (xs[i + 1] - xs[i]) * (ys[j + 1] - ys[j]);
+      floor_area += a;
+      if (out[static_cast<size_t>(j * nx + i)]) outside_area += a;
+    }
+  if (outside_area > 0.5 * floor_area) return {};
+  std::vector<Obstacle> boxes;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx;) {
+      if (!out[static_cast<size_t>(j * nx + i)]) {
+        ++i;
+        continue;
+      }
+      int e = i;
+      while (e < nx && out[static_cast<size_t>(j * nx + e)]) ++e;
+      // Carried up while the rows above have the very same run.
+      int top = j + 1;
+      const auto same_run = [&](int row) {
+        if (i > 0 && out[static_cast<size_t>(row * nx + i - 1)]) return false;
+        if (e < nx && out[static_cast<size_t>(row * nx + e)]) return false;
+        for (int k = i; k < e; ++k)
+          if (!out[static_cast<size_t>(row * nx + k)]) return false;
+        return true;
+      };
+      while (top < ny && same_run(top)) {
+        for (int k = i; k < e; ++k) out[static_cast<size_t>(top * nx + k)] = 0;
+        ++top;
+      }
+      Obstacle b;
+      b.center = {0.5 * (xs[i] + xs[e]), 0.5 * (ys[j] + ys[top])};
+      b.size = {xs[e] - xs[i], ys[top] - ys[j]};
+      b.height = o.wall_height;
+      boxes.push_back(b);
+      i = e;
+    }
+  return boxes;
+}
+
 }  // namespace
 
 FloorPlan read_r2v(const std::string& text, const std::string& source, const FloorPlanOptions& o) {
@@ -262,6 +360,10 @@ FloorPlan read_r2v(const std::string& text, const std::string& source, const Flo
         ++plan.walls;
       }
     }
+  }
+  for (const Obstacle& b : outside_boxes(lines, (maxx - minx) / ppm, (maxy - miny) / ppm, o)) {
+    plan.boxes.push_back(b);
+    ++plan.walls;
   }
   for (const Element& e : elements) {
     if (!one_of(kIcons, e.category)) continue;
