@@ -35,8 +35,10 @@ find_package(nlohmann_json 3 REQUIRED)
 #   aif_eval  evaluation runner, summaries, reports, plots: + threads and file locking;
 #   aif_batch many episodes stepped together on a thread pool (include/aif/batch/): aif_core
 #             + threads, beside aif_io (the Python module and the tools link it);
+#   aif_fit   behaviour fits (include/aif/fit/): the conditional logit of the voices' scores and
+#             the decisions it is fitted to, read from run and eval folders: + aif_eval;
 #   aifrender (below) the OpenGL renderer, viewer panel and video.
-# `aiflib` is the four, for the tools and tests that use everything.
+# `aiflib` is the five, for the tools and tests that use everything.
 set(AIF_CORE_DIRS world world/families agent planner voices routines controllers episode)
 set(AIF_CORE_SOURCES)
 foreach(dir ${AIF_CORE_DIRS})
@@ -56,6 +58,7 @@ set_source_files_properties(${AIF_SCENE_GENERATOR_SOURCES} PROPERTIES SKIP_UNITY
 list(APPEND AIF_IO_SOURCES ${AIF_SCENE_GENERATOR_SOURCES})
 file(GLOB AIF_EVAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/eval/*.cpp)
 file(GLOB AIF_BATCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/batch/*.cpp)
+file(GLOB AIF_FIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/fit/*.cpp)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
@@ -113,13 +116,17 @@ add_library(aif_batch STATIC ${AIF_BATCH_SOURCES})
 target_include_directories(aif_batch PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(aif_batch PUBLIC aif_core Threads::Threads)
 
-foreach(layer aif_core aif_io aif_eval aif_batch)
+add_library(aif_fit STATIC ${AIF_FIT_SOURCES})
+target_include_directories(aif_fit PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(aif_fit PUBLIC aif_eval)
+
+foreach(layer aif_core aif_io aif_eval aif_batch aif_fit)
   set_target_properties(${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_options(${layer} PRIVATE -Wall -Wextra -Wpedantic)
 endforeach()
 
 add_library(aiflib INTERFACE)
-target_link_libraries(aiflib INTERFACE aif_core aif_io aif_eval aif_batch)
+target_link_libraries(aiflib INTERFACE aif_core aif_io aif_eval aif_batch aif_fit)
 
 if(AIF_BUILD_RENDER)
 # The renderer of `aif view` and `aif render`: OpenGL 3.3 core through GLVND (libopengl-dev),
@@ -144,7 +151,7 @@ if(NOT AIF_BUILD_RENDER)
        ${CMAKE_SOURCE_DIR}/apps/aif/cmd_render.cpp)
 endif()
 add_executable(aif ${AIF_APP_SOURCES})
-target_link_libraries(aif PRIVATE aif_eval aif_batch CLI11::CLI11)
+target_link_libraries(aif PRIVATE aif_eval aif_batch aif_fit CLI11::CLI11)
 if(AIF_BUILD_RENDER)
   target_link_libraries(aif PRIVATE aifrender glfw)
   target_compile_definitions(aif PRIVATE AIF_WITH_RENDER=1)

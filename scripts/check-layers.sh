@@ -6,6 +6,7 @@
 #          built with aif_io: they read their knobs through the config's checks): no eval or render
 #   eval   src/eval: no render
 #   batch  src/batch, include/aif/batch: the core and threads only (no io, eval or render)
+#   fit    src/fit, include/aif/fit: over eval (no render, no batch)
 # The io layer's public headers are listed here (the others in include/aif/ are the core's, and
 # include/aif/eval/, include/aif/render/ are their layers'). Run by ctest (Layers.IncludeRules).
 set -euo pipefail
@@ -32,10 +33,11 @@ for f in include/aif/*.hpp include/aif/*.inl include/aif/controllers/*.hpp inclu
   base=$(basename "$f"); base=${base%.*}
   [[ "$base" =~ ^(${io_headers})$ ]] || core_headers+=("$f")
 done
-check core "(${io_headers})\.hpp|eval/|render/|batch/" "${core_dirs[@]}" "${core_headers[@]}"
-check io "eval/|render/|batch/" src/io src/world/random_scene.cpp src/world/families
-check batch "(${io_headers})\.hpp|eval/|render/" src/batch include/aif/batch
-check eval "render/" src/eval include/aif/eval
+check core "(${io_headers})\.hpp|eval/|render/|batch/|fit/" "${core_dirs[@]}" "${core_headers[@]}"
+check io "eval/|render/|batch/|fit/" src/io src/world/random_scene.cpp src/world/families
+check batch "(${io_headers})\.hpp|eval/|render/|fit/" src/batch include/aif/batch
+check eval "render/|fit/" src/eval include/aif/eval
+check fit "render/|batch/" src/fit include/aif/fit
 # Every io header named above exists (a renamed one would silently leave the rules).
 for h in ${io_headers//|/ }; do
   [ -f "include/aif/$h.hpp" ] || { echo "io header include/aif/$h.hpp listed but missing"; status=1; }
