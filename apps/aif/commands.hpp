@@ -18,6 +18,7 @@ Action register_view(CLI::App& app);    // cmd_view.cpp (window)
 Action register_render(CLI::App& app);  // cmd_render.cpp (offscreen video)
 Action register_eval(CLI::App& app);    // cmd_eval.cpp (many episodes)
 Action register_report(CLI::App& app);  // cmd_report.cpp (tables and plots)
+Action register_fit(CLI::App& app);     // cmd_fit.cpp (voice weights from behaviour)
 // `aif scene random` under the scene command; its action returns -1 unless it was parsed.
 Action register_scene_random(CLI::App& scene);  // cmd_scene_random.cpp
 

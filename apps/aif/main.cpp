@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
 #endif
   add(aif::cli::register_eval);
   add(aif::cli::register_report);
+  add(aif::cli::register_fit);
 
   try {
     app.parse(argc, argv);

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <system_error>
 
+#include "aif/config_io.hpp"
 #include "aif/error.hpp"
 #include "aif/outputs.hpp"
 
@@ -24,7 +25,7 @@ void ensure_output_dir(const std::string& dir, const std::string& what) {
 }
 
 bool is_run_output(const std::filesystem::directory_entry& entry) {
-  static const char* const kNames[] = {"steps.csv", "candidates.csv", "summary.json",
+  static const char* const kNames[] = {"steps.csv", "candidates.csv", "config.yaml", "summary.json",
                                        "map.pgm", "map.yaml", "uncertainty.pgm", "visits.pgm",
                                        "topdown.png", "topdown.svg"};
   std::error_code ec;
@@ -64,8 +65,12 @@ void RunLog::write(const std::string& dir, const Episode& episode, double wall_t
   };
   const Planner& planner = episode.planner();
   if (options_.steps) put("steps.csv", steps_.empty() ? steps_csv_header(planner) : steps_);
-  if (options_.candidates)
+  if (options_.candidates) {
     put("candidates.csv", candidates_.empty() ? candidates_csv_header(planner) : candidates_);
+    // The voices' definitions beside their scores (the effective config, as aif eval writes
+    // it), so that aif fit knows what the columns are and which folders may pool.
+    put("config.yaml", config_to_yaml(episode.config()));
+  }
   write_maps(dir, episode.belief());
   const EpisodeSummary s = episode.summary();
   if (options_.figures) {
