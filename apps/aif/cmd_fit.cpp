@@ -205,14 +205,14 @@ void write_estimates_figure(const std::string& stem, const VoiceFit& f, const st
   for (size_t p = 0; p < f.parameters.size(); ++p) {
     const ParameterEstimate& e = f.parameters[p];
     if (e.fixed) continue;
-    ++x;
+    const int at = x + 1;  // the next free place along the axis
     double base = with_truth && std::isfinite(truth[p]) ? truth[p] : e.name == "precision" ? e.estimate : truth[p];
     eval::PlotSeries s;
     s.label = e.name;
     if (f.outcome == VoiceFit::Outcome::kEstimated && std::isfinite(base) && base != 0.0) {
       const double l = e.has_profile && e.profile.lower_bounded ? e.profile.lower : e.wald_lower;
       const double u = e.has_profile && e.profile.upper_bounded ? e.profile.upper : e.wald_upper;
-      s.x = {static_cast<double>(x)};
+      s.x = {static_cast<double>(at)};
       s.y = {e.estimate / base};
       s.lo = {std::min(l, u) / base};
       s.hi = {std::max(l, u) / base};
@@ -220,14 +220,16 @@ void write_estimates_figure(const std::string& stem, const VoiceFit& f, const st
       // No estimate exists: the dot is the configured (true) weight, the bar the region.
       const double l = e.region.lower_bounded ? e.region.lower / base : -1e3;
       const double u = e.region.upper_bounded ? e.region.upper / base : 1e3;
-      s.x = {static_cast<double>(x)};
+      s.x = {static_cast<double>(at)};
       s.y = {1.0};
       s.lo = {l};
       s.hi = {u};
     }
     for (double v : s.lo) lo = std::min(lo, v);
     for (double v : s.hi) hi = std::max(hi, v);
-    if (!s.x.empty()) series.push_back(s);
+    if (s.x.empty()) continue;
+    x = at;
+    series.push_back(s);
   }
   eval::PlotSeries one;
   one.label = with_truth ? "truth" : "configured";
@@ -237,8 +239,7 @@ void write_estimates_figure(const std::string& stem, const VoiceFit& f, const st
   eval::PlotSpec spec;
   spec.title = f.outcome == VoiceFit::Outcome::kSeparated ? "Weights consistent with every choice" : "Estimates and 95% intervals";
   const bool separated = f.outcome == VoiceFit::Outcome::kSeparated;
-  spec.note = separated ? std::string("no finite estimate; bars: the range consistent with every choice, as a ratio to the ") +
-                              (with_truth ? "true" : "configured") + " weight; precision unbounded"
+  spec.note = separated ? std::string("no estimate exists: bars span the weights consistent with every choice")
                         : std::string(with_truth ? "ratio to the true value" : "ratio to the configured weight (precision: to its estimate)") +
                               "; weights relative to " + f.reference + " = " + number_text(f.reference_weight);
   spec.x_label = "parameter";
@@ -251,17 +252,18 @@ void write_estimates_figure(const std::string& stem, const VoiceFit& f, const st
   eval::write_plot(stem, spec, series);
 }
 
-// Each parameter's profile deviance against its value as a ratio to the estimate, with the
-// 95% threshold (3.84).
+// Each parameter's profile deviance against its distance from the estimate in standard errors
+// (a parabola through 3.84 at +-1.96 where the Wald and profile intervals agree), with the 95%
+// threshold.
 void write_profiles_figure(const std::string& stem, const VoiceFit& f) {
   std::vector<eval::PlotSeries> series;
-  double lo = 1.0, hi = 1.0, top = fit::kChiSquare95;
+  double lo = -1.0, hi = 1.0, top = fit::kChiSquare95;
   for (const ParameterEstimate& e : f.parameters) {
-    if (!e.has_profile || e.estimate == 0.0) continue;
+    if (!e.has_profile || !(e.se > 0.0)) continue;
     eval::PlotSeries s;
     s.label = e.name;
     for (const fit::ProfilePoint& q : e.profile.curve) {
-      s.x.push_back(q.value / e.estimate);
+      s.x.push_back((q.value - e.estimate) / e.se);
       s.y.push_back(q.deviance);
     }
     std::vector<size_t> order(s.x.size());
@@ -285,8 +287,8 @@ void write_profiles_figure(const std::string& stem, const VoiceFit& f) {
   series.push_back(threshold);
   eval::PlotSpec spec;
   spec.title = "Profile likelihoods";
-  spec.note = "2 (l_max - profile l) against the value as a ratio to its estimate";
-  spec.x_label = "value / estimate";
+  spec.note = "2 (l_max - profile l); the 95% interval is where the curve is under 3.84";
+  spec.x_label = "(value - estimate) / standard error";
   spec.y_label = "deviance";
   spec.x_min = lo;
   spec.x_max = hi;

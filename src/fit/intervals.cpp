@@ -137,6 +137,12 @@ ProfileInterval profile_interval(const Decisions& d, const Maximum& best, size_t
       out.upper_bounded = found;
     }
   }
+  // A few more points for the curve a figure draws: 1 and 3 standard errors each side.
+  for (double z : {-3.0, -1.0, 1.0, 3.0}) {
+    std::vector<double> start = coordinates_near(best.b, p, ref);
+    const double v = theta + z * h0;
+    out.curve.push_back({v, deviance_at(d, best, p, ref, v, start)});
+  }
   std::sort(out.curve.begin(), out.curve.end(), [](const ProfilePoint& a, const ProfilePoint& b) { return a.value < b.value; });
   return out;
 }

@@ -52,7 +52,8 @@ struct ProfilePoint {
 struct ProfileInterval {
   double lower = 0.0, upper = 0.0;
   bool lower_bounded = true, upper_bounded = true;  // false: the deviance never reaches 3.84
-  std::vector<ProfilePoint> curve;                  // every point evaluated, by value
+  // Every point evaluated (the search's, and 1 and 3 se each side of the estimate), by value.
+  std::vector<ProfilePoint> curve;
 };
 
 // The profile-likelihood interval of parameter p around the maximum `best` (b and l there),
