@@ -176,6 +176,7 @@ Maximum maximize(const Decisions& d, const Subspace& s, std::vector<double> z0, 
     for (size_t i = 0; i < dim; ++i) decrement += g[i] * step[i];
     if (!(decrement * 0.5 > o.tolerance)) {
       m.status = Maximum::Status::kFinite;
+      if (!o.polish) break;
       std::vector<double> last(dim);
       for (size_t i = 0; i < dim; ++i) last[i] = m.z[i] + step[i];
       const std::vector<double> b_last = s.point(last);

@@ -9,7 +9,7 @@
 
 namespace aif::fit {
 
-HeldOut cross_validate(const Decisions& d, int folds) {
+HeldOut cross_validate(const Decisions& d, int folds, const std::vector<double>& start) {
   HeldOut out;
   const std::vector<int> episodes = d.episodes();
   if (episodes.size() < 2 || folds < 2) return out;
@@ -23,7 +23,7 @@ HeldOut cross_validate(const Decisions& d, int folds) {
     const Decisions test = d.where([&](int e) { return fold_of[e] == f; });
     // A finite maximum where there is one; else, when the fold's choices separate, the b that
     // makes them strict by the widest margin (the likelihood of a direction is not defined).
-    const Maximum m = maximize(train, Subspace::whole(train.voice_count()));
+    const Maximum m = maximize(train, Subspace::whole(train.voice_count()), start);
     std::vector<double> b = m.b;
     if (m.status != Maximum::Status::kFinite) {
       out.log_likelihood_defined = false;

@@ -74,7 +74,12 @@ namespace {
 // The profile's deviance at v, warm-started (and updated) from z.
 double deviance_at(const Decisions& d, const Maximum& best, size_t p, const Reference& ref, double v,
                    std::vector<double>& z) {
-  const Maximum m = maximize(d, fixing(d.voice_count(), p, v, ref), z);
+  // The deviance is wanted to about 1e-6 (the interval's end to 1e-4 of its root): a looser
+  // tolerance than the maximum's, and no polishing step.
+  NewtonOptions o;
+  o.tolerance = 1e-7;
+  o.polish = false;
+  const Maximum m = maximize(d, fixing(d.voice_count(), p, v, ref), z, o);
   if (m.status == Maximum::Status::kFinite || m.status == Maximum::Status::kNoProgress) z = m.z;
   return std::max(0.0, 2.0 * (best.log_likelihood - m.log_likelihood));
 }

@@ -54,7 +54,6 @@ VoiceFit fit_voices(const Decisions& all, const FitOptions& options) {
   out.episodes = d.episodes().size();
   out.parameter_count = static_cast<int>(k);
   out.null_log_likelihood = null_log_likelihood(d);
-  out.held_out = cross_validate(d, options.folds);
 
   auto name_of = [&](size_t p) { return p == k ? std::string("precision") : out.voices[p]; };
   // A finite maximum rules separation out; only when Newton finds none is the (costlier) linear
@@ -62,6 +61,7 @@ VoiceFit fit_voices(const Decisions& all, const FitOptions& options) {
   const Maximum best = maximize(d, Subspace::whole(k));
   out.iterations = best.iterations;
   if (best.status != Maximum::Status::kFinite) out.separation = find_separation(d);
+  out.held_out = cross_validate(d, options.folds, best.status == Maximum::Status::kFinite ? best.b : std::vector<double>{});
   if (out.separation.separated) {
     out.outcome = VoiceFit::Outcome::kSeparated;
     out.coefficients = out.separation.direction;

@@ -56,6 +56,9 @@ struct NewtonOptions {
   // quadratic: it leaves b exact to about the square of its error) and the information is
   // evaluated where it lands.
   double tolerance = 1e-10;
+  // Take that last step (and evaluate the information there); a profile point, which needs the
+  // maximum's value only, does without.
+  bool polish = true;
 };
 
 struct Maximum {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "aif/fit/decisions.hpp"
 
@@ -21,6 +22,8 @@ struct HeldOut {
   bool log_likelihood_defined = true;
 };
 
-HeldOut cross_validate(const Decisions& d, int folds = 5);
+// `start`: where each fold's Newton iteration starts (the whole data's maximum is near every
+// fold's; empty: b = 0).
+HeldOut cross_validate(const Decisions& d, int folds = 5, const std::vector<double>& start = {});
 
 }  // namespace aif::fit
