@@ -118,6 +118,25 @@ TEST(VoiceFit, RatioRegionByHand) {
   EXPECT_NEAR(f.parameters[1].region.upper, 2.0, 1e-9);
 }
 
+TEST(VoiceFit, TheRatioRegionHoldsEveryComparisonNotOnlyTheFirstOnes) {
+  // 200 decisions: loose bounds 0.1 <= b_1 / b_0 <= 2 everywhere, the binding ones (1/4 and 1) in
+  // decisions 100 and 199 only, which the linear programs' first working set leaves out.
+  Decisions d({"goal", "safety"});
+  const double loose_upper[] = {0.0, 0.0, 1.0, -0.5};  // b_0 - 0.5 b_1 >= 0
+  const double loose_lower[] = {0.0, 0.0, -1.0, 10.0};  // -b_0 + 10 b_1 >= 0
+  const double upper[] = {0.0, 0.0, 1.0, -1.0};
+  const double lower[] = {0.0, 0.0, -1.0, 4.0};
+  for (int i = 0; i < 200; ++i)
+    d.add(i == 199 ? upper : i == 100 ? lower : i % 2 ? loose_upper : loose_lower, 2, 0, i);
+  FitOptions o;
+  o.configured = {1.0, 1.0};
+  o.folds = 0;
+  const VoiceFit f = fit_voices(d, o);
+  ASSERT_EQ(f.outcome, VoiceFit::Outcome::kSeparated);
+  EXPECT_NEAR(f.parameters[1].region.lower, 0.25, 1e-9);
+  EXPECT_NEAR(f.parameters[1].region.upper, 1.0, 1e-9);
+}
+
 TEST(VoiceFit, AnUnboundedRatioIsSaidSo) {
   // (0, 1) over (1, 0): b_1 / b_0 <= 1; (0, 0) over (1, 0): b_0 >= 0; nothing bounds it below.
   Decisions d({"goal", "safety"});
