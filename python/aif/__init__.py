@@ -82,6 +82,7 @@ from ._aif import (  # noqa: F401
     MODEL_FIELDS,
     STATE_FIELDS,
     Belief,
+    CollectReturnTask,
     Command,
     Config,
     Episode,
@@ -103,7 +104,7 @@ if hasattr(_aif, "Renderer"):  # built with the renderer (AIF_BUILD_RENDER)
     from ._aif import Renderer  # noqa: F401
 
 __all__ = [
-    "BUILD", "Belief", "Command", "Config", "Episode", "EpisodeBatch", "Evaluation", "MODEL_FIELDS",
+    "BUILD", "Belief", "CollectReturnTask", "Command", "Config", "Episode", "EpisodeBatch", "Evaluation", "MODEL_FIELDS",
     "MotionParams", "Observation", "PlanarState", "Planner", "PlanningContext", "Rollout", "STATE_FIELDS",
     "Scene", "StepRecord", "Voice", "next_episode_seed",
 ] + (["Renderer"] if hasattr(_aif, "Renderer") else [])

@@ -1,6 +1,5 @@
-"""A Gymnasium environment around aif.Episode: with the ``gymnasium`` package importable it is a
-real ``gymnasium.Env`` with ``gymnasium.spaces``, registered as ``aif/CollectReturn-v0``;
-without it the same class runs on small stand-ins written to Gymnasium's rules (aif._gymlike).
+"""A Gymnasium environment around aif.Episode: a ``gymnasium.Env`` with ``gymnasium.spaces``,
+registered as ``aif/CollectReturn-v0`` when aif.gym is imported.
 
     import gymnasium, aif.gym                     # importing aif.gym registers the id
     env = gymnasium.make("aif/CollectReturn-v0")  # or aif.gym.CollectReturnEnv(...)
@@ -32,7 +31,8 @@ Observation (a dict of float64 / int8 NumPy arrays, keys sorted, fresh copies at
 - ``rays``: the range of every ray from the current pose (m), shape ``(sensing.rays,)``
 - ``velocities``: measured ``[v, omega]`` (m/s, rad/s)
 
-Default reward per step (weights in ``reward_weights``, see ``REWARD_WEIGHTS``):
+Default reward per step (weights in ``reward_weights``, see ``REWARD_WEIGHTS``; the observation
+and the reward are one C++ definition, aif.CollectReturnTask, which aif.vector's batch uses too):
 ``progress * (d_before - d_after)`` with d the distance to the goal in effect at the start of
 the step (so the switch from object to home gives no jump), ``+ pickup`` on the step the object
 is captured, ``+ home`` on the step the episode succeeds, ``- blocked`` on a step the plant
@@ -45,56 +45,40 @@ uint8 frame from the offscreen renderer of ``aif render`` (aif.Renderer: EGL, no
 
 import math
 
+import gymnasium
 import numpy as np
+from gymnasium import spaces
+from gymnasium.spaces import Box, Dict, Discrete, MultiBinary
 
 from . import _aif
 
-try:
-    import gymnasium as _gymnasium
-except ImportError:
-    _gymnasium = None
-
-if _gymnasium is not None:
-    from gymnasium import spaces
-    Env = _gymnasium.Env
-else:
-    from . import _gymlike as spaces
-    Env = spaces.Env
-
-HAVE_GYMNASIUM = _gymnasium is not None
-"""True when the env is a gymnasium.Env with gymnasium.spaces (the package is importable)."""
-
-Space, Discrete, Box, MultiBinary, Dict = (spaces.Space, spaces.Discrete, spaces.Box,
-                                           spaces.MultiBinary, spaces.Dict)
-
 ENV_ID = "aif/CollectReturn-v0"
 """The id of CollectReturnEnv for gymnasium.make, and of the batched
-aif.vector.CollectReturnVectorEnv for gymnasium.make_vec (registered when aif.gym is imported;
-see register())."""
+aif.vector.CollectReturnVectorEnv for gymnasium.make_vec (registered when aif.gym is imported)."""
 ENTRY_POINT = "aif.gym:CollectReturnEnv"
 VECTOR_ENTRY_POINT = "aif.vector:CollectReturnVectorEnv"
 
 RENDER_MODES = ["rgb_array"] if hasattr(_aif, "Renderer") else []
 
-REWARD_WEIGHTS = {
-    "progress": 1.0,  # per metre of progress toward the current goal
-    "pickup": 5.0,    # once, on the step the object is captured
-    "home": 10.0,     # once, on the step the robot is home with the object
-    "blocked": 0.1,   # per step the plant refused the motion
-}
+REWARD_WEIGHTS = _aif.CollectReturnTask.default_weights()
+"""The reward's default weights, from the C++ definition both envs use (aif.CollectReturnTask):
+progress (per metre toward the current goal), pickup (once, when the object is captured), home
+(once, on success), blocked (subtracted on a step the plant refused)."""
+
+_MAX_SEED = 2**64 - 1
 
 
-def _wrap(a):
-    """Wraps an angle to [-pi, pi), like the library's wrap_angle."""
-    if -math.pi <= a < math.pi:
-        return a
-    a = math.fmod(a + math.pi, 2.0 * math.pi)
-    if a < 0.0:
-        a += 2.0 * math.pi
-    return a - math.pi
+def _seed(seed, what):
+    """An episode seed: an int in [0, 2**64 - 1] (ValueError otherwise, TypeError for a
+    non-integer), the range the C++ episode takes."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
+        raise TypeError(f"{what}: expected an integer seed, got {type(seed).__name__}")
+    if not 0 <= int(seed) <= _MAX_SEED:
+        raise ValueError(f"{what}: expected an integer in [0, 2**64 - 1], got {int(seed)}")
+    return int(seed)
 
 
-class CollectReturnEnv(Env):
+class CollectReturnEnv(gymnasium.Env):
     """Find the object, grasp it, bring it home: one aif.Episode per reset().
 
     config: aif.Config (default config if None); scene: aif.Scene (the default room if None);
@@ -135,9 +119,16 @@ class CollectReturnEnv(Env):
         self.calibrate = bool(calibrate)
         unknown = set(reward_weights or {}) - set(REWARD_WEIGHTS)
         if unknown:
-            raise ValueError(f"reward_weights: unknown terms {sorted(unknown)}; "
+            raise ValueError(f"reward_weights: unknown terms {sorted(unknown, key=repr)}; "
                              f"expected some of {sorted(REWARD_WEIGHTS)}")
-        self.reward_weights = {**REWARD_WEIGHTS, **(reward_weights or {})}
+        for term, weight in (reward_weights or {}).items():
+            if isinstance(weight, bool) or not isinstance(weight, (int, float, np.integer, np.floating)):
+                raise TypeError(f"reward_weights: {term}: expected a number, got {type(weight).__name__}")
+            if not math.isfinite(weight):
+                raise ValueError(f"reward_weights: {term}: expected a finite number, got {weight!r}")
+        # The C++ task checks the weights again and computes observation and reward.
+        self._task = _aif.CollectReturnTask({k: float(w) for k, w in (reward_weights or {}).items()})
+        self.reward_weights = self._task.weights
 
         # The primitives' names and the limits, from a throwaway episode's planner (no step).
         probe = _aif.Episode(self.config, self.scene, 0)
@@ -176,9 +167,11 @@ class CollectReturnEnv(Env):
         and the env's generator are seeded from it; without, the next seed comes from the
         generator (seeded once from entropy), so a reset(seed=s) makes what follows repeat.
         options: {"calibrate": bool} overrides the constructor's choice for this episode."""
+        if seed is not None:
+            seed = _seed(seed, "reset: seed")
         super().reset(seed=seed)
         if seed is not None:
-            episode_seed = int(seed)
+            episode_seed = seed
         else:
             episode_seed = int(self.np_random.integers(2**63 - 1))
         self._seed = episode_seed
@@ -197,41 +190,28 @@ class CollectReturnEnv(Env):
                                                camera=self.render_camera, panel=self.render_panel)
             else:
                 self._renderer.reset(self.episode)
-        return self._observe(), self._info(None)
+        return self._task.observe(self.episode), self._info()
 
     def step(self, action):
         ep = self.episode
         if ep is None or ep.done:
             raise RuntimeError("CollectReturnEnv.step: the episode is over; call reset()")
-        goal = ep.goal
-        d_before = math.hypot(goal[0] - ep.plant_state[0], goal[1] - ep.plant_state[1])
-        had_object = ep.has_object
         if self.action_type == "discrete":
-            if not self.action_space.contains(action):
-                raise ValueError(f"step: action {action!r} is not in {self.action_space}")
-            record = ep.step_primitive(self.primitive_names[int(action)], self.routines)
+            obs, reward, terminated, truncated, routine, record = self._task.step_primitive(
+                ep, self._action_index(action), self.routines)
         else:
             a = np.asarray(action, dtype=np.float64).reshape(-1)
             if a.shape != (2,) or not np.all(np.isfinite(a)):
                 raise ValueError(f"step: expected a finite (v_cmd, omega_cmd), got {action!r}")
-            record = ep.step_with(float(a[0]), float(a[1]), self.routines)
+            obs, reward, terminated, truncated, routine, record = self._task.step_command(
+                ep, float(a[0]), float(a[1]), self.routines)
         if self._renderer is not None:
             self._renderer.record(record)
-        d_after = math.hypot(goal[0] - ep.plant_state[0], goal[1] - ep.plant_state[1])
-        if ":" in record.policy:  # "<routine>:<stage>": a routine acted, not the action
-            self._routine_steps += 1
-
-        w = self.reward_weights
-        reward = w["progress"] * (d_before - d_after)
-        if ep.has_object and not had_object:
-            reward += w["pickup"]
-        if ep.success:
-            reward += w["home"]
-        if record.blocked:
-            reward -= w["blocked"]
-        terminated = bool(ep.success)
-        truncated = bool(ep.done and not ep.success)
-        return self._observe(), float(reward), terminated, truncated, self._info(record)
+        self._routine_steps += routine
+        info = {"seed": self._seed, "steps": ep.steps, "reason": ep.reason, "goal": ep.goal,
+                "home": ep.home, "routine_steps": self._routine_steps, "policy": record.policy,
+                "phase": record.phase, "blocked": record.blocked, "routine": routine}
+        return obs, reward, terminated, truncated, info
 
     def render(self):
         """render_mode "rgb_array": the episode as it is now, a (height, width, 3) uint8 frame
@@ -248,47 +228,33 @@ class CollectReturnEnv(Env):
 
     # -- helpers -------------------------------------------------------------------------------
 
-    def _observe(self):
-        ep = self.episode
-        s = ep.plant_state
-        goal = ep.goal
-        dx, dy = goal[0] - s[0], goal[1] - s[1]
-        return {
-            "goal_bearing": np.array([_wrap(math.atan2(dy, dx) - s[2])]),
-            "goal_distance": np.array([math.hypot(dx, dy)]),
-            "has_object": np.array([1 if ep.has_object else 0], dtype=np.int8),
-            "rays": ep.current_rays(),
-            "velocities": np.array([s[3], s[4]]),
-        }
+    def _action_index(self, action):
+        """The primitive index of a discrete action: an integer (or a 0-d integer array) in
+        [0, n); ValueError otherwise, as for any action outside the space."""
+        n = self.action_space.n
+        if isinstance(action, np.ndarray) and action.shape == () and np.issubdtype(action.dtype, np.integer):
+            action = action.item()
+        if isinstance(action, (int, np.integer)) and not isinstance(action, bool) and 0 <= int(action) < n:
+            return int(action)
+        raise ValueError(f"step: action {action!r} is not in {self.action_space}")
 
-    def _info(self, record):
+    def _info(self):
         ep = self.episode
-        info = {"seed": self._seed, "steps": ep.steps, "reason": ep.reason, "goal": ep.goal,
+        return {"seed": self._seed, "steps": ep.steps, "reason": ep.reason, "goal": ep.goal,
                 "home": ep.home, "routine_steps": self._routine_steps}
-        if record is not None:
-            info.update(policy=record.policy, phase=record.phase, blocked=record.blocked,
-                        routine=":" in record.policy)
-        return info
 
     def __repr__(self):
         return f"<CollectReturnEnv {self.action_type} routines={self.routines}>"
 
 
-def register(gymnasium):
-    """Registers ENV_ID in `gymnasium` (done on import when the package is importable) with
-    both of Gymnasium's entry points: ``gymnasium.make(ENV_ID)`` makes CollectReturnEnv,
-    ``gymnasium.make_vec(ENV_ID, num_envs=N, vectorization_mode="vector_entry_point")`` the
-    batched aif.vector.CollectReturnVectorEnv (gymnasium >= 1.0 also picks it when
-    vectorization_mode is left out; "sync" and "async" still wrap N CollectReturnEnv). A
-    gymnasium whose register() has no vector_entry_point gets the single env only. Nothing
-    happens when the id is registered already."""
-    if ENV_ID in gymnasium.registry:
-        return
-    try:
+def register():
+    """Registers ENV_ID in Gymnasium (done when aif.gym is imported) with both of its entry
+    points: ``gymnasium.make(ENV_ID)`` makes CollectReturnEnv, ``gymnasium.make_vec(ENV_ID,
+    num_envs=N, vectorization_mode="vector_entry_point")`` the batched
+    aif.vector.CollectReturnVectorEnv ("sync" and "async" wrap N CollectReturnEnv in
+    Gymnasium's own vector envs). Nothing happens when the id is registered already."""
+    if ENV_ID not in gymnasium.registry:
         gymnasium.register(id=ENV_ID, entry_point=ENTRY_POINT, vector_entry_point=VECTOR_ENTRY_POINT)
-    except TypeError:  # older than vector entry points
-        gymnasium.register(id=ENV_ID, entry_point=ENTRY_POINT)
 
 
-if _gymnasium is not None:
-    register(_gymnasium)
+register()

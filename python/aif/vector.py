@@ -1,8 +1,9 @@
 """N collect-and-return episodes at once, in Gymnasium's vector-env sense, stepped in C++ on a
 pool of threads (aif.EpisodeBatch): ``step(actions)`` for all, ``step_agent()`` where every
 episode chooses with the agent, autoreset of finished episodes with their last observation in
-``infos``. With the ``gymnasium`` package importable it is a ``gymnasium.vector.VectorEnv``;
-without it the same class runs on stand-ins written to Gymnasium's rules (aif._gymlike_vector).
+``infos``: a ``gymnasium.vector.VectorEnv``, also made by ``gymnasium.make_vec("aif/CollectReturn-v0",
+num_envs=N, vectorization_mode="vector_entry_point")``, and a context manager (``with envs:``
+closes it).
 
     from aif.vector import CollectReturnVectorEnv
     envs = CollectReturnVectorEnv(num_envs=64, threads=2)
@@ -22,39 +23,30 @@ observations and rewards. Sub-environment i of reset(seed=s) runs the episode of
 when it ends, the next one's seed is aif.next_episode_seed(seed) (fixed by the seed alone, so a
 run repeats whatever ``threads`` is; not the seed CollectReturnEnv would draw).
 
-Autoreset (``autoreset_mode``, in ``metadata["autoreset_mode"]``): ``"same_step"`` (default,
-AutoresetMode.SAME_STEP) restarts an ended episode within the step: that step returns its
-reward, terminated and truncated with the new episode's first observation, and
+Autoreset (``autoreset_mode``, in ``metadata["autoreset_mode"]``), Gymnasium's three modes:
+``"next_step"`` (default, AutoresetMode.NEXT_STEP, what Gymnasium's own vector envs and wrappers
+assume) returns the ended episode's last observation, reward and flags from the step that ended
+it, and restarts it on the following step, which ignores that sub-environment's action and
+returns the new episode's first observation, reward 0 and both flags False.
+``"same_step"`` (AutoresetMode.SAME_STEP) restarts an ended episode within the step: that step
+returns its reward, terminated and truncated with the new episode's first observation, and
 ``infos["final_obs"]`` (alias ``"final_observation"``, the name of gymnasium 0.29) holds the
 ended one's last observation (an object array, None where no episode ended; ``"_final_obs"``
 masks it), ``infos["final_info"]`` its info (a dict of arrays with ``"_key"`` masks, as
-gymnasium 1.x batches infos). ``"next_step"`` restarts it on the following step (which ignores
-its action and returns reward 0); ``"disabled"`` never does: ``reset(options={"reset_mask":
-mask})`` restarts the masked ones.
+gymnasium 1.x batches infos); Gymnasium's vector observation wrappers refuse this mode.
+``"disabled"`` never restarts: ``reset(options={"reset_mask": mask})`` restarts the masked ones.
+
+``render_mode="rgb_array"``: ``render()`` returns a tuple of (height, width, 3) uint8 frames, one
+per sub-environment as it is now (the offscreen renderer of ``aif render``), as Gymnasium's
+vector envs do; ``render_envs=k`` renders only the first k (a frame costs milliseconds).
 """
 
 import numpy as np
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
 
 from . import _aif
-from .gym import CollectReturnEnv, HAVE_GYMNASIUM
-
-try:
-    import gymnasium as _gymnasium
-    import gymnasium.vector  # noqa: F401
-    import gymnasium.vector.utils  # noqa: F401
-except ImportError:
-    _gymnasium = None
-
-from . import _gymlike_vector
-
-if _gymnasium is not None:
-    VectorEnv = _gymnasium.vector.VectorEnv
-    batch_space = _gymnasium.vector.utils.batch_space
-    AutoresetMode = getattr(_gymnasium.vector, "AutoresetMode", _gymlike_vector.AutoresetMode)
-else:
-    VectorEnv = _gymlike_vector.VectorEnv
-    batch_space = _gymlike_vector.batch_space
-    AutoresetMode = _gymlike_vector.AutoresetMode
+from .gym import RENDER_MODES, CollectReturnEnv
 
 _MODES = {"same_step": AutoresetMode.SAME_STEP, "next_step": AutoresetMode.NEXT_STEP,
           "disabled": AutoresetMode.DISABLED}
@@ -69,7 +61,7 @@ class CollectReturnVectorEnv(VectorEnv):
     config, scene, action_type, routines, calibrate, reward_weights, max_steps: as for
     CollectReturnEnv (every sub-environment the same); scenes: instead of scene, a list of
     num_envs aif.Scene, one per sub-environment; threads: the threads stepping the batch (the
-    results do not depend on it); autoreset_mode: "same_step" (default), "next_step",
+    results do not depend on it); autoreset_mode: "next_step" (default), "same_step",
     "disabled" or a gymnasium AutoresetMode; rays: "current" (default: fresh ranges from the
     pose after the step, as CollectReturnEnv) or "sensed" (the ranges the step itself sensed,
     with any ray faults; one fan of ray tests less per step).
@@ -77,16 +69,17 @@ class CollectReturnVectorEnv(VectorEnv):
     Per-step infos (arrays of num_envs, each with its "_key" mask): seed, steps,
     routine_steps, routine (a routine acted instead of the action), blocked, phase (a code:
     phase_names[code]), primitive (the primitive applied, -1 for none). An episode that ended
-    adds reason, success, summary (summary.json's dict) and episode ({"r": return, "l":
-    steps}), with the keys above for its last step: in infos["final_info"] with same_step
+    adds reason, success, summary (summary.json's dict) and episode_return (the sum of its
+    rewards; Gymnasium's RecordEpisodeStatistics adds "episode" with "r", "l" and "t"), with the keys above for its last step: in infos["final_info"] with same_step
     autoreset, in infos itself with the other modes.
     """
 
-    metadata = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
+    metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": RENDER_MODES}
 
     def __init__(self, num_envs=8, config=None, scene=None, scenes=None, action_type="discrete",
                  routines=True, calibrate=True, reward_weights=None, max_steps=None, threads=1,
-                 autoreset_mode="same_step", rays="current"):
+                 autoreset_mode="next_step", rays="current", render_mode=None,
+                 render_size=(320, 240), render_camera="follow", render_envs=None):
         num_envs = int(num_envs)
         if num_envs < 1:
             raise ValueError(f"num_envs: expected an integer >= 1, got {num_envs}")
@@ -102,7 +95,15 @@ class CollectReturnVectorEnv(VectorEnv):
         # One sub-environment's spaces, checks and config, from the single env itself.
         single = CollectReturnEnv(config, scenes[0] if scenes else scene, action_type=action_type,
                                   routines=routines, calibrate=calibrate,
-                                  reward_weights=reward_weights, max_steps=max_steps)
+                                  reward_weights=reward_weights, max_steps=max_steps,
+                                  render_mode=render_mode)
+        self.render_mode = render_mode
+        self.render_size = (int(render_size[0]), int(render_size[1]))
+        self.render_camera = render_camera
+        self.render_envs = num_envs if render_envs is None else render_envs
+        if (isinstance(self.render_envs, bool) or not isinstance(self.render_envs, (int, np.integer))
+                or not 1 <= self.render_envs <= num_envs):
+            raise ValueError(f"render_envs: expected an integer in [1, {num_envs}], got {render_envs!r}")
         self.num_envs = num_envs
         self.config = single.config
         self.action_type = action_type
@@ -128,6 +129,7 @@ class CollectReturnVectorEnv(VectorEnv):
         self._obs = {k: views[k] for k in _OBS_KEYS}
         self.pose = views["pose"]  # (num_envs, 3) [x, y, theta], a view like the observation
         self._started = False
+        self._renderers = None
         del single
 
     # -- Gymnasium API -------------------------------------------------------------------------
@@ -195,9 +197,28 @@ class CollectReturnVectorEnv(VectorEnv):
         return self._results()
 
     def render(self):
-        return None
+        """render_mode "rgb_array": a tuple of (height, width, 3) uint8 frames, one per
+        sub-environment (the first render_envs), each as it is now. None without a
+        render_mode."""
+        if self.render_mode is None:
+            return None
+        self._check_started("render")
+        if self._renderers is None:  # one per sub-environment: each keeps its camera
+            width, height = self.render_size
+            self._renderers = [_aif.Renderer(self._batch, slot=i, width=width, height=height,
+                                             camera=self.render_camera)
+                               for i in range(self.render_envs)]
+        return tuple(r.render() for r in self._renderers)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *args):
+        self.close()
+        return False
 
     def close_extras(self, **kwargs):
+        self._renderers = None
         self._batch = None
         self._obs = None
         self.pose = None
@@ -229,4 +250,4 @@ class CollectReturnVectorEnv(VectorEnv):
                 f"routines={self.routines} threads={self.threads}>")
 
 
-__all__ = ["AutoresetMode", "CollectReturnVectorEnv", "HAVE_GYMNASIUM", "batch_space"]
+__all__ = ["AutoresetMode", "CollectReturnVectorEnv", "batch_space"]

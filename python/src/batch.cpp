@@ -35,7 +35,7 @@ size_t word_index(const Words& words, const std::string& word, const char* what)
     if (word == words[k]) return k;
     all += (k ? "|" : "") + std::string(words[k]);
   }
-  throw InputError(std::string("EpisodeBatch: ") + what + ": expected one of " + all + ", got \"" + word + "\"");
+  throw InputError(std::string("EpisodeBatch: ") + what + ": expected one of " + all + ", got " + quoted(word));
 }
 
 // An aif._aif.EpisodeBatch: the batch, and a flag that refuses a second call while one runs
@@ -132,6 +132,19 @@ const BatchHandle& handle(const py::object& self) { return self.cast<const Batch
 
 }  // namespace
 
+const Episode& read_batch_episode(const py::handle& batch, size_t slot, const char* what) {
+  if (!py::isinstance<BatchHandle>(batch)) {
+    throw py::type_error(std::string("aif.") + what + ": expected an aif.EpisodeBatch, got " +
+                         py::str(py::type::handle_of(batch).attr("__name__")).cast<std::string>());
+  }
+  const auto& h = batch.cast<const BatchHandle&>();
+  h.check_idle(what);
+  if (slot >= h.batch().size())
+    throw py::index_error(std::string("aif.") + what + ": slot " + std::to_string(slot) + ": expected one in [0, " +
+                          std::to_string(h.batch().size() - 1) + "]");
+  return h.batch().episode(slot);
+}
+
 void bind_batch(py::module_& m) {
   py::class_<BatchHandle>(m, "EpisodeBatch", R"doc(
 N episodes stepped together on a pool of threads (the C++ EpisodeBatch); what
@@ -148,9 +161,10 @@ A slot whose episode ends starts the next one (auto_reset "same_step", "next_ste
 "disabled") with the seed next_episode_seed(seed). The views (observation, ended_observation,
 reward, terminated, ...) are the batch's memory, not copies: the next step or reset overwrites
 them, and they keep the batch alive. Results are the same whatever `threads` is.)doc")
-      .def(py::init([](const ConfigHandle* config, py::object scenes, const std::vector<uint64_t>& seeds,
+      .def(py::init([](const ConfigHandle* config, py::object scenes, const py::object& seed_list,
                        int threads, const std::string& auto_reset, bool calibrate, bool routines,
                        const std::string& rays, const std::map<std::string, double>& reward) {
+             const std::vector<uint64_t> seeds = seed_values(seed_list, "EpisodeBatch: seeds");
              const ConfigHandle c = config ? *config : ConfigHandle{};
              validate_config(c.config, c.source);
              std::vector<SceneHandle> handles;
@@ -172,14 +186,7 @@ them, and they keep the batch alive. Results are the same whatever `threads` is.
              o.calibrate = calibrate;
              o.routines = routines;
              o.rays = static_cast<BatchRays>(word_index(kBatchRaysWords, rays, "rays"));
-             for (const auto& [key, w] : reward) {
-               if (!std::isfinite(w)) throw InputError("EpisodeBatch: reward " + key + ": expected a finite number");
-               if (key == "progress") o.reward.progress = w;
-               else if (key == "pickup") o.reward.pickup = w;
-               else if (key == "home") o.reward.home = w;
-               else if (key == "blocked") o.reward.blocked = w;
-               else throw InputError("EpisodeBatch: reward: unknown term \"" + key + "\"; expected progress, pickup, home or blocked");
-             }
+             o.reward = reward_weights(reward, "EpisodeBatch");
              return std::make_unique<BatchHandle>(c.config, std::move(list), seeds, o);
            }),
            py::arg("config") = nullptr, py::arg("scenes") = py::none(), py::arg("seeds"),
@@ -189,7 +196,8 @@ them, and they keep the batch alive. Results are the same whatever `threads` is.
            "config: aif.Config (default if None); scenes: an aif.Scene, a list of one per seed, or "
            "None (the default room); seeds: one per slot. ValueError for a bad config, scene or option.")
       .def("reset",
-           [](py::object self, const std::vector<uint64_t>& seeds, std::optional<std::vector<bool>> mask) {
+           [](py::object self, const py::object& seed_list, std::optional<std::vector<bool>> mask) {
+             const std::vector<uint64_t> seeds = seed_values(seed_list, "EpisodeBatch.reset: seeds");
              auto& h = self.cast<BatchHandle&>();
              std::vector<uint8_t> m(h.batch().size(), 1);
              if (mask) {

@@ -101,13 +101,10 @@ void add_ended(const EpisodeBatch& b, py::dict& infos) {
   info["_success"] = mask;
   info["summary"] = summary;
   info["_summary"] = mask;
-  py::dict episode;
-  episode["r"] = where_ended(e.episode_return, e.ended);
-  episode["_r"] = mask;
-  episode["l"] = where_ended(e.steps, e.ended);
-  episode["_l"] = mask;
-  info["episode"] = episode;
-  info["_episode"] = mask;
+  // The return as its own key: "episode" ({"r", "l", "t"}) is Gymnasium's
+  // RecordEpisodeStatistics', which refuses an env that fills it already.
+  info["episode_return"] = where_ended(e.episode_return, e.ended);
+  info["_episode_return"] = mask;
 
   if (b.options().auto_reset == AutoReset::kSameStep) {
     py::object final_obs = objects(n);
@@ -122,7 +119,7 @@ void add_ended(const EpisodeBatch& b, py::dict& infos) {
   } else {
     // The ended step is the returned one: its keys are the step's own already.
     for (const char* key : {"reason", "_reason", "success", "_success", "summary", "_summary",
-                            "episode", "_episode"})
+                            "episode_return", "_episode_return"})
       infos[key] = info[key];
   }
 }

@@ -5,12 +5,16 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "aif/batch/collect_return.hpp"
 #include "aif/config.hpp"
+#include "aif/recorded_episode.hpp"
 #include "aif/episode.hpp"
 #include "aif/scene.hpp"
 
@@ -68,6 +72,9 @@ class Stepping {
   enum class Access { kRead, kChange };
   // RuntimeError naming `what` unless `access` is allowed now.
   static void check(const Planner& planner, Access access, const char* what);
+  // RuntimeError naming `what` if the planner that owns `voice` is stepping: a change to one
+  // of its voices (weight, enabled) is a change to that planner, refused from any thread.
+  static void check_voice(const Voice& voice, const char* what);
   // The stepping episode's Python object (what views handed to its voices keep alive), or an
   // empty handle when `planner` is not stepping.
   static py::handle owner(const Planner& planner);
@@ -79,6 +86,38 @@ class Stepping {
 // The C++ episode of the aif.Episode `episode`, for a call (`what`, e.g. "Renderer.render") that
 // reads it: TypeError for anything else, RuntimeError while another thread steps it (Stepping).
 const Episode& read_episode(const py::handle& episode, const char* what);
+
+// Steps the aif.Episode `episode` once with step(its RecordedEpisode), as Episode.step does:
+// under the stepping guard, refused once the episode has ended; `what` names the call.
+const StepRecord& step_episode(const py::handle& episode, const char* what,
+                               const std::function<const StepRecord&(RecordedEpisode&)>& step);
+// v and omega of a command: finite numbers (the plant would integrate a NaN into the pose);
+// ValueError naming `what` otherwise.
+void check_command(double v, double omega, const char* what);
+
+// An episode seed from Python: an int in [0, 2**64 - 1] (a NumPy integer too); ValueError
+// naming `what` for another number, TypeError for what is not an integer. Each seed of a list
+// with seed_values (what[i] in the messages).
+uint64_t seed_value(const py::handle& seed, const std::string& what);
+std::vector<uint64_t> seed_values(const py::handle& seeds, const std::string& what);
+
+// The task's reward weights from Python's {term: weight}: ValueError naming `what` for an
+// unknown term or a weight that is not finite.
+RewardWeights reward_weights(const std::map<std::string, double>& terms, const std::string& what);
+
+// Text from Python echoed in a message: in double quotes, control characters (a NUL, a
+// newline, ESC) written as \xNN, cut with "..." past 80 characters, so a message stays one
+// whole line whatever was typed.
+std::string quoted(const std::string& text);
+// `text` when it holds no control character; ValueError naming `what` (and the text, quoted)
+// otherwise. For names and keys, which never hold one, so the library's messages never cut
+// at a NUL nor break a line.
+const std::string& plain_text(const std::string& text, const char* what);
+
+// The episode in slot `slot` of the aif.EpisodeBatch `batch`, for a call (`what`) that reads
+// it: TypeError for anything else, IndexError for a slot out of range, RuntimeError while the
+// batch steps on another thread.
+const Episode& read_batch_episode(const py::handle& batch, size_t slot, const char* what);
 
 // JSON (summary.json's document) as plain Python objects, key order kept.
 py::object json_to_python(const nlohmann::ordered_json& j);
@@ -93,6 +132,7 @@ void bind_state(py::module_& m);
 void bind_planner(py::module_& m);
 void bind_episode(py::module_& m);
 void bind_batch(py::module_& m);   // batch.cpp: aif._aif.EpisodeBatch
+void bind_collect_return(py::module_& m);  // collect_return.cpp: aif._aif.CollectReturnTask
 void bind_render(py::module_& m);  // only with the renderer (AIF_PY_WITH_RENDER)
 
 }  // namespace aif::py_bindings

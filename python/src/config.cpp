@@ -91,7 +91,7 @@ is made.)doc")
           "load",
           [](const std::string& path) {
             ConfigHandle h;
-            load_config_file(path, h.config);
+            load_config_file(plain_text(path, "Config.load: path"), h.config);
             h.source = path;
             return h;
           },
@@ -100,7 +100,7 @@ is made.)doc")
           "preset",
           [](const std::string& name) {
             ConfigHandle h;
-            apply_preset(name, h.config);
+            apply_preset(plain_text(name, "Config.preset: name"), h.config);
             h.source = "preset " + name;
             return h;
           },
@@ -111,7 +111,7 @@ is made.)doc")
       .def(
           "set",
           [](ConfigHandle& h, const std::string& key, const py::object& value) -> ConfigHandle& {
-            apply_config_override(key + "=" + yaml_text(value), h.config);
+            apply_config_override(plain_text(key, "Config.set: key") + "=" + yaml_text(value), h.config);
             return h;
           },
           py::arg("key"), py::arg("value"), py::return_value_policy::reference_internal,
@@ -119,7 +119,7 @@ is made.)doc")
       .def(
           "set_yaml",
           [](ConfigHandle& h, const std::string& assignment) -> ConfigHandle& {
-            apply_config_override(assignment, h.config);
+            apply_config_override(plain_text(assignment, "Config.set_yaml: assignment"), h.config);
             return h;
           },
           py::arg("assignment"), py::return_value_policy::reference_internal,
@@ -127,6 +127,7 @@ is made.)doc")
       .def(
           "get",
           [](const ConfigHandle& h, const std::string& key) -> py::object {
+            plain_text(key, "Config.get: key");
             const std::vector<std::string> keys = config_keys();
             if (std::find(keys.begin(), keys.end(), key) != keys.end())
               return to_python(config_value(h.config, key));

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -96,15 +97,18 @@ void refuse_late_calibration(const Episode& e) {
     throw std::runtime_error("aif.Episode.calibrate: the episode is calibrated already");
 }
 
-// v and omega of step_with: finite numbers (the plant would integrate a NaN into the pose).
-void check_command(double v, double omega) {
+}  // namespace
+
+void check_command(double v, double omega, const char* what) {
   for (const auto& [name, x] : {std::pair<const char*, double>{"v", v}, {"omega", omega}}) {
     if (!std::isfinite(x)) {
-      throw InputError(std::string("Episode.step_with: ") + name + ": expected a finite number, got " +
+      throw InputError(std::string(what) + ": " + name + ": expected a finite number, got " +
                        py::repr(py::float_(x)).cast<std::string>());
     }
   }
 }
+
+namespace {
 
 py::array grid_view(const py::object& self, std::vector<double> Belief::*map) {
   const Belief& b = ep(self).belief();
@@ -122,6 +126,19 @@ const Episode& read_episode(const py::handle& episode, const char* what) {
   const auto& h = episode.cast<const EpisodeHandle&>();
   Stepping::check(h.episode().planner(), Stepping::Access::kRead, what);
   return h.episode();
+}
+
+const StepRecord& step_episode(const py::handle& episode, const char* what,
+                               const std::function<const StepRecord&(RecordedEpisode&)>& step) {
+  if (!py::isinstance<EpisodeHandle>(episode)) {
+    throw py::type_error(std::string("aif.") + what + ": expected an aif.Episode, got " +
+                         py::str(py::type::handle_of(episode).attr("__name__")).cast<std::string>());
+  }
+  return stepping(py::reinterpret_borrow<py::object>(episode), what,
+                  [&](EpisodeHandle& h) -> const StepRecord& {
+                    refuse_if_ended(h.episode(), what);
+                    return step(h.recorded());
+                  });
 }
 
 void bind_episode(py::module_& m) {
@@ -144,11 +161,12 @@ kept and write_outputs(dir) writes what `aif run --out dir` would.
 
 A step that raises ends the episode with reason "error: <message>" (see step). One episode is
 driven by one thread at a time: see run.)doc")
-      .def(py::init([](const ConfigHandle* config, const SceneHandle* scene, uint64_t seed,
+      .def(py::init([](const ConfigHandle* config, const SceneHandle* scene, const py::object& seed,
                        bool log, bool log_candidates) {
-             return std::make_unique<EpisodeHandle>(config, scene, seed, log, log_candidates);
+             return std::make_unique<EpisodeHandle>(config, scene, seed_value(seed, "Episode: seed"), log,
+                                                    log_candidates);
            }),
-           py::arg("config") = nullptr, py::arg("scene") = nullptr, py::arg("seed") = 0,
+           py::arg("config") = nullptr, py::arg("scene") = nullptr, py::arg("seed") = py::int_(0),
            py::arg("log") = false, py::arg("log_candidates") = false)
       .def("calibrate",
            [](py::object self) {
@@ -177,7 +195,7 @@ twice.)doc")
           [](py::object self, double v, double omega, bool routines) -> const StepRecord& {
             return stepping(self, "Episode.step_with", [&](EpisodeHandle& h) -> const StepRecord& {
               refuse_if_ended(h.episode(), "Episode.step_with");
-              check_command(v, omega);  // before the step: a refused command ends nothing
+              check_command(v, omega, "Episode.step_with");  // before the step: a refused command ends nothing
               return h.recorded().step_with(Command{v, omega}, routines);
             });
           },
@@ -190,7 +208,7 @@ twice.)doc")
           [](py::object self, const std::string& name, bool routines) -> const StepRecord& {
             return stepping(self, "Episode.step_primitive", [&](EpisodeHandle& h) -> const StepRecord& {
               refuse_if_ended(h.episode(), "Episode.step_primitive");
-              return h.recorded().step_primitive(name, routines);
+              return h.recorded().step_primitive(plain_text(name, "Episode.step_primitive: name"), routines);
             });
           },
           py::arg("name"), py::arg("routines") = true, py::return_value_policy::copy,
@@ -224,7 +242,7 @@ RuntimeError. Views read from another thread meanwhile see values mid-update.)do
                    "log_candidates=False), so it has no steps.csv and no figures to write; make it "
                    "with aif.Episode(..., log=True)");
              }
-             h.recorded().write(dir, "write_outputs");
+             h.recorded().write(plain_text(dir, "Episode.write_outputs: out"), "write_outputs");
            },
            py::arg("out"), R"doc(
 Writes what `aif run --out` writes (candidates.csv only with log_candidates=True) into the

@@ -70,6 +70,7 @@ PYBIND11_MODULE(_aif, m) {
   ab::bind_planner(m);
   ab::bind_episode(m);
   ab::bind_batch(m);
+  ab::bind_collect_return(m);
 #ifdef AIF_PY_WITH_RENDER
   ab::bind_render(m);
 #endif

@@ -227,6 +227,8 @@ One term of the polyphonic objective J = sum_m w_m J_m (sec 9). Owned by the pla
       .def_property_readonly("name", &Voice::name)
       .def_property("weight", &Voice::weight,
                     [](Voice& v, double w) {
+                      // Not while its planner steps (from another thread: run() releases the GIL).
+                      Stepping::check_voice(v, "Voice.weight");
                       // The config's range (as --set voices.<name>.weight=... checks it).
                       check_voice_weight(v.name(), w);
                       v.set_weight(w);
@@ -234,7 +236,11 @@ One term of the polyphonic objective J = sum_m w_m J_m (sec 9). Owned by the pla
                     "The weight w_m: for a built-in voice a number in the range of "
                     "voices.<name>.weight, for a Python voice a finite number >= 0 (ValueError "
                     "otherwise).")
-      .def_property("enabled", &Voice::enabled, &Voice::set_enabled)
+      .def_property("enabled", &Voice::enabled,
+                    [](Voice& v, bool on) {
+                      Stepping::check_voice(v, "Voice.enabled");
+                      v.set_enabled(on);
+                    })
       .def("vetoes", &Voice::vetoes, py::arg("score"),
            "True when this raw score makes a candidate unacceptable (safety: above "
            "commitment.unsafe_safety, or NaN).")
@@ -285,6 +291,7 @@ by every voice. Reach it as episode.planner.)doc")
           [](Planner& p, const std::string& name, double weight, py::object fn, bool enabled) -> Voice& {
             // Adding while the planner iterates its voices would invalidate that iteration.
             Stepping::check(p, Stepping::Access::kChange, "Planner.add_voice");
+            plain_text(name, "add_voice: name");
             if (name.empty() || name.find_first_of(",\n\r\" ") != std::string::npos)
               throw py::value_error("add_voice: name \"" + name +
                                     "\": expected a non-empty name without spaces, commas or quotes");
@@ -321,7 +328,7 @@ see Episode.step). `weight` must be a finite number >= 0, or ValueError.)doc")
       .def(
           "voice",
           [](Planner& p, const std::string& name) -> Voice& {
-            Voice* v = p.find_voice(name);
+            Voice* v = p.find_voice(plain_text(name, "Planner.voice: name"));
             if (!v) throw py::key_error("no voice named \"" + name + "\"");
             return *v;
           },

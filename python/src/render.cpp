@@ -77,8 +77,9 @@ const char* const kSizeError = "expected an integer in [64, 7680] for width, [64
 class RendererHandle {
  public:
   RendererHandle(py::object episode, int width, int height, const std::string& camera,
-                 const std::string& overlays, const std::string& map, bool panel, int samples)
-      : width_(width), height_(height), panel_(panel) {
+                 const std::string& overlays, const std::string& map, bool panel, int samples,
+                 long slot)
+      : width_(width), height_(height), panel_(panel), slot_(slot) {
     if (width < 64 || width > 7680 || height < 64 || height > 4320)
       throw InputError("Renderer: width " + std::to_string(width) + ", height " +
                        std::to_string(height) + ": " + kSizeError);
@@ -97,7 +98,8 @@ class RendererHandle {
     overlays_.map = *floor;
     camera_mode_ = *mode;
 
-    const Episode& e = read_episode(episode, "Renderer");
+    if (slot_ >= 0) episode_ = episode;  // an aif.EpisodeBatch and one of its slots
+    const Episode& e = source(episode, "Renderer");
     if (overlays_.map == render::FloorMap::kObject && e.config().task.object_known)
       throw InputError("Renderer: map \"object\": the belief over the object's place is kept only with "
                        "task.object_known: false");
@@ -126,6 +128,7 @@ class RendererHandle {
 
   // Follows `episode` from now on.
   void reset(py::object episode) {
+    if (slot_ >= 0) throw std::runtime_error("aif.Renderer.reset: this renderer follows a slot of a batch");
     const Episode& e = read_episode(episode, "Renderer.reset");
     const Current current(*gl_);
     attach(std::move(episode), e);
@@ -133,11 +136,16 @@ class RendererHandle {
 
   // After each step of the episode: its record, for the trail and the panel's plots.
   void record(const StepRecord& r) {
-    history_.record(r, read_episode(episode_, "Renderer.record"));
+    history_.record(r, source(episode_, "Renderer.record"));
   }
 
   py::array render() {
-    const Episode& e = read_episode(episode_, "Renderer.render");
+    const Episode& e = source(episode_, "Renderer.render");
+    // The slot started its next episode (its seed is another: next_episode_seed).
+    if (slot_ >= 0 && (e.setup().seed != seed_ || e.steps_taken() < last_frame_step_)) {
+      const Current current(*gl_);
+      attach(episode_, e);
+    }
     // The follow camera eases behind the robot in simulated time: one control step per step
     // taken since the last frame (nothing when rendered twice without a step).
     const int steps = e.steps_taken();
@@ -178,6 +186,12 @@ class RendererHandle {
     gl_->imgui->render();
   }
 
+  // The episode followed: the aif.Episode `owner`, or slot_ of the aif.EpisodeBatch `owner`.
+  const Episode& source(const py::handle& owner, const char* what) const {
+    return slot_ < 0 ? read_episode(owner, what)
+                     : read_batch_episode(owner, static_cast<size_t>(slot_), what);
+  }
+
   // With the context current: the room's meshes of the episode's scene, a fresh history and
   // camera.
   void attach(py::object episode, const Episode& e) {
@@ -200,6 +214,7 @@ class RendererHandle {
   std::unique_ptr<render::Framebuffer> framebuffer_;
   std::unique_ptr<render::Renderer> renderer_;
   py::object episode_;
+  long slot_ = -1;                     // >= 0: episode_ is an aif.EpisodeBatch, this its slot
   uint64_t seed_ = 0;
   render::History history_;
   std::unique_ptr<render::CameraRig> camera_;
@@ -219,13 +234,17 @@ display needed): the room, the robot, the object and the overlays, optionally wi
     rec = ep.step(); r.record(rec)                  # after each step: the trail and the panel
     frame = r.render()                              # (480, 640, 3) uint8, the episode as it is
 
+aif.Renderer(batch, slot=i) follows slot i of an aif.EpisodeBatch (aif.vector's render()).
 reset(episode) follows another episode (any config and scene). Bad sizes or names raise
 ValueError; no EGL / OpenGL 3.3 context raises RuntimeError.)doc")
       .def(py::init<py::object, int, int, const std::string&, const std::string&, const std::string&,
-                    bool, int>(),
+                    bool, int, long>(),
            py::arg("episode"), py::arg("width") = 640, py::arg("height") = 480,
            py::arg("camera") = "follow", py::arg("overlays") = render::kDefaultOverlays,
-           py::arg("map") = "none", py::arg("panel") = false, py::arg("samples") = 0)
+           py::arg("map") = "none", py::arg("panel") = false, py::arg("samples") = 0,
+           py::arg("slot") = -1,
+           "episode: an aif.Episode, or an aif.EpisodeBatch with slot: the batch's episode in that "
+           "slot, followed across its restarts (no trail: the batch keeps no records)")
       .def("reset", &RendererHandle::reset, py::arg("episode"),
            "Follows `episode` from its current state; the trail starts afresh.")
       .def("record", &RendererHandle::record, py::arg("record"),

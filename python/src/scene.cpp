@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "aif/config_io.hpp"
+#include "aif/error.hpp"
 #include "aif/scene_io.hpp"
 #include "bindings.hpp"
 
@@ -56,12 +57,16 @@ robot (validate(config)) when an Episode is made.)doc")
       .def_static("default", [] { return SceneHandle{}; }, "The built-in furnished room.")
       .def_static(
           "load",
-          [](const std::string& path) { return SceneHandle{load_scene_file(path), path}; },
+          [](const std::string& path) { return SceneHandle{load_scene_file(plain_text(path, "Scene.load: path")), path}; },
           py::arg("path"), "A scene YAML file.")
       .def_static(
           "from_yaml",
           [](const std::string& text, const std::string& source) {
-            return SceneHandle{parse_scene_yaml(text, source), source};
+            // YAML allows no NUL; the messages would be cut at one.
+            if (text.find('\0') != std::string::npos)
+              throw InputError(plain_text(source, "Scene.from_yaml: source") +
+                               ": a NUL character in the text (YAML allows none)");
+            return SceneHandle{parse_scene_yaml(text, plain_text(source, "Scene.from_yaml: source")), source};
           },
           py::arg("text"), py::arg("source") = "scene", "A scene from YAML text.")
       .def(

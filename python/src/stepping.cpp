@@ -45,6 +45,13 @@ void Stepping::check(const Planner& planner, Access access, const char* what) {
   refuse(what);
 }
 
+void Stepping::check_voice(const Voice& voice, const char* what) {
+  for (const auto& [planner, entry] : stepping_now()) {
+    for (const auto& v : planner->voices())
+      if (v.get() == &voice) refuse(what);
+  }
+}
+
 py::handle Stepping::owner(const Planner& planner) {
   const auto it = stepping_now().find(&planner);
   return it == stepping_now().end() ? py::handle() : py::handle(it->second.owner);

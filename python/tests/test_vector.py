@@ -5,7 +5,6 @@ import numpy as np
 import pytest
 
 import aif
-from aif import _gymlike, _gymlike_vector
 from aif.gym import CollectReturnEnv
 from aif.vector import AutoresetMode, CollectReturnVectorEnv
 
@@ -26,7 +25,7 @@ def test_spaces_shapes_and_dtypes():
     assert envs.num_envs == 5
     assert envs.single_observation_space == single.observation_space
     assert envs.single_action_space == single.action_space
-    assert envs.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP
+    assert envs.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
     obs, infos = envs.reset(seed=0)
     assert set(obs) == set(OBS_KEYS)
     assert obs["rays"].shape == (5, 17) and obs["rays"].dtype == np.float64
@@ -149,8 +148,8 @@ def run_to_the_cap(envs, cap):
 
 def test_same_step_autoreset_puts_the_last_observation_in_infos():
     cap = 30
-    same = CollectReturnVectorEnv(num_envs=3, max_steps=cap)
-    nxt = CollectReturnVectorEnv(num_envs=3, max_steps=cap, autoreset_mode="next_step")
+    same = CollectReturnVectorEnv(num_envs=3, max_steps=cap, autoreset_mode="same_step")
+    nxt = CollectReturnVectorEnv(num_envs=3, max_steps=cap)
     obs, rewards, terminated, truncated, infos = run_to_the_cap(same, cap)
     obs_n, rewards_n, _, truncated_n, infos_n = run_to_the_cap(nxt, cap)
     assert truncated.all() and not terminated.any() and truncated_n.all()
@@ -166,9 +165,9 @@ def test_same_step_autoreset_puts_the_last_observation_in_infos():
             assert final[k].flags.owndata             # a copy, kept across steps
     fi = infos["final_info"]
     assert list(fi["reason"]) == ["step_cap"] * 3 and not fi["success"].any()
-    assert list(fi["steps"]) == [cap] * 3 and list(fi["episode"]["l"]) == [cap] * 3
+    assert list(fi["steps"]) == [cap] * 3 and list(fi["steps"]) == [cap] * 3
     assert fi["summary"][1]["seed"] == 1 and fi["summary"][1]["steps"] == cap
-    np.testing.assert_allclose(fi["episode"]["r"], infos_n["episode"]["r"])
+    np.testing.assert_allclose(fi["episode_return"], infos_n["episode_return"])
     assert list(infos["steps"]) == [0] * 3
     assert list(infos["seed"]) == [aif.next_episode_seed(s) for s in range(3)]
     assert same.observation_space.contains(obs)
@@ -263,38 +262,14 @@ def test_scene_per_sub_environment():
         assert np.array_equal(obs["rays"][i], o["rays"])
 
 
-def test_base_class_and_stand_ins():
+def test_base_class():
+    import gymnasium
     envs = CollectReturnVectorEnv(num_envs=2)
-    if aif.gym.HAVE_GYMNASIUM:
-        import gymnasium
-        assert isinstance(envs, gymnasium.vector.VectorEnv)
-    else:
-        assert isinstance(envs, _gymlike_vector.VectorEnv)
-        assert isinstance(envs.action_space, _gymlike_vector.MultiDiscrete)
+    assert isinstance(envs, gymnasium.vector.VectorEnv)
+    assert isinstance(envs.action_space, gymnasium.spaces.MultiDiscrete)
     with envs:
         assert not envs.closed
     assert envs.closed
-
-
-def test_stand_in_batch_space_and_multi_discrete():
-    box = _gymlike.Box(np.array([0.0, -1.0]), np.array([1.0, 1.0]), (2,), dtype=np.float64)
-    b = _gymlike_vector.batch_space(box, 3)
-    assert b.shape == (3, 2) and b.dtype == np.float64 and np.array_equal(b.low[2], [0.0, -1.0])
-    mb = _gymlike_vector.batch_space(_gymlike.MultiBinary(1), 4)
-    assert isinstance(mb, _gymlike.Box) and mb.shape == (4, 1) and mb.dtype == np.int8
-    md = _gymlike_vector.batch_space(_gymlike.Discrete(9), 3)
-    assert list(md.nvec) == [9, 9, 9] and md.dtype == np.int64
-    md.seed(0)
-    x = md.sample()
-    assert x.dtype == np.int64 and md.contains(x) and x in md
-    assert not md.contains(x.astype(np.float64))
-    assert not md.contains(np.array([0, 9, 0]))
-    assert not md.contains(np.array([0, 0]))
-    d = _gymlike_vector.batch_space(_gymlike.Dict(a=box, b=_gymlike.MultiBinary(1)), 2)
-    assert list(d.keys()) == ["a", "b"] and d["a"].shape == (2, 2)
-    assert md == _gymlike_vector.MultiDiscrete([9, 9, 9])
-    with pytest.raises(ValueError):
-        _gymlike_vector.MultiDiscrete([3, 0])
 
 
 def test_advance_equals_that_many_steps_and_lists_who_ended():

@@ -44,9 +44,8 @@ def reference_returns(batch, same_step):
             success[i] = summary[i]["success"]
         info.update(reason=reason, _reason=mask, success=success, _success=mask,
                     summary=summary, _summary=mask,
-                    episode={"r": np.where(mask, e["episode_return"], 0.0), "_r": mask,
-                             "l": np.where(mask, e["steps"], 0), "_l": mask},
-                    _episode=mask)
+                    episode_return=np.where(mask, e["episode_return"], 0.0),
+                    _episode_return=mask)
         if same_step:
             final_obs = np.full(n, None, dtype=object)
             for i in where:
@@ -55,7 +54,7 @@ def reference_returns(batch, same_step):
                          _final_observation=mask, final_info=info, _final_info=mask)
         else:
             for k in ("reason", "_reason", "success", "_success", "summary", "_summary",
-                      "episode", "_episode"):
+                      "episode_return", "_episode_return"):
                 infos[k] = info[k]
     return (s["reward"].copy(), s["terminated"].copy(), s["truncated"].copy(), infos)
 

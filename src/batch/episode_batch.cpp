@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "aif/batch/batch_memory.hpp"
 #include "aif/episode.hpp"
 #include "aif/episode_summary.hpp"
 #include "aif/error.hpp"
@@ -75,8 +76,6 @@ void for_each_episode_field(Step& s, Ended& e, F&& f) {
   f(s.episode_return, e.episode_return, 0.0);
 }
 
-double distance(Vec2 a, const PlanarState& s) { return std::hypot(a.x - s.x, a.y - s.y); }
-
 }  // namespace
 
 uint64_t next_episode_seed(uint64_t seed) {
@@ -96,6 +95,7 @@ EpisodeBatch::EpisodeBatch(const Config& config, std::vector<Scene> scenes,
   }
   if (options_.threads < 1)
     throw InputError("EpisodeBatch: threads: expected an integer >= 1, got " + std::to_string(options_.threads));
+  check_batch_memory(n, config_, scenes_.front());  // before anything large is allocated
   slots_.resize(n);
   for (size_t i = 0; i < n; ++i) slots_[i].scene = &scenes_[scenes_.size() == 1 ? 0 : i];
   // The primitives and the fan from a throwaway planner's config: the same for every slot.
@@ -174,17 +174,14 @@ void EpisodeBatch::observe(size_t i) {
   if (options_.rays == BatchRays::kSensed && e.steps_taken() > 0) {
     std::copy_n(e.observation().ranges.begin(), ray_count_, rays);
   } else {
-    e.world().cast_fan(s.pose(), e.ray_fan(), e.config().sensing.range,
-                       std::span<double>(rays, ray_count_));
+    current_rays(e, std::span<double>(rays, ray_count_));
   }
-  // As aif.gym's CollectReturnEnv._observe.
-  const Vec2 goal = e.goal();
-  const double dx = goal.x - s.x, dy = goal.y - s.y;
-  observation_.goal_bearing[i] = wrap_angle(std::atan2(dy, dx) - s.theta);
-  observation_.goal_distance[i] = std::hypot(dx, dy);
-  observation_.has_object[i] = e.has_object() ? 1 : 0;
-  observation_.velocities[2 * i] = s.v;
-  observation_.velocities[2 * i + 1] = s.omega;
+  const TaskObservation o = observe_task(e);
+  observation_.goal_bearing[i] = o.goal_bearing;
+  observation_.goal_distance[i] = o.goal_distance;
+  observation_.has_object[i] = o.has_object;
+  observation_.velocities[2 * i] = o.v;
+  observation_.velocities[2 * i + 1] = o.omega;
   observation_.pose[3 * i] = s.x;
   observation_.pose[3 * i + 1] = s.y;
   observation_.pose[3 * i + 2] = s.theta;
@@ -265,9 +262,7 @@ void EpisodeBatch::step_slot(size_t i, Mode mode, const int32_t* primitives, con
     return;
   }
 
-  const Vec2 goal = e.goal();  // the goal in effect at the start of the step
-  const double before = distance(goal, e.plant_state());
-  const bool had_object = e.has_object();
+  const TaskStepStart begin = task_step_start(e);
   const StepRecord* r = nullptr;
   switch (mode) {
     case Mode::kAgent: r = &e.step(); break;
@@ -279,24 +274,17 @@ void EpisodeBatch::step_slot(size_t i, Mode mode, const int32_t* primitives, con
       break;
   }
 
-  // The reward of aif.gym's CollectReturnEnv.step, in its order.
-  const RewardWeights& w = options_.reward;
-  double reward = w.progress * (before - distance(goal, e.plant_state()));
-  if (e.has_object() && !had_object) reward += w.pickup;
-  if (e.success()) reward += w.home;
-  if (r->blocked) reward -= w.blocked;
-  const bool routine = r->policy.find(':') != std::string::npos;  // "<routine>:<stage>"
-
-  step_.reward[i] = reward;
-  step_.terminated[i] = e.success() ? 1 : 0;
-  step_.truncated[i] = e.done() && !e.success() ? 1 : 0;
+  const TaskStepResult t = task_step_result(options_.reward, begin, e, *r);
+  step_.reward[i] = t.reward;
+  step_.terminated[i] = t.terminated ? 1 : 0;
+  step_.truncated[i] = t.truncated ? 1 : 0;
   step_.phase[i] = static_cast<int8_t>(r->phase);
   step_.primitive[i] = r->primitive;
   step_.blocked[i] = r->blocked ? 1 : 0;
-  step_.routine[i] = routine ? 1 : 0;
+  step_.routine[i] = t.routine ? 1 : 0;
   step_.steps[i] = e.steps_taken();
-  step_.routine_steps[i] += routine ? 1 : 0;
-  step_.episode_return[i] += reward;
+  step_.routine_steps[i] += t.routine ? 1 : 0;
+  step_.episode_return[i] += t.reward;
   observe(i);
   if (!e.done()) return;
 

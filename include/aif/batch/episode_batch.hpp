@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "aif/batch/collect_return.hpp"
 #include "aif/config.hpp"
 #include "aif/episode.hpp"
 #include "aif/episode_summary.hpp"
@@ -50,14 +51,6 @@ enum class BatchRays {
 };
 inline constexpr std::array<const char*, 2> kBatchRaysWords{"current", "sensed"};
 
-// The reward of aif.gym (REWARD_WEIGHTS there), per step.
-struct RewardWeights {
-  double progress = 1.0;  // per metre of progress toward the goal in effect at the step's start
-  double pickup = 5.0;    // once, on the step the object is captured
-  double home = 10.0;     // once, on the step the robot is home with the object (success)
-  double blocked = 0.1;   // subtracted on a step the plant refused the motion
-};
-
 struct BatchOptions {
   int threads = 1;           // threads stepping the batch, the caller's included (>= 1)
   AutoReset auto_reset = AutoReset::kSameStep;
@@ -66,7 +59,7 @@ struct BatchOptions {
   bool routines = true;      // external actions: the grasp, post-pickup and escape routines
                              // still take over when they trigger (Episode::step_with)
   BatchRays rays = BatchRays::kCurrent;
-  RewardWeights reward;
+  RewardWeights reward;      // the task's reward (collect_return.hpp)
 };
 
 // The seed of the episode a slot starts after the one with `seed` ended (auto-reset).
