@@ -7,8 +7,9 @@
 if(NOT DEFINED Python_EXECUTABLE AND NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()
-# `pip install .` (setup.py) passes -DPython_EXECUTABLE=<the interpreter running pip> and
-# AIF_PYTHON_REQUIRED=ON, so a missing pybind11 stops the build with this message.
+# `pip install .` (scikit-build-core, pyproject.toml) passes -DPython_EXECUTABLE=<the
+# interpreter running pip> and AIF_PYTHON_REQUIRED=ON, so a missing pybind11 stops the build
+# with this message.
 option(AIF_PYTHON_REQUIRED "Stop at configure time when the Python module cannot be built" OFF)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.6 CONFIG QUIET)
@@ -20,6 +21,19 @@ if(NOT pybind11_FOUND)
   return()
 endif()
 message(STATUS "aif: Python module for ${Python_EXECUTABLE} (${Python_VERSION})")
+
+# Under pip (SKBUILD), pybind11 comes from PyPI into a temporary build environment whose path
+# changes with every build: its headers' path would change every object's flags, and the kept
+# build folder (pyproject.toml's build-dir) would recompile the module each time. A copy at a
+# fixed path, rewritten only where a header differs, keeps the second build incremental.
+if(SKBUILD)
+  set(AIF_PYBIND11_HEADERS ${CMAKE_BINARY_DIR}/pybind11-include)
+  file(GLOB_RECURSE AIF_PYBIND11_FILES RELATIVE ${pybind11_INCLUDE_DIR} ${pybind11_INCLUDE_DIR}/pybind11/*)
+  foreach(f ${AIF_PYBIND11_FILES})
+    file(COPY_FILE ${pybind11_INCLUDE_DIR}/${f} ${AIF_PYBIND11_HEADERS}/${f} ONLY_IF_DIFFERENT)
+  endforeach()
+  set_property(TARGET pybind11::pybind11_headers PROPERTY INTERFACE_INCLUDE_DIRECTORIES ${AIF_PYBIND11_HEADERS})
+endif()
 
 file(GLOB AIF_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT TARGET aifrender)
@@ -67,7 +81,13 @@ add_dependencies(aif_python aif_python_files)
 
 # `cmake --install` puts the package where the interpreter looks for it under the install
 # prefix (Debian, prefix /usr/local: lib/python3.X/dist-packages). The folder is kept relative
-# to the prefix so `cmake --install build --prefix DIR` follows DIR.
+# to the prefix so `cmake --install build --prefix DIR` follows DIR. Under pip the prefix is
+# the wheel's own folder, and the pure-Python files come from pyproject.toml's wheel.packages.
+if(SKBUILD)
+  install(TARGETS aif_python LIBRARY DESTINATION aif COMPONENT python)
+  install(FILES ${AIF_PY_PACKAGE_DIR}/_build_info.py DESTINATION aif COMPONENT python)
+  return()
+endif()
 if(NOT DEFINED AIF_PYTHON_INSTALL_DIR)
   execute_process(
     COMMAND ${Python_EXECUTABLE} -c [=[
@@ -87,6 +107,6 @@ print(os.path.relpath(path, prefix))
   set(AIF_PYTHON_INSTALL_DIR ${AIF_PY_SITE} CACHE STRING
       "Where `cmake --install` puts the aif Python package (relative to the prefix)")
 endif()
-install(TARGETS aif_python LIBRARY DESTINATION ${AIF_PYTHON_INSTALL_DIR}/aif)
+install(TARGETS aif_python LIBRARY DESTINATION ${AIF_PYTHON_INSTALL_DIR}/aif COMPONENT python)
 install(FILES ${AIF_PY_FILES} ${AIF_PY_PACKAGE_DIR}/_build_info.py
-        DESTINATION ${AIF_PYTHON_INSTALL_DIR}/aif)
+        DESTINATION ${AIF_PYTHON_INSTALL_DIR}/aif COMPONENT python)

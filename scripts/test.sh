@@ -2,7 +2,15 @@
 # Quick start, command 2 (and CI): install, build, run the whole test suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache, when present, lets the pip builds below reuse the objects of this build.
+if command -v ccache >/dev/null; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
+fi
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
-# The Python bindings against the build tree, with the system interpreter (python3-pytest).
-AIF_CLI="$PWD/build/aif" PYTHONPATH="$PWD/build/python" /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests
+# The Python bindings against the build tree, with Debian's interpreter in a venv that adds
+# Gymnasium from PyPI (scripts/python-venv.sh).
+python=$(scripts/python-venv.sh)
+AIF_CLI="$PWD/build/aif" PYTHONPATH="$PWD/build/python" "$python" -m pytest -q -p no:cacheprovider python/tests
+# `pip install .` and `pip wheel .` with build isolation, each into a fresh venv.
+scripts/test-pip.sh

@@ -8,12 +8,12 @@ World" (C++ on Bullet), driven, inspected and extended from Python.
 
 The classes are thin bindings of the C++ library (libaif): the same config checks, the same
 episode loop and the same summary as the `aif` command line. Bad input raises ValueError with
-the CLI's one-line message. See aif.gym for a Gymnasium-style environment, aif.vector for many
+the CLI's one-line message. See aif.gym for a Gymnasium environment, aif.vector for many
 of them stepped together in C++ (aif.EpisodeBatch), aif.Renderer for frames of the offscreen
 renderer.
 
 The compiled part (aif._aif) is built for one interpreter: the one CMake found (Debian's
-/usr/bin/python3 by default) or the one that ran `pip install --no-build-isolation .`. Imported
+/usr/bin/python3 by default) or the one that ran `pip install .`. Imported
 by another Python version, or where NumPy is missing, `import aif` raises ImportError with one
 line saying which (see BUILD below and docs/python.md).
 """
@@ -44,12 +44,12 @@ def _load_failure(error):
         target, source = None, "<the aif source folder>"
     if not built:
         return (f"aif: the compiled module aif._aif is missing from {here}: build it (cmake "
-                f"--build, or pip install --no-build-isolation <the aif source folder>)")
+                f"--build, or pip install <the aif source folder>)")
     if not any(f[len("_aif"):] in suffixes for f in built):  # _aif.cpython-311-x86_64-linux-gnu.so
         names = ", ".join(built)
         target = target or f"another Python ({names})"
         return (f"aif: the compiled module was built for {target}, this is {_interpreter()}: "
-                f"rebuild it for this interpreter (pip install --no-build-isolation {source}, "
+                f"rebuild it for this interpreter (pip install {source}, "
                 f"or cmake -DPython_EXECUTABLE={_sys.executable}); see docs/python.md")
     message = " ".join(str(error).split())
     return f"aif: the compiled module in {here} does not load in {_interpreter()}: {message}"

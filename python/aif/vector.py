@@ -110,18 +110,20 @@ class CollectReturnVectorEnv(VectorEnv):
         self.routines = bool(routines)
         self.reward_weights = dict(single.reward_weights)
         self.primitive_names = list(single.primitive_names)
-        self.single_observation_space = single.observation_space
-        self.single_action_space = single.action_space
-        self.observation_space = batch_space(self.single_observation_space, num_envs)
-        self.action_space = batch_space(self.single_action_space, num_envs)
         self.metadata = {**type(self).metadata, "autoreset_mode": _MODES[word],
                          "render_fps": single.metadata["render_fps"]}
         self.autoreset_mode = _MODES[word]
         self.threads = int(threads)
+        # The batch first: it refuses a num_envs the machine's memory cannot hold before the
+        # batched spaces (two bound arrays of num_envs rows each) are made.
         self._batch = _aif.EpisodeBatch(
             self.config, scenes if scenes is not None else single.scene, list(range(num_envs)),
             threads=self.threads, auto_reset=word, calibrate=bool(calibrate),
             routines=self.routines, rays=rays, reward=self.reward_weights)
+        self.single_observation_space = single.observation_space
+        self.single_action_space = single.action_space
+        self.observation_space = batch_space(self.single_observation_space, num_envs)
+        self.action_space = batch_space(self.single_action_space, num_envs)
         self.rays = rays
         self.phase_names = list(self._batch.phase_names)
         # The views, made once: the same arrays at every step.

@@ -1,11 +1,6 @@
-"""`import aif` for the interpreter the user has: `pip install --no-build-isolation .` into a
-venv, and the one-line ImportError where NumPy is missing or the module was built for another
-Python.
-
-test_pip_install_into_a_venv is slow: it builds the library and the module with CMake for the
-venv's interpreter: 101 s on 2 cores from scratch (no ccache), 25 s once build/pip/<python tag>
-is up to date or ccache has the objects (CI runs it; `-m "not slow"` leaves it out). It is skipped, saying why, where
-venv, pip, setuptools, wheel or cmake are missing."""
+"""`import aif` for the interpreter the user has: the one-line ImportError where NumPy is
+missing or the module was built for another Python. (`pip install .` and `pip wheel .` into
+fresh venvs are scripts/test-pip.sh's, which CI runs after this suite.)"""
 
 import importlib.util
 import os
@@ -44,61 +39,6 @@ def make_venv(path, system_site_packages):
         pytest.skip(f"python3 -m venv does not work here (Debian: python3-venv): "
                     f"{last_line(r.stderr or r.stdout)}")
     return path / "bin" / "python"
-
-
-@pytest.mark.slow
-def test_pip_install_into_a_venv(tmp_path):
-    for module, package in (("pip", "python3-pip"), ("setuptools", "python3-setuptools"),
-                            ("wheel", "python3-wheel")):
-        if importlib.util.find_spec(module) is None:
-            pytest.skip(f"{module} is missing for {sys.executable} (Debian: {package}); "
-                        f"pip install --no-build-isolation uses the installed one")
-    if shutil.which("cmake") is None:
-        pytest.skip("cmake is missing")
-    if not (ROOT / "setup.py").exists():
-        pytest.skip(f"no source tree at {ROOT}")
-
-    # A venv that sees Debian's numpy, setuptools and wheel; the package built for its python.
-    python = make_venv(tmp_path / "venv", system_site_packages=True)
-    jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", "2")
-    r = subprocess.run([str(python), "-m", "pip", "install", "--no-build-isolation", "--no-index",
-                        "--no-cache-dir", str(ROOT)],
-                       capture_output=True, text=True, cwd=tmp_path,
-                       env=clean_env(CMAKE_BUILD_PARALLEL_LEVEL=jobs))
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-
-    script = """
-import aif, aif.gym, sys
-assert aif.__file__.startswith(sys.prefix), aif.__file__
-assert aif.BUILD["python_executable"] == sys.executable, aif.BUILD
-ep = aif.Episode(aif.Config(), aif.Scene.default(), seed=3)
-ep.calibrate()
-for _ in range(25):
-    ep.step()
-assert ep.steps == 25 and ep.occupancy.shape == (72, 72)
-env = aif.gym.CollectReturnEnv(max_steps=10)
-env.reset(seed=1)
-for _ in range(10):
-    *_, truncated, info = env.step(env.action_space.sample())
-assert truncated
-print("ok", hasattr(aif, "Renderer"))
-"""
-    r = subprocess.run([str(python), "-c", script], capture_output=True, text=True, cwd=tmp_path,
-                       env=clean_env())
-    assert r.returncode == 0, r.stderr
-    assert r.stdout.split()[0] == "ok"
-
-    # The same package seen from a venv without system site packages: no NumPy there.
-    site = subprocess.run([str(python), "-c", "import aif, os; print(os.path.dirname("
-                           "os.path.dirname(aif.__file__)))"], capture_output=True, text=True,
-                          env=clean_env(), check=True).stdout.strip()
-    bare = make_venv(tmp_path / "bare", system_site_packages=False)
-    r = subprocess.run([str(bare), "-c", "import aif"], capture_output=True, text=True,
-                       cwd=tmp_path, env=clean_env(PYTHONPATH=site))
-    assert r.returncode == 1
-    line = last_line(r.stderr)
-    assert line.startswith("ImportError: aif: NumPy is missing for this interpreter"), r.stderr
-    assert str(bare) in line
 
 
 def test_numpy_missing_is_one_line(tmp_path):
@@ -144,7 +84,7 @@ def test_built_for_another_python_is_one_line(tmp_path):
     assert line.startswith("ImportError: aif: the compiled module was built for Python 3.99.1 "
                            "(/opt/python3.99/bin/python3), this is "
                            f"Python {v.major}.{v.minor}.{v.micro} ({sys.executable})"), line
-    assert "pip install --no-build-isolation /src/aif" in line
+    assert "pip install /src/aif" in line
     # Without the build info, the file name says it.
     path = copy_package(tmp_path / "bare", "_aif.cpython-399-x86_64-linux-gnu.so", None)
     assert "built for another Python (_aif.cpython-399-x86_64-linux-gnu.so)" in import_error_line(path)

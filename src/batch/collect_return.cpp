@@ -34,6 +34,15 @@ bool routine_acted(const StepRecord& r) {
   return r.phase == Phase::kGrasp || r.phase == Phase::kPostPickup || r.phase == Phase::kEscape;
 }
 
+double task_reward(const RewardWeights& w, double d_before, double d_after, bool picked_up,
+                   bool succeeded, bool blocked) {
+  double reward = w.progress * (d_before - d_after);
+  if (picked_up) reward += w.pickup;
+  if (succeeded) reward += w.home;
+  if (blocked) reward -= w.blocked;
+  return reward;
+}
+
 TaskStepStart task_step_start(const Episode& e) {
   const Vec2 goal = e.goal();
   return {goal, distance(goal, e.plant_state()), e.has_object()};
@@ -42,10 +51,8 @@ TaskStepStart task_step_start(const Episode& e) {
 TaskStepResult task_step_result(const RewardWeights& w, const TaskStepStart& start,
                                 const Episode& after, const StepRecord& r) {
   TaskStepResult out;
-  out.reward = w.progress * (start.distance - distance(start.goal, after.plant_state()));
-  if (after.has_object() && !start.had_object) out.reward += w.pickup;
-  if (after.success()) out.reward += w.home;
-  if (r.blocked) out.reward -= w.blocked;
+  out.reward = task_reward(w, start.distance, distance(start.goal, after.plant_state()),
+                           after.has_object() && !start.had_object, after.success(), r.blocked);
   out.terminated = after.success();
   out.truncated = after.done() && !after.success();
   out.routine = routine_acted(r);

@@ -37,6 +37,12 @@ void current_rays(const Episode& e, std::span<double> out);
 // caller's action or the controller: the phases only a routine sets.
 bool routine_acted(const StepRecord& r);
 
+// The reward of one step: progress * (d_before - d_after) (the distances to the goal in effect
+// at the step's start), + pickup on the step the object is captured, + home on the step the
+// episode succeeds, - blocked on a step the plant refused, added in that order.
+double task_reward(const RewardWeights& w, double d_before, double d_after, bool picked_up,
+                   bool succeeded, bool blocked);
+
 // What the reward needs from before a step: the goal then in effect (so the switch from the
 // object to home gives no jump), its distance, and whether the object was held.
 struct TaskStepStart {
