@@ -45,7 +45,7 @@ def vector_steps_per_second(n, threads, seconds):
                               threads=threads)
     envs.action_space.seed(0)
     try:
-        return n * benchmark_vector_step(envs, target_duration=seconds, seed=0)
+        return benchmark_vector_step(envs, target_duration=seconds, seed=0)  # env steps / s
     finally:
         envs.close()
 

@@ -2,7 +2,7 @@
 # The package the way users install it, with build isolation (pip fetches scikit-build-core
 # and pybind11 from PyPI): `pip install .` into one fresh venv, `pip wheel .` and that wheel
 # into another, and in each the import, Gymnasium's env checker and one episode. Both builds
-# share pyproject.toml's build folder (build/pip/<wheel tag>), so the second is incremental.
+# share pyproject.toml's build folder (build-pip/), so the second is incremental.
 # The venvs see Debian's NumPy (--system-site-packages); Gymnasium comes from PyPI.
 set -euo pipefail
 cd "$(dirname "$0")/.."

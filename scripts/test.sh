@@ -12,5 +12,7 @@ ctest --test-dir build --output-on-failure -j"$(nproc)"
 # Gymnasium from PyPI (scripts/python-venv.sh).
 python=$(scripts/python-venv.sh)
 AIF_CLI="$PWD/build/aif" PYTHONPATH="$PWD/build/python" "$python" -m pytest -q -p no:cacheprovider python/tests
+# The training example, a few hundred steps (Debian's CPU PyTorch, python3-torch).
+PYTHONPATH="$PWD/build/python" "$python" examples/ppo_collect_return.py --smoke >/dev/null
 # `pip install .` and `pip wheel .` with build isolation, each into a fresh venv.
 scripts/test-pip.sh
