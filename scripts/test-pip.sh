@@ -10,6 +10,9 @@ root=$PWD
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}
+# The compiler CMake picks for build/ (pip's backend would take Python's x86_64-linux-gnu-g++,
+# the same binary under another name, which ccache counts as another compiler).
+if [ -z "${CXX:-}" ] && [ -x /usr/bin/c++ ]; then export CXX=/usr/bin/c++; fi
 pip_quiet=(-q --disable-pip-version-check --no-cache-dir)
 
 smoke() {  # $1: a venv's python

@@ -47,7 +47,6 @@ import math
 
 import gymnasium
 import numpy as np
-from gymnasium import spaces
 from gymnasium.spaces import Box, Dict, Discrete, MultiBinary
 
 from . import _aif

@@ -2,7 +2,6 @@
 missing or the module was built for another Python. (`pip install .` and `pip wheel .` into
 fresh venvs are scripts/test-pip.sh's, which CI runs after this suite.)"""
 
-import importlib.util
 import os
 import pathlib
 import shutil
