@@ -77,7 +77,9 @@ TEST(BatchMemory, RefusesWhatTheMachineCannotHold) {
   if (each == 0 || physical_memory_bytes() == 0) GTEST_SKIP() << "no heap or memory figure here";
   EXPECT_GT(each, 100u * 1024);  // the belief's grids alone are 162 KiB
   EXPECT_NO_THROW(check_batch_memory(4, config, default_scene()));
-  const size_t too_many = physical_memory_bytes() / each + 1000;
+  // Twice what would fit: the first probe of a process also counts one-time statics, so a
+  // later one measures a little less.
+  const size_t too_many = 2 * (physical_memory_bytes() / each) + 1000;
   try {
     check_batch_memory(too_many, config, default_scene());
     FAIL() << "accepted " << too_many << " episodes";
