@@ -29,14 +29,20 @@ TEST(CollectReturnTask, RewardTermsByHand) {
 }
 
 TEST(CollectReturnTask, RoutineIsTheRoutinesPhases) {
-  StepRecord r;
-  for (const auto& [phase, routine] : {std::pair{Phase::kSeek, false}, {Phase::kReturn, false},
-                                       {Phase::kGrasp, true}, {Phase::kPostPickup, true},
-                                       {Phase::kEscape, true}}) {
-    r.phase = phase;
-    r.policy = "forward";  // the flag does not read the text
-    EXPECT_EQ(routine_acted(r), routine) << to_string(phase);
+  // Over whole episodes the record's flag is set exactly on the steps of the routines' phases.
+  int routine_steps = 0;
+  for (uint64_t seed : {0, 3}) {
+    Episode e(Config{}, default_scene(), seed);
+    e.calibrate();
+    while (!e.done()) {
+      const StepRecord& r = e.step();
+      const bool routine_phase =
+          r.phase == Phase::kGrasp || r.phase == Phase::kPostPickup || r.phase == Phase::kEscape;
+      EXPECT_EQ(r.routine, routine_phase) << "seed " << seed << " step " << r.step << " " << to_string(r.phase);
+      routine_steps += r.routine;
+    }
   }
+  EXPECT_GT(routine_steps, 20);
 }
 
 TEST(CollectReturnTask, ObservationOfAnEpisode) {

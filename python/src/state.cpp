@@ -90,9 +90,9 @@ policy the chosen primitive or "<routine>:<stage>" (or "external" for step_with)
       .def_readonly("command", &StepRecord::command)
       .def_readonly("blocked", &StepRecord::blocked)
       .def_readonly("policy", &StepRecord::policy)
-      .def_property_readonly("routine", [](const StepRecord& r) { return routine_acted(r); },
-                             "A scripted routine (grasp, post-pickup, escape) acted this step, "
-                             "instead of the controller or the caller's action.")
+      .def_readonly("routine", &StepRecord::routine,
+                    "A scripted routine (grasp, post-pickup, escape) acted this step, instead of the "
+                    "controller or the caller's action.")
       .def_readonly("has_object", &StepRecord::has_object)
       .def_property_readonly("goal", [](const StepRecord& r) { return py::make_tuple(r.goal.x, r.goal.y); })
       .def_readonly("goal_distance", &StepRecord::goal_distance)

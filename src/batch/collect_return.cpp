@@ -30,10 +30,6 @@ void current_rays(const Episode& e, std::span<double> out) {
   e.world().cast_fan(e.plant_state().pose(), e.ray_fan(), e.config().sensing.range, out);
 }
 
-bool routine_acted(const StepRecord& r) {
-  return r.phase == Phase::kGrasp || r.phase == Phase::kPostPickup || r.phase == Phase::kEscape;
-}
-
 double task_reward(const RewardWeights& w, double d_before, double d_after, bool picked_up,
                    bool succeeded, bool blocked) {
   double reward = w.progress * (d_before - d_after);
@@ -55,7 +51,7 @@ TaskStepResult task_step_result(const RewardWeights& w, const TaskStepStart& sta
                            after.has_object() && !start.had_object, after.success(), r.blocked);
   out.terminated = after.success();
   out.truncated = after.done() && !after.success();
-  out.routine = routine_acted(r);
+  out.routine = r.routine;
   return out;
 }
 

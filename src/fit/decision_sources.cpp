@@ -97,19 +97,17 @@ long long integer(const Csv& csv, size_t row, size_t col) {
   return x;
 }
 
-bool is_routine(const std::string& policy) { return policy.find(':') != std::string::npos; }
-
 Decisions run_folder_decisions(const fs::path& dir, const std::vector<std::string>& voices, int episode) {
   const fs::path cand = dir / "candidates.csv", steps_path = dir / "steps.csv";
   if (!present(cand))
     throw InputError(dir.string() + ": no candidates.csv: the run needs aif run --log-candidates");
   if (!present(steps_path)) throw InputError(dir.string() + ": no steps.csv");
   const Csv steps = read_csv(steps_path);
-  const size_t s_step = steps.column("step"), s_policy = steps.column("policy"), s_commit = steps.column("commitment");
+  const size_t s_step = steps.column("step"), s_commit = steps.column("commitment");
+  // commitment is written on the planner's steps only (empty where a routine or an outside
+  // choice acted), so "new" is a fresh decision of the planner.
   std::map<long long, bool> fresh;  // step -> a fresh decision
-  for (size_t r = 0; r < steps.rows.size(); ++r)
-    fresh[integer(steps, r, s_step)] =
-        steps.rows[r][s_commit] == "new" && !is_routine(steps.rows[r][s_policy]);
+  for (size_t r = 0; r < steps.rows.size(); ++r) fresh[integer(steps, r, s_step)] = steps.rows[r][s_commit] == "new";
   const Csv c = read_csv(cand);
   const size_t c_step = c.column("step"), c_cand = c.column("candidate"), c_chosen = c.column("chosen");
   std::vector<size_t> cols;
@@ -265,7 +263,7 @@ double configured_weight(const Config& config, const std::string& voice) {
 
 void add_fresh_decision(const Episode& episode, const StepRecord& r, const std::vector<std::string>& voices,
                         int episode_id, const std::string& where, Decisions& out) {
-  if (!r.planned || r.commitment != CommitmentReason::kNew || is_routine(r.policy)) return;
+  if (!r.planned || r.routine || r.commitment != CommitmentReason::kNew) return;
   const Planner& planner = episode.planner();
   const Evaluation& e = planner.last_evaluation();
   std::vector<size_t> index;

@@ -33,10 +33,6 @@ TaskObservation observe_task(const Episode& e);
 // test of the world that leaves the belief alone.
 void current_rays(const Episode& e, std::span<double> out);
 
-// Whether a scripted routine (grasp, post-pickup, escape) acted in the step instead of the
-// caller's action or the controller: the phases only a routine sets.
-bool routine_acted(const StepRecord& r);
-
 // The reward of one step: progress * (d_before - d_after) (the distances to the goal in effect
 // at the step's start), + pickup on the step the object is captured, + home on the step the
 // episode succeeds, - blocked on a step the plant refused, added in that order.
@@ -57,7 +53,7 @@ struct TaskStepResult {
   double reward = 0.0;      // progress * (d_before - d_after) + pickup + home - blocked
   bool terminated = false;  // success: home with the object
   bool truncated = false;   // it ended otherwise (the step cap, an error)
-  bool routine = false;     // routine_acted
+  bool routine = false;     // StepRecord::routine: a scripted routine acted
 };
 TaskStepResult task_step_result(const RewardWeights& w, const TaskStepStart& start,
                                 const Episode& after, const StepRecord& r);
