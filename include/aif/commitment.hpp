@@ -21,7 +21,14 @@ struct CommitmentDecision {
   CommitmentReason reason = CommitmentReason::kNew;
 };
 
-// The current primitive is unsafe when evaluation.vetoed says so.
+// The current primitive is unsafe when evaluation.vetoed says so. The planner proposes one
+// candidate each planned step (planner.selection): the argmin (evaluation.best), or a draw
+// from the policy posterior. A new commitment takes the proposal; a vetoed current primitive
+// gives way to a different proposal; the proposal replaces the current one when its total is
+// lower by more than the margin; otherwise the current one is kept.
+CommitmentDecision commit(CommitmentState& state, const Evaluation& evaluation,
+                          const CommitmentConfig& cfg, int proposal);
+// The paper's rule: the proposal is the argmin.
 CommitmentDecision commit(CommitmentState& state, const Evaluation& evaluation,
                           const CommitmentConfig& cfg);
 

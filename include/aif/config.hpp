@@ -48,6 +48,13 @@ enum class GoalDistance {
   kField,      // "field": cost-to-go over the belief map (the navigator, distance_field.hpp)
 };
 
+// How the planner picks the candidate it proposes each planned step (sec 9; commitment, sec 10,
+// then weighs the proposal against the primitive it is committed to).
+enum class Selection {
+  kArgmin,   // "argmin": the lowest total J, the paper
+  kSoftmax,  // "softmax": a draw from the policy posterior q = softmax(-precision * J)
+};
+
 // The kind of procedural room `aif scene random` draws (src/world/families/, docs/scenes.md).
 enum class RoomFamily {
   kFurnished,   // "furnished": furniture boxes in one room (the knobs random_scene.*)
@@ -65,10 +72,12 @@ inline constexpr std::array<const char*, 2> kCollisionModeWords = {"sweep", "ray
 inline constexpr std::array<const char*, 3> kRayBackendWords = {"bullet", "exact", "bullet-api"};
 inline constexpr std::array<const char*, 5> kControllerKindWords = {"aif", "reactive", "random", "frontier", "coverage"};
 inline constexpr std::array<const char*, 2> kGoalDistanceWords = {"euclidean", "field"};
+inline constexpr std::array<const char*, 2> kSelectionWords = {"argmin", "softmax"};
 constexpr const auto& choice_words(CollisionMode) { return kCollisionModeWords; }
 constexpr const auto& choice_words(RayBackend) { return kRayBackendWords; }
 constexpr const auto& choice_words(ControllerKind) { return kControllerKindWords; }
 constexpr const auto& choice_words(GoalDistance) { return kGoalDistanceWords; }
+constexpr const auto& choice_words(Selection) { return kSelectionWords; }
 inline constexpr std::array<const char*, 7> kRoomFamilyWords = {
     "furnished", "divider", "zigzag", "utrap", "corridor", "narrow-door", "house"};
 constexpr const auto& choice_words(RoomFamily) { return kRoomFamilyWords; }
@@ -84,6 +93,7 @@ inline const char* to_string(CollisionMode m) { return choice_word(m); }
 inline const char* to_string(RayBackend b) { return choice_word(b); }
 inline const char* to_string(ControllerKind k) { return choice_word(k); }
 inline const char* to_string(GoalDistance d) { return choice_word(d); }
+inline const char* to_string(Selection s) { return choice_word(s); }
 inline const char* to_string(RoomFamily f) { return choice_word(f); }
 
 // The choice spelled `word`, or nullopt: parse_choice<CollisionMode>("ray").

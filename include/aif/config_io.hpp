@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -54,9 +55,10 @@ std::string config_to_yaml(const Config& config);
 std::vector<std::string> config_keys();
 
 // One entry's value as the library types it; a choice (plant.collision) as its word, a list of
-// names as strings. Unknown keys throw InputError "key: unknown key ...".
+// names as strings, a number that may be unset (planner.precision) as an optional. Unknown
+// keys throw InputError "key: unknown key ...".
 using ConfigValue = std::variant<bool, int, double, std::string, std::array<double, 2>,
-                                 std::vector<std::string>>;
+                                 std::vector<std::string>, std::optional<double>>;
 ConfigValue config_value(const Config& config, std::string_view key);
 // The same value as `aif config` prints it ("0.12", "[1.0, 0.0]", "sweep").
 std::string config_value_yaml(const Config& config, std::string_view key);

@@ -109,6 +109,7 @@ struct EpisodeState {
   Rng decision_rng;            // the random baseline's own stream
   Rng fault_rng;               // fault injection's own stream (faults never perturb other draws)
   Rng detection_rng;           // the object detector's own stream (misses, noise, false reports)
+  Rng selection_rng;           // softmax selection's own stream: one draw per planned step
 };
 
 }  // namespace aif

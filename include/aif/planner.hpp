@@ -5,7 +5,9 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,12 @@ struct Evaluation {
   std::vector<double> total;            // candidates
   std::vector<uint8_t> vetoed;          // candidates: 1 = some enabled voice vetoes it
   int best = 0;  // argmin total (first on ties: the library order decides)
+  // The policy posterior q = softmax(-beta * total) at the precision beta = planner.precision
+  // (src/planner/policy_posterior.hpp); empty, and the entropy NaN, when no precision is set.
+  std::vector<double> q;                // candidates
+  std::vector<double> log_q;            // candidates: ln q, exact where q underflows to 0
+  double entropy = std::numeric_limits<double>::quiet_NaN();  // -sum q ln q (nats)
+  bool has_posterior() const { return !q.empty(); }
 
   double raw(size_t k, size_t m) const { return raw_scores[k * voices + m]; }
   double weighted(size_t k, size_t m) const { return weighted_scores[k * voices + m]; }
@@ -45,6 +53,9 @@ struct Evaluation {
     weighted_scores.assign(k * m, 0.0);
     total.assign(k, 0.0);
     vetoed.assign(k, 0);
+    q.clear();
+    log_q.clear();
+    entropy = std::numeric_limits<double>::quiet_NaN();
   }
 };
 
@@ -73,6 +84,9 @@ class Planner {
   // Timing never changes what the planner does.
   void set_profile(StepProfile* profile) { profile_ = profile; }
   const std::vector<Rollout>& rollouts() const { return rollouts_; }
+  // The policy precision beta of the posterior each evaluate() adds (planner.precision), or
+  // none: then no posterior.
+  std::optional<double> precision() const { return precision_; }
 
  private:
   std::vector<Primitive> primitives_;
@@ -92,6 +106,7 @@ class Planner {
   std::vector<double> turn_rates_;
   std::vector<HeadingPath> heading_paths_;
   std::vector<size_t> path_of_;
+  std::optional<double> precision_;
   int horizon_;
   double dt_;
   double drag_floor_;

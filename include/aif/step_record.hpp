@@ -2,6 +2,7 @@
 // (the end of Episode::advance_once, src/episode/episode.cpp) from what its stages returned.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,10 @@ struct StepRecord {
   CommitmentReason commitment = CommitmentReason::kNone;  // set when planned
   std::vector<double> voice_terms;  // weighted terms of the chosen primitive, per voice
   double total = 0.0;             // J of the chosen primitive
+  // The policy posterior when planned with a precision (planner.precision), else NaN: its
+  // entropy (nats) and ln q of the executed candidate.
+  double policy_entropy = std::numeric_limits<double>::quiet_NaN();
+  double policy_logq = std::numeric_limits<double>::quiet_NaN();
   MotionParams model;             // learned model after this step
   // Entropy of the belief over the object's place after this step (bits); 0 when the place is
   // given (task.object_known, the paper): the belief is then certain.

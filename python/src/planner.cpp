@@ -275,7 +275,17 @@ evaluation is empty (0 x 0) until the next planning step; re-read the views then
         py::list l;
         for (const uint8_t v : e.vetoed) l.append(py::bool_(v != 0));
         return l;
-      }, "Per candidate: some enabled voice vetoes it (commitment drops a vetoed primitive).");
+      }, "Per candidate: some enabled voice vetoes it (commitment drops a vetoed primitive).")
+      .def_property_readonly("q", [](py::object self) {
+        const auto& e = self.cast<const Evaluation&>();
+        return readonly_vector(e.q.data(), e.q.size(), self);
+      }, "The policy posterior softmax(-precision * total), (candidates,) view; empty (0,) when "
+         "planner.precision is null.")
+      .def_property_readonly("log_q", [](py::object self) {
+        const auto& e = self.cast<const Evaluation&>();
+        return readonly_vector(e.log_q.data(), e.log_q.size(), self);
+      }, "ln q, (candidates,) view; exact where q underflows to 0.")
+      .def_readonly("entropy", &Evaluation::entropy, "-sum q ln q (nats); nan without a posterior.");
 
   py::class_<Planner>(m, "Planner", R"doc(
 Policy selection (sec 9): every primitive rolled out H steps under the learned model and scored
@@ -358,6 +368,13 @@ see Episode.step). `weight` must be a finite number >= 0, or ValueError.)doc")
         const Evaluation& e = self.cast<const Planner&>().last_evaluation();
         return readonly_vector(e.total.data(), e.candidates, self);
       }, "Last planning step's J per candidate, (candidates,) view.")
+      .def_property_readonly("policy_posterior", [](py::object self) {
+        const Evaluation& e = self.cast<const Planner&>().last_evaluation();
+        return readonly_vector(e.q.data(), e.q.size(), self);
+      }, "Last planning step's policy posterior q per candidate, (candidates,) view; (0,) when "
+         "planner.precision is null.")
+      .def_property_readonly("precision", &Planner::precision,
+                             "The policy precision beta (planner.precision), or None.")
       .def_property_readonly(
           "rollouts",
           [](py::object self) {

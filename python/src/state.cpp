@@ -102,6 +102,10 @@ policy the chosen primitive or "<routine>:<stage>" (or "external" for step_with)
       .def_readonly("voice_terms", &StepRecord::voice_terms,
                     "Weighted terms of the chosen primitive, one per voice (empty for a routine).")
       .def_readonly("total", &StepRecord::total)
+      .def_readonly("policy_entropy", &StepRecord::policy_entropy,
+                    "Entropy of the policy posterior (nats) when planned with a precision, else nan.")
+      .def_readonly("policy_logq", &StepRecord::policy_logq,
+                    "ln q of the executed candidate when planned with a precision, else nan.")
       .def_readonly("model", &StepRecord::model, "The learned model after this step.")
       .def_readonly("object_entropy", &StepRecord::object_entropy,
                     "Entropy (bits) of the belief over the object's place after this step; 0 "

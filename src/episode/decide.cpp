@@ -8,6 +8,7 @@
 #include <string>
 
 #include "aif/controllers/reactive.hpp"
+#include "planner/policy_posterior.hpp"
 #include "stages.hpp"
 
 namespace aif::stages {
@@ -109,7 +110,12 @@ Decision plan(const EpisodeSetup& setup, EpisodeState& s, Planner& planner, Vec2
     ctx.detection = &setup.config.task.detection;
   }
   const Evaluation& e = planner.evaluate(ctx, s.model);
-  const CommitmentDecision c = commit(s.commitment, e, setup.config.commitment);
+  // The proposal: the argmin, or a draw from the posterior (one uniform per planned step, on
+  // the selection's own stream, whatever commitment then does with it).
+  int proposal = e.best;
+  if (setup.config.planner.selection == Selection::kSoftmax)
+    proposal = sample_policy(e.q, s.selection_rng.uniform01());
+  const CommitmentDecision c = commit(s.commitment, e, setup.config.commitment, proposal);
   const Primitive& p = planner.primitives()[static_cast<size_t>(c.primitive)];
   d.planned = true;
   d.primitive = c.primitive;

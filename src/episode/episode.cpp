@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "aif/error.hpp"
 #include "aif/primitives.hpp"
@@ -52,6 +53,7 @@ EpisodeState make_state(const EpisodeSetup& m) {
       .decision_rng = Rng(seed ^ 0x6A09E667F3BCC909ull),
       .fault_rng = Rng(seed ^ 0xBB67AE8584CAA73Bull),
       .detection_rng = Rng(seed ^ 0x3C6EF372FE94F82Bull),
+      .selection_rng = Rng(seed ^ 0xA54FF53A5F1D36F1ull),
   };
   s.observation.ranges.assign(m.ray_fan.angles.size(), cfg.sensing.range);
   if (cfg.voices.goal.distance == GoalDistance::kField) {
@@ -188,11 +190,16 @@ void fill_record(StepRecord& r, int step, const Config& cfg, const EpisodeState&
   r.commitment = d.commitment;
   r.voice_terms.clear();
   r.total = 0.0;
+  r.policy_entropy = r.policy_logq = std::numeric_limits<double>::quiet_NaN();
   if (d.planned) {
     const Evaluation& e = planner.last_evaluation();
     const auto k = static_cast<size_t>(d.primitive);
     r.voice_terms.assign(e.weighted_row(k), e.weighted_row(k) + e.voices);
     r.total = e.total[k];
+    if (e.has_posterior()) {
+      r.policy_entropy = e.entropy;
+      r.policy_logq = e.log_q[k];
+    }
   }
   r.model = s.model;
   r.object_entropy = s.search ? s.search->belief.entropy_bits : 0.0;

@@ -99,6 +99,7 @@ std::string expected_text(const Entry& e, bool finite = false) {
       [&](const auto& accessor) -> std::string {
         using T = FieldType<decltype(accessor)>;
         if constexpr (std::is_same_v<T, double>) return number + " " + range_text(e.range);
+        if constexpr (std::is_same_v<T, std::optional<double>>) return "null or " + number + " " + range_text(e.range);
         if constexpr (std::is_same_v<T, int>) return "an integer " + range_text(e.range);
         if constexpr (std::is_same_v<T, bool>) return "true or false";
         if constexpr (std::is_same_v<T, std::array<double, 2>>) {
@@ -139,7 +140,13 @@ void assign(const Entry& e, const YAML::Node& node, Config& config, const std::s
       [&](const auto& accessor) {
         auto* field = accessor(config);
         using T = std::remove_pointer_t<decltype(field)>;
-        if constexpr (std::is_same_v<T, double>) {
+        if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::optional<double>>) {
+          if constexpr (std::is_same_v<T, std::optional<double>>) {
+            if (node.IsNull()) {  // `null`, `~` or nothing: not set
+              *field = std::nullopt;
+              return;
+            }
+          }
           const auto x = io::read_number(node);
           if (!x) reject();
           if (!std::isfinite(*x)) reject(true);
@@ -210,6 +217,7 @@ std::string yaml_value(const Entry& e, const Config& config) {
         using T = FieldType<decltype(accessor)>;
         const T& v = *read_field<T>(e, config);
         if constexpr (std::is_same_v<T, double>) return io::format_yaml_number(v);
+        if constexpr (std::is_same_v<T, std::optional<double>>) return v ? io::format_yaml_number(*v) : "null";
         if constexpr (std::is_same_v<T, int>) return std::to_string(v);
         if constexpr (std::is_same_v<T, bool>) return v ? "true" : "false";
         if constexpr (std::is_same_v<T, std::array<double, 2>>) return io::format_yaml_pair(v);
@@ -370,6 +378,10 @@ void validate_config(const Config& config, const std::string& source, const std:
         blame.fail(key, "expected a multiple of 0.0001, got " + blame.value(key, ""));
     throw InputError(lead + what);
   }
+  // A draw from the policy posterior needs its precision (null is "none").
+  if (config.planner.selection == Selection::kSoftmax && !config.planner.precision)
+    blame.fail(blame.set("planner.precision") ? "planner.precision" : "planner.selection",
+               "softmax selection needs planner.precision (beta > 0, in 1/J units), got none");
   blame.order(config.sensing.touch_range < config.sensing.range, "sensing.touch_range",
               format_short(config.sensing.touch_range), "less than", "sensing.range",
               format_short(config.sensing.range), "more than");

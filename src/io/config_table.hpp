@@ -5,6 +5,7 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -46,8 +47,9 @@ template <class T>
 using Accessor = std::function<T*(Config&)>;
 using Field = std::variant<Accessor<double>, Accessor<int>, Accessor<bool>,
                            Accessor<std::array<double, 2>>, Accessor<Names>,
-                           Accessor<CollisionMode>, Accessor<RayBackend>, Accessor<ControllerKind>,
-                           Accessor<GoalDistance>, Accessor<RoomFamily>>;
+                           Accessor<std::optional<double>>, Accessor<CollisionMode>,
+                           Accessor<RayBackend>, Accessor<ControllerKind>, Accessor<GoalDistance>,
+                           Accessor<RoomFamily>, Accessor<Selection>>;
 
 struct Entry {
   std::string key;  // dotted YAML path, e.g. "plant.a_v"

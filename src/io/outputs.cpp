@@ -87,6 +87,8 @@ std::string steps_csv_header(const Planner& planner) {
   h += ",J_total,a_v,b_v,a_w,b_w,d_turn,commitment,object_entropy";
   for (const auto& v : planner.voices())
     if (!in_fixed_place(*v)) h += ",J_" + v->name();
+  // With a policy precision, the posterior of each planned step.
+  if (planner.precision()) h += ",policy_entropy,policy_logq";
   h += '\n';
   return h;
 }
@@ -128,6 +130,12 @@ void append_steps_csv_row(std::string& o, const StepRecord& r, const Planner& pl
   append_double(o, r.object_entropy);
   for (size_t m = 0; m < voices.size(); ++m)
     if (!in_fixed_place(*voices[m])) term(m);
+  if (planner.precision()) {  // empty where no posterior was formed (a routine acted)
+    for (double x : {r.policy_entropy, r.policy_logq}) {
+      o += ',';
+      if (r.planned && !std::isnan(x)) append_double(o, x);
+    }
+  }
   o += '\n';
 }
 
@@ -135,7 +143,9 @@ std::string candidates_csv_header(const Planner& planner) {
   std::string h = "step,candidate,primitive,v_cmd,omega_cmd";
   for (const auto& v : planner.voices()) h += ",raw_" + v->name();
   for (const auto& v : planner.voices()) h += ",J_" + v->name();
-  h += ",J_total,chosen\n";
+  h += ",J_total,chosen";
+  if (planner.precision()) h += ",q";  // the policy posterior
+  h += '\n';
   return h;
 }
 
@@ -152,7 +162,12 @@ void append_candidates_csv_rows(std::string& o, const StepRecord& r, const Plann
     for (size_t m = 0; m < e.voices; ++m) { o += ','; append_double(o, e.weighted(k, m)); }
     o += ',';
     append_double(o, e.total[k]);
-    o += static_cast<int>(k) == r.primitive ? ",1\n" : ",0\n";
+    o += static_cast<int>(k) == r.primitive ? ",1" : ",0";
+    if (planner.precision()) {
+      o += ',';
+      if (e.has_posterior()) append_double(o, e.q[k]);
+    }
+    o += '\n';
   }
 }
 

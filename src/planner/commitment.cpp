@@ -3,7 +3,12 @@
 namespace aif {
 
 CommitmentDecision commit(CommitmentState& st, const Evaluation& e, const CommitmentConfig& cfg) {
-  const int best = e.best;
+  return commit(st, e, cfg, e.best);
+}
+
+CommitmentDecision commit(CommitmentState& st, const Evaluation& e, const CommitmentConfig& cfg,
+                          int proposal) {
+  const int best = proposal;
   auto choose = [&](CommitmentReason why) {
     st.current = best;
     st.remaining = cfg.steps - 1;

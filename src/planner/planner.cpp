@@ -9,12 +9,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "aif/error.hpp"
+#include "planner/policy_posterior.hpp"
+
 namespace aif {
 
 Planner::Planner(const Config& config, std::vector<Primitive> primitives,
                  const VoiceRegistry& registry)
     : primitives_(std::move(primitives)),
       voices_(registry.make_listed(config)),
+      precision_(config.planner.precision),
       horizon_(config.planner.horizon),
       dt_(config.world.dt),
       drag_floor_(config.plant.drag_floor) {
@@ -32,6 +36,9 @@ Planner::Planner(const Config& config, std::vector<Primitive> primitives,
     path_of_.push_back(g);
   }
   heading_paths_.resize(turn_rates_.size());
+  // validate_config says the same to a config file; this guards a Config built in code.
+  if (config.planner.selection == Selection::kSoftmax && !precision_)
+    throw InputError("config: planner.selection: softmax selection needs planner.precision (beta > 0)");
 }
 
 void Planner::add_voice(std::unique_ptr<Voice> voice) {
@@ -121,6 +128,7 @@ const Evaluation& Planner::evaluate(const PlanningContext& ctx, const MotionPara
   e.best = 0;
   for (size_t k = 1; k < nk; ++k)
     if (e.total[k] < e.total[static_cast<size_t>(e.best)]) e.best = static_cast<int>(k);
+  if (precision_) e.entropy = policy_posterior(e.total, *precision_, e.log_q, e.q);
   return e;
 }
 

@@ -171,6 +171,29 @@ void voice_chart(const Episode& e, const StepRecord* last, float height) {
   }
 }
 
+// The policy posterior q = softmax(-precision * J) of the same step, one bar per candidate on
+// a 0-1 scale (planner.precision set); the executed candidate outlined in yellow.
+void posterior_chart(const Episode& e, const StepRecord* last, float height) {
+  const Evaluation& ev = e.planner().last_evaluation();
+  const bool fresh = last && last->planned;
+  const float width = ImGui::GetContentRegionAvail().x;
+  const ImVec2 o = ImGui::GetCursorScreenPos();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(o, ImVec2(o.x + width, o.y + height), ImGui::GetColorU32(ImVec4(0.1f, 0.1f, 0.12f, 1.0f)));
+  const float slot = width / static_cast<float>(std::max<size_t>(ev.q.size(), 1));
+  const float alpha = fresh ? 1.0f : 0.35f;
+  const float pad = 2.0f;
+  for (size_t k = 0; k < ev.q.size(); ++k) {
+    const float x0 = o.x + slot * k + 0.12f * slot, x1 = o.x + slot * (k + 1) - 0.12f * slot;
+    const float top = o.y + height - pad - static_cast<float>(ev.q[k]) * (height - 2 * pad);
+    dl->AddRectFilled(ImVec2(x0, top), ImVec2(x1, o.y + height - pad),
+                      ImGui::GetColorU32(ImVec4(0.55f, 0.75f, 0.95f, alpha)));
+    if (fresh && static_cast<int>(k) == last->primitive)
+      dl->AddRect(ImVec2(x0 - 3, o.y + 1), ImVec2(x1 + 3, o.y + height - 1), color(palette::kChosen), 0.0f, 0, 2.0f);
+  }
+  ImGui::Dummy(ImVec2(width, height));
+}
+
 // One learned parameter over the steps so far against the true plant's (dashed), both as
 // series: a faults.plant_change moves the plant mid-episode, and the plot shows the model
 // following it.
@@ -360,10 +383,19 @@ PanelExtent draw_panel(const PanelInput& in, int width, int height, PanelControl
   {
     const ImGuiStyle& st = ImGui::GetStyle();
     const float line = ImGui::GetTextLineHeight() + st.ItemSpacing.y;
-    const float below = 14.0f + 2.0f * line + (line + 2.0f * st.ItemSpacing.y + 1.0f) + 5.0f * (line + 8.0f + st.ItemSpacing.y);
+    // With a policy precision, the posterior's strip below the legend: a heading and 24 px.
+    const bool posterior = e.planner().last_evaluation().has_posterior();
+    const float posterior_h = 24.0f;
+    const float below = 14.0f + 2.0f * line + (line + 2.0f * st.ItemSpacing.y + 1.0f) + 5.0f * (line + 8.0f + st.ItemSpacing.y) +
+                        (posterior ? line + 2.0f * st.ItemSpacing.y + 1.0f + posterior_h : 0.0f);
     const float chart_h = std::clamp(std::min(0.2f * static_cast<float>(height), ImGui::GetContentRegionAvail().y - below),
                                      30.0f, 118.0f);
     voice_chart(e, last, chart_h);
+    if (posterior) {
+      const Evaluation& ev = e.planner().last_evaluation();
+      section(format("posterior q: beta %g, H %.2f nats", *e.planner().precision(), ev.entropy).c_str());
+      posterior_chart(e, last, posterior_h);
+    }
   }
 
   // The five parameter plots share what height is left (between 8 and 30 px each), so the panel

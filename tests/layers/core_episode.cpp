@@ -10,6 +10,6 @@ int main() {
   aif::Episode episode(config, aif::default_scene(), 0);
   episode.run();
   const aif::EpisodeSummary s = episode.summary();
-  std::printf("core alone: %s after %d steps\n", s.reason.c_str(), s.steps);
+  std::printf("core alone: %s after %d steps\n", s.reason().c_str(), s.steps);
   return s.steps > 0 && episode.done() ? 0 : 1;
 }
