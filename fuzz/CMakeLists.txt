@@ -1,4 +1,4 @@
-# libFuzzer targets for the config and scene parsers (clang only: configure this folder on its
+# libFuzzer targets for the config and scene parsers and the bounded file reader (clang only: configure this folder on its
 # own with CXX=clang++; scripts/fuzz.sh does). They compile just the parsing sources, with
 # AddressSanitizer and UndefinedBehaviorSanitizer. Scene validation asks the oracle whether the
 # object is reachable, so the oracle is part of parsing; config validation asks the voice
@@ -11,14 +11,14 @@ find_package(yaml-cpp REQUIRED)
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set(parsing_sources
   ${root}/src/io/config_io.cpp ${root}/src/io/yaml_read.cpp ${root}/src/io/scene_io.cpp
-  ${root}/src/io/files.cpp
+  ${root}/src/io/files.cpp ${root}/src/io/temp_paths.cpp
   ${root}/src/world/scene.cpp ${root}/src/world/oracle.cpp
   ${root}/src/agent/belief.cpp ${root}/src/agent/observation.cpp)
 # validate_config checks planner.voices against the voice registry, which builds the voices.
 file(GLOB voice_sources ${root}/src/voices/*.cpp)
 list(APPEND parsing_sources ${voice_sources} ${root}/src/agent/distance_field.cpp
      ${root}/src/agent/object_belief.cpp)
-foreach(target config_fuzz scene_fuzz)
+foreach(target config_fuzz scene_fuzz read_fuzz)
   add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp ${parsing_sources})
   target_include_directories(${target} PRIVATE ${root}/include ${root}/src)
   target_compile_options(${target} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined

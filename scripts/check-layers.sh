@@ -10,7 +10,7 @@
 # include/aif/eval/, include/aif/render/ are their layers'). Run by ctest (Layers.IncludeRules).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-io_headers='version|config_io|scene_io|outputs|run_log|topdown|files|recorded_episode|presets|additions|random_scene|suite'
+io_headers='version|temp_paths|nearest_name|config_io|scene_io|outputs|run_log|topdown|files|recorded_episode|presets|additions|random_scene|suite'
 status=0
 check() {  # layer, forbidden include pattern, folders...
   local layer=$1 pattern=$2

@@ -32,7 +32,7 @@ TEST(Presets, UnknownNameIsOneLine) {
     FAIL() << "accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "--preset papper: unknown preset (expected one of paper, default, navigator)");
+              "--preset papper: unknown preset; did you mean paper? (expected one of paper, default, navigator)");
   }
 }
 

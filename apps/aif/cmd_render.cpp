@@ -13,6 +13,7 @@
 #include <string>
 
 #include "aif/error.hpp"
+#include "aif/files.hpp"
 #include "aif/render/camera.hpp"
 #include "aif/render/frame_folder.hpp"
 #include "aif/render/image_io.hpp"
@@ -101,6 +102,7 @@ int render_episode(const RenderOptions& o) {
     if (render::find_ffmpeg().empty())
       throw InputError("--out " + o.out + ": ffmpeg is missing, it encodes the video (Debian package ffmpeg)");
     ensure_parent_folder(o.out, "--out");
+    check_output_file(o.out, "--out " + o.out);  // before the episode: a device or a mount point is refused
   }
   if (!o.frames_dir.empty()) check_frames_dir(o.frames_dir);
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "aif/eval/report.hpp"
+#include "aif/printable.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 
@@ -33,7 +34,7 @@ int run(const ReportCliOptions& o) {
   std::fputs(md.c_str(), stdout);
   for (const eval::RunGroup& g : groups)
     if (!g.conflicts.empty())
-      std::fprintf(stderr, "aif: warning: %s: %zu episodes differ between copies\n", g.label.c_str(),
+      std::fprintf(stderr, "aif: warning: %s: %zu episodes differ between copies\n", printable(g.label).c_str(),
                    g.conflicts.size());
   if (!o.out.empty())
     std::printf("\nreport in %s/ (report.md, summary.json, episodes/*.jsonl%s)\n", o.out.c_str(),

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "aif/files.hpp"
 #include "aif/oracle.hpp"
 #include "aif/outputs.hpp"
 #include "aif/random_scene.hpp"
@@ -75,6 +76,7 @@ Action register_scene_random(CLI::App& scene) {
   add_config_options(*cmd, o->common);
   return [o, cmd]() -> int {
     if (!cmd->parsed()) return -1;
+    if (!o->out.empty()) check_output_file(o->out, "--out " + o->out);  // before the work
     const Config config =
         resolve_config(o->common, [&](Config& c) { apply_random_scene_options(*cmd, o->room, c); });
     const RandomSceneResult r = random_scene(config, o->seed);

@@ -22,7 +22,12 @@ void add_config_options(CLI::App& cmd, CommonOptions& o) {
   std::string names;
   for (const std::string& n : preset_names()) names += (names.empty() ? "" : ", ") + n;
   cmd.add_option("--preset", o.preset,
-                 "start from a shipped preset (" + names + "); --config and --set apply on top");
+                 "start from a shipped preset (" + names + "); --config and --set apply on top")
+      // An empty name is no preset either (not the default config): apply_preset says so for
+      // the others.
+      ->check(CLI::Validator(
+          [names](std::string& t) { return t.empty() ? "unknown preset \"\" (expected one of " + names + ")" : ""; },
+          ""));
   cmd.add_option("--config", o.config_path, "YAML file overriding part of the default config");
   cmd.add_option("--set", o.overrides, "override one entry, e.g. --set voices.goal.weight=1.5")
       ->type_name("KEY=VALUE");

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "aif/printable.hpp"
+
 namespace aif::cli {
 
 double progress_interval_seconds(std::string* problem) {
@@ -38,7 +40,7 @@ ProgressLine::ProgressLine(std::string name, bool quiet)
   }
   std::string problem;
   interval_s_ = progress_interval_seconds(&problem);
-  if (!problem.empty()) std::fprintf(stderr, "aif: warning: %s\n", problem.c_str());
+  if (!problem.empty()) std::fprintf(stderr, "aif: warning: %s\n", printable(problem).c_str());
 }
 
 bool ProgressLine::due() const {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aif/episode.hpp"
+#include "aif/temp_paths.hpp"
 
 namespace aif {
 
@@ -17,7 +18,11 @@ namespace aif {
 std::string format_double(double x);
 
 // A file written as `<path>.tmp` and renamed to `<path>` by commit(); removed if never
-// committed. Throws InputError when the path is wrong (no such folder, a folder in the way,
+// committed, or on SIGINT and SIGTERM (temp_paths.hpp). Every output file of aif is written by
+// one (or, for the renderer's PNG files and video, checked and registered the same way).
+// `path` is checked first (check_output_file): only a regular file is ever replaced, never a
+// device, FIFO, socket, folder or mount point; the check runs again just before the rename.
+// Throws InputError when the path is wrong (no such folder, a folder or a device in the way,
 // no permission), IoError when the system fails (a full disk), see throw_file_error.
 class AtomicFile {
  public:
@@ -30,8 +35,9 @@ class AtomicFile {
   void commit();
 
  private:
-  std::string path_, tmp_;
+  std::string path_, target_, tmp_;  // as given, as renamed to (a link's target), the temporary
   std::FILE* file_ = nullptr;
+  TempPath temp_;
 };
 
 // steps.csv: one row per control step; the columns of README.md "Outputs".

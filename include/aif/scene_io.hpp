@@ -23,6 +23,23 @@ struct SceneLimits {
   static constexpr double kMaxPriorWeight = 1e12;  // object_prior background and weights
 };
 
+// What the belief grid of one episode may take (docs/config.md, "Grid sizes and memory"): at
+// most kMaxCellsPerSide cells a side (map.cells, or the room's sides over map.cell_size), and at
+// most kGridMemoryBudget bytes at kGridBytesPerCell a cell: the grids of the map, the distance
+// field and the object belief together took 140 to 230 bytes a cell in the heaviest preset
+// (navigator, with the object search), measured as peak resident memory. 1 GiB is 4,194,304
+// cells, 2048 x 2048.
+struct GridLimits {
+  static constexpr int kMaxCellsPerSide = 4096;
+  static constexpr double kGridBytesPerCell = 256.0;
+  static constexpr double kGridMemoryBudget = 1024.0 * 1024.0 * 1024.0;  // bytes, one episode
+};
+
+// Refuses a map the agent cannot honour: more cells a side than GridLimits allows (a tiny
+// map.cell_size would otherwise be clamped), or a grid needing more than the memory budget.
+// InputError "<source>: map.cell_size: ..." (or map.cells). validate_scene calls it.
+void check_map_grid(const MapConfig& map, double width, double height, const std::string& source);
+
 // Parses a scene file; throws InputError naming the file and key on any problem.
 Scene load_scene_file(const std::string& path);
 

@@ -59,7 +59,9 @@ LogOddsLattice make_lattice(const MapConfig& cfg) {
 GridGeometry belief_grid(const MapConfig& map, double width, double height) {
   if (map.cell_size <= 0.0) return GridGeometry{map.cells, map.cells, width, height};
   const auto cells = [&](double extent) {
-    return std::clamp(static_cast<int>(std::lround(extent / map.cell_size)), 2, 4096);
+    // Clamped as a double, before the cast: a side over a tiny cell is past any int
+    // (check_map_grid refuses such a map before an episode).
+    return static_cast<int>(std::clamp(std::round(extent / map.cell_size), 2.0, 4096.0));
   };
   return GridGeometry{cells(width), cells(height), width, height};
 }

@@ -45,6 +45,8 @@ nlohmann::ordered_json read_run_json(const fs::path& path) {
     id = nlohmann::ordered_json::parse(read_file(where));
   } catch (const nlohmann::json::parse_error&) {
     throw InputError(where + ": not JSON");
+  } catch (const nlohmann::json::exception&) {  // a number past a double's range (1e999)
+    throw InputError(where + ": a number out of range (the file is corrupt)");
   }
   const auto bad = [&](const std::string& what) {
     throw InputError(where + ": not an aif eval run.json (" + what + ")");
@@ -234,6 +236,14 @@ std::vector<RunGroup> load_runs(const std::vector<std::string>& paths) {
     if (runs.empty()) throw InputError(path + ": no aif eval run (run.json) in or below this folder");
     for (const fs::path& run : runs) {
       nlohmann::ordered_json id = read_run_json(run / "run.json");
+      // Each shard folder may hold only its own episodes, as --resume checks: an index of
+      // another shard means a file copied or edited in.
+      Shard shard;
+      try {
+        shard = parse_shard(id.value("shard", std::string("1/1")));
+      } catch (const InputError&) {
+        throw InputError((run / "run.json").string() + ": shard: expected K/N with 1 <= K <= N");
+      }
       id.erase("shard");
       const std::string key = comparable_identity(id).dump();
       auto [it, fresh] = by_identity.try_emplace(key, groups.size());
@@ -246,8 +256,13 @@ std::vector<RunGroup> load_runs(const std::vector<std::string>& paths) {
       }
       RunGroup& g = groups[it->second];
       g.folders.push_back(run.string());
-      for (EpisodeMetrics& m : read_episodes((run / "episodes.jsonl").string()))
+      const std::string episodes_file = (run / "episodes.jsonl").string();
+      for (EpisodeMetrics& m : read_episodes(episodes_file)) {
+        if (m.index < 0 || m.index >= g.expected || !shard.contains(m.index))
+          throw InputError(episodes_file + ": episode " + std::to_string(m.index) + " does not belong to this run's shard " +
+                           std::to_string(shard.index) + "/" + std::to_string(shard.count));
         g.episodes.push_back(std::move(m));
+      }
     }
   }
   for (RunGroup& g : groups) {
@@ -559,8 +574,8 @@ std::string write_report(const std::vector<RunGroup>& groups, const ReportOption
     AtomicFile f((out / "episodes" / (g.slug + ".jsonl")).string());
     f.write(lines);
     f.commit();
-    sources += "- **" + g.label + "** (`episodes/" + g.slug + ".jsonl`): ";
-    for (size_t k = 0; k < g.folders.size(); ++k) sources += (k ? ", `" : "`") + g.folders[k] + "`";
+    sources += "- **" + markdown_cell(g.label) + "** (`episodes/" + g.slug + ".jsonl`): ";
+    for (size_t k = 0; k < g.folders.size(); ++k) sources += (k ? ", `" : "`") + markdown_cell(g.folders[k]) + "`";
     sources += "\n";
   }
   nlohmann::ordered_json all;

@@ -121,6 +121,8 @@ EpisodeLines parse_episode_lines(const std::string& text, const std::string& pat
       j = nlohmann::json::parse(row);
     } catch (const nlohmann::json::parse_error&) {
       throw InputError(where + ": not a JSON object (the file is corrupt)");
+    } catch (const nlohmann::json::exception&) {  // a number past a double's range (1e999)
+      throw InputError(where + ": a number out of range (the file is corrupt)");
     }
     out.episodes.push_back(metrics_from_json(j, where));
   }
@@ -138,7 +140,7 @@ void cut_partial_line(const std::string& path, const EpisodeLines& lines) {
 
 void warn(const EvalOptions& options, const std::string& message) {
   if (options.warn) options.warn(message);
-  else std::fprintf(stderr, "aif: warning: %s\n", message.c_str());
+  else std::fprintf(stderr, "aif: warning: %s\n", printable(message).c_str());
 }
 
 }  // namespace
@@ -406,7 +408,7 @@ EpisodeMetrics run_episode(const EvalSpec& spec, int index) {
 std::vector<EpisodeMetrics> read_episodes(const std::string& path, bool truncate_partial) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return {};
-  EpisodeLines lines = parse_episode_lines(read_file(path), path);
+  EpisodeLines lines = parse_episode_lines(read_file(path, kEpisodesFileLimit), path);
   if (truncate_partial) cut_partial_line(path, lines);
   return std::move(lines.episodes);
 }
@@ -445,7 +447,7 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
     }
     lock_run_file(fd, episodes_file, options);
   }
-  const EpisodeLines found = fd >= 0 ? parse_episode_lines(read_file(episodes_file), episodes_file)
+  const EpisodeLines found = fd >= 0 ? parse_episode_lines(read_file(episodes_file, kEpisodesFileLimit), episodes_file)
                                      : EpisodeLines{};
   const bool has_episodes = found.size > 0;
   const bool has_run = fs::exists(run_path, ec);
@@ -457,7 +459,7 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
     nlohmann::json before;
     try {
       before = nlohmann::json::parse(read_file(run_path.string()));
-    } catch (const nlohmann::json::parse_error&) {
+    } catch (const nlohmann::json::exception&) {  // not JSON, or a number past a double's range
       throw InputError(run_path.string() + ": not JSON (the folder is not an aif eval run)");
     }
     if (!before.is_object()) throw InputError(run_path.string() + ": not an aif eval run.json (not an object)");
@@ -562,20 +564,9 @@ nlohmann::ordered_json run_eval(const EvalSpec& spec, const EvalOptions& options
         const EpisodeMetrics m = run_episode(spec, todo[k]);
         const std::string line = metrics_to_json(m).dump() + "\n";
         std::lock_guard<std::mutex> lock(mutex);
-        // One write() per line on an O_APPEND descriptor: a kill leaves whole lines only.
-        size_t written = 0;
-        while (written < line.size()) {
-          const ssize_t w = ::write(fd, line.data() + written, line.size() - written);
-          if (w < 0 && errno == EINTR) continue;
-          // A full disk is a failure of the system (exit 1), not bad input.
-          if (w < 0) {
-            const int err = errno;
-            throw_file_error(episodes_file + ": write failed", err);
-          }
-          if (w == 0) throw IoError(episodes_file + ": write failed: nothing written");
-          written += static_cast<size_t>(w);
-          wrote_episode = true;  // (a partial line is cut off by --resume)
-        }
+        // Whole lines only, also when the disk fills (exit 1: a failure of the system).
+        append_whole_line(fd, line, episodes_file);
+        wrote_episode = true;
         results.push_back(m);
         ++progress.done;
         progress.successes += m.success ? 1 : 0;

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string_view>
+
+#include "aif/printable.hpp"
 
 namespace aif::eval {
 
@@ -226,9 +229,24 @@ std::string metric_cells(const nlohmann::ordered_json& s) {
          mean_of(s, "map_precision", "%.3f") + " | " + mean_of(s, "map_recall", "%.3f");
 }
 
+}  // namespace
+
+std::string markdown_cell(std::string_view text) {
+  // One line (printable escapes a newline as \n), and no "|" that would end the cell.
+  std::string out;
+  for (char c : printable(text, 200)) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+namespace {
+
+// The run's label as a table cell.
 std::string label_of(const nlohmann::ordered_json& s) {
   const auto& run = s["run"];
-  return run.contains("label") && run["label"].is_string() ? run["label"].get<std::string>() : "?";
+  return markdown_cell(run.contains("label") && run["label"].is_string() ? run["label"].get<std::string>() : "?");
 }
 
 // The families of the summaries, in the order first seen.
@@ -250,7 +268,7 @@ std::string markdown_table(const std::vector<nlohmann::ordered_json>& summaries)
       "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
   for (const auto& s : summaries) {
     const auto& run = s["run"];
-    const std::string scenes = run.contains("scenes") ? run["scenes"].get<std::string>() : "?";
+    const std::string scenes = markdown_cell(run.contains("scenes") ? run["scenes"].get<std::string>() : "?");
     const int n = s["episodes"].get<int>(), expected = s["expected"].get<int>();
     std::string episodes = std::to_string(n);
     // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
@@ -282,12 +300,12 @@ std::string family_table(const std::vector<nlohmann::ordered_json>& summaries) {
       cells[label].try_emplace(it.key(), &it.value());
   }
   std::string out = "| run |";
-  for (const std::string& f : families) out += " " + f + " |";
+  for (const std::string& f : families) out += " " + markdown_cell(f) + " |";
   out += "\n|---|";
   for (size_t k = 0; k < families.size(); ++k) out += "--:|";
   out += "\n";
   for (const std::string& label : labels) {
-    out += "| " + label + " |";
+    out += "| " + label + " |";  // label_of's: a cell already
     for (const std::string& f : families) {
       const auto it = cells[label].find(f);
       if (it == cells[label].end()) {
@@ -312,7 +330,7 @@ std::string family_blocks(const std::vector<nlohmann::ordered_json>& summaries) 
     for (const auto& s : summaries) {
       if (!s.contains("families") || !s["families"].contains(f)) continue;
       const nlohmann::ordered_json& b = s["families"][f];
-      out += "| " + f + " | " + label_of(s) + " | " + std::to_string(b["episodes"].get<int>()) + " | " +
+      out += "| " + markdown_cell(f) + " | " + label_of(s) + " | " + std::to_string(b["episodes"].get<int>()) + " | " +
              success_cell(b) + " | " + metric_cells(b) + " |\n";
     }
   return out;

@@ -14,6 +14,7 @@
 #include "aif/belief.hpp"
 #include "aif/error.hpp"
 #include "aif/files.hpp"
+#include "aif/nearest_name.hpp"
 #include "aif/voice_registry.hpp"
 #include "io/config_table.hpp"
 #include "io/yaml_read.hpp"
@@ -114,6 +115,13 @@ std::string expected_text(const Entry& e, bool finite = false) {
 
 // `lead` is the text before the key: "<file>: " for a file, "--set " for an override, so
 // messages read "config.yaml: plant.a_v: ..." and "--set plant.a_v: ...".
+// "unknown key (...)", with the nearest key when `key` looks like a typo of one
+// (voices.goal.wieght: "; did you mean voices.goal.weight?").
+std::string unknown_key(std::string_view key) {
+  static const std::vector<std::string> keys = config_keys();
+  return "unknown key (`aif config` lists them all)" + did_you_mean(key, keys);
+}
+
 [[noreturn]] void fail(const std::string& lead, std::string_view key, const std::string& what) {
   throw InputError(lead + std::string(key) + ": " + what);
 }
@@ -197,7 +205,7 @@ void read_map(const YAML::Node& map, const std::string& prefix, Config& config,
       }
       read_map(item.second, path, config, lead, seen);
     } else {
-      fail(lead, path, "unknown key (`aif config` lists them all)");
+      fail(lead, path, unknown_key(path));
     }
   }
 }
@@ -270,7 +278,7 @@ std::string trim(std::string_view s) {
 void set_entry(const std::string& key, const std::string& yaml_text, const std::string& lead,
                Config& config) {
   const Entry* e = find_entry(key);
-  if (e == nullptr) fail(lead, key, "unknown key (`aif config` lists them all)");
+  if (e == nullptr) fail(lead, key, unknown_key(key));
   const YAML::Node node = io::parse_yaml(yaml_text, lead + key);
   assign(*e, node, config, lead, trim(yaml_text));
 }
@@ -482,13 +490,13 @@ std::vector<std::string> config_keys() {
 
 ConfigValue config_value(const Config& config, std::string_view key) {
   const Entry* e = find_entry(key);
-  if (e == nullptr) fail("", key, "unknown key (`aif config` lists them all)");
+  if (e == nullptr) fail("", key, unknown_key(key));
   return typed_value(*e, config);
 }
 
 std::string config_value_yaml(const Config& config, std::string_view key) {
   const Entry* e = find_entry(key);
-  if (e == nullptr) fail("", key, "unknown key (`aif config` lists them all)");
+  if (e == nullptr) fail("", key, unknown_key(key));
   return yaml_value(*e, config);
 }
 

@@ -1,16 +1,16 @@
 #include "aif/files.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <sys/types.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <system_error>
 
 #include "aif/error.hpp"
@@ -19,16 +19,118 @@ namespace aif {
 
 namespace fs = std::filesystem;
 
-std::string read_file(const std::string& path) {
-  // A folder opens fine as an ifstream on Linux and only fails on read; say so up front.
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path + ": cannot open file (a directory)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read file");
-  return text.str();
+std::string file_kind(unsigned mode) {
+  if (S_ISREG(mode)) return "a regular file";
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISLNK(mode)) return "a symbolic link";
+  return "not a regular file";
+}
+
+std::FILE* open_temp_file(const std::string& tmp, const std::string& what) {
+  struct stat st {};
+  if (::lstat(tmp.c_str(), &st) == 0) {
+    if (!S_ISREG(st.st_mode))
+      throw InputError(what + ": " + tmp + " is in the way (" + file_kind(st.st_mode) +
+                       ", where the output is written before it is renamed into place)");
+    ::unlink(tmp.c_str());
+  }
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    const int err = errno;
+    throw_file_error(what + ": cannot write", err);
+  }
+  std::FILE* f = ::fdopen(fd, "wb");
+  if (!f) {
+    const int err = errno;
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw_file_error(what + ": cannot write", err);
+  }
+  return f;
+}
+
+void append_whole_line(int fd, std::string_view line, const std::string& what) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int err = errno;
+    throw_file_error(what + ": write failed", err);
+  }
+  ssize_t w = 0;
+  do {
+    w = ::write(fd, line.data(), line.size());
+  } while (w < 0 && errno == EINTR);
+  if (w == static_cast<ssize_t>(line.size())) return;
+  int err = w < 0 ? errno : ENOSPC;
+  if (w > 0) {
+    // Part of the line went in: the file size limit (RLIMIT_FSIZE) or a full disk stopped it.
+    struct rlimit limit {};
+    if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+        static_cast<rlim_t>(st.st_size + w) >= limit.rlim_cur)
+      err = EFBIG;
+    if (::ftruncate(fd, st.st_size) != 0)
+      throw IoError(what + ": write failed: " + std::strerror(err) + ", and the part written cannot be cut off: " +
+                    std::strerror(errno));
+  }
+  if (w == 0) throw IoError(what + ": write failed: nothing written");
+  throw_file_error(what + ": write failed", err);
+}
+
+std::string byte_size_text(size_t bytes) {
+  if (bytes >= (size_t{1} << 30) && bytes % (size_t{1} << 30) == 0) return std::to_string(bytes >> 30) + " GiB";
+  if (bytes >= (size_t{1} << 20) && bytes % (size_t{1} << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
+  if (bytes >= (size_t{1} << 10) && bytes % (size_t{1} << 10) == 0) return std::to_string(bytes >> 10) + " KiB";
+  return std::to_string(bytes) + (bytes == 1 ? " byte" : " bytes");
+}
+
+namespace {
+
+// Closes the descriptor on every way out of read_file.
+struct Descriptor {
+  int fd;
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+std::string too_large(const std::string& path, const std::string& size, size_t limit) {
+  return path + ": is " + size + ", more than the " + byte_size_text(limit) + " this file may hold";
+}
+
+}  // namespace
+
+std::string read_file(const std::string& path, size_t limit) {
+  // O_NONBLOCK: opening a FIFO with no writer would wait for one for ever; it is cleared once
+  // fstat has shown a regular file.
+  const Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
+  if (file.fd < 0) {
+    if (errno == EISDIR) throw InputError(path + ": cannot open file (a directory)");
+    throw InputError(path + ": cannot open file");
+  }
+  struct stat st {};
+  if (::fstat(file.fd, &st) != 0) throw InputError(path + ": cannot read file");
+  if (S_ISDIR(st.st_mode)) throw InputError(path + ": cannot open file (a directory)");
+  if (!S_ISREG(st.st_mode)) throw InputError(path + ": is " + file_kind(st.st_mode) + ", not a regular file");
+  if (static_cast<uint64_t>(st.st_size) > limit) throw InputError(too_large(path, std::to_string(st.st_size) + " bytes", limit));
+  const int flags = ::fcntl(file.fd, F_GETFL);
+  if (flags < 0 || ::fcntl(file.fd, F_SETFL, flags & ~O_NONBLOCK) != 0) throw InputError(path + ": cannot read file");
+  // Read to the end rather than to st_size: a file may grow while read (or, in /proc, tell 0).
+  std::string text;
+  text.reserve(static_cast<size_t>(st.st_size));
+  char buf[65536];
+  for (;;) {
+    const ssize_t n = ::read(file.fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(path + ": cannot read file");
+    if (n == 0) break;
+    if (text.size() + static_cast<size_t>(n) > limit)
+      throw InputError(path + ": grew past the " + byte_size_text(limit) + " this file may hold while it was read");
+    text.append(buf, static_cast<size_t>(n));
+  }
+  return text;
 }
 
 std::vector<fs::directory_entry> list_folder(const std::string& path) {
@@ -57,6 +159,72 @@ void throw_file_error(const std::string& what, int err) {
     default:
       throw IoError(message);
   }
+}
+
+namespace {
+
+// The mount a path is on: statx's mount id, or (before Linux 5.8) the device.
+bool mount_of(const std::string& path, uint64_t& mount, bool& is_id) {
+#if defined(STATX_MNT_ID)
+  struct statx sx {};
+  if (::statx(AT_FDCWD, path.c_str(), 0, STATX_MNT_ID, &sx) == 0 && (sx.stx_mask & STATX_MNT_ID)) {
+    mount = sx.stx_mnt_id;
+    is_id = true;
+    return true;
+  }
+#endif
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return false;
+  mount = st.st_dev;
+  is_id = false;
+  return true;
+}
+
+}  // namespace
+
+bool is_mount_point(const std::string& path) {
+  fs::path p = fs::absolute(fs::path(path)).lexically_normal();
+  if (!p.has_filename() && p.has_parent_path()) p = p.parent_path();
+  if (p == p.root_path()) return true;
+  uint64_t here = 0, above = 0;
+  bool here_id = false, above_id = false;
+  if (!mount_of(p.string(), here, here_id) || !mount_of(p.parent_path().string(), above, above_id)) return false;
+  if (here_id != above_id) return false;
+  return here != above;
+}
+
+std::string check_output_file(const std::string& path, const std::string& what) {
+  if (path.empty()) throw InputError(what + ": expected a file name, got \"\"");
+  std::string target = path;
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
+    std::error_code ec;
+    const fs::path to = fs::canonical(path, ec);
+    if (ec) throw InputError(what + ": is a symbolic link to nothing");
+    target = to.string();
+  }
+  const fs::path parent = fs::path(target).parent_path();
+  const std::string folder = parent.empty() ? "." : parent.string();
+  if (::stat(target.c_str(), &st) == 0) {
+    if (!S_ISREG(st.st_mode))
+      throw InputError(what + ": is " + file_kind(st.st_mode) +
+                       ", not a regular file (an output is written beside it and renamed over it, "
+                       "so only a regular file is replaced)");
+    if (is_mount_point(target))
+      throw InputError(what + ": is a mount point, which cannot be replaced by a rename");
+  } else if (errno != ENOENT) {
+    const int err = errno;
+    throw_file_error(what, err);
+  }
+  if (::stat(folder.c_str(), &st) != 0) {
+    const int err = errno;
+    throw_file_error(what + ": cannot write into the folder " + folder, err);
+  }
+  if (!S_ISDIR(st.st_mode)) throw InputError(what + ": " + folder + " is not a folder");
+  if (::access(folder.c_str(), W_OK) != 0)
+    throw InputError(what + ": the folder " + folder + " is not writable (the output is written beside "
+                     "its name and renamed into place)");
+  return target;
 }
 
 namespace {
@@ -118,6 +286,8 @@ void StagedFolder::check(const std::string& target, const std::string& what, Con
                        "; name a new or empty folder, or one holding only such files (they are "
                        "replaced whole)");
     }
+    if (is_mount_point(t.string()))
+      throw InputError(where + ": is a mount point, which cannot be replaced by a rename; name a folder in it");
     if (::access(t.c_str(), W_OK) != 0) throw InputError(where + ": the output folder is not writable");
     if (::access(t.parent_path().c_str(), W_OK) != 0) {
       throw InputError(where + ": the folder above it is not writable (the outputs are written "
@@ -156,6 +326,7 @@ StagedFolder::StagedFolder(const std::string& target, const std::string& what, C
     // mkdir, not mkdtemp: the folder gets the usual mode (0777 less the umask), not 0700.
     if (::mkdir(p.c_str(), 0777) == 0) {
       staging_ = p.string();
+      temp_ = TempPath(staging_, true);
       break;
     }
     if (errno != EEXIST || attempt == 100) {
@@ -183,6 +354,7 @@ void StagedFolder::clean_up() {
   std::error_code ec;
   if (!staging_.empty()) fs::remove_all(staging_, ec);
   staging_.clear();
+  temp_.release();
   // Only the folders this made, and only while empty.
   for (auto it = made_.rbegin(); it != made_.rend(); ++it) fs::remove(*it, ec);
   made_.clear();
@@ -193,6 +365,7 @@ void StagedFolder::commit() {
   if (!fs::exists(fs::symlink_status(target_, ec))) {
     if (::rename(staging_.c_str(), target_.c_str()) == 0) {
       committed_ = true;
+      temp_.release();
       return;
     }
     // Made meanwhile by another program: replaced as below if it holds only what may go.
@@ -207,6 +380,7 @@ void StagedFolder::commit() {
   if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
     committed_ = true;
     fs::remove_all(staging_, ec);  // now the earlier outputs
+    temp_.release();
     return;
   }
   const int err = errno;
@@ -225,6 +399,7 @@ void StagedFolder::commit() {
     throw_file_error(what_ + ": cannot move the outputs into place", err);
   }
   committed_ = true;
+  temp_.release();
   fs::remove_all(aside, ec);
 }
 

@@ -42,12 +42,10 @@ void append_int(std::string& out, long long x) {
 }
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
-  file_ = std::fopen(tmp_.c_str(), "wb");
-  if (!file_) {
-    const int err = errno;
-    throw_file_error(path_ + ": cannot write", err);
-  }
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), target_(check_output_file(path_, path_)), tmp_(target_ + ".tmp") {
+  file_ = open_temp_file(tmp_, path_);
+  temp_ = TempPath(tmp_, false);
 }
 
 AtomicFile::~AtomicFile() {
@@ -71,11 +69,22 @@ void AtomicFile::commit() {
   int err = std::fflush(file_) == 0 ? 0 : errno;
   if (std::fclose(file_) != 0 && err == 0) err = errno;
   file_ = nullptr;
-  if (err == 0 && std::rename(tmp_.c_str(), path_.c_str()) != 0) err = errno;
   if (err != 0) {
     std::remove(tmp_.c_str());
     throw_file_error(path_ + ": cannot write", err);
   }
+  try {
+    check_output_file(target_, path_);  // another program may have put something there meanwhile
+  } catch (...) {
+    std::remove(tmp_.c_str());
+    throw;
+  }
+  if (std::rename(tmp_.c_str(), target_.c_str()) != 0) {
+    err = errno;
+    std::remove(tmp_.c_str());
+    throw_file_error(path_ + ": cannot write", err);
+  }
+  temp_.release();
 }
 
 std::string steps_csv_header(const Planner& planner) {

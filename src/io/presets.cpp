@@ -4,6 +4,7 @@
 
 #include "aif/config_io.hpp"
 #include "aif/error.hpp"
+#include "aif/nearest_name.hpp"
 #include "presets_data.hpp"
 
 namespace aif {
@@ -27,7 +28,8 @@ const std::string& preset_text(const std::string& name) {
     if (n == name) return t;
   std::string known;
   for (const std::string& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("--preset " + name + ": unknown preset (expected one of " + known + ")");
+  throw InputError("--preset " + name + ": unknown preset" + did_you_mean(name, preset_names()) + " (expected one of " +
+                   known + ")");
 }
 
 void apply_preset(const std::string& name, Config& config) {

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <utility>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "aif/error.hpp"
 #include "aif/belief.hpp"
 #include "aif/files.hpp"
+#include "aif/nearest_name.hpp"
 #include "aif/object_belief.hpp"
 #include "aif/oracle.hpp"
 #include "io/yaml_read.hpp"
@@ -42,7 +44,7 @@ class MapReader {
       if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
         std::string list;
         for (const auto& a : allowed) (list += list.empty() ? "" : ", ") += a;
-        fail(name, "unknown key (expected " + list + ")");
+        fail(name, "unknown key" + did_you_mean(name, allowed) + " (expected " + list + ")");
       }
       // yaml-cpp keeps both copies of a duplicate key; refuse rather than pick one.
       if (!seen.insert(name).second) fail(name, "given twice");
@@ -212,6 +214,34 @@ Scene parse_scene_yaml(const std::string& text, const std::string& source) {
   return scene;
 }
 
+void check_map_grid(const MapConfig& map, double width, double height, const std::string& source) {
+  using io::format_short;
+  const auto count_text = [](double n) {  // in digits, however large ("6000000000000")
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f", n);
+    return std::string(buf);
+  };
+  // In doubles: a side over a tiny cell_size is past any integer.
+  const bool sized = map.cell_size > 0.0;
+  const double nx = sized ? std::max(2.0, std::round(width / map.cell_size)) : map.cells;
+  const double ny = sized ? std::max(2.0, std::round(height / map.cell_size)) : map.cells;
+  const std::string key = sized ? "map.cell_size" : "map.cells";
+  const std::string grid = (sized ? format_short(map.cell_size) + " m cells in the " + format_short(width) + " x " +
+                                        format_short(height) + " m room make "
+                                  : std::string()) +
+                           count_text(nx) + " x " + count_text(ny) + " cells";
+  if (std::max(nx, ny) > GridLimits::kMaxCellsPerSide)
+    throw InputError(source + ": " + key + ": " + grid + ", more than " +
+                     std::to_string(GridLimits::kMaxCellsPerSide) + " a side");
+  const double bytes = nx * ny * GridLimits::kGridBytesPerCell;
+  if (bytes > GridLimits::kGridMemoryBudget) {
+    char need[32];
+    std::snprintf(need, sizeof need, "%.1f GiB", bytes / (1024.0 * 1024.0 * 1024.0));
+    throw InputError(source + ": " + key + ": " + grid + ", which would need about " + need +
+                     " for the maps, more than the 1 GiB an episode may take (at most 4194304 cells, 2048 x 2048)");
+  }
+}
+
 void validate_scene(const Scene& scene, const Config& config, const std::string& source) {
   const auto fail = [&](const std::string& key, const std::string& what) {
     throw InputError(source + ": " + key + ": " + what);
@@ -241,6 +271,7 @@ void validate_scene(const Scene& scene, const Config& config, const std::string&
   length("room.height", scene.height, SceneLimits::kMaxRoomSide);
   length("room.wall_thickness", scene.wall_thickness, SceneLimits::kMaxWall);
   length("room.wall_height", scene.wall_height, SceneLimits::kMaxWall);
+  check_map_grid(config.map, scene.width, scene.height, source);
   // Walls no taller than the ray fan would be invisible to the rays, as a box would be.
   if (scene.wall_height <= config.robot.sensor_height) {
     fail("room.wall_height", format_short(scene.wall_height) +

@@ -10,6 +10,7 @@
 
 #include "aif/error.hpp"
 #include "aif/files.hpp"
+#include "aif/nearest_name.hpp"
 #include "aif/scene_io.hpp"
 #include "io/yaml_read.hpp"
 
@@ -54,7 +55,7 @@ class ManifestReader {
       if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
         std::string list;
         for (const auto& a : allowed) (list += list.empty() ? "" : ", ") += a;
-        fail(key, "unknown key (expected " + list + ")");
+        fail(key, "unknown key" + did_you_mean(name, allowed) + " (expected " + list + ")");
       }
       if (!seen.insert(name).second) fail(key, "given twice");
     }

@@ -7,6 +7,7 @@
 #include <limits>
 #include <set>
 #include <string_view>
+#include <vector>
 
 #include "aif/error.hpp"
 
@@ -32,7 +33,13 @@ std::string quoted(const std::string& s) {
 
 YAML::Node parse_yaml(const std::string& text, const std::string& source) {
   try {
-    return YAML::Load(text);
+    // Every document is read, so that a second one (after "---") is refused rather than
+    // silently ignored.
+    std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw InputError(source + ": holds " + std::to_string(documents.size()) +
+                       " YAML documents (separated by ---); expected one");
+    return documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::Exception& e) {
     // e.what() repeats the position in yaml-cpp's own words; e.msg is only the reason.
     throw InputError(source + ": malformed YAML at line " + std::to_string(e.mark.line + 1) +

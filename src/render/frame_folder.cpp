@@ -9,6 +9,9 @@
 #include <system_error>
 #include <vector>
 
+#include "aif/error.hpp"
+#include "aif/files.hpp"
+
 namespace aif::render {
 
 namespace fs = std::filesystem;
@@ -45,10 +48,17 @@ FrameFolder::FrameFolder(const std::string& dir) {
   dir_ = d.string();
   staging_ = dir_ + ".partial-" + std::to_string(::getpid());
   std::error_code ec;
+  // Frames go into a folder of ours only: never over a file, a device or a mount point.
+  if (fs::exists(fs::symlink_status(dir_, ec)) && !fs::is_directory(dir_, ec))
+    throw InputError("--frames-dir " + dir + ": exists and is not a folder");
+  // The frames are written beside it and renamed into it: a mount point is another file system.
+  if (fs::is_directory(dir_, ec) && is_mount_point(dir_))
+    throw InputError("--frames-dir " + dir + ": is a mount point; name a folder in it");
   fs::remove_all(staging_, ec);  // a crashed run of a process with our pid
   if (!fs::create_directory(staging_, ec) || ec)
     throw std::runtime_error(staging_ + ": cannot create the temporary frames folder" +
                              (ec ? ": " + ec.message() : std::string()));
+  temp_ = TempPath(staging_, true);
 }
 
 FrameFolder::~FrameFolder() {
@@ -62,6 +72,7 @@ void FrameFolder::write(int index, const Image& frame) {
 }
 
 void FrameFolder::commit() {
+  temp_.release();
   std::error_code ec;
   if (!fs::exists(dir_, ec)) {
     // Nothing to replace: the whole folder moves into place in one rename.

@@ -6,6 +6,10 @@
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <system_error>
+
+#include "aif/files.hpp"
+#include "aif/temp_paths.hpp"
 
 namespace aif::render {
 
@@ -61,16 +65,20 @@ void write_png(const std::string& path, const Image& img, int compression) {
 }
 
 void write_png_atomic(const std::string& path, const Image& image, int compression) {
-  const std::string tmp = path + ".tmp";
+  // Through the checks of every output (files.hpp): only a regular file is replaced.
+  const std::string target = check_output_file(path, path);
+  const std::string tmp = target + ".tmp";
+  std::fclose(open_temp_file(tmp, path));
+  TempPath guard(tmp, false);
+  std::error_code ec;
   try {
     write_png(tmp, image, compression);
+    check_output_file(target, path);
   } catch (...) {
-    std::error_code ec;
     std::filesystem::remove(tmp, ec);
     throw;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  std::filesystem::rename(tmp, target, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
     throw std::runtime_error(path + ": cannot rename the finished file into place");

@@ -16,7 +16,8 @@
 #include <system_error>
 #include <vector>
 
-extern char** environ;
+#include "aif/files.hpp"
+#include "aif/render/child_process.hpp"
 
 namespace aif::render {
 
@@ -36,15 +37,9 @@ std::string find_ffmpeg() {
 }
 
 bool ffmpeg_has_x264(const std::string& ffmpeg) {
-  const std::string cmd = "'" + ffmpeg + "' -hide_banner -encoders 2>/dev/null";
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return false;
-  char line[512];
-  bool found = false;
-  while (std::fgets(line, sizeof line, p))
-    if (std::string(line).find(" libx264 ") != std::string::npos) found = true;
-  ::pclose(p);
-  return found;
+  std::string encoders;
+  if (!program_output({ffmpeg, "-hide_banner", "-encoders"}, encoders)) return false;
+  return encoders.find(" libx264 ") != std::string::npos;
 }
 
 namespace {
@@ -80,8 +75,13 @@ std::string last_line(const std::string& path) {
 }  // namespace
 
 VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int fps)
-    : path_(path), tmp_(path + ".tmp"), log_(path + ".tmp.log"), width_(width), height_(height) {
+    : path_(path), width_(width), height_(height) {
   if (width % 2 || height % 2) throw std::runtime_error("video size must be even");
+  // Through the checks of every output (files.hpp): only a regular file is replaced; the
+  // temporary video and ffmpeg's log are made afresh by us, and removed on SIGINT and SIGTERM.
+  target_ = check_output_file(path, path);
+  tmp_ = target_ + ".tmp";
+  log_ = target_ + ".tmp.log";
   const std::string ffmpeg = find_ffmpeg();
   if (ffmpeg.empty()) throw std::runtime_error("ffmpeg not found on PATH (Debian package ffmpeg)");
   const bool x264 = ffmpeg_has_x264(ffmpeg);
@@ -95,36 +95,63 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int f
     args.insert(args.end(), {"-c:v", "libx264", "-preset", "superfast", "-crf", "25", "-tune", "animation"});
   else
     args.insert(args.end(), {"-c:v", "mpeg4", "-q:v", "4"});
-  args.insert(args.end(), {"-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_});
+  args.insert(args.end(), {"-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4",
+                   // "file:" makes the name a file whatever it starts with ("-y.mp4") or holds
+                   // (a ":" that would name a protocol).
+                   "file:" + tmp_});
+
+  std::fclose(open_temp_file(tmp_, path_));
+  made_tmp_ = true;
+  tmp_guard_ = TempPath(tmp_, false);
+  std::FILE* log = nullptr;
+  try {
+    log = open_temp_file(log_, path_);
+    made_log_ = true;
+  } catch (...) {
+    remove_temporaries();
+    throw;
+  }
+  log_guard_ = TempPath(log_, false);
+  const int log_fd = ::fcntl(::fileno(log), F_DUPFD_CLOEXEC, STDERR_FILENO + 1);
+  std::fclose(log);
+  if (log_fd < 0) {
+    remove_temporaries();
+    throw std::runtime_error(std::string("dup: ") + std::strerror(errno));
+  }
 
   // Both ends close-on-exec, so no other child inherits the pipe (ffmpeg gets the read end as
   // its stdin through dup2, which clears the flag on the copy).
   int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
+    ::close(log_fd);
+    remove_temporaries();
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  }
   const int read_end = above_stdio(fds[0]);
   const int write_end = above_stdio(fds[1]);
   if (read_end < 0 || write_end < 0) {
     if (read_end >= 0) ::close(read_end);
     if (write_end >= 0) ::close(write_end);
+    ::close(log_fd);
+    remove_temporaries();
     throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, read_end, STDIN_FILENO);
   // ffmpeg's messages go to a log beside the .tmp, so a failure can say why in one line.
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
   posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const int rc = ::posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  int rc = 0;
+  pid_ = spawn_program(args, &actions, rc);
+  child_guard_ = TempChild(pid_);  // at once: SIGINT or SIGTERM from here on stops it
   posix_spawn_file_actions_destroy(&actions);
   ::close(read_end);
-  if (rc != 0) {
+  ::close(log_fd);
+  if (pid_ < 0) {
     pid_ = -1;
     ::close(write_end);
-    std::error_code ec;
-    std::filesystem::remove(log_, ec);
+    remove_temporaries();
     throw std::runtime_error("cannot start " + ffmpeg + ": " + std::strerror(rc));
   }
   fd_ = write_end;
@@ -188,11 +215,20 @@ VideoEncoder::~VideoEncoder() {
     ::kill(pid_, SIGTERM);
     int status = 0;
     ::waitpid(pid_, &status, 0);
+    child_guard_.release();
   }
   if (sigpipe_saved_) ::sigaction(SIGPIPE, &old_sigpipe_, nullptr);
+  remove_temporaries();
+}
+
+void VideoEncoder::remove_temporaries() {
+  // Only what this encoder made: a FIFO in the way of the log is the user's.
   std::error_code ec;
-  std::filesystem::remove(tmp_, ec);
-  std::filesystem::remove(log_, ec);
+  if (made_tmp_) std::filesystem::remove(tmp_, ec);
+  if (made_log_) std::filesystem::remove(log_, ec);
+  made_tmp_ = made_log_ = false;
+  tmp_guard_.release();
+  log_guard_.release();
 }
 
 int VideoEncoder::close_and_wait() {
@@ -201,6 +237,7 @@ int VideoEncoder::close_and_wait() {
   fd_ = -1;
   int status = 0;
   if (pid_ > 0) ::waitpid(pid_, &status, 0);
+  child_guard_.release();
   pid_ = -1;
   return status;
 }
@@ -241,10 +278,13 @@ void VideoEncoder::finish() {
   const int status = close_and_wait();
   if (write_failed) fail("ffmpeg stopped accepting frames for " + path_, status);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) fail("ffmpeg failed to encode " + path_, status);
+  check_output_file(target_, path_);  // another program may have put something there meanwhile
   std::error_code ec;
-  std::filesystem::rename(tmp_, path_, ec);
+  std::filesystem::rename(tmp_, target_, ec);
   if (ec) throw std::runtime_error(path_ + ": cannot rename the finished video into place: " + ec.message());
-  std::filesystem::remove(log_, ec);
+  made_tmp_ = false;
+  tmp_guard_.release();
+  remove_temporaries();  // the log
 }
 
 }  // namespace aif::render

@@ -4,6 +4,7 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -46,6 +47,11 @@ const std::vector<MetricColumn>& summary_metrics();
 nlohmann::ordered_json summarize(const std::vector<EpisodeMetrics>& episodes,
                                  const nlohmann::ordered_json& run, int expected,
                                  double run_wall_time_s);
+
+// `text` (a label, a family name) as one cell of a Markdown table: on one line with its control
+// characters escaped and cut when long (printable.hpp), each "|" as "\|" so it cannot end the
+// cell and add columns or rows.
+std::string markdown_cell(std::string_view text);
 
 // One Markdown table of summaries: the header and one row per summary.
 std::string markdown_table(const std::vector<nlohmann::ordered_json>& summaries);

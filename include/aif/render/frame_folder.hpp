@@ -8,6 +8,7 @@
 #include <string>
 
 #include "aif/render/image_io.hpp"
+#include "aif/temp_paths.hpp"
 
 namespace aif::render {
 
@@ -33,6 +34,7 @@ class FrameFolder {
 
  private:
   std::string dir_, staging_;
+  TempPath temp_;  // staging_, removed on SIGINT and SIGTERM
   bool committed_ = false;
 };
 

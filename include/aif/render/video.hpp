@@ -17,6 +17,8 @@
 #include <thread>
 #include <vector>
 
+#include "aif/temp_paths.hpp"
+
 namespace aif::render {
 
 // Path of ffmpeg on PATH, or "" when there is none.
@@ -42,7 +44,11 @@ class VideoEncoder {
   const std::string& codec() const { return codec_; }
 
  private:
-  std::string path_, tmp_, log_, codec_;
+  void remove_temporaries();
+  std::string path_, target_, tmp_, log_, codec_;  // target_: path_ with a link resolved
+  TempPath tmp_guard_, log_guard_;  // removed on SIGINT and SIGTERM
+  TempChild child_guard_;           // ffmpeg, killed first
+  bool made_tmp_ = false, made_log_ = false;
   int width_, height_;
   int fd_ = -1;
   pid_t pid_ = -1;
