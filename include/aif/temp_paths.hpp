@@ -6,6 +6,8 @@
 // openat, getdents64, unlinkat); a folder is emptied to a bounded depth first.
 #pragma once
 
+#include <signal.h>
+
 #include <string>
 
 namespace aif {
@@ -45,6 +47,22 @@ class TempChild {
 
  private:
   int slot_ = -1;
+};
+
+// Around the start of a child process that a TempChild will hold: SIGINT and SIGTERM are
+// blocked in this thread, and the handler (on another thread) waits for the window to close,
+// so it never misses a child started but not yet registered (such a child would outlive aif
+// and write its file again). `mask()` is the signal mask from before, for the child.
+class SpawnWindow {
+ public:
+  SpawnWindow();
+  ~SpawnWindow();
+  SpawnWindow(const SpawnWindow&) = delete;
+  SpawnWindow& operator=(const SpawnWindow&) = delete;
+  const sigset_t& mask() const { return old_; }
+
+ private:
+  sigset_t old_;
 };
 
 // Installs the handler on SIGINT and SIGTERM (where they are at their default disposition, so a

@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -37,6 +38,7 @@ ChildSlot g_children[kChildSlots];
 // thread meanwhile is then removed (killed) by the thread that registers it. With both sides
 // sequentially consistent, each registration is seen by the handler's scan or sees the flag.
 std::atomic<bool> g_dying{false};
+std::atomic<int> g_spawning{0};  // SpawnWindows open
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler reads the slots' states");
 
 // Folders aif stages are flat or a level or two deep (a run folder's episodes/); deeper
@@ -162,6 +164,10 @@ void TempChild::release() {
 }
 
 void remove_registered_temp_paths() {
+  // A child being started is registered before its window closes: wait for that (at most
+  // 2 s, should the window be stuck).
+  const struct timespec ms {0, 1000000};
+  for (int k = 0; k < 2000 && g_spawning.load() > 0; ++k) ::nanosleep(&ms, nullptr);
   for (ChildSlot& c : g_children) {
     const int pid = c.pid.load();
     if (pid <= 0) continue;
@@ -171,6 +177,20 @@ void remove_registered_temp_paths() {
   }
   for (Slot& s : g_slots)
     if (s.state.load() == kLive) remove_path(s);
+}
+
+SpawnWindow::SpawnWindow() {
+  sigset_t block;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigaddset(&block, SIGTERM);
+  ::pthread_sigmask(SIG_BLOCK, &block, &old_);
+  g_spawning.fetch_add(1);
+}
+
+SpawnWindow::~SpawnWindow() {
+  g_spawning.fetch_sub(1);
+  ::pthread_sigmask(SIG_SETMASK, &old_, nullptr);
 }
 
 void remove_temp_paths_on_signals() {

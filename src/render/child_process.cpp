@@ -12,7 +12,7 @@ extern char** environ;
 namespace aif::render {
 
 pid_t spawn_program(const std::vector<std::string>& argv, const posix_spawn_file_actions_t* actions,
-                    int& error) {
+                    int& error, TempChild* guard) {
   error = EINVAL;
   if (argv.empty()) return -1;
   std::vector<std::string> copy = argv;  // posix_spawn takes char* const*
@@ -20,9 +20,17 @@ pid_t spawn_program(const std::vector<std::string>& argv, const posix_spawn_file
   for (std::string& a : copy) args.push_back(a.data());
   args.push_back(nullptr);
   pid_t pid = -1;
+  const SpawnWindow window;  // until the child is registered
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setsigmask(&attr, &window.mask());  // the child gets the mask from before
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
   // posix_spawn, not posix_spawnp: the path is the one found (find_ffmpeg), never searched again.
-  error = ::posix_spawn(&pid, copy[0].c_str(), actions, nullptr, args.data(), environ);
-  return error == 0 ? pid : -1;
+  error = ::posix_spawn(&pid, copy[0].c_str(), actions, &attr, args.data(), environ);
+  posix_spawnattr_destroy(&attr);
+  if (error != 0) return -1;
+  if (guard) *guard = TempChild(pid);
+  return pid;
 }
 
 bool program_output(const std::vector<std::string>& argv, std::string& out, size_t limit) {

@@ -143,8 +143,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int f
   posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
   posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
   int rc = 0;
-  pid_ = spawn_program(args, &actions, rc);
-  child_guard_ = TempChild(pid_);  // at once: SIGINT or SIGTERM from here on stops it
+  pid_ = spawn_program(args, &actions, rc, &child_guard_);  // SIGINT or SIGTERM from here on stops it
   posix_spawn_file_actions_destroy(&actions);
   ::close(read_end);
   ::close(log_fd);
