@@ -68,6 +68,8 @@ EpisodeLines parse_episode_lines(const std::string& text, const std::string& pat
       j = nlohmann::json::parse(row);
     } catch (const nlohmann::json::parse_error&) {
       throw InputError(where + ": not a JSON object (the file is corrupt)");
+    } catch (const nlohmann::json::exception&) {  // a number past a double's range (1e999)
+      throw InputError(where + ": a number out of range (the file is corrupt)");
     }
     out.episodes.push_back(metrics_from_json(j, where));
   }
@@ -119,7 +121,7 @@ RunFolder::RunFolder(const EvalOptions& options, const nlohmann::ordered_json& i
     }
     lock_run_file(episodes_.fd, episodes_file_, options);
   }
-  found_ = episodes_.fd >= 0 ? parse_episode_lines(read_file(episodes_file_), episodes_file_) : EpisodeLines{};
+  found_ = episodes_.fd >= 0 ? parse_episode_lines(read_file(episodes_file_, kEpisodesFileLimit), episodes_file_) : EpisodeLines{};
   has_episodes_ = found_.size > 0;
   has_run_ = fs::exists(run_path_, ec);
   if (has_episodes_ && !options.resume) {
@@ -130,7 +132,7 @@ RunFolder::RunFolder(const EvalOptions& options, const nlohmann::ordered_json& i
     nlohmann::json before;
     try {
       before = nlohmann::json::parse(read_file(run_path_.string()));
-    } catch (const nlohmann::json::parse_error&) {
+    } catch (const nlohmann::json::exception&) {  // not JSON, or a number past a double's range
       throw InputError(run_path_.string() + ": not JSON (the folder is not an aif eval run)");
     }
     if (!before.is_object()) throw InputError(run_path_.string() + ": not an aif eval run.json (not an object)");
@@ -202,20 +204,9 @@ void RunFolder::begin(const Config& config) {
 }
 
 void RunFolder::append(const std::string& line) {
-  // One write() per line on an O_APPEND descriptor: a kill leaves whole lines only.
-  size_t written = 0;
-  while (written < line.size()) {
-    const ssize_t w = ::write(episodes_.fd, line.data() + written, line.size() - written);
-    if (w < 0 && errno == EINTR) continue;
-    // A full disk is a failure of the system (exit 1), not bad input.
-    if (w < 0) {
-      const int err = errno;
-      throw_file_error(episodes_file_ + ": write failed", err);
-    }
-    if (w == 0) throw IoError(episodes_file_ + ": write failed: nothing written");
-    written += static_cast<size_t>(w);
-    wrote_episode_ = true;  // (a partial line is cut off by --resume)
-  }
+  // Whole lines only, also when the disk fills (exit 1: a failure of the system).
+  append_whole_line(episodes_.fd, line, episodes_file_);
+  wrote_episode_ = true;
 }
 
 void RunFolder::write_summary(const nlohmann::ordered_json& summary) {
@@ -225,7 +216,7 @@ void RunFolder::write_summary(const nlohmann::ordered_json& summary) {
 std::vector<EpisodeMetrics> read_episodes(const std::string& path, bool truncate_partial) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return {};
-  EpisodeLines lines = parse_episode_lines(read_file(path), path);
+  EpisodeLines lines = parse_episode_lines(read_file(path, kEpisodesFileLimit), path);
   if (truncate_partial) cut_partial_line(path, lines);
   return std::move(lines.episodes);
 }

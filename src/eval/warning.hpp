@@ -5,12 +5,13 @@
 #include <string>
 
 #include "aif/eval/runner.hpp"
+#include "aif/printable.hpp"
 
 namespace aif::eval {
 
 inline void warn(const EvalOptions& options, const std::string& message) {
   if (options.warn) options.warn(message);
-  else std::fprintf(stderr, "aif: warning: %s\n", message.c_str());
+  else std::fprintf(stderr, "aif: warning: %s\n", printable(message).c_str());
 }
 
 }  // namespace aif::eval

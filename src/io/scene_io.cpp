@@ -20,6 +20,7 @@
 
 #include "aif/error.hpp"
 #include "aif/files.hpp"
+#include "aif/nearest_name.hpp"
 #include "io/scene_text.hpp"
 #include "io/yaml_read.hpp"
 
@@ -40,7 +41,7 @@ class MapReader {
       if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
         std::string list;
         for (const auto& a : allowed) (list += list.empty() ? "" : ", ") += a;
-        fail(name, "unknown key (expected " + list + ")");
+        fail(name, "unknown key" + did_you_mean(name, allowed) + " (expected " + list + ")");
       }
       // yaml-cpp keeps both copies of a duplicate key; refuse rather than pick one.
       if (!seen.insert(name).second) fail(name, "given twice");

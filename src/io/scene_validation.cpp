@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -211,9 +212,38 @@ void SceneChecks::reachable() const {
 
 }  // namespace
 
+void check_map_grid(const MapConfig& map, double width, double height, const std::string& source) {
+  using io::format_short;
+  const auto count_text = [](double n) {  // in digits, however large ("6000000000000")
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f", n);
+    return std::string(buf);
+  };
+  // In doubles: a side over a tiny cell_size is past any integer.
+  const bool sized = map.cell_size > 0.0;
+  const double nx = sized ? std::max(2.0, std::round(width / map.cell_size)) : map.cells;
+  const double ny = sized ? std::max(2.0, std::round(height / map.cell_size)) : map.cells;
+  const std::string key = sized ? "map.cell_size" : "map.cells";
+  const std::string grid = (sized ? format_short(map.cell_size) + " m cells in the " + format_short(width) + " x " +
+                                        format_short(height) + " m room make "
+                                  : std::string()) +
+                           count_text(nx) + " x " + count_text(ny) + " cells";
+  if (std::max(nx, ny) > GridLimits::kMaxCellsPerSide)
+    throw InputError(source + ": " + key + ": " + grid + ", more than " +
+                     std::to_string(GridLimits::kMaxCellsPerSide) + " a side");
+  const double bytes = nx * ny * GridLimits::kGridBytesPerCell;
+  if (bytes > GridLimits::kGridMemoryBudget) {
+    char need[32];
+    std::snprintf(need, sizeof need, "%.1f GiB", bytes / (1024.0 * 1024.0 * 1024.0));
+    throw InputError(source + ": " + key + ": " + grid + ", which would need about " + need +
+                     " for the maps, more than the 1 GiB an episode may take (at most 4194304 cells, 2048 x 2048)");
+  }
+}
+
 void validate_scene(const Scene& scene, const Config& config, const std::string& source) {
   const SceneChecks checks{scene, config, source};
   checks.room();
+  check_map_grid(config.map, scene.width, scene.height, source);  // the belief's grid in memory
   checks.obstacles();
   if (scene.object_prior) checks.object_prior();
   checks.places();
