@@ -71,6 +71,41 @@ void BM_MotionSweep(benchmark::State& state) {
 }
 BENCHMARK(BM_MotionSweep)->Arg(0)->Arg(1);
 
+// The same motion checks beside the walls of the largest room (100 m x 100 m, empty): the
+// footprint 0.05-0.3 m from a wall, anywhere along it, where every sweep meets a long wall as its
+// window (box_window.hpp).
+void BM_MotionSweepLargestRoom(benchmark::State& state) {
+  const Config c;
+  Scene scene;
+  scene.width = scene.height = 100.0;
+  scene.home = {50.0, 50.0};
+  scene.object = {60.0, 60.0};
+  const World world(scene, c, {scene.object[0], scene.object[1]});
+  std::vector<Pose2> poses;
+  int k = 0;
+  for (double along = 1.0; along < 99.0; along += 0.25) {
+    const double off = c.robot.radius + 0.05 + 0.25 * static_cast<double>(k % 5) / 4.0;
+    poses.push_back({along, off, 0.7 * k++});
+    poses.push_back({along, 100.0 - off, 0.7 * k++});
+    poses.push_back({off, along, 0.7 * k++});
+    poses.push_back({100.0 - off, along, 0.7 * k++});
+  }
+  size_t i = 0;
+  int blocked = 0;
+  for (auto _ : state) {
+    const Pose2& a = poses[i % poses.size()];
+    const double len = 0.02 + 0.24 * static_cast<double>(i % 13) / 12.0;
+    const Pose2 b{a.x + len * std::cos(a.theta + 0.3 * i), a.y + len * std::sin(a.theta + 0.3 * i),
+                  a.theta};
+    ++i;
+    blocked += world.motion_blocked(a, b) ? 1 : 0;
+  }
+  benchmark::DoNotOptimize(blocked);
+  state.counters["blocked"] =
+      benchmark::Counter(static_cast<double>(blocked), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_MotionSweepLargestRoom);
+
 // One control step of physics while the robot drives circles away from the object, which
 // sleeps on the floor: the common case.
 void BM_StepPhysics(benchmark::State& state) {

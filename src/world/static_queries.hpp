@@ -13,7 +13,9 @@
 // hits up to several centimetres short, misses some and invents others; its GJK alternative
 // (kF_UseGjkConvexCastRaytest) stops up to 1 mm short and costs about 1 us per box. Bullet's
 // ray-triangle test is exact to float precision and several times faster. The motion sweep
-// keeps the btBoxShape bodies (btContinuousConvexCollision, the same as convexSweepTest).
+// keeps the btBoxShape bodies (btContinuousConvexCollision, the same as convexSweepTest), and
+// meets a box longer than kLongBoxSide as the stretch of it within the sweep's reach
+// (box_window.hpp: Bullet's float GJK loses long boxes).
 #pragma once
 
 #include <btBulletCollisionCommon.h>
@@ -23,6 +25,8 @@
 #include <memory>
 #include <utility>
 #include <vector>
+
+#include "world/box_window.hpp"
 
 namespace aif::world_detail {
 
@@ -174,6 +178,9 @@ class StaticQueries {
   void add(btCollisionObject* object) {
     bounds_.add(*object);
     objects_.push_back(object);
+    const btCollisionShape* shape = object->getCollisionShape();
+    long_boxes_.push_back(shape->getShapeType() == BOX_SHAPE_PROXYTYPE &&
+                          is_long_box(*static_cast<const btBoxShape*>(shape)));
   }
 
   std::size_t size() const { return objects_.size(); }
@@ -207,7 +214,7 @@ class StaticQueries {
 
   // Bullet's convex sweep (btContinuousConvexCollision, as in btCollisionWorld::convexSweepTest)
   // of `shape` from `from` to `to` (pure translation) against every static object whose AABB the
-  // swept AABB overlaps.
+  // swept AABB overlaps; a long box is met as its window (BoxWindow), reported as the box.
   void sweep(const btConvexShape& shape, const btTransform& from, const btTransform& to,
              btCollisionWorld::ConvexResultCallback& callback) const {
     btVector3 lo0, hi0, lo1, hi1;
@@ -215,9 +222,24 @@ class StaticQueries {
     shape.getAabb(to, lo1, hi1);
     lo0.setMin(lo1);
     hi0.setMax(hi1);
+    double reach = -1.0;  // the shape's bounding radius, once a long box needs it
     for (std::size_t i = 0; i < objects_.size(); ++i) {
       if (!bounds_.overlaps(i, lo0, hi0)) continue;
       btCollisionObject* o = objects_[i];
+      if (long_boxes_[i]) {
+        if (reach < 0.0) {
+          btVector3 centre;
+          btScalar radius;
+          shape.getBoundingSphere(centre, radius);
+          reach = double(radius) + double(centre.length());
+        }
+        const BoxWindow window(*static_cast<const btBoxShape*>(o->getCollisionShape()),
+                               o->getWorldTransform(), from, to, reach);
+        if (window.reachable)
+          btCollisionWorld::objectQuerySingle(&shape, from, to, o, &window.shape,
+                                              window.transform, callback, btScalar(0));
+        continue;
+      }
       btCollisionWorld::objectQuerySingle(&shape, from, to, o, o->getCollisionShape(),
                                           o->getWorldTransform(), callback, btScalar(0));
     }
@@ -226,6 +248,7 @@ class StaticQueries {
  private:
   AabbList bounds_;
   std::vector<btCollisionObject*> objects_;
+  std::vector<bool> long_boxes_;  // a box with a side longer than kLongBoxSide
 };
 
 }  // namespace aif::world_detail
