@@ -1,5 +1,6 @@
 // Faults the agent must survive (faults.* in the config): at a moderate level each, at least 90
-// of 100 seeds on the default room succeed, every fault actually fires, and no run goes NaN.
+// of 100 seeds on the default room succeed, every fault actually fires, no run goes NaN, and no
+// step leaves the robot's footprint in a wall or a box.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "aif/episode.hpp"
+#include "aif/footprint_intrusion.hpp"
 #include "aif/model.hpp"
 
 namespace aif {
@@ -51,6 +53,11 @@ TEST_P(Faults, NinetyOfHundredSeedsStillSucceed) {
     while (!e.done()) {
       e.step();
       ASSERT_TRUE(finite_state(e.plant_state())) << fc.name << " seed " << seed;
+      // No fault may put or push the robot into a wall or a box.
+      const PlanarState& p = e.plant_state();
+      ASSERT_LE(footprint_intrusion(e.scene(), {p.x, p.y}, cfg.robot.radius),
+                kFootprintIntrusionTolerance)
+          << fc.name << " seed " << seed << " at (" << p.x << ", " << p.y << ")";
     }
     const EpisodeSummary s = e.summary();
     successes += s.success ? 1 : 0;

@@ -1,6 +1,7 @@
 // aif soak: many episodes back to back in one process, to show that memory does not grow.
 // Resident memory is sampled after the first episode (when every buffer has reached its working
-// size) and at the end; growth is reported as a percentage of the first sample.
+// size) and at the end; growth is reported as a percentage of the first sample. Every step's pose
+// is checked against the walls and the boxes: a footprint in one fails the soak.
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "aif/episode.hpp"
+#include "aif/footprint_intrusion.hpp"
 #include "aif/outputs.hpp"
 #include "commands.hpp"
 #include "common.hpp"
@@ -50,9 +52,23 @@ int soak(const SoakOptions& o) {
   while (steps < o.steps) {
     Episode e(config, scene, o.common.seed + static_cast<uint64_t>(episodes));
     if (config.calibration.enabled) e.calibrate();
+    long long episode_steps = 0;
     while (!e.done() && steps < o.steps) {
       e.step();
       ++steps;
+      ++episode_steps;
+      const PlanarState& p = e.plant_state();
+      const double depth = footprint_intrusion(scene, {p.x, p.y}, config.robot.radius);
+      if (depth > kFootprintIntrusionTolerance) {
+        if (line.terminal()) show(true);  // end the redrawn line before the message
+        std::fprintf(stderr,
+                     "aif: soak: episode %d (seed %llu), step %lld: the robot's footprint at "
+                     "(%.4f, %.4f) reaches %.4f m into a wall or a box\n",
+                     episodes + 1,
+                     static_cast<unsigned long long>(o.common.seed + static_cast<uint64_t>(episodes)),
+                     episode_steps, p.x, p.y, depth);
+        return 1;
+      }
       if (line.due()) show(false);
     }
     successes += e.success() ? 1 : 0;
