@@ -55,7 +55,7 @@ TEST_P(Faults, NinetyOfHundredSeedsStillSucceed) {
       ASSERT_TRUE(finite_state(e.plant_state())) << fc.name << " seed " << seed;
       // No fault may put or push the robot into a wall or a box.
       const PlanarState& p = e.plant_state();
-      ASSERT_LE(footprint_intrusion(e.scene(), {p.x, p.y}, cfg.robot.radius),
+      ASSERT_LE(footprint_intrusion(e.scene(), {p.x, p.y}, guarded_radius(cfg)),
                 kFootprintIntrusionTolerance)
           << fc.name << " seed " << seed << " at (" << p.x << ", " << p.y << ")";
     }

@@ -44,6 +44,13 @@ TEST(FootprintIntrusion, MeasuresTheDepthIntoWallsAndBoxesByHand) {
   EXPECT_DOUBLE_EQ(footprint_intrusion(one_box(45.0), {2.6, 2.6}, 0.2), 0.0);
 }
 
+TEST(FootprintIntrusion, TheRayMotionCheckGuardsOnlyTheCentre) {
+  Config c;
+  EXPECT_EQ(guarded_radius(c), c.robot.radius);
+  c.plant.collision = CollisionMode::kRay;
+  EXPECT_EQ(guarded_radius(c), 0.0);
+}
+
 // The largest room the scene check accepts (100 m x 100 m, walls 0.1 m), with boxes of the
 // largest accepted sizes: a 200 m x 200 m block whose face is the line x = 5, a 150 m wall 5 cm
 // thick at 30 deg across the room, and a 90 m wall of the thinnest accepted thickness (home

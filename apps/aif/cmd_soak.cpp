@@ -1,7 +1,8 @@
 // aif soak: many episodes back to back in one process, to show that memory does not grow.
 // Resident memory is sampled after the first episode (when every buffer has reached its working
 // size) and at the end; growth is reported as a percentage of the first sample. Every step's pose
-// is checked against the walls and the boxes: a footprint in one fails the soak.
+// is checked against the walls and the boxes: a footprint in one (only the centre under
+// plant.collision ray) fails the soak.
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -58,7 +59,7 @@ int soak(const SoakOptions& o) {
       ++steps;
       ++episode_steps;
       const PlanarState& p = e.plant_state();
-      const double depth = footprint_intrusion(scene, {p.x, p.y}, config.robot.radius);
+      const double depth = footprint_intrusion(scene, {p.x, p.y}, guarded_radius(config));
       if (depth > kFootprintIntrusionTolerance) {
         if (line.terminal()) show(true);  // end the redrawn line before the message
         std::fprintf(stderr,

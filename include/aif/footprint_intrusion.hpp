@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "aif/config.hpp"
 #include "aif/scene.hpp"
 
 namespace aif {
@@ -18,5 +19,11 @@ double footprint_intrusion(const Scene& scene, std::array<double, 2> p, double r
 // sharp box allows), and a motion accepted as sliding along a face sinks into it by at most
 // 1e-4 of its length (0.03 mm for a 0.3 m step).
 inline constexpr double kFootprintIntrusionTolerance = 5e-4;
+
+// The disc the motion check keeps out of walls and boxes: the footprint (robot.radius) under
+// plant.collision sweep; under ray (the paper's thin ray between the centres) only the centre.
+inline double guarded_radius(const Config& config) {
+  return config.plant.collision == CollisionMode::kSweep ? config.robot.radius : 0.0;
+}
 
 }  // namespace aif
