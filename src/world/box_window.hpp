@@ -6,9 +6,12 @@
 // (btGjkPairDetector compares the support points along the axis and its opposite) then reads the
 // far corners through the tilt and flips the normal into the box. btContinuousConvexCollision
 // takes the flipped normal for a motion away from the wall and reports no hit: in rooms of 60 m
-// and more the robot drove into and through the walls. Up to 16 m (the longest box of the
-// frozen suite's rooms is 12.2 m) GJK's distance error stays below 1e-6 m and its tilt below
-// 0.13 degrees, which the flip test cannot misread on a box that short.
+// and more the robot drove into and through the walls. On boxes up to 16 m (the longest box of
+// the frozen suite's rooms is 12.2 m) GJK's distance error stays within 1.5e-6 m and its tilt
+// within 0.22 degrees (300,000 placements beside a face at each of 6.2, 8, 12.2 and 16 m), and
+// the flip test cannot misread that: it flips only when tilt x the lateral offset from the box's
+// centre (at most 8 m) exceeds the capsule's distance from that centre along the normal (at
+// least its 0.2 m radius), and 0.0038 rad x 8 m is 0.03 m.
 //
 // So a box side longer than kLongBoxSide is cut, for each sweep, to the stretch the swept shape
 // can reach: along that axis the box keeps [min - pad, max + pad] of the sweep's path (pad: the
