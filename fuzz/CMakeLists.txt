@@ -12,6 +12,7 @@ set(root ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set(parsing_sources
   ${root}/src/io/config_io.cpp ${root}/src/io/yaml_read.cpp ${root}/src/io/scene_io.cpp
   ${root}/src/io/scene_validation.cpp ${root}/src/io/files.cpp ${root}/src/io/temp_paths.cpp
+  ${root}/src/io/nearest_name.cpp
   ${root}/src/world/scene.cpp ${root}/src/world/oracle.cpp ${root}/src/world/footprint.cpp
   ${root}/src/world/scene_statistics.cpp
   ${root}/src/agent/belief.cpp ${root}/src/agent/observation.cpp)
