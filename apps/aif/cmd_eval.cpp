@@ -192,7 +192,7 @@ int run(const EvalCliOptions& o, const CLI::App& cmd) {
     if (eval::has_several_families({summary})) std::fputs(eval::by_family_section({summary}).c_str(), stdout);
   }
   // Even --quiet says where the results went.
-  std::printf("episodes in %s/episodes.jsonl, summary in %s/summary.json\n", o.out.c_str(), o.out.c_str());
+  std::printf("episodes in %s/episodes.jsonl, summary in %s/summary.json\n", printable(o.out).c_str(), printable(o.out).c_str());
   return 0;
 }
 

@@ -435,7 +435,7 @@ int run(const FitCliOptions& o) {
     print_fit(f, truth, o.truth);
     std::fputs(compare_table.c_str(), stdout);
   }
-  std::printf("fit in %s/fit.json\n", o.out.c_str());
+  std::printf("fit in %s/fit.json\n", printable(o.out).c_str());
   return 0;
 }
 

@@ -187,9 +187,9 @@ int render_episode(const RenderOptions& o) {
       std::printf("  %s\n", egl.description().c_str());
       std::printf("  per frame: step %.2f ms, draw %.2f ms, read %.2f ms, %s %.2f ms\n", ms(t_step),
                   ms(t_draw), ms(t_read), video ? "encode pipe" : "png", ms(t_out));
-      std::printf("  wrote %s\n", wrote.c_str());
+      std::printf("  wrote %s\n", printable(wrote).c_str());
     } else {
-      std::printf("wrote %s\n", wrote.c_str());
+      std::printf("wrote %s\n", printable(wrote).c_str());
     }
   } catch (const InputError&) {
     throw;

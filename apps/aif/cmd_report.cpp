@@ -37,7 +37,7 @@ int run(const ReportCliOptions& o) {
       std::fprintf(stderr, "aif: warning: %s: %zu episodes differ between copies\n", printable(g.label).c_str(),
                    g.conflicts.size());
   if (!o.out.empty())
-    std::printf("\nreport in %s/ (report.md, summary.json, episodes/*.jsonl%s)\n", o.out.c_str(),
+    std::printf("\nreport in %s/ (report.md, summary.json, episodes/*.jsonl%s)\n", printable(o.out).c_str(),
                 o.no_plots ? "" : ", plots as PNG and SVG");
   return 0;
 }

@@ -64,7 +64,7 @@ int run(const RunOptions& o) {
                 params_distance(s.model_calibrated, s.plant),
                 params_distance(s.model_final, s.plant_final));
     std::printf("  map precision %.3f, recall %.3f; outputs in %s/\n", s.map.precision,
-                s.map.recall, o.out.c_str());
+                s.map.recall, printable(o.out).c_str());
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 
 #include "aif/scene_io.hpp"
 #include "commands.hpp"
+#include "aif/printable.hpp"
 #include "common.hpp"
 
 namespace aif::cli {
@@ -38,7 +39,7 @@ Action register_scene(CLI::App& app) {
       const Config c = resolve_config(o->common);
       const Scene s = load_scene_file(o->check_path);
       validate_scene(s, c, o->check_path);
-      std::printf("%s: ok (%zu obstacles)\n", o->check_path.c_str(), s.obstacles.size());
+      std::printf("%s: ok (%zu obstacles)\n", printable(o->check_path).c_str(), s.obstacles.size());
     }
     return 0;
   };

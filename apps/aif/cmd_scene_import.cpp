@@ -145,7 +145,7 @@ Action register_scene_import(CLI::App& scene) {
       AtomicFile f(o->out);
       f.write(text);
       f.commit();
-      std::printf("%s: imported into %s\n", o->input.c_str(), o->out.c_str());
+      std::printf("%s: imported into %s\n", printable(o->input).c_str(), printable(o->out).c_str());
       return 0;
     }
 

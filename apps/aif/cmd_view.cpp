@@ -283,7 +283,7 @@ int view(const ViewOptions& o) {
         render::Image img{fb_w, fb_h, 3, {}};
         render::rgba_to_rgb(rgba, img.pixels);
         render::write_png_atomic(o.screenshot, img);
-        std::printf("wrote %s (%dx%d, %d frames, step %d)\n", o.screenshot.c_str(), fb_w, fb_h, frame,
+        std::printf("wrote %s (%dx%d, %d frames, step %d)\n", printable(o.screenshot).c_str(), fb_w, fb_h, frame,
                     play.episode().steps_taken());
         break;
       }
