@@ -8,7 +8,9 @@
 
 #include "aif/config.hpp"
 #include "aif/observation.hpp"
+#include "aif/rng.hpp"
 #include "aif/scene.hpp"
+#include "aif/scene_io.hpp"
 #include "aif/world.hpp"
 
 namespace aif {
@@ -151,6 +153,28 @@ void BM_StepPhysicsPushing(benchmark::State& state) {
   benchmark::DoNotOptimize(world->object_pose());
 }
 BENCHMARK(BM_StepPhysicsPushing);
+
+
+// validate_scene on the most boxes a scene may hold (SceneLimits::kMaxObstacles): stacked in one
+// place (Arg 0) and spread over a 40 m room (Arg 1), the scenes of the test
+// SceneIo.AThousandBoxesValidate. The reachability search dominates the spread room.
+void BM_ValidateScene(benchmark::State& state) {
+  Scene scene;
+  if (state.range(0) == 0) {
+    scene.obstacles.assign(SceneLimits::kMaxObstacles, Obstacle{{3.0, 3.0}, {0.5, 0.5}, 0.6, 0.0});
+  } else {
+    Rng rng(5);
+    scene.width = scene.height = 40.0;
+    scene.object = {39.0, 39.0};
+    while (scene.obstacles.size() < static_cast<size_t>(SceneLimits::kMaxObstacles))
+      scene.obstacles.push_back(Obstacle{{rng.uniform(2.0, 38.0), rng.uniform(2.0, 38.0)},
+                                              {rng.uniform(0.1, 0.6), rng.uniform(0.1, 0.6)}, 0.6,
+                                              rng.uniform(-90.0, 90.0)});
+  }
+  const Config config;
+  for (auto _ : state) validate_scene(scene, config, "many.yaml");
+}
+BENCHMARK(BM_ValidateScene)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace aif

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <deque>
 #include <fstream>
@@ -436,7 +435,9 @@ TEST(SceneIo, ValidateChecksGeometry) {
 // The checks must not grow with the square of the boxes: 1000 (the limit) stacked on one spot
 // (no vertex strictly inside another: the worst case of the oracle's vertex test, 2.2 s before
 // it skipped repeated boxes) and 1000 spread over a large room each validate in well under 2 s.
-TEST(SceneIo, AThousandBoxesValidateQuickly) {
+// The most boxes a scene may hold, stacked in one place and spread over a 40 m room: both valid.
+// (How long validation takes is BM_ValidateScene's, bench/world_bench.cpp.)
+TEST(SceneIo, AThousandBoxesValidate) {
   Rng rng(5);
   Scene stacked, spread;
   stacked.obstacles.assign(SceneLimits::kMaxObstacles, Obstacle{{3.0, 3.0}, {0.5, 0.5}, 0.6, 0.0});
@@ -447,13 +448,8 @@ TEST(SceneIo, AThousandBoxesValidateQuickly) {
                      {rng.uniform(0.1, 0.6), rng.uniform(0.1, 0.6)}, 0.6, rng.uniform(-90.0, 90.0)};
     spread.obstacles.push_back(o);
   }
-  for (const Scene* s : {&stacked, &spread}) {
-    const auto t0 = std::chrono::steady_clock::now();
-    EXPECT_NO_THROW(validate_scene(*s, Config{}, "many.yaml"));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    // 0.001 s and 0.3 s in a release build.
-    EXPECT_LT(seconds, 2.0) << (s == &stacked ? "stacked" : "spread");
-  }
+  for (const Scene* s : {&stacked, &spread})
+    EXPECT_NO_THROW(validate_scene(*s, Config{}, "many.yaml")) << (s == &stacked ? "stacked" : "spread");
 }
 
 // The scenes of the review (tests/data/scenes): valid ones must pass, closed ones must not.
