@@ -47,15 +47,6 @@ struct EvalCliOptions {
   bool quiet = false;
 };
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 // The progress of the run: on a terminal
 // "eval [########------] 523/1000  52%  41.3 ep/s  ETA 0:11  success 95.0%", redrawn in place;
 // in a log "aif eval: 523/1000 episodes (52%), 41.3 ep/s, ETA 0:11, success 95.0%".

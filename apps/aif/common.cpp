@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "aif/config_io.hpp"
 #include "aif/error.hpp"
@@ -180,6 +181,15 @@ long resident_kib() {
     status.ignore(1 << 12, '\n');
   }
   return 0;
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 }  // namespace aif::cli

@@ -62,6 +62,8 @@ long resident_kib();
 
 // How messages name the config and the scene: the file, or "config" / "default scene".
 std::string config_source(const CommonOptions& o);
+// The items of a comma-separated option ("a,b,,c": a, b, c), empty items dropped.
+std::vector<std::string> split_list(const std::string& text);
 std::string scene_source(const CommonOptions& o);
 
 }  // namespace aif::cli
