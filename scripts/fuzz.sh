@@ -12,9 +12,19 @@ for target in config scene read; do
   work=$(mktemp -d)
   cp fuzz/corpus/$target/* "$work"/
   echo "fuzzing ${target} for ${seconds} s"
-  build-fuzz/${target}_fuzz -max_total_time="$seconds" -max_len=4096 -timeout=10 \
-    -print_final_stats=1 "$work" 2>&1 | grep -E "stat::number_of_executed_units|Done|ERROR|SUMMARY" || true
-  status=${PIPESTATUS[0]}
-  rm -rf "$work"
-  if [ "$status" -ne 0 ]; then echo "fuzz target ${target} failed" >&2; exit 1; fi
+  # The fuzzer's own status decides; its log is kept whole so that a failure shows the input.
+  status=0
+  build-fuzz/${target}_fuzz -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$work/" "$work" >"$work.log" 2>&1 || status=$?
+  grep -E "stat::number_of_executed_units|Done|ERROR|SUMMARY" "$work.log" || true
+  if [ "$status" -ne 0 ]; then
+    tail -n 40 "$work.log" >&2
+    for crash in "$work"/crash-* "$work"/timeout-* "$work"/oom-* "$work"/slow-unit-*; do
+      [ -e "$crash" ] && { echo "input $crash (base64):" >&2; base64 -w0 "$crash" >&2; echo >&2; }
+    done
+    echo "fuzz target ${target} failed (status ${status})" >&2
+    rm -rf "$work" "$work.log"
+    exit 1
+  fi
+  rm -rf "$work" "$work.log"
 done

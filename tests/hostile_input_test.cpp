@@ -555,6 +555,28 @@ TEST_F(Hostile, SecondYamlDocumentsAreRefused) {
   EXPECT_EQ(run("scene check " + one.string()).status, 0);
 }
 
+// yaml-cpp 0.7 loops for ever (and fills the memory) on a token that cannot start a node; each
+// such stream is malformed, with the place of the token, and is read in bounded time and memory.
+TEST_F(Hostile, TokensThatStallTheYamlParserAreMalformed) {
+  const std::string scene = "room: {width: 6, height: 6}\nhome: [0.8, 0.8]\nobject: [4.8, 4.8]\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {",", "line 1, column 1: unexpected ','"},
+      {"!tag,", "line 1, column 5: unexpected ','"},
+      {"&anchor ,", "line 1, column 9: unexpected ','"},
+      {"!res:,\nret:\n%  forward", "line 1, column 6: unexpected ','"},
+      {scene + ",\n", "line 4, column 1: "},  // yaml-cpp finds this one itself
+      {"---\n,\n", "line 2, column 1: unexpected ','"},
+  };
+  for (const auto& [text, where] : cases) {
+    const fs::path s = write("stall.yaml", text), c = write("stall_config.yaml", text);
+    for (const std::string& args : {"scene check " + s.string(), "config --config " + c.string()}) {
+      const CliResult r = run(args);
+      EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+      EXPECT_NE(r.err.find("malformed YAML at " + where), std::string::npos) << text << "\n" << r.err;
+    }
+  }
+}
+
 // ---- Reports and shards ----
 
 TEST_F(Hostile, CorruptNumbersAndForeignShardsAreBadInput) {
@@ -581,8 +603,12 @@ TEST_F(Hostile, CorruptNumbersAndForeignShardsAreBadInput) {
   ASSERT_EQ(run("eval --quiet --episodes 4 --max-steps 1 --shard 1/2 --out " + sh.string()).status, 0);
   const fs::path other = dir_ / "other";
   ASSERT_EQ(run("eval --quiet --episodes 4 --max-steps 1 --shard 2/2 --out " + other.string()).status, 0);
+  // The lines come in the order the episodes finished: take episode 1's by its index.
   const std::string foreign = slurp(other / "episodes.jsonl");
-  std::ofstream(sh / "episodes.jsonl", std::ios::app | std::ios::binary) << foreign.substr(0, foreign.find('\n') + 1);
+  const size_t line_of_1 = foreign.find("{\"index\":1,");
+  ASSERT_NE(line_of_1, std::string::npos) << foreign;
+  std::ofstream(sh / "episodes.jsonl", std::ios::app | std::ios::binary)
+      << foreign.substr(line_of_1, foreign.find('\n', line_of_1) + 1 - line_of_1);
   for (const std::string& args : {"report " + sh.string(), "eval --quiet --resume --episodes 4 --max-steps 1 --shard 1/2 --out " + sh.string()}) {
     const CliResult r = run(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.err;

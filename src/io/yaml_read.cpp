@@ -1,11 +1,14 @@
 #include "io/yaml_read.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <string_view>
 #include <vector>
 
@@ -29,17 +32,84 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+// The documents of a stream, counted without building them: at most two are read.
+//
+// yaml-cpp 0.7 (Debian 12's) never consumes a token that cannot start a node (a ',' outside a
+// flow collection): each further document it reads is an empty one at the same place, so
+// YAML::LoadAll never ends and fills the memory. Such a document is a lone null that sits
+// neither at the end of the stream nor on a document marker; it is reported as the error it is.
+struct DocumentCount {
+  int documents = 0;
+  std::optional<YAML::Mark> stuck_at;  // the token the parser could not consume
+};
+
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  int events_in_document = 0;
+  std::optional<YAML::Mark> lone_null;  // the current document's only event, when it is a null
+
+  void OnDocumentStart(const YAML::Mark&) override {
+    ++documents;
+    events_in_document = 0;
+    lone_null.reset();
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override {
+    if (++events_in_document == 1) lone_null = mark;
+  }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { another_event(); }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {
+    another_event();
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    another_event();
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    another_event();
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void another_event() {
+    ++events_in_document;
+    lone_null.reset();
+  }
+};
+
+DocumentCount count_documents(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  DocumentCount count;
+  while (count.documents < 2 && parser.HandleNextDocument(counter)) {
+    count.documents = counter.documents;
+    if (counter.lone_null && counter.lone_null->pos >= 0 && static_cast<size_t>(counter.lone_null->pos) < text.size()) {
+      const std::string_view at = std::string_view(text).substr(static_cast<size_t>(counter.lone_null->pos));
+      const bool on_marker = at.substr(0, 3) == "---" || at.substr(0, 3) == "...";
+      // A lone null before a marker or the end is an empty document; anywhere else it is the
+      // parser stopping short (in the first document as in the second).
+      if (!on_marker && count.documents == 2) count.stuck_at = counter.lone_null;
+    }
+  }
+  return count;
+}
+
 }  // namespace
 
 YAML::Node parse_yaml(const std::string& text, const std::string& source) {
   try {
-    // Every document is read, so that a second one (after "---") is refused rather than
-    // silently ignored.
-    std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1)
-      throw InputError(source + ": holds " + std::to_string(documents.size()) +
-                       " YAML documents (separated by ---); expected one");
-    return documents.empty() ? YAML::Node() : documents.front();
+    // The documents are counted first, so that a second one (after "---") is refused rather
+    // than silently ignored; then the one document is loaded.
+    const DocumentCount count = count_documents(text);
+    if (count.stuck_at)
+      throw InputError(source + ": malformed YAML at line " + std::to_string(count.stuck_at->line + 1) +
+                       ", column " + std::to_string(count.stuck_at->column + 1) + ": unexpected '" +
+                       std::string(1, text[count.stuck_at->pos]) + "'");
+    if (count.documents > 1)
+      throw InputError(source + ": holds two or more YAML documents (separated by ---); expected one");
+    return count.documents == 0 ? YAML::Node() : YAML::Load(text);
   } catch (const YAML::Exception& e) {
     // e.what() repeats the position in yaml-cpp's own words; e.msg is only the reason.
     throw InputError(source + ": malformed YAML at line " + std::to_string(e.mark.line + 1) +
