@@ -5,15 +5,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 jobs=$(nproc)
-# Build type "Sanitize" adds no flags of its own: -O1 -g below. -O1 builds compile faster and still
-# run the suite in well under a minute. Unity builds (several sources per compiler run) parse the
-# heavy headers (Bullet, yaml-cpp, nlohmann-json, gtest) once per batch: 2.5x faster to build on
-# two cores, which is most of this stage's time.
+# Build type "Sanitize" adds no flags of its own: -O1 -g1 below. -O1 compiles faster and still
+# runs the suite in a minute and a half; -g1 writes line tables only, enough for the reports to
+# name file and line. Unity builds (several sources per compiler run) parse the heavy headers
+# (Bullet, yaml-cpp, nlohmann-json, gtest) once per batch: 2.5x faster to build on two cores,
+# which is most of this stage's time.
 common=(-DCMAKE_BUILD_TYPE=Sanitize -DAIF_BUILD_BENCH=OFF -DAIF_BUILD_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON)
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer: all tests"
 cmake -S . -B build-asan "${common[@]}" \
-  -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+  -DCMAKE_CXX_FLAGS="-O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build build-asan -j"$jobs"
 # Mesa's software renderer keeps a few allocations for the life of the process; they are not ours.
@@ -30,7 +31,7 @@ ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" \
 echo "== ThreadSanitizer: parallel evaluation tests"
 # The renderer has no threads of ours worth checking and is the slowest part to build: left out.
 cmake -S . -B build-tsan "${common[@]}" -DAIF_BUILD_RENDER=OFF \
-  -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=thread -fno-omit-frame-pointer" \
+  -DCMAKE_CXX_FLAGS="-O1 -g1 -fsanitize=thread -fno-omit-frame-pointer" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
 cmake --build build-tsan -j"$jobs" --target aif aif_tests
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"

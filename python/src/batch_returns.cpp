@@ -17,18 +17,6 @@ namespace aif::py_bindings {
 
 namespace {
 
-// A new array owning a copy of `count` elements of T at `data`; `dtype` overrides T's (bool
-// over uint8_t). pybind11 copies the data when no base object is given.
-template <class T>
-py::array fresh(const T* data, size_t count, py::dtype dtype = py::dtype::of<T>()) {
-  return py::array(dtype, {static_cast<py::ssize_t>(count)}, {static_cast<py::ssize_t>(sizeof(T))}, data);
-}
-
-template <class T>
-py::array fresh(const std::vector<T>& v, py::dtype dtype = py::dtype::of<T>()) {
-  return fresh(v.data(), v.size(), dtype);
-}
-
 // v where the slot's episode ended, 0 elsewhere (np.where(mask, v, 0)).
 template <class T>
 py::array where_ended(const std::vector<T>& v, const std::vector<uint8_t>& ended,

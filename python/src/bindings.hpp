@@ -48,6 +48,16 @@ py::array readonly_view(const double* data, std::vector<py::ssize_t> shape,
 // NumPy's bool dtype, from its type number: py::dtype("bool") parses a buffer format string
 // in Python (tens of us under load), which matters where every step makes several arrays.
 inline py::dtype numpy_bool() { return py::dtype::of<bool>(); }
+// A new array owning a copy of `count` elements of T at `data`; `dtype` overrides T's (bool
+// over uint8_t). pybind11 copies the data when no base object is given.
+template <class T>
+py::array fresh(const T* data, size_t count, py::dtype dtype = py::dtype::of<T>()) {
+  return py::array(dtype, {static_cast<py::ssize_t>(count)}, {static_cast<py::ssize_t>(sizeof(T))}, data);
+}
+template <class T>
+py::array fresh(const std::vector<T>& v, py::dtype dtype = py::dtype::of<T>()) {
+  return fresh(v.data(), v.size(), dtype);
+}
 // A read-only (n,) view of n contiguous doubles.
 py::array readonly_vector(const double* data, size_t n, py::handle base);
 // A read-only (rows, cols) view of a row-major block.

@@ -18,14 +18,6 @@ namespace aif::py_bindings {
 
 namespace {
 
-// A new (n,) array of T (a copy).
-template <class T>
-py::array_t<T> fresh(const T* data, size_t n) {
-  py::array_t<T> a(static_cast<py::ssize_t>(n));
-  std::copy_n(data, n, a.mutable_data());
-  return a;
-}
-
 // aif.gym's observation dict, keys sorted (as gymnasium.spaces.Dict orders them).
 py::dict observation(const Episode& e) {
   const TaskObservation o = observe_task(e);
