@@ -71,6 +71,25 @@ TEST_F(FitCli, AnEvalFolderRunsItsEpisodesAgain) {
   EXPECT_EQ(j1["parameters"], j2["parameters"]);
 }
 
+// A softmax agent's choices have a finite maximum; --truth reports its configured precision.
+TEST_F(FitCli, SoftmaxEvalsReportTheirPrecisionAsTheTruth) {
+  const fs::path eval = dir_ / "eval";
+  ASSERT_EQ(run("eval --quiet --episodes 4 --max-steps 200 --set planner.selection=softmax "
+                "--set planner.precision=3 --out " + eval.string()).status, 0);
+  const fs::path out = dir_ / "fit";
+  const CliResult r = run("fit --quiet --truth --out " + out.string() + " " + eval.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out / "fit.json"));
+  EXPECT_EQ(j["outcome"], "estimated");
+  const auto& precision = j["parameters"].back();
+  EXPECT_EQ(precision["name"], "precision");
+  EXPECT_EQ(precision["truth"], 3.0);
+  EXPECT_GT(precision["estimate"].get<double>(), 0.0);
+  // The reference (the goal weight) is fixed at its configured value, which is its truth.
+  EXPECT_EQ(j["parameters"].front()["name"], "goal");
+  EXPECT_EQ(j["parameters"].front()["truth"], j["parameters"].front()["estimate"]);
+}
+
 TEST_F(FitCli, BadInputIsRefused) {
   const fs::path a = logged_run("a", "--seed 1 --max-steps 60");
   const fs::path heavier = logged_run("heavier", "--seed 1 --max-steps 60 --set voices.safety.weight=2");

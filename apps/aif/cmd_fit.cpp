@@ -72,10 +72,7 @@ std::vector<double> true_values(const Config& config, const VoiceFit& f) {
   std::vector<double> out;
   for (const std::string& v : f.voices) out.push_back(fit::configured_weight(config, v));
   double precision = std::numeric_limits<double>::quiet_NaN();
-  const std::vector<std::string> keys = config_keys();
-  const auto has = [&](const char* k) { return std::find(keys.begin(), keys.end(), k) != keys.end(); };
-  if (has("planner.precision") && has("planner.selection") && config_value_yaml(config, "planner.selection") == "softmax")
-    precision = std::get<double>(config_value(config, "planner.precision"));
+  if (config.planner.selection == Selection::kSoftmax && config.planner.precision) precision = *config.planner.precision;
   out.push_back(precision);
   return out;
 }
