@@ -36,7 +36,8 @@ find_package(nlohmann_json 3 REQUIRED)
 #   aif_batch many episodes stepped together on a thread pool (include/aif/batch/): aif_core
 #             + threads, beside aif_io (the Python module and the tools link it);
 #   aif_fit   behaviour fits (include/aif/fit/): the conditional logit of the voices' scores and
-#             the decisions it is fitted to, read from run and eval folders: + aif_eval;
+#             the decisions it is fitted to, read from run and eval folders, and the recovery
+#             study: + aif_eval (and the batch's worker pool);
 #   aifrender (below) the OpenGL renderer, viewer panel and video.
 # `aiflib` is the five, for the tools and tests that use everything.
 set(AIF_CORE_DIRS world world/families agent planner voices routines controllers episode)
@@ -118,7 +119,8 @@ target_link_libraries(aif_batch PUBLIC aif_core Threads::Threads)
 
 add_library(aif_fit STATIC ${AIF_FIT_SOURCES})
 target_include_directories(aif_fit PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(aif_fit PUBLIC aif_eval)
+# The recovery study fits its samples on the batch's worker pool.
+target_link_libraries(aif_fit PUBLIC aif_eval PRIVATE aif_batch)
 
 foreach(layer aif_core aif_io aif_eval aif_batch aif_fit)
   set_target_properties(${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -20,11 +20,16 @@ set(parsing_sources
 file(GLOB voice_sources ${root}/src/voices/*.cpp)
 list(APPEND parsing_sources ${voice_sources} ${root}/src/agent/distance_field.cpp
      ${root}/src/agent/object_belief.cpp)
+# The parsing sources are compiled once, for the three targets: with the fuzzer's coverage
+# instrumentation (fuzzer-no-link) and the sanitizers, line tables only (-g1) for the reports.
+set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+add_library(aif_parsing OBJECT ${parsing_sources})
+target_include_directories(aif_parsing PRIVATE ${root}/include ${root}/src)
+target_compile_options(aif_parsing PRIVATE -g1 -O1 -fsanitize=fuzzer-no-link ${sanitizers})
 foreach(target config_fuzz scene_fuzz read_fuzz)
-  add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp ${parsing_sources})
+  add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp $<TARGET_OBJECTS:aif_parsing>)
   target_include_directories(${target} PRIVATE ${root}/include ${root}/src)
-  target_compile_options(${target} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
-                         -fno-sanitize-recover=undefined)
-  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_compile_options(${target} PRIVATE -g1 -O1 -fsanitize=fuzzer ${sanitizers})
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer ${sanitizers})
   target_link_libraries(${target} PRIVATE yaml-cpp)
 endforeach()

@@ -6,7 +6,8 @@
 #          built with aif_io: they read their knobs through the config's checks): no eval or render
 #   eval   src/eval: no render
 #   batch  src/batch, include/aif/batch: the core and threads only (no io, eval or render)
-#   fit    src/fit, include/aif/fit: over eval (no render, no batch)
+#   fit    src/fit, include/aif/fit: over eval (no render; of the batch only its private worker
+#          pool, for the recovery study's threads)
 # The io layer's public headers are listed here (the others in include/aif/ are the core's, and
 # include/aif/eval/, include/aif/render/ are their layers'). Run by ctest (Layers.IncludeRules).
 set -euo pipefail

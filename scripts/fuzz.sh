@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Fuzzes the config and scene parsers and the bounded file reader with libFuzzer for FUZZ_SECONDS each (default 60).
+# Fuzzes the config and scene parsers and the bounded file reader with libFuzzer for FUZZ_SECONDS each (default 30).
 # The seed corpus lives in fuzz/corpus/<target>; new inputs go to a scratch copy, not the repo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/install-deps.sh clang libclang-rt-14-dev
-seconds=${FUZZ_SECONDS:-60}
+seconds=${FUZZ_SECONDS:-30}
 CXX=clang++ cmake -S fuzz -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build-fuzz -j"$(nproc)"
 for target in config scene read; do

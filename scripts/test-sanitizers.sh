@@ -28,11 +28,12 @@ ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "^Render"
 ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -R "^Render"
 
-echo "== ThreadSanitizer: parallel evaluation tests"
-# The renderer has no threads of ours worth checking and is the slowest part to build: left out.
-cmake -S . -B build-tsan "${common[@]}" -DAIF_BUILD_RENDER=OFF \
+echo "== ThreadSanitizer: the tests of the threaded code"
+# The worker pool, the batch, aif eval and the recovery study (AIF_THREAD_TESTS_ONLY); the
+# renderer has no threads of ours worth checking and is the slowest part to build: left out.
+cmake -S . -B build-tsan "${common[@]}" -DAIF_BUILD_RENDER=OFF -DAIF_THREAD_TESTS_ONLY=ON \
   -DCMAKE_CXX_FLAGS="-O1 -g1 -fsanitize=thread -fno-omit-frame-pointer" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
-cmake --build build-tsan -j"$jobs" --target aif aif_tests
+cmake --build build-tsan -j"$jobs"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
-ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R "${TSAN_TESTS:-Eval|Parallel|Jobs}"
+ctest --test-dir build-tsan --output-on-failure -j"$jobs" ${TSAN_TESTS:+-R "$TSAN_TESTS"}

@@ -3,8 +3,21 @@ include(GoogleTest)
 
 # One test binary: every tests/*_test.cpp, beside the concept it tests.
 file(GLOB AIF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(NOT AIF_BUILD_RENDER)
-  list(FILTER AIF_TEST_SOURCES EXCLUDE REGEX "/render_[a-z_]*_test\\.cpp$")
+# The renderer's tests last: a unity build groups the sources in list order, so the others'
+# groups are the same with and without the renderer (the sanitizer stage builds both ways),
+# and a clash of two files' private names shows in every unity build.
+set(AIF_RENDER_TEST_SOURCES ${AIF_TEST_SOURCES})
+list(FILTER AIF_RENDER_TEST_SOURCES INCLUDE REGEX "/render_[a-z_]*_test\\.cpp$")
+list(FILTER AIF_TEST_SOURCES EXCLUDE REGEX "/render_[a-z_]*_test\\.cpp$")
+if(AIF_BUILD_RENDER)
+  list(APPEND AIF_TEST_SOURCES ${AIF_RENDER_TEST_SOURCES})
+endif()
+# Only the tests of the code that runs threads (the worker pool, the batch, aif eval, the recovery
+# study): the sanitizer stage's ThreadSanitizer build compiles and runs these alone.
+option(AIF_THREAD_TESTS_ONLY "Build only the tests of the threaded code (for ThreadSanitizer)" OFF)
+if(AIF_THREAD_TESTS_ONLY)
+  list(FILTER AIF_TEST_SOURCES INCLUDE REGEX
+       "/(worker_pool|episode_batch|eval_runner|eval_cli|fit_recovery|policy_selection)_test\\.cpp$")
 endif()
 add_executable(aif_tests ${AIF_TEST_SOURCES})
 # cairo: topdown_test.cpp reads the figures back with it (aif run draws them in every build).

@@ -124,6 +124,13 @@ TEST(PlotTicks, WholeMultiplesOfOneTwoOrFive) {
   }
 }
 
+TEST(PlotTicks, LogAxesTickOneTwoAndFivePerDecade) {
+  EXPECT_EQ(log_plot_ticks(10.0, 300.0), (std::vector<double>{10.0, 20.0, 50.0, 100.0, 200.0}));
+  EXPECT_EQ(log_plot_ticks(1.0, 1000.0), (std::vector<double>{1, 2, 5, 10, 20, 50, 100, 200, 500, 1000}));
+  EXPECT_EQ(log_plot_ticks(3.0, 4.0), (std::vector<double>{3.0}));  // no tick inside: the start
+  EXPECT_EQ(log_plot_ticks(0.0, 4.0), (std::vector<double>{0.0}));  // not a log range
+}
+
 // Pixels inside a plot's area (the legend's swatch is right of x = 560 in the 800 px wide plots)
 // whose colour is within `tolerance` of rgb in every channel.
 int plot_pixels_near(const std::string& png, int r0, int g0, int b0, int tolerance) {

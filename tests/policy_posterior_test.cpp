@@ -2,6 +2,8 @@
 // it, and how selection composes with commitment (sec 10). Values by hand.
 #include <gtest/gtest.h>
 
+#include "evaluation_with.hpp"
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -100,16 +102,7 @@ TEST(PolicyPosterior, DrawsFollowQ) {
   }
 }
 
-// One planning step's totals and vetoes, best = the argmin.
-Evaluation eval_with(std::vector<double> totals, std::vector<uint8_t> vetoed) {
-  Evaluation e;
-  e.resize(totals.size(), 1);
-  e.total = totals;
-  e.vetoed = vetoed;
-  for (size_t k = 0; k < totals.size(); ++k)
-    if (totals[k] < totals[static_cast<size_t>(e.best)]) e.best = static_cast<int>(k);
-  return e;
-}
+using testing::eval_with;
 
 TEST(SelectionWithCommitment, TheProposalIsWeighedAgainstTheCurrentPrimitive) {
   CommitmentConfig cfg;  // 4 steps, margin 0.15

@@ -2,6 +2,8 @@
 // geometry (sec 12), post-pickup (sec 12).
 #include <gtest/gtest.h>
 
+#include "evaluation_with.hpp"
+
 #include "aif/commitment.hpp"
 #include "aif/routines/escape.hpp"
 #include "aif/routines/grasp.hpp"
@@ -12,16 +14,7 @@
 namespace aif {
 namespace {
 
-// One planning step's totals, and which candidates some voice vetoes (1).
-Evaluation eval_with(std::vector<double> totals, std::vector<uint8_t> vetoed) {
-  Evaluation e;
-  e.resize(totals.size(), 2);
-  e.total = totals;
-  e.vetoed = vetoed;
-  for (size_t k = 0; k < totals.size(); ++k)
-    if (totals[k] < totals[static_cast<size_t>(e.best)]) e.best = static_cast<int>(k);
-  return e;
-}
+using testing::eval_with;
 
 TEST(Commitment, KeepsForFourStepsWithinMargin) {
   CommitmentConfig cfg;  // 4 steps, margin 0.15

@@ -19,6 +19,7 @@ Action register_render(CLI::App& app);  // cmd_render.cpp (offscreen video)
 Action register_eval(CLI::App& app);    // cmd_eval.cpp (many episodes)
 Action register_report(CLI::App& app);  // cmd_report.cpp (tables and plots)
 Action register_fit(CLI::App& app);     // cmd_fit.cpp (voice weights from behaviour)
+Action register_recovery(CLI::App& app);  // cmd_recovery.cpp (can the fit be trusted?)
 // `aif scene random` under the scene command; its action returns -1 unless it was parsed.
 Action register_scene_random(CLI::App& scene);  // cmd_scene_random.cpp
 Action register_scene_import(CLI::App& scene);  // cmd_scene_import.cpp (floor plans), as random

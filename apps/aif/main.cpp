@@ -114,6 +114,7 @@ int run(int argc, char** argv) {
   add(aif::cli::register_eval);
   add(aif::cli::register_report);
   add(aif::cli::register_fit);
+  add(aif::cli::register_recovery);
 
   try {
     check_subcommands(app, argc, argv);

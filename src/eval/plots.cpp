@@ -63,6 +63,19 @@ std::vector<double> plot_ticks(double lo, double hi, int target) {
   return out;
 }
 
+std::vector<double> log_plot_ticks(double lo, double hi) {
+  std::vector<double> out;
+  if (!(lo > 0.0) || !(hi >= lo)) return {lo};
+  for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= static_cast<int>(std::ceil(std::log10(hi))); ++e)
+    for (const double m : {1.0, 2.0, 5.0}) {
+      // pow(10, e) is the double nearest 10^e, so 0.02 and 200 print as themselves.
+      const double t = m * std::pow(10.0, e);
+      if (t >= lo * (1.0 - 1e-12) && t <= hi * (1.0 + 1e-12)) out.push_back(t);
+    }
+  if (out.empty()) out.push_back(lo);
+  return out;
+}
+
 namespace {
 
 std::string tick_text(double v, double step) {
@@ -103,9 +116,10 @@ void draw(cairo_t* cr, const PlotSpec& spec, const std::vector<PlotSeries>& seri
   // inside the frame, not on it.
   const double y_span = spec.y_max - spec.y_min;
   const double y0 = spec.y_min - spec.y_pad * y_span, y1 = spec.y_max + spec.y_pad * y_span;
-  const double x_span = spec.x_max - spec.x_min;
-  const double x0 = spec.x_min - spec.x_pad * x_span, x1 = spec.x_max + spec.x_pad * x_span;
-  const auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * (right - left); };
+  const auto x_axis = [&](double x) { return spec.log_x ? std::log10(x) : x; };
+  const double x_span = x_axis(spec.x_max) - x_axis(spec.x_min);
+  const double x0 = x_axis(spec.x_min) - spec.x_pad * x_span, x1 = x_axis(spec.x_max) + spec.x_pad * x_span;
+  const auto px = [&](double x) { return left + (x_axis(x) - x0) / (x1 - x0) * (right - left); };
   const auto py = [&](double y) { return bottom - (y - y0) / (y1 - y0) * (bottom - top); };
 
   text.add(text_at(text, spec.title, 0.5 * (left + right), 22, Align::kMiddle, kTitleFont));
@@ -114,9 +128,12 @@ void draw(cairo_t* cr, const PlotSpec& spec, const std::vector<PlotSeries>& seri
 
   // Grid, ticks and labels: ticks at whole multiples of 1, 2 or 5 x 10^k inside the data range.
   cairo_set_line_width(cr, 1.0);
-  const auto xt = plot_ticks(spec.x_min, spec.x_max), yt = plot_ticks(spec.y_min, spec.y_max);
-  const double xs = tick_step(spec.x_min, spec.x_max), ys = tick_step(spec.y_min, spec.y_max);
+  const auto xt = spec.log_x ? log_plot_ticks(spec.x_min, spec.x_max) : plot_ticks(spec.x_min, spec.x_max);
+  const auto yt = plot_ticks(spec.y_min, spec.y_max);
+  const double ys = tick_step(spec.y_min, spec.y_max);
   for (const double t : xt) {
+    // A log axis's tick prints with the decimals of its own decade (0.02, 0.5, 10, 200).
+    const double xs = spec.log_x ? std::pow(10.0, std::floor(std::log10(t) + 1e-9)) : tick_step(spec.x_min, spec.x_max);
     cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
     cairo_move_to(cr, px(t), top);
     cairo_line_to(cr, px(t), bottom);

@@ -22,6 +22,9 @@ struct PlotSpec {
   double y_pad = 0.04;
   double x_pad = 0.0;  // the same along x
   double dodge = 0.0;  // px between the point series at one x (0: drawn on top of one another)
+  // A log10 x axis (x_min > 0), ticked at 1, 2 and 5 x 10^k; x_pad is then a fraction of the
+  // range in decades.
+  bool log_x = false;
   // Step histogram: x holds the n + 1 bin edges and y the n bin values.
   bool steps = false;
   // Lines over many x (a value per step): each series a line without point markers, and its
@@ -34,6 +37,10 @@ struct PlotSpec {
 double tick_step(double lo, double hi, int target = 6);
 // The ticks in [lo, hi]: whole multiples of tick_step (0.05, 0.10, 0.15, ...).
 std::vector<double> plot_ticks(double lo, double hi, int target = 6);
+
+// The ticks of a log axis over [lo, hi] (lo > 0): 1, 2 and 5 x 10^k inside it, ascending; lo
+// alone when there is none.
+std::vector<double> log_plot_ticks(double lo, double hi);
 
 // Writes `stem`.png and `stem`.svg, each under a temporary name renamed when complete.
 // Throws InputError when a file cannot be written.
