@@ -10,11 +10,15 @@ namespace aif::fit {
 
 namespace {
 
-// One decision's l_n, and when `g` is given its gradient and Hessian added into g and h. The
-// exponents are shifted by their largest (log-sum-exp), so no term overflows.
-template <bool kDerivatives>
-double add_decision(const Decisions& d, size_t n, const double* b, double* g, double* h, double* scratch) {
-  const size_t k = d.voice_count(), cn = d.candidates(n), y = d.chosen(n);
+// One decision's l_n, and with kDerivatives its gradient and Hessian added into g and h. The
+// exponents are shifted by their largest (log-sum-exp), so no term overflows. K is the voice
+// count when known at compile time (0: d.voice_count()): the loops over voices then unroll and
+// the Hessian's sums stay in registers, the same sums in the same order either way. The
+// pointers never alias (__restrict), which lets the compiler keep them there.
+template <bool kDerivatives, size_t K>
+double add_decision(const Decisions& d, size_t n, const double* __restrict b, double* __restrict g,
+                    double* __restrict h, double* __restrict scratch) {
+  const size_t k = K ? K : d.voice_count(), cn = d.candidates(n), y = d.chosen(n);
   const double* chosen = d.row(n, y);
   double* u = scratch;             // -b . x(c)
   double* x = scratch + cn;        // cn x k differences
@@ -54,6 +58,26 @@ double add_decision(const Decisions& d, size_t n, const double* b, double* g, do
   return value;
 }
 
+// Sum over every decision of add_decision<kDerivatives, K>, K fixed for the common voice counts.
+template <bool kDerivatives, size_t K>
+double sum_decisions(const Decisions& d, const double* b, double* g, double* h, double* scratch) {
+  double sum = 0.0;
+  for (size_t n = 0; n < d.size(); ++n) sum += add_decision<kDerivatives, K>(d, n, b, g, h, scratch);
+  return sum;
+}
+
+template <bool kDerivatives>
+double sum_decisions(const Decisions& d, const double* b, double* g, double* h, double* scratch) {
+  switch (d.voice_count()) {
+    case 2: return sum_decisions<kDerivatives, 2>(d, b, g, h, scratch);
+    case 3: return sum_decisions<kDerivatives, 3>(d, b, g, h, scratch);
+    case 4: return sum_decisions<kDerivatives, 4>(d, b, g, h, scratch);
+    case 5: return sum_decisions<kDerivatives, 5>(d, b, g, h, scratch);
+    case 6: return sum_decisions<kDerivatives, 6>(d, b, g, h, scratch);
+    default: return sum_decisions<kDerivatives, 0>(d, b, g, h, scratch);
+  }
+}
+
 size_t largest_decision(const Decisions& d) {
   size_t most = 0;
   for (size_t n = 0; n < d.size(); ++n) most = std::max(most, d.candidates(n));
@@ -64,9 +88,7 @@ size_t largest_decision(const Decisions& d) {
 
 double log_likelihood(const Decisions& d, const std::vector<double>& b) {
   std::vector<double> scratch(largest_decision(d) * (d.voice_count() + 1) + d.voice_count());
-  double sum = 0.0;
-  for (size_t n = 0; n < d.size(); ++n) sum += add_decision<false>(d, n, b.data(), nullptr, nullptr, scratch.data());
-  return sum;
+  return sum_decisions<false>(d, b.data(), nullptr, nullptr, scratch.data());
 }
 
 LogLikelihood log_likelihood_derivatives(const Decisions& d, const std::vector<double>& b) {
@@ -75,8 +97,7 @@ LogLikelihood log_likelihood_derivatives(const Decisions& d, const std::vector<d
   out.gradient.assign(k, 0.0);
   out.hessian.assign(k * k, 0.0);
   std::vector<double> scratch(largest_decision(d) * (k + 1) + k);
-  for (size_t n = 0; n < d.size(); ++n)
-    out.value += add_decision<true>(d, n, b.data(), out.gradient.data(), out.hessian.data(), scratch.data());
+  out.value = sum_decisions<true>(d, b.data(), out.gradient.data(), out.hessian.data(), scratch.data());
   for (size_t i = 0; i < k; ++i)  // the lower triangle was summed: mirror it
     for (size_t j = i + 1; j < k; ++j) out.hessian[i * k + j] = out.hessian[j * k + i];
   return out;
@@ -140,23 +161,30 @@ Maximum maximize(const Decisions& d, const Subspace& s, std::vector<double> z0, 
   m.z = z0.empty() ? std::vector<double>(dim, 0.0) : std::move(z0);
   std::vector<double> l, g(dim), a(dim * dim);
   std::vector<std::vector<double>> path;  // the iterates in b, to tell a rise without end
+  // The information in z, -N^T H N, from the Hessian in b.
+  const auto information_in_z = [&](const LogLikelihood& at, std::vector<double>& out) {
+    out.assign(dim * dim, 0.0);
+    for (size_t i = 0; i < dim; ++i)
+      for (size_t j = 0; j < dim; ++j) {
+        double x = 0.0;
+        for (size_t r = 0; r < k; ++r)
+          for (size_t c = 0; c < k; ++c) x -= s.basis[i][r] * at.hessian[r * k + c] * s.basis[j][c];
+        out[i * dim + j] = x;
+      }
+  };
+  // The value and derivatives at the current z: each accepted step's are those of its trial
+  // point, so every iteration evaluates the likelihood once.
+  m.b = s.point(m.z);
+  LogLikelihood f = log_likelihood_derivatives(d, m.b);
   for (m.iterations = 0; m.iterations < o.max_iterations; ++m.iterations) {
-    m.b = s.point(m.z);
     path.push_back(m.b);
-    const LogLikelihood f = log_likelihood_derivatives(d, m.b);
     m.log_likelihood = f.value;
     // The gradient and the information in z: N^T g and -N^T H N.
     for (size_t i = 0; i < dim; ++i) {
       g[i] = 0.0;
       for (size_t r = 0; r < k; ++r) g[i] += s.basis[i][r] * f.gradient[r];
     }
-    for (size_t i = 0; i < dim; ++i)
-      for (size_t j = 0; j < dim; ++j) {
-        double x = 0.0;
-        for (size_t r = 0; r < k; ++r)
-          for (size_t c = 0; c < k; ++c) x -= s.basis[i][r] * f.hessian[r * k + c] * s.basis[j][c];
-        a[i * dim + j] = x;
-      }
+    information_in_z(f, a);
     m.information = a;
     if (dim == 0) {
       m.status = Maximum::Status::kFinite;
@@ -183,13 +211,9 @@ Maximum maximize(const Decisions& d, const Subspace& s, std::vector<double> z0, 
       const LogLikelihood there = log_likelihood_derivatives(d, b_last);
       if (there.value >= f.value - 1e-12 * (1.0 + std::fabs(f.value))) {
         m.z = last;
-        for (size_t i = 0; i < dim; ++i)
-          for (size_t j = 0; j < dim; ++j) {
-            double x = 0.0;
-            for (size_t r = 0; r < k; ++r)
-              for (size_t c = 0; c < k; ++c) x -= s.basis[i][r] * there.hessian[r * k + c] * s.basis[j][c];
-            m.information[i * dim + j] = x;
-          }
+        m.b = b_last;
+        m.log_likelihood = there.value;
+        information_in_z(there, m.information);
       }
       break;
     }
@@ -198,20 +222,29 @@ Maximum maximize(const Decisions& d, const Subspace& s, std::vector<double> z0, 
     bool moved = false;
     for (int halvings = 0; halvings < 60; ++halvings, t *= 0.5) {
       for (size_t i = 0; i < dim; ++i) trial[i] = m.z[i] + t * step[i];
-      const double v = log_likelihood(d, s.point(trial));
-      if (v >= f.value + 1e-4 * t * decrement) {
+      // The full step is taken nearly always: its derivatives are computed with its value, for
+      // the next iteration. A shortened step is judged on its value alone.
+      const std::vector<double> b_trial = s.point(trial);
+      if (halvings == 0) {
+        LogLikelihood at = log_likelihood_derivatives(d, b_trial);
+        if (at.value >= f.value + 1e-4 * t * decrement) {
+          f = std::move(at);
+          moved = true;
+        }
+      } else if (log_likelihood(d, b_trial) >= f.value + 1e-4 * t * decrement) {
+        f = log_likelihood_derivatives(d, b_trial);
         moved = true;
-        break;
       }
+      if (moved) break;
     }
     if (!moved) {
       m.status = Maximum::Status::kFinite;  // no step gains: at the maximum to rounding
       break;
     }
     m.z = trial;
+    m.b = s.point(m.z);
+    m.log_likelihood = f.value;
   }
-  m.b = s.point(m.z);
-  m.log_likelihood = log_likelihood(d, m.b);
   // A finite maximum is reached quadratically: the last steps are tiny. Along a separating
   // direction Newton's steps stay of one size while the gain shrinks geometrically, so it may
   // stop on the tolerance far out. The last three steps' direction tells them apart: the

@@ -92,12 +92,30 @@ ProfileInterval profile_interval(const Decisions& d, const Maximum& best, size_t
   out.curve.push_back({theta, 0.0});
   const double target = std::sqrt(kChiSquare95);  // the signed root sqrt(D) is near linear in v
   const double h0 = std::isfinite(se) && se > 0.0 ? se : std::max(1e-3, 0.1 * std::fabs(theta));
+  // Each search starts where the quadratic model puts the profile's maximum: b + Sigma g (v -
+  // theta) / (g^T Sigma g), with Sigma the inverse information and g theta's gradient. The
+  // constraint is linear in b, so that point is right to second order, and Newton needs a step
+  // or two from it instead of several.
+  const size_t k = best.b.size();
+  std::vector<double> shift(k, 0.0), l;
+  if (best.information.size() == k * k && cholesky(best.information, k, l)) {
+    const std::vector<double> g = parameter_gradient(best.b, p, ref);
+    shift = cholesky_solve(l, k, g);
+    double variance = 0.0;
+    for (size_t i = 0; i < k; ++i) variance += g[i] * shift[i];
+    for (double& x : shift) x = variance > 0.0 ? x / variance : 0.0;
+  }
+  const auto start_for = [&](double v) {
+    std::vector<double> b = best.b;
+    for (size_t i = 0; i < k; ++i) b[i] += shift[i] * (v - theta);
+    return coordinates_near(b, p, ref);
+  };
   for (int side : {-1, +1}) {
-    std::vector<double> z = coordinates_near(best.b, p, ref);
+    double v = theta + side * kZ95 * h0;
+    std::vector<double> z = start_for(v);
     // Secant steps on sqrt(D) from (theta, 0), kept inside a bracket once one is found.
     double v_in = theta, r_in = 0.0;  // the farthest point known inside (D < 3.84)
     double v_out = std::numeric_limits<double>::quiet_NaN(), r_out = 0.0;  // the nearest known outside
-    double v = theta + side * kZ95 * h0;
     bool found = false;
     for (int iteration = 0; iteration < 60; ++iteration) {
       const double dev = deviance_at(d, best, p, ref, v, z);
@@ -144,8 +162,8 @@ ProfileInterval profile_interval(const Decisions& d, const Maximum& best, size_t
   }
   // A few more points for the curve a figure draws: 1 and 3 standard errors each side.
   for (double z : {-3.0, -1.0, 1.0, 3.0}) {
-    std::vector<double> start = coordinates_near(best.b, p, ref);
     const double v = theta + z * h0;
+    std::vector<double> start = start_for(v);
     out.curve.push_back({v, deviance_at(d, best, p, ref, v, start)});
   }
   std::sort(out.curve.begin(), out.curve.end(), [](const ProfilePoint& a, const ProfilePoint& b) { return a.value < b.value; });
