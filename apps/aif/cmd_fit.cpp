@@ -51,13 +51,8 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 bool is_fit_output(const fs::directory_entry& entry) {
-  static const char* const kNames[] = {"fit.json", "fit_estimates.png", "fit_estimates.svg", "fit_profiles.png",
-                                       "fit_profiles.svg"};
-  std::error_code ec;
-  if (!entry.is_regular_file(ec) || entry.is_symlink(ec)) return false;
-  std::string name = entry.path().filename().string();
-  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0) name.resize(name.size() - 4);
-  return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
+  return is_output_named(entry, {"fit.json", "fit_estimates.png", "fit_estimates.svg", "fit_profiles.png",
+                                 "fit_profiles.svg"});
 }
 const StagedFolder::Contents kFitFolder{is_fit_output, "a file aif fit writes"};
 

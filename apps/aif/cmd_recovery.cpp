@@ -47,13 +47,8 @@ struct RecoveryCliOptions {
 };
 
 bool is_recovery_output(const fs::directory_entry& entry) {
-  static const char* const kNames[] = {"recovery.json", "recovery_error.png", "recovery_error.svg",
-                                       "recovery_coverage.png", "recovery_coverage.svg"};
-  std::error_code ec;
-  if (!entry.is_regular_file(ec) || entry.is_symlink(ec)) return false;
-  std::string name = entry.path().filename().string();
-  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0) name.resize(name.size() - 4);
-  return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
+  return is_output_named(entry, {"recovery.json", "recovery_error.png", "recovery_error.svg",
+                                 "recovery_coverage.png", "recovery_coverage.svg"});
 }
 const StagedFolder::Contents kRecoveryFolder{is_recovery_output, "a file aif recovery writes"};
 
@@ -168,6 +163,27 @@ void print_table(const Recovery& r, const fit::RecoveryOptions& ro) {
   std::printf("\n");
 }
 
+// The x axis both figures share: the sample sizes on a log axis, the parameters side by side.
+eval::PlotSpec over_sizes(const fit::RecoveryOptions& ro) {
+  eval::PlotSpec spec;
+  spec.x_label = "episodes per sample";
+  spec.log_x = true;
+  spec.x_min = ro.sizes.front();
+  spec.x_max = ro.sizes.back();
+  spec.x_pad = 0.05;
+  spec.dodge = 7.0;
+  return spec;
+}
+
+// A level line across the sizes (no error, the nominal coverage).
+eval::PlotSeries level(const std::string& label, double y, const fit::RecoveryOptions& ro) {
+  eval::PlotSeries s;
+  s.label = label;
+  s.x = {static_cast<double>(ro.sizes.front()), static_cast<double>(ro.sizes.back())};
+  s.y = {y, y};
+  return s;
+}
+
 // Each parameter's relative error (estimate / truth - 1): its mean (the bias) with bars of one
 // RMSE either side, against the sample size.
 void write_error_figure(const std::string& stem, const Recovery& r, const fit::RecoveryOptions& ro) {
@@ -188,21 +204,11 @@ void write_error_figure(const std::string& stem, const Recovery& r, const fit::R
     }
     series.push_back(s);
   }
-  eval::PlotSeries zero;
-  zero.label = "no error";
-  zero.x = {static_cast<double>(ro.sizes.front()), static_cast<double>(ro.sizes.back())};
-  zero.y = {0.0, 0.0};
-  series.push_back(zero);
-  eval::PlotSpec spec;
+  series.push_back(level("no error", 0.0, ro));
+  eval::PlotSpec spec = over_sizes(ro);
   spec.title = "Parameter recovery: error of the estimates";
   spec.note = "estimate / truth - 1: mean over " + std::to_string(ro.repeats) + " samples, bars +-1 RMSE";
-  spec.x_label = "episodes per sample";
   spec.y_label = "relative error";
-  spec.log_x = true;
-  spec.x_min = ro.sizes.front();
-  spec.x_max = ro.sizes.back();
-  spec.x_pad = 0.05;
-  spec.dodge = 7.0;
   // Errors of several times the truth (an unidentified weight) run off the frame.
   spec.y_min = std::max(-2.0, std::floor(lo * 10.0) / 10.0);
   spec.y_max = std::min(2.0, std::ceil(hi * 10.0) / 10.0);
@@ -222,22 +228,12 @@ void write_coverage_figure(const std::string& stem, const Recovery& r, const fit
     }
     series.push_back(s);
   }
-  eval::PlotSeries nominal;
-  nominal.label = "nominal 0.95";
-  nominal.x = {static_cast<double>(ro.sizes.front()), static_cast<double>(ro.sizes.back())};
-  nominal.y = {0.95, 0.95};
-  series.push_back(nominal);
-  eval::PlotSpec spec;
+  series.push_back(level("nominal 0.95", 0.95, ro));
+  eval::PlotSpec spec = over_sizes(ro);
   spec.title = "Parameter recovery: coverage of the 95% intervals";
   spec.note = std::string(ro.profiles ? "profile-likelihood" : "Wald") + " intervals containing the truth, of " +
               std::to_string(ro.repeats) + " samples per size";
-  spec.x_label = "episodes per sample";
   spec.y_label = "coverage";
-  spec.log_x = true;
-  spec.x_min = ro.sizes.front();
-  spec.x_max = ro.sizes.back();
-  spec.x_pad = 0.05;
-  spec.dodge = 7.0;
   spec.y_min = 0.5;
   spec.y_max = 1.0;
   eval::write_plot(stem, spec, series);

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -65,6 +66,11 @@ bool is_mount_point(const std::string& path);
 // whole lines: a kill cannot cut it, and a short write (a full disk, the file size limit) is cut
 // back to the end of the line before, then reported as IoError "<what>: write failed: <why>".
 void append_whole_line(int fd, std::string_view line, const std::string& what);
+
+// Whether `entry` is one of a command's own output files: a regular file (not a symbolic link)
+// named one of `names`, or one of them + ".tmp" (left by a run that was killed). The test a
+// StagedFolder::Contents makes of an existing output folder's entries.
+bool is_output_named(const std::filesystem::directory_entry& entry, std::initializer_list<std::string_view> names);
 
 // A folder of outputs that appears whole or not at all. The files are written into a fresh
 // folder beside the target (`<target>.aif-tmp-<random>`, on the same file system), which

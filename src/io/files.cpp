@@ -182,6 +182,14 @@ bool mount_of(const std::string& path, uint64_t& mount, bool& is_id) {
 
 }  // namespace
 
+bool is_output_named(const std::filesystem::directory_entry& entry, std::initializer_list<std::string_view> names) {
+  std::error_code ec;
+  if (!entry.is_regular_file(ec) || entry.is_symlink(ec)) return false;
+  std::string name = entry.path().filename().string();
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0) name.resize(name.size() - 4);
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 bool is_mount_point(const std::string& path) {
   fs::path p = fs::absolute(fs::path(path)).lexically_normal();
   if (!p.has_filename() && p.has_parent_path()) p = p.parent_path();

@@ -9,6 +9,7 @@
 
 #include "aif/config_io.hpp"
 #include "aif/error.hpp"
+#include "aif/files.hpp"
 #include "aif/outputs.hpp"
 
 namespace aif {
@@ -25,14 +26,8 @@ void ensure_output_dir(const std::string& dir, const std::string& what) {
 }
 
 bool is_run_output(const std::filesystem::directory_entry& entry) {
-  static const char* const kNames[] = {"steps.csv", "candidates.csv", "config.yaml", "summary.json",
-                                       "map.pgm", "map.yaml", "uncertainty.pgm", "visits.pgm",
-                                       "topdown.png", "topdown.svg"};
-  std::error_code ec;
-  if (!entry.is_regular_file(ec) || entry.is_symlink(ec)) return false;
-  std::string name = entry.path().filename().string();
-  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0) name.resize(name.size() - 4);
-  return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
+  return is_output_named(entry, {"steps.csv", "candidates.csv", "config.yaml", "summary.json", "map.pgm",
+                                 "map.yaml", "uncertainty.pgm", "visits.pgm", "topdown.png", "topdown.svg"});
 }
 
 void RunLog::record(const StepRecord& r, const Planner& planner) {
