@@ -6,6 +6,7 @@
 #          built with aif_io: they read their knobs through the config's checks): no eval or render
 #   eval   src/eval: no render
 #   batch  src/batch, include/aif/batch: the core and threads only (no io, eval or render)
+#   front ends  apps/aif, python/src: public headers (include/aif/) and their own only
 #   fit    src/fit, include/aif/fit: over eval (no render; of the batch only its private worker
 #          pool, for the recovery study's threads)
 # The io layer's public headers are listed here (the others in include/aif/ are the core's, and
@@ -39,6 +40,15 @@ check io "eval/|render/|batch/|fit/" src/io src/world/random_scene.cpp src/world
 check batch "(${io_headers})\.hpp|eval/|render/|fit/" src/batch include/aif/batch
 check eval "render/|fit/" src/eval include/aif/eval
 check fit "render/|batch/" src/fit include/aif/fit
+# The front ends (the CLI in apps/aif, the Python module in python/src) include the library's
+# public headers (include/aif/) and their own, never a private one of src/.
+for f in apps/aif/*.cpp apps/aif/*.hpp python/src/*.cpp python/src/*.hpp; do
+  while IFS= read -r header; do
+    [ -f "$(dirname "$f")/$header" ] && continue
+    echo "front end $f includes $header: neither a public header (aif/...) nor one of its own"
+    status=1
+  done < <(sed -n 's/^#include "\([^"]*\)".*/\1/p' "$f" | grep -v '^aif/' || true)
+done
 # Every io header named above exists (a renamed one would silently leave the rules).
 for h in ${io_headers//|/ }; do
   [ -f "include/aif/$h.hpp" ] || { echo "io header include/aif/$h.hpp listed but missing"; status=1; }

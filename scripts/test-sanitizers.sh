@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer, then the parallel
-# evaluation tests under ThreadSanitizer. Each build lives in its own folder.
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer, then the tests of the
+# threaded code under ThreadSanitizer. Each build lives in its own folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -10,7 +10,10 @@ jobs=$(nproc)
 # name file and line. Unity builds (several sources per compiler run) parse the heavy headers
 # (Bullet, yaml-cpp, nlohmann-json, gtest) once per batch: 2.5x faster to build on two cores,
 # which is most of this stage's time.
-common=(-DCMAKE_BUILD_TYPE=Sanitize -DAIF_BUILD_BENCH=OFF -DAIF_BUILD_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON)
+# The tests' own sources at -O0 (AIF_TEST_CXX_FLAGS): their assertions compile 2.6 times faster,
+# and the tests spend their time in the library, which stays at -O1.
+common=(-DCMAKE_BUILD_TYPE=Sanitize -DAIF_BUILD_BENCH=OFF -DAIF_BUILD_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON
+        -DAIF_TEST_CXX_FLAGS=-O0)
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer: all tests"
 cmake -S . -B build-asan "${common[@]}" \

@@ -29,6 +29,14 @@ if(AIF_BUILD_RENDER)
   target_compile_definitions(aif_tests PRIVATE AIF_WITH_RENDER=1)
 endif()
 target_include_directories(aif_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+# Flags for the test sources alone, after the build's own (the sanitizer stage compiles them at
+# -O0: under ASan and UBSan, GoogleTest's assertions take 2.6 times as long to compile at -O1,
+# and the time the tests run is spent in the library, still built at -O1).
+set(AIF_TEST_CXX_FLAGS "" CACHE STRING "Extra compiler flags for the test sources (e.g. -O0)")
+if(AIF_TEST_CXX_FLAGS)
+  separate_arguments(aif_test_flags UNIX_COMMAND "${AIF_TEST_CXX_FLAGS}")
+  target_compile_options(aif_tests PRIVATE ${aif_test_flags})
+endif()
 target_include_directories(aif_tests SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 # Tests that run the CLI find it and the repository's data through these.
 target_compile_definitions(aif_tests PRIVATE
