@@ -138,8 +138,12 @@ Recovery run_recovery(const Config& config, const Scene& scene, const RecoveryOp
     if (d.empty())
       throw InputError("recovery: seed " + std::to_string(seed) + ": no fresh decisions in " + std::to_string(size) +
                        " episodes");
-    r.samples[place] = fit_sample(d, fit_options, r.parameters.size(), size,
-                                  static_cast<int>(place % static_cast<size_t>(o.repeats)), seed, entropy);
+    try {
+      r.samples[place] = fit_sample(d, fit_options, r.parameters.size(), size,
+                                    static_cast<int>(place % static_cast<size_t>(o.repeats)), seed, entropy);
+    } catch (const std::invalid_argument& e) {  // e.g. the reference voice never varied
+      throw InputError("recovery: seed " + std::to_string(seed) + ": " + e.what());
+    }
     if (progress) {
       std::lock_guard<std::mutex> lock(mutex);
       progress(++done, static_cast<int>(order.size()));
