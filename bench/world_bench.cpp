@@ -49,14 +49,9 @@ void BM_Rays17(benchmark::State& state) {
 }
 BENCHMARK(BM_Rays17);
 
-// One motion check of a plant step (up to 0.26 m, the top speed's step) in many directions;
-// Arg 0: "sweep" (default), 1: "ray".
-void BM_MotionSweep(benchmark::State& state) {
-  Config c;
-  if (state.range(0) == 1) c.plant.collision = CollisionMode::kRay;
-  const Scene scene = default_scene();
-  const World world(scene, c, {scene.object[0], scene.object[1]});
-  const std::vector<Pose2> poses = free_poses(scene, c.robot.radius);
+// One motion check per iteration: from each pose in turn, a step of 0.02-0.26 m in a heading
+// that turns 0.3 rad per check; "blocked" counts the checks that hit something.
+void sweep_from(benchmark::State& state, const World& world, const std::vector<Pose2>& poses) {
   size_t k = 0;
   int blocked = 0;
   for (auto _ : state) {
@@ -70,6 +65,17 @@ void BM_MotionSweep(benchmark::State& state) {
   benchmark::DoNotOptimize(blocked);
   state.counters["blocked"] =
       benchmark::Counter(static_cast<double>(blocked), benchmark::Counter::kAvgIterations);
+}
+
+// One motion check of a plant step (up to 0.26 m, the top speed's step) in many directions;
+// Arg 0: "sweep" (default), 1: "ray".
+void BM_MotionSweep(benchmark::State& state) {
+  Config c;
+  if (state.range(0) == 1) c.plant.collision = CollisionMode::kRay;
+  const Scene scene = default_scene();
+  const World world(scene, c, {scene.object[0], scene.object[1]});
+  const std::vector<Pose2> poses = free_poses(scene, c.robot.radius);
+  sweep_from(state, world, poses);
 }
 BENCHMARK(BM_MotionSweep)->Arg(0)->Arg(1);
 
@@ -92,19 +98,7 @@ void BM_MotionSweepLargestRoom(benchmark::State& state) {
     poses.push_back({off, along, 0.7 * k++});
     poses.push_back({100.0 - off, along, 0.7 * k++});
   }
-  size_t i = 0;
-  int blocked = 0;
-  for (auto _ : state) {
-    const Pose2& a = poses[i % poses.size()];
-    const double len = 0.02 + 0.24 * static_cast<double>(i % 13) / 12.0;
-    const Pose2 b{a.x + len * std::cos(a.theta + 0.3 * i), a.y + len * std::sin(a.theta + 0.3 * i),
-                  a.theta};
-    ++i;
-    blocked += world.motion_blocked(a, b) ? 1 : 0;
-  }
-  benchmark::DoNotOptimize(blocked);
-  state.counters["blocked"] =
-      benchmark::Counter(static_cast<double>(blocked), benchmark::Counter::kAvgIterations);
+  sweep_from(state, world, poses);
 }
 BENCHMARK(BM_MotionSweepLargestRoom);
 

@@ -11,6 +11,14 @@
 namespace aif::fit {
 namespace {
 
+// The fit of the small hand-made samples: their configured weights, no held-out folds.
+VoiceFit fit_without_folds(const Decisions& d, std::vector<double> configured) {
+  FitOptions o;
+  o.configured = std::move(configured);
+  o.folds = 0;
+  return fit_voices(d, o);
+}
+
 // A portable uniform in [0, 1) (splitmix64), so the sample is the same on every library.
 struct Uniform {
   uint64_t s;
@@ -109,10 +117,7 @@ TEST(VoiceFit, RatioRegionByHand) {
   const double second[] = {0.0, 0.0, -1.0, 4.0};
   d.add(first, 2, 0, 0);
   d.add(second, 2, 0, 1);
-  FitOptions o;
-  o.configured = {2.0, 1.0};
-  o.folds = 0;
-  const VoiceFit f = fit_voices(d, o);
+  const VoiceFit f = fit_without_folds(d, {2.0, 1.0});
   ASSERT_EQ(f.outcome, VoiceFit::Outcome::kSeparated);
   EXPECT_NEAR(f.parameters[1].region.lower, 0.5, 1e-9);
   EXPECT_NEAR(f.parameters[1].region.upper, 2.0, 1e-9);
@@ -128,10 +133,7 @@ TEST(VoiceFit, TheRatioRegionHoldsEveryComparisonNotOnlyTheFirstOnes) {
   const double lower[] = {0.0, 0.0, -1.0, 4.0};
   for (int i = 0; i < 200; ++i)
     d.add(i == 199 ? upper : i == 100 ? lower : i % 2 ? loose_upper : loose_lower, 2, 0, i);
-  FitOptions o;
-  o.configured = {1.0, 1.0};
-  o.folds = 0;
-  const VoiceFit f = fit_voices(d, o);
+  const VoiceFit f = fit_without_folds(d, {1.0, 1.0});
   ASSERT_EQ(f.outcome, VoiceFit::Outcome::kSeparated);
   EXPECT_NEAR(f.parameters[1].region.lower, 0.25, 1e-9);
   EXPECT_NEAR(f.parameters[1].region.upper, 1.0, 1e-9);
@@ -144,10 +146,7 @@ TEST(VoiceFit, AnUnboundedRatioIsSaidSo) {
   const double second[] = {0.0, 0.0, 1.0, 0.0};
   d.add(first, 2, 0, 0);
   d.add(second, 2, 0, 1);
-  FitOptions o;
-  o.configured = {1.0, 1.0};
-  o.folds = 0;
-  const VoiceFit f = fit_voices(d, o);
+  const VoiceFit f = fit_without_folds(d, {1.0, 1.0});
   ASSERT_EQ(f.outcome, VoiceFit::Outcome::kSeparated);
   EXPECT_TRUE(f.parameters[1].region.upper_bounded);
   EXPECT_NEAR(f.parameters[1].region.upper, 1.0, 1e-9);
