@@ -121,9 +121,11 @@ TEST(EpisodeStages, RoutinesStartOnlyWhenAllowedAndNotWhileAnotherHolds) {
   EXPECT_EQ(f.state.summary.escapes, 0);
   // The running escape acts, flagged as a routine.
   Planner planner(f.setup.config, make_primitives(f.setup.config.primitives));
-  const stages::Decision d = stages::decide(f.setup, f.state, f.world, planner, nullptr, true);
+  const stages::Decision d = stages::decide(f.setup, f.state, f.world, planner, nullptr, true, true);
   EXPECT_TRUE(d.routine);
   EXPECT_FALSE(d.planned);
+  // The observer scores no routine's step: a routine's steps are never decisions.
+  EXPECT_FALSE(d.observed);
   EXPECT_EQ(d.phase, Phase::kEscape);
 }
 

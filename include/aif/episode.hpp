@@ -45,6 +45,14 @@ class Episode {
   // Calibrates (if config.calibration.enabled) and steps until done.
   void run();
 
+  // The planner as an observer: with it on, every later step that no routine takes and the
+  // planner does not choose (an outside choice, a baseline's command) still has its candidates
+  // scored, as the planner would have scored them at that step (planner().last_evaluation(),
+  // StepRecord::observed). What the episode does is unchanged; `aif fit` reads the scores to
+  // fit the choice that was made.
+  void set_observer(bool on) { observer_ = on; }
+  bool observer() const { return observer_; }
+
   bool done() const { return state_.task.done; }
   // Adds the wall-clock time of each part of every later step to `profile` (nullptr: stop).
   // It must outlive the steps it times. Timing never changes what the episode does.
@@ -95,6 +103,7 @@ class Episode {
   Planner planner_;     // primitives, voices and their scores (a workspace of the decide stage)
   EpisodeState state_;
   StepRecord record_;
+  bool observer_ = false;
 };
 
 }  // namespace aif

@@ -29,6 +29,9 @@ struct StepRecord {
   double min_ray = 0.0;
   bool touch = false;
   bool planned = false;           // the planner chose this step's command
+  // The planner scored the candidates of a choice it did not make (Episode::set_observer):
+  // they are in planner.last_evaluation() until the next step.
+  bool observed = false;
   int primitive = -1;             // chosen primitive when planned (or random / step_primitive)
   CommitmentReason commitment = CommitmentReason::kNone;  // set when planned
   std::vector<double> voice_terms;  // weighted terms of the chosen primitive, per voice

@@ -96,10 +96,10 @@ void aim_field(DistanceField& field, const Belief& belief, const std::vector<Rol
   field.aim({belief.mu.x, belief.mu.y}, reach);
 }
 
-// Sec 9-10: every primitive rolled out and scored by the voices; commitment keeps the current
-// choice unless a new best is clearly better or the current one has become unsafe.
-Decision plan(const EpisodeSetup& setup, EpisodeState& s, Planner& planner, Vec2 goal,
-              Decision d) {
+// Sec 9: every primitive rolled out and scored by the voices, under the belief and the
+// learned model of this step.
+const Evaluation& score_candidates(const EpisodeSetup& setup, EpisodeState& s, Planner& planner,
+                                   Vec2 goal) {
   if (s.field) aim_field(*s.field, s.belief, planner.rollouts());
   PlanningContext ctx{s.belief, s.observation, goal, s.task.blocked_direction,
                       s.field ? &*s.field : nullptr};
@@ -109,7 +109,14 @@ Decision plan(const EpisodeSetup& setup, EpisodeState& s, Planner& planner, Vec2
     ctx.object_belief = &s.search->belief;
     ctx.detection = &setup.config.task.detection;
   }
-  const Evaluation& e = planner.evaluate(ctx, s.model);
+  return planner.evaluate(ctx, s.model);
+}
+
+// Sec 9-10: the candidates scored; commitment keeps the current choice unless a new best is
+// clearly better or the current one has become unsafe.
+Decision plan(const EpisodeSetup& setup, EpisodeState& s, Planner& planner, Vec2 goal,
+              Decision d) {
+  const Evaluation& e = score_candidates(setup, s, planner, goal);
   // The proposal: the argmin, or a draw from the posterior (one uniform per planned step, on
   // the selection's own stream, whatever commitment then does with it).
   int proposal = e.best;
@@ -164,22 +171,11 @@ RoutineStarts trigger_routines(const EpisodeSetup& setup, EpisodeState& s, const
   return started;
 }
 
-Decision decide(const EpisodeSetup& setup, EpisodeState& s, const World& world,
-                Planner& planner, const ExternalChoice* external, bool routines) {
-  Decision d;
-  d.phase = s.task.has_object ? Phase::kReturn : Phase::kSeek;
-  const auto outside = [&] {
-    d.policy = external->policy;
-    d.command = external->command;
-    return d;
-  };
-  if (external && !routines) return outside();
+namespace {
 
-  if (s.grasp.active()) return grasp(setup, s, world, current_goal(setup, s, world));
-  if (s.post_pickup.active()) return post_pickup(setup, s);
-  if (s.escape.active()) return escape(setup, s);
-
-  if (external) return outside();
+// What config.controller decides when no routine acts and no outside choice is given.
+Decision controller(const EpisodeSetup& setup, EpisodeState& s, const World& world,
+                    Planner& planner, Decision d) {
   const ControllerConfig& c = setup.config.controller;
   switch (c.kind) {
     case ControllerKind::kActiveInference:
@@ -191,6 +187,36 @@ Decision decide(const EpisodeSetup& setup, EpisodeState& s, const World& world,
       d.policy = kControllerKindWords[static_cast<size_t>(c.kind)];  // the controller's word
       d.command = reactive_command(c, setup.config.sensing, setup.ray_fan, s.observation);
       return d;
+  }
+  return d;
+}
+
+}  // namespace
+
+Decision decide(const EpisodeSetup& setup, EpisodeState& s, const World& world,
+                Planner& planner, const ExternalChoice* external, bool routines, bool observer) {
+  Decision d;
+  d.phase = s.task.has_object ? Phase::kReturn : Phase::kSeek;
+  const bool routine_acts =
+      (!external || routines) && (s.grasp.active() || s.post_pickup.active() || s.escape.active());
+  if (routine_acts) {
+    if (s.grasp.active()) return grasp(setup, s, world, current_goal(setup, s, world));
+    if (s.post_pickup.active()) return post_pickup(setup, s);
+    return escape(setup, s);
+  }
+  if (external) {
+    d.policy = external->policy;
+    d.command = external->command;
+    d.primitive = external->primitive;
+  } else {
+    d = controller(setup, s, world, planner, d);
+  }
+  // The planner as an observer of a choice it did not make: the candidates scored as it would
+  // have scored them, before the plant moves. Nothing of the state but the planner's workspace
+  // (and the navigator field's aim, which changes its work, never an answer) is touched.
+  if (observer && !d.planned) {
+    score_candidates(setup, s, planner, current_goal(setup, s, world));
+    d.observed = true;
   }
   return d;
 }

@@ -186,6 +186,7 @@ void fill_record(StepRecord& r, int step, const Config& cfg, const EpisodeState&
   r.min_ray = s.observation.min_range;
   r.touch = s.observation.touch;
   r.planned = d.planned;
+  r.observed = d.observed;
   r.primitive = d.primitive;
   r.commitment = d.commitment;
   r.voice_terms.clear();
@@ -233,10 +234,11 @@ const StepRecord& Episode::advance_once(const External* external, bool routines)
     outside.policy = external->primitive >= 0
                          ? std::string_view(planner_.primitives()[static_cast<size_t>(external->primitive)].name)
                          : std::string_view("external");
+    outside.primitive = external->primitive;
   }
   const auto decide_start = s.profile ? StepProfile::Clock::now() : StepProfile::Clock::time_point{};
-  const Decision d = decide(m, s, world_, planner_, external ? &outside : nullptr, routines_act);
-  if (s.profile) s.profile->add(d.planned ? StepPart::kPlanner : StepPart::kRoutines, decide_start);
+  const Decision d = decide(m, s, world_, planner_, external ? &outside : nullptr, routines_act, observer_);
+  if (s.profile) s.profile->add(d.planned || d.observed ? StepPart::kPlanner : StepPart::kRoutines, decide_start);
   const Command u = clip_command(d.command, cfg.plant.v_cmd_max, cfg.plant.omega_cmd_max);
   const Transition t = act(m, s, world_, u, d.grasp_event);
   adapt(m, s, t);

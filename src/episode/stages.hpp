@@ -72,6 +72,7 @@ void monitor_progress(const EpisodeSetup& setup, EpisodeState& state, Vec2 goal)
 struct ExternalChoice {
   Command command;
   std::string_view policy;  // "external", or the primitive's name
+  int primitive = -1;       // step_primitive's choice, else -1
 };
 
 // The routines that started this step (account counts them).
@@ -91,15 +92,18 @@ struct Decision {
   std::string_view policy;        // primitive name or routine label (static or planner-owned)
   bool routine = false;           // a scripted routine (grasp, post-pickup, escape) acted
   bool planned = false;           // the active-inference planner chose
-  int primitive = -1;             // the chosen primitive (planner or random baseline)
+  bool observed = false;          // the planner scored the candidates of another's choice
+  int primitive = -1;             // the chosen primitive (planner, random baseline, outside)
   CommitmentReason commitment = CommitmentReason::kNone;
   GraspEvent grasp_event = GraspEvent::kNone;
 };
 
 // Who acts: the running routine, else `external` (null: config.controller decides). With
 // `routines` false the outside choice acts even while a routine runs (only with `external`).
+// With `observer`, a step no routine takes and the planner does not choose still has its
+// candidates scored (planner.last_evaluation()), for fitting the choice that was made.
 Decision decide(const EpisodeSetup& setup, EpisodeState& state, const World& world,
-                Planner& planner, const ExternalChoice* external, bool routines);
+                Planner& planner, const ExternalChoice* external, bool routines, bool observer);
 
 // ---- act.cpp ----
 
