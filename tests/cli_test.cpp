@@ -392,9 +392,9 @@ TEST_F(Cli, RunReplacesAnEarlierRunWhole) {
   ASSERT_TRUE(fs::exists(out / "candidates.csv"));
   const CliResult again = run("run --quiet --seed 2 --max-steps 7 --out " + out.string());
   ASSERT_EQ(again.status, 0) << again.err;
-  EXPECT_EQ(file_names(out), (std::vector<std::string>{"map.pgm", "map.yaml", "steps.csv", "summary.json",
-                                                       "topdown.png", "topdown.svg", "uncertainty.pgm",
-                                                       "visits.pgm"}));
+  EXPECT_EQ(file_names(out), (std::vector<std::string>{"config.yaml", "map.pgm", "map.yaml", "scene.yaml",
+                                                       "steps.csv", "summary.json", "topdown.png", "topdown.svg",
+                                                       "uncertainty.pgm", "visits.pgm"}));
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(j["seed"], 2);
   EXPECT_EQ(j["steps"], 7);

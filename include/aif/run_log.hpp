@@ -1,7 +1,7 @@
-// What `aif run` records while an episode runs and writes when it ends: steps.csv,
-// candidates.csv and config.yaml (optional), the ROS-format maps, topdown.png/svg and
-// summary.json. The CLI and
-// the Python bindings share this, so the same config and seed give the same files from either.
+// What `aif run` records while an episode runs and writes when it ends: steps.csv and
+// candidates.csv (optional), config.yaml and scene.yaml (what it ran with), the ROS-format
+// maps, topdown.png/svg and summary.json. The CLI and the Python bindings share this, so the
+// same config and seed give the same files from either.
 #pragma once
 
 #include <filesystem>
@@ -23,7 +23,7 @@ class RunLog {
  public:
   struct Options {
     bool steps = true;        // steps.csv
-    bool candidates = false;  // candidates.csv and config.yaml (the voices they score)
+    bool candidates = false;  // candidates.csv
     bool figures = true;      // topdown.png and topdown.svg
   };
   explicit RunLog(Options options) : options_(options) {}

@@ -123,8 +123,9 @@ def test_write_outputs_is_all_or_nothing(tmp_path):
     second = fresh(max_steps=4, log=True)
     second.run()
     second.write_outputs(str(out))
-    assert sorted(os.listdir(out)) == ["map.pgm", "map.yaml", "steps.csv", "summary.json", "topdown.png",
-                                       "topdown.svg", "uncertainty.pgm", "visits.pgm"]
+    assert sorted(os.listdir(out)) == ["config.yaml", "map.pgm", "map.yaml", "scene.yaml", "steps.csv",
+                                       "summary.json", "topdown.png", "topdown.svg", "uncertainty.pgm",
+                                       "visits.pgm"]
     assert os.listdir(tmp_path) == ["out"]  # nothing left beside it
     # A folder holding anything else is refused and left as it was.
     mine = tmp_path / "mine"

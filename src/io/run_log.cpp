@@ -11,6 +11,7 @@
 #include "aif/error.hpp"
 #include "aif/files.hpp"
 #include "aif/outputs.hpp"
+#include "aif/scene_io.hpp"
 
 namespace aif {
 
@@ -26,7 +27,7 @@ void ensure_output_dir(const std::string& dir, const std::string& what) {
 }
 
 bool is_run_output(const std::filesystem::directory_entry& entry) {
-  return is_output_named(entry, {"steps.csv", "candidates.csv", "config.yaml", "summary.json", "map.pgm",
+  return is_output_named(entry, {"steps.csv", "candidates.csv", "config.yaml", "scene.yaml", "summary.json", "map.pgm",
                                  "map.yaml", "uncertainty.pgm", "visits.pgm", "topdown.png", "topdown.svg"});
 }
 
@@ -60,12 +61,14 @@ void RunLog::write(const std::string& dir, const Episode& episode, double wall_t
   };
   const Planner& planner = episode.planner();
   if (options_.steps) put("steps.csv", steps_.empty() ? steps_csv_header(planner) : steps_);
-  if (options_.candidates) {
+  if (options_.candidates)
     put("candidates.csv", candidates_.empty() ? candidates_csv_header(planner) : candidates_);
-    // The voices' definitions beside their scores (the effective config, as aif eval writes
-    // it), so that aif fit knows what the columns are and which folders may pool.
-    put("config.yaml", config_to_yaml(episode.config()));
-  }
+  // What the episode ran with: the effective config (as aif eval writes it) and the room. With
+  // summary.json's seed they make the run again step for step, so aif fit can replay the
+  // logged choices under the planner as an observer; config.yaml also defines the voices
+  // candidates.csv scores, and which folders may pool.
+  put("config.yaml", config_to_yaml(episode.config()));
+  put("scene.yaml", scene_to_yaml(episode.scene()));
   write_maps(dir, episode.belief());
   const EpisodeSummary s = episode.summary();
   if (options_.figures) {
