@@ -2,11 +2,23 @@
 // episodes of the default agent), drawn from a known conditional logit. BM_FitMaximum is the
 // fit itself (Newton's maximum and the standard errors), BM_FitReport all that `aif fit`
 // reports (profile intervals of every parameter and the 5-fold held-out check too).
+//
+// BM_Replay/<controller> replays one logged episode of the default room (seed 1) under the
+// planner as an observer, as `aif fit` does with a run folder (reading steps.csv, re-simulating,
+// checking every pose, scoring the candidates); BM_Episode/<controller> runs the same episode
+// as `aif bench` does. Both count steps per second, so their ratio is the replay's speed
+// against the agent's own.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
 #include <vector>
+
+#include "aif/recorded_episode.hpp"
+#include "fit/replay.hpp"
 
 #include "aif/fit/conditional_logit.hpp"
 #include "aif/fit/intervals.hpp"
@@ -68,6 +80,56 @@ void BM_FitReport(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FitReport)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+const char* const kControllers[] = {"active_inference", "reactive"};
+
+Config bench_config(int64_t controller) {
+  Config c;
+  c.controller.kind = controller == 0 ? ControllerKind::kActiveInference : ControllerKind::kReactive;
+  return c;
+}
+
+// The run folder of seed 1 under the controller, written once per process.
+std::filesystem::path logged_run(int64_t controller) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("aif_replay_bench_" + std::string(kControllers[controller]) + "." +
+                                     std::to_string(::getpid()));
+  if (!std::filesystem::exists(dir / "summary.json")) {
+    RecordedEpisode run(bench_config(controller), "bench", default_scene(), "bench", 1, {});
+    run.run();
+    run.write(dir.string());
+  }
+  return dir;
+}
+
+void BM_Replay(benchmark::State& state) {
+  const Config config = bench_config(state.range(0));
+  const std::filesystem::path dir = logged_run(state.range(0));
+  const std::vector<std::string> voices{"goal", "safety", "epistemic", "efficiency", "memory"};
+  long long steps = 0;
+  for (auto _ : state) {
+    const FolderDecisions d = replay_run_folder(dir, config, voices, 0);
+    steps += d.steps;
+    benchmark::DoNotOptimize(d.decisions.size());
+  }
+  state.SetLabel(kControllers[state.range(0)]);
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_Replay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_Episode(benchmark::State& state) {
+  const Config config = bench_config(state.range(0));
+  long long steps = 0;
+  for (auto _ : state) {
+    Episode e(config, default_scene(), 1);
+    e.run();
+    steps += e.steps_taken();
+  }
+  state.SetLabel(kControllers[state.range(0)]);
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Episode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace aif::fit

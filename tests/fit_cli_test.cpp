@@ -94,9 +94,11 @@ TEST_F(FitCli, BadInputIsRefused) {
   const fs::path a = logged_run("a", "--seed 1 --max-steps 60");
   const fs::path heavier = logged_run("heavier", "--seed 1 --max-steps 60 --set voices.safety.weight=2");
   refused(a.string() + " " + heavier.string(), "voices.safety.weight");
+  // A run folder with neither candidates.csv nor its scene cannot be fitted.
   const fs::path plain = dir_ / "plain";
   ASSERT_EQ(run("run --quiet --max-steps 5 --out " + plain.string()).status, 0);
-  refused(plain.string(), "no candidates.csv");
+  fs::remove(plain / "scene.yaml");
+  refused(plain.string(), "neither candidates.csv nor what a replay needs");
   refused(a.string() + " --voices goal,nonesuch", "nonesuch");
   // A score that is not a number, a file cut off, no decisions at all.
   const std::string csv = slurp(a / "candidates.csv");
@@ -112,7 +114,59 @@ TEST_F(FitCli, BadInputIsRefused) {
   write(bad / "candidates.csv", csv.substr(0, csv.size() - 7));
   refused(bad.string(), "truncated");
   write(bad / "candidates.csv", csv.substr(0, second_line));
-  refused(bad.string(), "no fresh decisions");
+  refused(bad.string(), "no decisions to fit");
+}
+
+// A run folder without candidates.csv is replayed: the planner's own logged choices give the
+// decisions its candidates.csv gives.
+TEST_F(FitCli, ARunWithoutCandidatesIsReplayed) {
+  const fs::path logged = logged_run("logged", "--seed 3 --max-steps 150");
+  const fs::path plain = dir_ / "plain";
+  ASSERT_EQ(run("run --quiet --seed 3 --max-steps 150 --out " + plain.string()).status, 0);
+  EXPECT_FALSE(fs::exists(plain / "candidates.csv"));
+  const fs::path f1 = dir_ / "f1", f2 = dir_ / "f2";
+  ASSERT_EQ(run("fit --quiet --out " + f1.string() + " " + logged.string()).status, 0);
+  const CliResult r = run("fit --quiet --out " + f2.string() + " " + plain.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j1 = nlohmann::json::parse(slurp(f1 / "fit.json")), j2 = nlohmann::json::parse(slurp(f2 / "fit.json"));
+  EXPECT_EQ(j1["sources"][0]["source"], "candidates");
+  EXPECT_EQ(j2["sources"][0]["source"], "replay");
+  EXPECT_EQ(j2["sources"][0]["controller"], "planner");
+  EXPECT_EQ(j2["sources"][0]["steps"], 150);
+  EXPECT_EQ(j1["statistics"]["decisions"], j2["statistics"]["decisions"]);
+  EXPECT_EQ(j1["parameters"], j2["parameters"]);
+  // A step moved: refused at its row, nothing written.
+  std::string steps = slurp(plain / "steps.csv");
+  size_t at = 0;
+  for (int line = 0; line < 41; ++line) at = steps.find('\n', at) + 1;  // the row of step 40
+  const size_t x = steps.find(',', steps.find(',', steps.find(',', at) + 1) + 1) + 1;
+  steps.insert(x, "1");  // x of 1.23 becomes 11.23
+  write(plain / "steps.csv", steps);
+  refused(plain.string(), "the replay diverges at step 40");
+}
+
+// A baseline's choices: the planner observes its commands and assigns each to the nearest
+// primitive, and the fit says how far they were.
+TEST_F(FitCli, ABaselinesEvalIsFittedUnderTheObserver) {
+  const fs::path eval = dir_ / "eval";
+  ASSERT_EQ(run("eval --quiet --jobs 1 --episodes 1 --max-steps 150 --set controller.kind=reactive --out " +
+                eval.string()).status, 0);
+  const fs::path out = dir_ / "fit";
+  const CliResult r = run("fit --out " + out.string() + " " + eval.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("assigned to the nearest primitive"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(slurp(out / "fit.json"));
+  const auto& s = j["sources"][0];
+  EXPECT_EQ(s["source"], "rerun");
+  EXPECT_EQ(s["controller"], "reactive");
+  EXPECT_EQ(s["steps"], 150);
+  EXPECT_EQ(s["decisions"].get<long long>() + s["routine_steps"].get<long long>(), 150);
+  const auto& a = s["assignment"];
+  EXPECT_GT(a["nearest"].get<long long>(), 0);
+  EXPECT_EQ(a["nearest"].get<long long>() + a["primitives"].get<long long>(), s["decisions"].get<long long>());
+  // No command is farther from its primitive than the clip allows.
+  EXPECT_LE(a["max_v_error"].get<double>(), 2.0);
+  EXPECT_GT(a["mean_v_error"].get<double>() + a["mean_omega_error"].get<double>(), 0.0);
 }
 
 }  // namespace

@@ -87,6 +87,17 @@ TEST(VoiceFit, RecoversKnownCoefficientsWithinTheirIntervals) {
   EXPECT_EQ(f.held_out.decisions, 3000u);
   EXPECT_TRUE(f.held_out.log_likelihood_defined);
   EXPECT_GT(f.held_out.mean_log_likelihood, -std::log(9.0));  // better than chance
+  // The coefficients b_k themselves: near the truth within their standard errors; and since
+  // beta = b_goal / w_goal with w_goal fixed at 1, the precision's delta-method standard error
+  // is b_goal's own.
+  ASSERT_EQ(f.coefficients.size(), 3u);
+  ASSERT_EQ(f.coefficient_se.size(), 3u);
+  const double b[] = {2.0, 6.0, 1.0};
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_GT(f.coefficient_se[k], 0.0) << k;
+    EXPECT_LT(std::fabs(f.coefficients[k] - b[k]), 3.0 * f.coefficient_se[k]) << k;
+  }
+  EXPECT_NEAR(f.coefficient_se[0], f.parameters[3].se, 1e-9 * f.parameters[3].se);
 }
 
 TEST(VoiceFit, ArgminChoicesAreSeparatedAndTheirRatioRegionHoldsTheTruth) {

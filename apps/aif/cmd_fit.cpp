@@ -106,6 +106,18 @@ nlohmann::ordered_json parameter_json(const VoiceFit& f, const ParameterEstimate
   return j;
 }
 
+// The logit's own coefficients b_k = beta w_k, per unit of each voice's raw score: defined
+// also where beta is near zero or negative and the weights (ratios to beta) are not.
+nlohmann::ordered_json coefficients_json(const VoiceFit& f) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  if (f.outcome != VoiceFit::Outcome::kEstimated) return out;
+  for (size_t k = 0; k < f.coefficients.size() && k < f.voices.size(); ++k)
+    out.push_back({{"voice", f.voices[k]},
+                   {"b", f.coefficients[k]},
+                   {"se", k < f.coefficient_se.size() ? finite_or_null(f.coefficient_se[k]) : nullptr}});
+  return out;
+}
+
 nlohmann::ordered_json statistics_json(const VoiceFit& f) {
   const bool finite_ll = f.outcome == VoiceFit::Outcome::kEstimated || f.outcome == VoiceFit::Outcome::kSeparated;
   nlohmann::ordered_json j;
@@ -135,8 +147,39 @@ std::string number_text(double x, bool defined = true) {
   return buf;
 }
 
+// Where a folder's decisions came from, and how another controller's choices were matched.
+nlohmann::ordered_json source_json(const std::string& folder, const fit::FolderDecisions& d) {
+  const fit::ChoiceAssignment& a = d.assignment;
+  nlohmann::ordered_json j{{"folder", folder},
+                           {"source", d.source},
+                           {"controller", d.controller},
+                           {"episodes", d.episodes},
+                           {"decisions", d.decisions.size()}};
+  if (d.source != "candidates") {
+    j["steps"] = d.steps;
+    j["routine_steps"] = d.routine_steps;
+  }
+  if (a.primitives + a.nearest > 0)
+    j["assignment"] = {{"primitives", a.primitives},
+                       {"nearest", a.nearest},
+                       {"mean_v_error", a.mean_v_error},
+                       {"max_v_error", a.max_v_error},
+                       {"mean_omega_error", a.mean_omega_error},
+                       {"max_omega_error", a.max_omega_error}};
+  return j;
+}
+
+void print_assignment(const fit::ChoiceAssignment& a) {
+  if (a.nearest == 0) return;
+  std::printf("choices assigned to the nearest primitive: %lld of %lld; command error |dv| mean %s (max %s), "
+              "|domega| mean %s (max %s)\n",
+              a.nearest, a.nearest + a.primitives, number_text(a.mean_v_error).c_str(),
+              number_text(a.max_v_error).c_str(), number_text(a.mean_omega_error).c_str(),
+              number_text(a.max_omega_error).c_str());
+}
+
 void print_fit(const VoiceFit& f, const std::vector<double>& truth, bool with_truth) {
-  std::printf("%zu fresh decisions from %zu episodes; voices %s", f.decisions, f.episodes, joined(f.voices).c_str());
+  std::printf("%zu decisions from %zu episodes; voices %s", f.decisions, f.episodes, joined(f.voices).c_str());
   if (!f.not_identifiable.empty())
     std::printf("; not identifiable (never vary across the candidates): %s", joined(f.not_identifiable).c_str());
   std::printf("\nweights relative to %s = %s (fixed); outcome: %s\n", f.reference.c_str(),
@@ -169,9 +212,14 @@ void print_fit(const VoiceFit& f, const std::vector<double>& truth, bool with_tr
                   with_truth ? ("  " + number_text(truth[p])).c_str() : "");
     }
   }
-  if (f.outcome == VoiceFit::Outcome::kEstimated)
-    std::printf("log-likelihood %.2f (null %.2f), McFadden R^2 %.3f, AIC %.1f, BIC %.1f\n", f.log_likelihood,
+  if (f.outcome == VoiceFit::Outcome::kEstimated) {
+    std::printf("coefficients b = precision x weight (se):");
+    for (size_t k = 0; k < f.coefficients.size() && k < f.voices.size(); ++k)
+      std::printf(" %s %s (%s)", f.voices[k].c_str(), number_text(f.coefficients[k]).c_str(),
+                  number_text(k < f.coefficient_se.size() ? f.coefficient_se[k] : NAN).c_str());
+    std::printf("\nlog-likelihood %.2f (null %.2f), McFadden R^2 %.3f, AIC %.1f, BIC %.1f\n", f.log_likelihood,
                 f.null_log_likelihood, f.mcfadden_r2, f.aic, f.bic);
+  }
   if (f.held_out.folds)
     std::printf("held out (%d-fold by episode): top-1 agreement %.1f%% of %zu decisions, mean log-likelihood %s\n",
                 f.held_out.folds, 100.0 * f.held_out.agreement, f.held_out.decisions,
@@ -315,13 +363,18 @@ int run(const FitCliOptions& o) {
 
   fit::Decisions decisions(voices);
   int episodes = 0;
+  nlohmann::ordered_json sources = nlohmann::ordered_json::array();
+  fit::ChoiceAssignment assignment;
   for (size_t i = 0; i < o.folders.size(); ++i) {
-    int read = 0;
-    decisions.append(fit::folder_decisions(o.folders[i], configs[i], voices, episodes, &read));
-    episodes += read;
+    const fit::FolderDecisions got = fit::folder_decisions(o.folders[i], configs[i], voices, episodes);
+    decisions.append(got.decisions);
+    episodes += got.episodes;
+    assignment.append(got.assignment);
+    sources.push_back(source_json(o.folders[i], got));
   }
   if (decisions.empty())
-    throw InputError(joined(o.folders) + ": no fresh decisions (planned steps with commitment new) to fit");
+    throw InputError(joined(o.folders) + ": no decisions to fit (the planner's planned steps with commitment new, "
+                     "or another controller's steps that no routine took)");
 
   fit::FitOptions fo;
   fo.reference = o.reference;
@@ -343,7 +396,9 @@ int run(const FitCliOptions& o) {
   nlohmann::ordered_json params = nlohmann::ordered_json::array();
   for (size_t p = 0; p < f.parameters.size(); ++p) params.push_back(parameter_json(f, f.parameters[p], truth[p], o.truth));
   j["parameters"] = params;
+  j["coefficients"] = coefficients_json(f);
   j["statistics"] = statistics_json(f);
+  j["sources"] = sources;
   j["separation"] = {{"separated", f.separation.separated},
                      {"margin", f.separation.margin},
                      {"ties", f.separation.ties},
@@ -416,6 +471,7 @@ int run(const FitCliOptions& o) {
   folder.commit();
   if (!o.quiet) {
     print_fit(f, truth, o.truth);
+    print_assignment(assignment);
     std::fputs(compare_table.c_str(), stdout);
   }
   std::printf("fit in %s/fit.json\n", printable(o.out).c_str());

@@ -1,7 +1,6 @@
 #include "aif/fit/decision_sources.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -13,6 +12,9 @@
 #include "aif/eval/runner.hpp"
 #include "aif/files.hpp"
 #include "aif/outputs.hpp"
+#include "fit/choices.hpp"
+#include "fit/csv_table.hpp"
+#include "fit/replay.hpp"
 
 namespace aif::fit {
 
@@ -25,90 +27,18 @@ bool present(const fs::path& p) {
   return fs::exists(p, ec);
 }
 
-// A CSV file of aif's own writing: a header, then rows of as many fields, every line ending in
-// a newline (a missing last newline or a short row means the file was cut off).
-struct Csv {
-  std::string path;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::vector<size_t> lines;  // each row's line number (1-based)
-
-  size_t column(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw InputError(path + ": no column " + name);
-    return static_cast<size_t>(it - header.begin());
-  }
-  std::string where(size_t row) const { return path + ":" + std::to_string(lines[row]); }
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  for (;;) {
-    const size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
-}
-
-Csv read_csv(const fs::path& file) {
-  Csv csv;
-  csv.path = file.string();
-  const std::string text = read_file(csv.path);
-  if (text.empty()) throw InputError(csv.path + ": empty file");
-  if (text.back() != '\n') throw InputError(csv.path + ": truncated (the last line has no end)");
-  size_t start = 0, line = 0;
-  while (start < text.size()) {
-    const size_t end = text.find('\n', start);
-    ++line;
-    std::vector<std::string> fields = split(text.substr(start, end - start));
-    start = end + 1;
-    if (line == 1) {
-      csv.header = std::move(fields);
-      continue;
-    }
-    if (fields.size() != csv.header.size())
-      throw InputError(csv.path + ":" + std::to_string(line) + ": truncated or malformed row: " +
-                       std::to_string(fields.size()) + " fields, the header has " + std::to_string(csv.header.size()));
-    csv.rows.push_back(std::move(fields));
-    csv.lines.push_back(line);
-  }
-  return csv;
-}
-
-double number(const Csv& csv, size_t row, size_t col) {
-  const std::string& s = csv.rows[row][col];
-  double x = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty())
-    throw InputError(csv.where(row) + ": " + csv.header[col] + ": expected a number, got '" + s + "'");
-  if (!std::isfinite(x))
-    throw InputError(csv.where(row) + ": " + csv.header[col] + ": the score is " + s + ", not a finite number");
-  return x;
-}
-
-long long integer(const Csv& csv, size_t row, size_t col) {
-  const std::string& s = csv.rows[row][col];
-  long long x = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty())
-    throw InputError(csv.where(row) + ": " + csv.header[col] + ": expected an integer, got '" + s + "'");
-  return x;
-}
-
 Decisions run_folder_decisions(const fs::path& dir, const std::vector<std::string>& voices, int episode) {
   const fs::path cand = dir / "candidates.csv", steps_path = dir / "steps.csv";
   if (!present(cand))
     throw InputError(dir.string() + ": no candidates.csv: the run needs aif run --log-candidates");
   if (!present(steps_path)) throw InputError(dir.string() + ": no steps.csv");
-  const Csv steps = read_csv(steps_path);
+  const CsvTable steps = read_csv_table(steps_path);
   const size_t s_step = steps.column("step"), s_commit = steps.column("commitment");
   // commitment is written on the planner's steps only (empty where a routine or an outside
   // choice acted), so "new" is a fresh decision of the planner.
   std::map<long long, bool> fresh;  // step -> a fresh decision
-  for (size_t r = 0; r < steps.rows.size(); ++r) fresh[integer(steps, r, s_step)] = steps.rows[r][s_commit] == "new";
-  const Csv c = read_csv(cand);
+  for (size_t r = 0; r < steps.rows.size(); ++r) fresh[steps.integer(r, s_step)] = steps.rows[r][s_commit] == "new";
+  const CsvTable c = read_csv_table(cand);
   const size_t c_step = c.column("step"), c_cand = c.column("candidate"), c_chosen = c.column("chosen");
   std::vector<size_t> cols;
   for (const std::string& v : voices) cols.push_back(c.column("raw_" + v));
@@ -116,17 +46,17 @@ Decisions run_folder_decisions(const fs::path& dir, const std::vector<std::strin
   std::vector<double> rows;
   size_t r = 0;
   while (r < c.rows.size()) {
-    const long long step = integer(c, r, c_step);
+    const long long step = c.integer(r, c_step);
     const auto it = fresh.find(step);
     if (it == fresh.end()) throw InputError(c.where(r) + ": step " + std::to_string(step) + " is not in steps.csv");
     rows.clear();
     long long chosen = -1;
     size_t count = 0;
-    for (; r < c.rows.size() && integer(c, r, c_step) == step; ++r, ++count) {
-      if (integer(c, r, c_cand) != static_cast<long long>(count))
+    for (; r < c.rows.size() && c.integer(r, c_step) == step; ++r, ++count) {
+      if (c.integer(r, c_cand) != static_cast<long long>(count))
         throw InputError(c.where(r) + ": candidate: expected " + std::to_string(count) + " (the candidates of a step in order)");
-      for (size_t col : cols) rows.push_back(number(c, r, col));
-      const long long ch = integer(c, r, c_chosen);
+      for (size_t col : cols) rows.push_back(c.number(r, col));
+      const long long ch = c.integer(r, c_chosen);
       if (ch == 1) {
         if (chosen >= 0) throw InputError(c.where(r) + ": chosen: a second chosen candidate of step " + std::to_string(step));
         chosen = static_cast<long long>(count);
@@ -183,31 +113,36 @@ eval::EvalSpec eval_spec(const fs::path& dir, const Config& config) {
   return spec;
 }
 
-Decisions eval_folder_decisions(const fs::path& dir, const Config& config, const std::vector<std::string>& voices,
-                                int first_episode, int* episodes_read) {
-  if (config.controller.kind != ControllerKind::kActiveInference)
-    throw InputError(dir.string() + ": controller " + to_string(config.controller.kind) +
-                     ": the planner made no decisions to fit");
+// The planner's own fresh decisions, or (a baseline) its choices under the planner as an
+// observer.
+FolderDecisions eval_folder_decisions(const fs::path& dir, const Config& config, const std::vector<std::string>& voices,
+                                      int first_episode) {
   const eval::EvalSpec spec = eval_spec(dir, config);
   const std::vector<eval::EpisodeMetrics> episodes = eval::read_episodes((dir / "episodes.jsonl").string());
   if (episodes.empty()) throw InputError((dir / "episodes.jsonl").string() + ": no episodes");
-  Decisions out(voices);
+  const bool planner = config.controller.kind == ControllerKind::kActiveInference;
+  FolderDecisions out;
+  out.decisions = Decisions(voices);
+  out.source = "rerun";
+  out.controller = planner ? "planner" : to_string(config.controller.kind);
   int id = first_episode;
   for (const eval::EpisodeMetrics& m : episodes) {
     const Scene scene = eval::episode_scene(spec, m.index);
     Episode episode(config, scene, m.seed);
+    episode.set_observer(!planner);
     if (config.calibration.enabled) episode.calibrate();
     const std::string where = dir.string() + ": episode " + std::to_string(m.index);
     while (!episode.done()) {
       const StepRecord& r = episode.step();
-      add_fresh_decision(episode, r, voices, id, where, out);
+      ++out.steps;
+      take_choice(episode, r, voices, id, where, "", out);
     }
     if (episode.steps_taken() != m.steps)
       throw InputError(where + ": ran " + std::to_string(episode.steps_taken()) + " steps again, episodes.jsonl says " +
                        std::to_string(m.steps) + " (another build or config)");
     ++id;
   }
-  if (episodes_read) *episodes_read = id - first_episode;
+  out.episodes = id - first_episode;
   return out;
 }
 
@@ -220,8 +155,9 @@ Config folder_config(const std::string& folder) {
   const bool eval_run = present(dir / "run.json");
   const bool run = present(dir / "steps.csv") || present(dir / "candidates.csv") || present(dir / "summary.json");
   if (!eval_run && !run) throw InputError(folder + ": neither an aif run nor an aif eval folder");
-  if (!eval_run && !present(dir / "candidates.csv"))
-    throw InputError(folder + ": no candidates.csv: the run needs aif run --log-candidates");
+  if (!eval_run && !present(dir / "candidates.csv") && !replayable(dir))
+    throw InputError(folder + ": neither candidates.csv nor what a replay needs (steps.csv, scene.yaml, "
+                     "summary.json): run it again with aif run --log-candidates");
   if (!present(dir / "config.yaml"))
     throw InputError(folder + ": no config.yaml (the voices' definitions)" +
                      std::string(eval_run ? "" : ": run it again with aif run --log-candidates"));
@@ -261,37 +197,19 @@ double configured_weight(const Config& config, const std::string& voice) {
   return std::get<double>(config_value(config, "voices." + voice + ".weight"));
 }
 
-void add_fresh_decision(const Episode& episode, const StepRecord& r, const std::vector<std::string>& voices,
-                        int episode_id, const std::string& where, Decisions& out) {
-  if (!r.planned || r.routine || r.commitment != CommitmentReason::kNew) return;
-  const Planner& planner = episode.planner();
-  const Evaluation& e = planner.last_evaluation();
-  std::vector<size_t> index;
-  for (const std::string& v : voices) {
-    size_t m = 0;
-    while (m < planner.voices().size() && planner.voices()[m]->name() != v) ++m;
-    if (m == planner.voices().size()) throw InputError(where + ": the planner has no voice " + v);
-    index.push_back(m);
-  }
-  std::vector<double> rows;
-  rows.reserve(e.candidates * voices.size());
-  for (size_t c = 0; c < e.candidates; ++c)
-    for (size_t j = 0; j < index.size(); ++j) {
-      const double x = e.raw(c, index[j]);
-      if (!std::isfinite(x))
-        throw InputError(where + ": step " + std::to_string(r.step) + ": voice " + voices[j] + " scored " +
-                         format_double(x) + " for candidate " + std::to_string(c) + ", not a finite number");
-      rows.push_back(x);
-    }
-  out.add(rows.data(), e.candidates, static_cast<size_t>(r.primitive), episode_id);
-}
-
-Decisions folder_decisions(const std::string& folder, const Config& config, const std::vector<std::string>& voices,
-                           int first_episode, int* episodes_read) {
+FolderDecisions folder_decisions(const std::string& folder, const Config& config,
+                                 const std::vector<std::string>& voices, int first_episode) {
   const fs::path dir(folder);
-  if (present(dir / "run.json")) return eval_folder_decisions(dir, config, voices, first_episode, episodes_read);
-  if (episodes_read) *episodes_read = 1;
-  return run_folder_decisions(dir, voices, first_episode);
+  if (present(dir / "run.json")) return eval_folder_decisions(dir, config, voices, first_episode);
+  if (present(dir / "candidates.csv")) {
+    FolderDecisions out;
+    out.decisions = run_folder_decisions(dir, voices, first_episode);
+    out.episodes = 1;
+    out.source = "candidates";
+    out.controller = "planner";
+    return out;
+  }
+  return replay_run_folder(dir, config, voices, first_episode);
 }
 
 }  // namespace aif::fit

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "aif/fit/conditional_logit.hpp"
+#include "fit/cholesky.hpp"
 
 namespace aif::fit {
 
@@ -94,6 +96,12 @@ VoiceFit fit_voices(const Decisions& all, const FitOptions& options) {
   } else {
     out.coefficients = best.b;
     out.log_likelihood = best.log_likelihood;
+    out.coefficient_se.assign(k, std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> l;
+    if (best.status == Maximum::Status::kFinite && cholesky(best.information, k, l)) {
+      const std::vector<double> covariance = cholesky_inverse(l, k);
+      for (size_t j = 0; j < k; ++j) out.coefficient_se[j] = std::sqrt(covariance[j * k + j]);
+    }
     if (best.status == Maximum::Status::kUnbounded) out.outcome = VoiceFit::Outcome::kUnbounded;
     else if (best.status != Maximum::Status::kFinite) out.outcome = VoiceFit::Outcome::kSingular;
     for (size_t p = 0; p <= k; ++p) {

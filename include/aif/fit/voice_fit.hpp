@@ -46,6 +46,10 @@ struct VoiceFit {
   double reference_weight = 1.0;
   std::vector<ParameterEstimate> parameters;  // the fitted voices' weights, then the precision
   std::vector<double> coefficients;           // b (kEstimated), or the separating direction
+  // kEstimated: the standard error of each b_k = beta w_k from the observed information. The
+  // coefficients stay defined where the precision is near zero or negative (a controller that
+  // ignores or opposes the voices), where the weights, ratios to beta, do not.
+  std::vector<double> coefficient_se;
   size_t decisions = 0, episodes = 0;
   double log_likelihood = 0.0, null_log_likelihood = 0.0, mcfadden_r2 = 0.0;
   int parameter_count = 0;  // free coefficients: the fitted voices
