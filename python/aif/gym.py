@@ -88,14 +88,15 @@ class CollectReturnEnv(gymnasium.Env):
     reward_weights: overrides of REWARD_WEIGHTS; max_steps: overrides task.max_steps;
     render_mode: None or "rgb_array" (frames of aif.Renderer); render_size: (width, height) of
     the frames; render_camera: "follow", "orbit" or "top"; render_panel: the side panel of
-    `aif render` in the frame.
+    `aif render` in the frame; log: keep each episode's step log, so that write_outputs() can
+    write it as a run folder (`aif fit` replays it to fit the controller's choices).
     """
 
     metadata = {"render_modes": RENDER_MODES, "render_fps": 30}
 
     def __init__(self, config=None, scene=None, action_type="discrete", routines=True,
                  calibrate=True, reward_weights=None, max_steps=None, render_mode=None,
-                 render_size=(640, 480), render_camera="follow", render_panel=False):
+                 render_size=(640, 480), render_camera="follow", render_panel=False, log=False):
         if action_type not in ("discrete", "continuous"):
             raise ValueError(f'action_type: expected "discrete" or "continuous", got "{action_type}"')
         if render_mode is not None and render_mode not in RENDER_MODES:
@@ -116,6 +117,7 @@ class CollectReturnEnv(gymnasium.Env):
         self.action_type = action_type
         self.routines = bool(routines)
         self.calibrate = bool(calibrate)
+        self.log = bool(log)
         unknown = set(reward_weights or {}) - set(REWARD_WEIGHTS)
         if unknown:
             raise ValueError(f"reward_weights: unknown terms {sorted(unknown, key=repr)}; "
@@ -178,7 +180,7 @@ class CollectReturnEnv(gymnasium.Env):
         calibrate = bool(options.pop("calibrate", self.calibrate))
         if options:
             raise ValueError(f"reset: unknown options {sorted(options)}; expected 'calibrate'")
-        self.episode = _aif.Episode(self.config, self.scene, episode_seed)
+        self.episode = _aif.Episode(self.config, self.scene, episode_seed, log=self.log)
         if calibrate and self.config.get("calibration.enabled"):
             self.episode.calibrate()
         self._routine_steps = 0
@@ -220,6 +222,17 @@ class CollectReturnEnv(gymnasium.Env):
         if self._renderer is None:
             raise RuntimeError("CollectReturnEnv.render: call reset() first")
         return self._renderer.render()
+
+    def write_outputs(self, out):
+        """Writes the episode so far as `aif run --out` would (aif.Episode.write_outputs): a run
+        folder whose steps.csv, config.yaml, scene.yaml and summary.json let `aif fit` replay
+        the actions taken and fit the voice weights that explain them. Needs log=True."""
+        if self.episode is None:
+            raise RuntimeError("CollectReturnEnv.write_outputs: call reset() first")
+        if not self.log:
+            raise RuntimeError("CollectReturnEnv.write_outputs: the env was made without log=True, "
+                               "so it kept no step log to write")
+        self.episode.write_outputs(str(out))
 
     def close(self):
         self._renderer = None
