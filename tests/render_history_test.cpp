@@ -3,7 +3,6 @@
 // allocate task.max_steps entries up front.
 #include <gtest/gtest.h>
 
-#include <climits>
 
 #include "aif/phase.hpp"
 #include "aif/render/history.hpp"
@@ -36,8 +35,8 @@ TEST(RenderHistory, RecordsThePlantOfEachStepAcrossAPlantChange) {
 TEST(RenderHistory, HugeStepCapDoesNotReserveItAll) {
   Config config;
   config.calibration.enabled = false;
-  config.task.max_steps = INT_MAX;
-  Playback play(config, default_scene(), 1);  // threw bad_alloc when reserving INT_MAX + 1 steps
+  config.task.max_steps = 10'000'000;  // the largest cap the config's checks accept
+  Playback play(config, default_scene(), 1);  // a History reserving every step would take gigabytes
   EXPECT_LE(play.history().steps().capacity(), 1u << 16);
   EXPECT_TRUE(play.step());
   EXPECT_EQ(play.history().steps().size(), 1u);

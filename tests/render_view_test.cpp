@@ -1,6 +1,7 @@
-// `aif view --screenshot` in a real GLFW window under Xvfb (xvfb-run): exits 0 and writes a
-// non-blank PNG of the requested size. Skips, saying why, when xvfb-run is missing or no X
-// server can start here.
+// `aif view` in a real GLFW window under Xvfb (xvfb-run): --screenshot exits 0 and writes a
+// non-blank PNG of the requested size; --drive takes its primitives from synthetic key events
+// and writes the session as a run folder that `aif fit` replays. Skips, saying why, when
+// xvfb-run (or, for the keys, xdotool) is missing or no X server can start here.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "aif/render/image_io.hpp"
 
@@ -46,6 +48,65 @@ TEST(RenderView, ScreenshotUnderXvfb) {
   for (size_t i = 0; i + 2 < img.pixels.size(); i += static_cast<size_t>(img.channels))
     colours.insert((uint32_t{img.pixels[i]} << 16) | (uint32_t{img.pixels[i + 1]} << 8) | img.pixels[i + 2]);
   EXPECT_GT(colours.size(), 50u) << "screenshot looks blank";
+  fs::remove_all(dir);
+}
+
+std::vector<std::string> column(const std::string& csv, const std::string& name) {
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  size_t index = 0;
+  {
+    std::istringstream head(line);
+    std::string field;
+    while (std::getline(head, field, ',') && field != name) ++index;
+  }
+  std::vector<std::string> out;
+  while (std::getline(lines, line)) {
+    std::istringstream row(line);
+    std::string field;
+    for (size_t k = 0; k <= index; ++k) std::getline(row, field, ',');
+    out.push_back(field);
+  }
+  return out;
+}
+
+TEST(RenderView, DriveTakesItsStepsFromTheKeysUnderXvfb) {
+  if (::access("/usr/bin/xvfb-run", X_OK) != 0) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
+  if (::access("/usr/bin/xdotool", X_OK) != 0) GTEST_SKIP() << "xdotool not installed (Debian xdotool)";
+  const fs::path dir = fs::temp_directory_path() / ("aif_drive_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path out = dir / "session", log = dir / "log";
+  const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(AIF_SOURCE_DIR) +
+                          "/tests/drive_keys.sh " + std::string(AIF_CLI_PATH) + " " + out.string() + " >" +
+                          log.string() + " 2>&1";
+  const int raw = std::system(cmd.c_str());
+  const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  const std::string text = slurp(log);
+  if (status != 0 && text.find("Xvfb failed to start") != std::string::npos)
+    GTEST_SKIP() << "no X server could start here: " << text;
+  ASSERT_EQ(status, 0) << text;
+  EXPECT_NE(text.find("wrote " + out.string()), std::string::npos) << text;
+  // One step per press, in order; then the held key's steps, at least a few.
+  const std::vector<std::string> policy = column(slurp(out / "steps.csv"), "policy");
+  const std::vector<std::string> pressed{"forward", "forward", "forward", "gentle_left", "gentle_left",
+                                         "gentle_right", "reverse"};
+  ASSERT_GE(policy.size(), pressed.size() + 3) << text;
+  EXPECT_EQ(std::vector<std::string>(policy.begin(), policy.begin() + 7), pressed);
+  for (size_t k = pressed.size(); k < policy.size(); ++k) EXPECT_EQ(policy[k], "left_arc") << k;
+  // The panel's q came from a precision the choices never used: argmin stays the selection.
+  const std::string config = slurp(out / "config.yaml");
+  EXPECT_NE(config.find("selection: argmin"), std::string::npos);
+  // aif fit replays the session: every step a decision, each the primitive pressed.
+  const fs::path fit = dir / "fit";
+  const std::string fit_cmd = std::string(AIF_CLI_PATH) + " fit --quiet --out " + fit.string() + " " + out.string() +
+                              " >" + log.string() + " 2>&1";
+  const int fit_raw = std::system(fit_cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(fit_raw) && WEXITSTATUS(fit_raw) == 0) << slurp(log);
+  const std::string j = slurp(fit / "fit.json");
+  EXPECT_NE(j.find("\"source\": \"replay\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"decisions\": " + std::to_string(policy.size())), std::string::npos) << j;
   fs::remove_all(dir);
 }
 

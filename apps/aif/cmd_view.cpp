@@ -2,6 +2,13 @@
 // Keys: space pause, n single step, -/+ speed, f as fast as possible, r restart with a new
 // seed, 1/2/3 (or c) camera follow/orbit/top, l rays, p rollouts, t trail, o/u/v/b floor maps,
 // q or Esc quit. Orbit camera: left drag rotates, right drag pans, wheel zooms.
+//
+// With --drive a person chooses each step's primitive on a 3x3 grid of keys (drive_keys): the
+// episode waits for a key, steps once when one is pressed and again at the control rate while
+// it is held; the routines still take over when they trigger. The planner observes every
+// choice, and the panel shows its q for the step just taken beside the choice made. The
+// session is written as a run folder (--out) when the episode ends or the window closes, for
+// `aif fit` to replay.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -16,8 +23,10 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "aif/error.hpp"
+#include "aif/recorded_episode.hpp"
 #include "aif/render/camera.hpp"
 #include "aif/render/image_io.hpp"
 #include "aif/render/offscreen.hpp"
@@ -33,6 +42,8 @@ namespace {
 
 struct ViewOptions {
   CommonOptions common;
+  bool drive = false;
+  std::string out = "out/drive";
   std::string screenshot;
   int frames = 90;
   int width = 1280;
@@ -42,8 +53,39 @@ struct ViewOptions {
   bool no_calibrate = false;
 };
 
+// The keys of --drive: rows by speed (arcs, gentle turns, pivots), columns by side.
+struct DriveKey {
+  int key;
+  const char* label;
+  const char* primitive;
+};
+constexpr DriveKey kDriveKeys[] = {
+    {GLFW_KEY_Q, "Q", "left_arc"},    {GLFW_KEY_W, "W", "forward"},      {GLFW_KEY_E, "E", "right_arc"},
+    {GLFW_KEY_A, "A", "gentle_left"}, {GLFW_KEY_S, "S", "slow_forward"}, {GLFW_KEY_D, "D", "gentle_right"},
+    {GLFW_KEY_Z, "Z", "pivot_left"},  {GLFW_KEY_X, "X", "reverse"},      {GLFW_KEY_C, "C", "pivot_right"},
+    {GLFW_KEY_UP, "Up", "forward"},   {GLFW_KEY_DOWN, "Down", "reverse"},
+    {GLFW_KEY_LEFT, "Left", "gentle_left"}, {GLFW_KEY_RIGHT, "Right", "gentle_right"},
+};
+// A held key steps again after this long, then once a control step of wall time.
+constexpr double kDriveRepeatDelay = 0.3;
+
+const DriveKey* drive_key(int key) {
+  for (const DriveKey& k : kDriveKeys)
+    if (k.key == key) return &k;
+  return nullptr;
+}
+
+// What the person at the keys has asked for and not yet had.
+struct DriveInput {
+  std::vector<const char*> pending;  // presses, in order, one step each
+  const DriveKey* held = nullptr;    // the key down now (the last one pressed)
+  double held_since = 0.0, last_step = 0.0;
+};
+
 // State the GLFW callbacks change.
 struct ViewState {
+  bool drive = false;
+  DriveInput input;
   render::PanelControls controls;
   render::CameraMode camera = render::CameraMode::kFollow;
   render::Overlays overlays;
@@ -53,14 +95,44 @@ struct ViewState {
   int last_speed = render::kSpeedRealTime;
 };
 
+// The precision of the q the panel shows while driving, unless planner.precision is set: the
+// recovery study's, where q's entropy is 0.5-1.5 nats (docs/fitting.md).
+constexpr double kDrivePrecision = 3.0;
+
 void toggle_map(render::Overlays& o, render::FloorMap m) {
   o.map = o.map == m ? render::FloorMap::kNone : m;
 }
 
+// --drive: a primitive key queues a step and is held; Esc closes; the other keys that change
+// the episode's pace (pause, step, speed, restart) and q and c, which steer here, do nothing
+// else.
+bool on_drive_key(GLFWwindow* window, ViewState* s, int key, int action) {
+  DriveInput& in = s->input;
+  if (const DriveKey* k = drive_key(key)) {
+    if (action == GLFW_PRESS) {
+      in.pending.push_back(k->primitive);
+      in.held = k;
+      in.held_since = glfwGetTime();
+    } else if (action == GLFW_RELEASE && in.held == k) {
+      in.held = nullptr;
+    }
+    return true;
+  }
+  if (action == GLFW_RELEASE) return true;
+  switch (key) {
+    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); return true;
+    case GLFW_KEY_SPACE: case GLFW_KEY_N: case GLFW_KEY_PERIOD: case GLFW_KEY_R: case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT: case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: case GLFW_KEY_F:
+      return true;
+    default: return false;
+  }
+}
+
 void on_key(GLFWwindow* window, int key, int, int action, int mods) {
-  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
   auto* s = static_cast<ViewState*>(glfwGetWindowUserPointer(window));
+  if (s->drive && on_drive_key(window, s, key, action)) return;
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   render::PanelControls& c = s->controls;
   switch (key) {
     case GLFW_KEY_ESCAPE:
@@ -113,6 +185,27 @@ void on_glfw_error(int code, const char* what) {
   last_glfw_error() = "GLFW " + std::to_string(code) + ": " + (what ? what : "?");
 }
 
+// --drive: the key grid and the session's state, at the top left of the 3D view.
+void draw_drive_help(const Episode& e, const std::string& out, bool written) {
+  ImGui::SetNextWindowPos(ImVec2(8, 8));
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  ImGui::Begin("drive", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing |
+                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs);
+  ImGui::TextUnformatted("you drive: one key, one step (held: repeats)");
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) {
+      const DriveKey& k = kDriveKeys[row * 3 + col];
+      if (col > 0) ImGui::SameLine(0.0f, 12.0f);
+      ImGui::Text("%s %-12s", k.label, k.primitive);
+    }
+  }
+  ImGui::TextDisabled("arrows: forward, reverse, gentle turns; Esc: save and quit");
+  if (written) ImGui::Text("saved to %s", printable(out).c_str());
+  else if (e.done()) ImGui::TextUnformatted("episode over");
+  ImGui::End();
+}
+
 struct GlfwSession {
   GlfwSession() {
     glfwSetErrorCallback(on_glfw_error);
@@ -137,6 +230,12 @@ int view(const ViewOptions& o) {
     throw InputError("--map object: the belief over the object's place is kept only with task.object_known: false (--set task.object_known=false)");
   const bool shot = !o.screenshot.empty();
   if (shot) ensure_parent_folder(o.screenshot, "--screenshot");
+  if (o.drive) {
+    if (shot) throw InputError("--drive: the episode waits for keys, so it cannot also take --screenshot");
+    RecordedEpisode::check_output_folder(o.out, "--out");
+    // The panel's q needs a precision; the choice never depends on it.
+    if (!config.planner.precision) config.planner.precision = kDrivePrecision;
+  }
 
   try {
     GlfwSession glfw;
@@ -155,6 +254,7 @@ int view(const ViewOptions& o) {
     glfwSwapInterval(shot ? 0 : 1);
 
     ViewState state;
+    state.drive = o.drive;
     state.camera = *camera_mode;
     state.overlays.map = *map;
     state.object_search = !config.task.object_known;
@@ -182,7 +282,16 @@ int view(const ViewOptions& o) {
 
     // Declared after the window and ImGui, so it is destroyed first, while the context is current.
     render::Renderer renderer(config, scene);
-    render::Playback play(config, scene, o.common.seed);
+    render::Playback play(config, scene, o.common.seed, render::PlaybackOptions{o.drive, o.drive});
+    bool written = false;
+    const auto write_session = [&] {
+      if (written) return;
+      written = true;
+      play.write(o.out);
+      std::printf("wrote %s (%d steps: %s)\n", printable(o.out).c_str(), play.episode().steps_taken(),
+                  play.episode().done() ? play.episode().reason().c_str() : "stopped at the keys");
+      std::fflush(stdout);
+    };
     render::CameraRig rig(scene.width, scene.height);
     state.rig = &rig;
     rig.reset_follow(play.episode().plant_state().pose());
@@ -220,7 +329,22 @@ int view(const ViewOptions& o) {
       // Advance the episode: one step per frame for screenshots (deterministic), else with
       // the wall clock times the speed, or as many steps as fit in ~12 ms.
       double f = 1.0;
-      if (shot) {
+      if (o.drive) {
+        // One step per press, in order; a held key again after the delay, at the control rate.
+        DriveInput& in = state.input;
+        const char* next = nullptr;
+        if (!in.pending.empty()) {
+          next = in.pending.front();
+          in.pending.erase(in.pending.begin());
+        } else if (in.held && now - in.held_since >= kDriveRepeatDelay && now - in.last_step >= dt) {
+          next = in.held->primitive;
+        }
+        if (next && !play.episode().done()) {
+          play.step_primitive(next);
+          in.last_step = now;
+        }
+        if (play.episode().done()) write_session();
+      } else if (shot) {
         if (frame > 0) play.step();
       } else if (c.step_once) {
         c.step_once = false;
@@ -272,7 +396,8 @@ int view(const ViewOptions& o) {
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
-      render::draw_panel({play.episode(), play.history(), play.seed()}, win_w, win_h, &c);
+      render::draw_panel({play.episode(), play.history(), play.seed()}, win_w, win_h, o.drive ? nullptr : &c);
+      if (o.drive) draw_drive_help(play.episode(), o.out, written);
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       ++frame;
@@ -289,6 +414,7 @@ int view(const ViewOptions& o) {
       }
       glfwSwapBuffers(window);
     }
+    if (o.drive) write_session();
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -317,6 +443,10 @@ Action register_view(CLI::App& app) {
   cmd->add_option("--map", o->map, "belief map on the floor: none | occupancy | uncertainty | visits | object (the object search's belief)")
       ->capture_default_str();
   cmd->add_flag("--no-calibrate", o->no_calibrate, "skip the calibration phase (sec 7.2)");
+  cmd->add_flag("--drive", o->drive,
+                "drive it yourself: keys Q W E / A S D / Z X C (and the arrows) choose each step's primitive; "
+                "the panel shows the planner's q; the session is written to --out for aif fit");
+  cmd->add_option("--out", o->out, "run folder of a --drive session")->capture_default_str();
   return [o] { return view(*o); };
 }
 

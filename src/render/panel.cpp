@@ -103,7 +103,7 @@ void voice_chart(const Episode& e, const StepRecord* last, float height) {
   const Evaluation& ev = e.planner().last_evaluation();
   const auto& voices = e.planner().voices();
   const auto& prims = e.planner().primitives();
-  const bool fresh = last && last->planned;
+  const bool fresh = last && (last->planned || last->observed);
   const float width = ImGui::GetContentRegionAvail().x;
   const float label_h = 14.0f;
   const ImVec2 o = ImGui::GetCursorScreenPos();
@@ -175,7 +175,7 @@ void voice_chart(const Episode& e, const StepRecord* last, float height) {
 // a 0-1 scale (planner.precision set); the executed candidate outlined in yellow.
 void posterior_chart(const Episode& e, const StepRecord* last, float height) {
   const Evaluation& ev = e.planner().last_evaluation();
-  const bool fresh = last && last->planned;
+  const bool fresh = last && (last->planned || last->observed);
   const float width = ImGui::GetContentRegionAvail().x;
   const ImVec2 o = ImGui::GetCursorScreenPos();
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -289,6 +289,11 @@ PanelExtent draw_panel(const PanelInput& in, int width, int height, PanelControl
     flow(format("goal %s %.2f m", e.has_object() ? "home" : "object", last->goal_distance), true);
     flow(format("bearing %+.0f deg", rad_to_deg(last->goal_bearing)), false);
     flow("policy " + last->policy, true);
+    if (last->observed) {  // someone else chose: what the planner would have
+      const Evaluation& ev = e.planner().last_evaluation();
+      if (ev.best >= 0 && static_cast<size_t>(ev.best) < e.planner().primitives().size())
+        flow("planner's best " + e.planner().primitives()[static_cast<size_t>(ev.best)].name, false);
+    }
     if (last->planned)
       flow(format("commitment %s, %d left", to_string(last->commitment), e.commitment().remaining), true);
     else
@@ -377,7 +382,9 @@ PanelExtent draw_panel(const PanelInput& in, int width, int height, PanelControl
     if (controls->render_fps > 0) ImGui::TextDisabled("%.0f fps", controls->render_fps);
   }
 
-  section(last && !last->planned ? "voices (weighted; a routine acts)" : "voices: weighted J by candidate");
+  section(last && last->observed ? "voices: weighted J by candidate (outlined: the choice made)"
+          : last && !last->planned ? "voices (weighted; a routine acts)"
+                                   : "voices: weighted J by candidate");
   // The chart: a fifth of the image's height, less where what follows it would not fit below
   // (its labels, a two-line legend, the parameters' heading and five rows with 8 px plots).
   {
@@ -393,7 +400,8 @@ PanelExtent draw_panel(const PanelInput& in, int width, int height, PanelControl
     voice_chart(e, last, chart_h);
     if (posterior) {
       const Evaluation& ev = e.planner().last_evaluation();
-      section(format("posterior q: beta %g, H %.2f nats", *e.planner().precision(), ev.entropy).c_str());
+      section(format(last && last->observed ? "planner's q: beta %g, H %.2f nats" : "posterior q: beta %g, H %.2f nats",
+                     *e.planner().precision(), ev.entropy).c_str());
       posterior_chart(e, last, posterior_h);
     }
   }

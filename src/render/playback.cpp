@@ -2,27 +2,39 @@
 
 namespace aif::render {
 
-Playback::Playback(const Config& config, const Scene& scene, uint64_t seed)
-    : config_(config), scene_(scene) {
+Playback::Playback(const Config& config, const Scene& scene, uint64_t seed, PlaybackOptions options)
+    : config_(config), scene_(scene), options_(options) {
   restart(seed);
 }
 
 void Playback::restart(uint64_t seed) {
   seed_ = seed;
   episode_.reset();  // one Bullet world at a time
-  episode_ = std::make_unique<Episode>(config_, scene_, seed);
-  if (config_.calibration.enabled) episode_->calibrate();
-  history_.reset(*episode_);
-  before_ = after_ = capture_bodies(*episode_);
+  episode_ = std::make_unique<RecordedEpisode>(config_, "the config", scene_, "the scene", seed,
+                                               RecordedEpisode::Options{options_.log, false});
+  Episode& e = episode_->episode();
+  e.set_observer(options_.observer);
+  if (config_.calibration.enabled) e.calibrate();
+  history_.reset(e);
+  before_ = after_ = capture_bodies(e);
+}
+
+template <class StepFn>
+bool Playback::advance(StepFn&& step_fn) {
+  if (episode().done()) return false;
+  before_ = after_;
+  const StepRecord& r = step_fn();
+  history_.record(r, episode());
+  after_ = capture_bodies(episode());
+  return true;
 }
 
 bool Playback::step() {
-  if (episode_->done()) return false;
-  before_ = after_;
-  const StepRecord& r = episode_->step();
-  history_.record(r, *episode_);
-  after_ = capture_bodies(*episode_);
-  return true;
+  return advance([&]() -> const StepRecord& { return episode_->step(); });
+}
+
+bool Playback::step_primitive(const std::string& name) {
+  return advance([&]() -> const StepRecord& { return episode_->step_primitive(name); });
 }
 
 BodyState Playback::bodies(double f) const {
