@@ -8,7 +8,7 @@
 #include "aif/scene_io.hpp"
 #include "bindings.hpp"
 
-// Procedural rooms come with the evaluation work (issue 4); bound when the library has them.
+// Procedural rooms, bound when the library has them.
 #if __has_include("aif/random_scene.hpp")
 #include "aif/random_scene.hpp"
 #define AIF_PY_RANDOM_SCENE 1

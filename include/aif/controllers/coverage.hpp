@@ -1,4 +1,4 @@
-// The coverage baseline of the object search (--controller coverage; issue 13,
+// The coverage baseline of the object search (--controller coverage;
 // docs/object-search.md; ours, after the boustrophedon ("ox-plough") sweep of coverage path
 // planning, Choset & Pignon 1998, here without the cell decomposition). The room's extent is
 // covered by parallel lanes controller.coverage_spacing apart, run alternately left to right and

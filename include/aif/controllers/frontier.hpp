@@ -1,4 +1,4 @@
-// The frontier-exploration baseline of the object search (--controller frontier; issue 13,
+// The frontier-exploration baseline of the object search (--controller frontier;
 // docs/object-search.md; ours, after Yamauchi's frontier-based exploration, 1997). A frontier
 // cell is a cell the belief map believes free (CellClass::kFree) with a 4-neighbour it has
 // never observed. While the object is sought and not yet seen, the goal is the frontier cell
