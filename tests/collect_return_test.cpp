@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "aif/batch/batch_memory.hpp"
+#include "batch/batch_memory.hpp"
 #include "aif/batch/collect_return.hpp"
 #include "aif/error.hpp"
 #include "aif/math.hpp"

@@ -1,7 +1,7 @@
 // The baselines' decision rules and stepping by an outside controller.
 #include <gtest/gtest.h>
 
-#include "aif/controllers/reactive.hpp"
+#include "controllers/reactive.hpp"
 #include "aif/episode.hpp"
 #include "aif/error.hpp"
 

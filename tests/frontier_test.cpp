@@ -1,6 +1,6 @@
 // The frontier baseline of the object search (controllers/frontier.hpp): frontier cells and the
 // nearest one on a tiny map, the waypoint along the path, and one episode.
-#include "aif/controllers/frontier.hpp"
+#include "controllers/frontier.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // The shipped presets (presets/*.yaml): each loads and prints, an unknown name is one clear
-// line, and `paper` really switches every addition of ours off (include/aif/additions.hpp).
+// line, and `paper` really switches every addition of ours off (src/io/additions.hpp).
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "aif/additions.hpp"
+#include "io/additions.hpp"
 #include "aif/config_io.hpp"
 #include "aif/error.hpp"
 #include "aif/presets.hpp"

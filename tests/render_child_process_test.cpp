@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "aif/render/child_process.hpp"
+#include "render/child_process.hpp"
 #include "aif/render/video.hpp"
 #include "cli_fixture.hpp"
 

@@ -14,7 +14,7 @@
 #include "aif/render/camera.hpp"
 #include "aif/render/image_io.hpp"
 #include "aif/render/offscreen.hpp"
-#include "aif/palette.hpp"
+#include "io/palette.hpp"
 #include "aif/render/panel.hpp"
 #include "aif/render/playback.hpp"
 #include "aif/render/renderer.hpp"

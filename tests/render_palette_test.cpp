@@ -1,6 +1,6 @@
 // Voice colours follow the voice's name, not its place in planner.voices: the paper's five from
 // the palette, any other a fixed colour derived from its name.
-#include "aif/palette.hpp"
+#include "io/palette.hpp"
 
 #include <gtest/gtest.h>
 

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "aif/object_belief.hpp"
-#include "aif/palette.hpp"
+#include "io/palette.hpp"
 #include "io/figure_text.hpp"
 
 namespace {

@@ -1,7 +1,7 @@
-// The built-in voices' names come from one table (include/aif/voice_names.hpp): the registry,
+// The built-in voices' names come from one table (src/voices/voice_names.hpp): the registry,
 // each voice's name(), the config blocks voices.<name>, planner.voices' default and the
 // palette's colours all list exactly its voices.
-#include "aif/voice_names.hpp"
+#include "voices/voice_names.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "aif/config_io.hpp"
-#include "aif/palette.hpp"
+#include "io/palette.hpp"
 #include "aif/voice_registry.hpp"
 
 namespace aif {

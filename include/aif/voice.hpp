@@ -9,13 +9,13 @@
 #include <utility>
 
 #include "aif/belief.hpp"
-#include "aif/distance_field.hpp"
 #include "aif/math.hpp"
 #include "aif/observation.hpp"
 #include "aif/rollout.hpp"
 
 namespace aif {
 
+class DistanceField;  // only pointed at here; the voices that read it include its header
 struct ObjectBelief;
 struct DetectionConfig;
 

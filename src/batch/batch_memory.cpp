@@ -1,5 +1,5 @@
-// The batch's memory check (include/aif/batch/batch_memory.hpp).
-#include "aif/batch/batch_memory.hpp"
+// The batch's memory check (src/batch/batch_memory.hpp).
+#include "batch/batch_memory.hpp"
 
 #include <unistd.h>
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "aif/batch/batch_memory.hpp"
+#include "batch/batch_memory.hpp"
 #include "aif/episode.hpp"
 #include "aif/episode_summary.hpp"
 #include "aif/error.hpp"

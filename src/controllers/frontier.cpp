@@ -1,4 +1,4 @@
-#include "aif/controllers/frontier.hpp"
+#include "controllers/frontier.hpp"
 
 #include <cmath>
 

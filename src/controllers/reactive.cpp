@@ -1,4 +1,4 @@
-#include "aif/controllers/reactive.hpp"
+#include "controllers/reactive.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "aif/controllers/reactive.hpp"
+#include "controllers/reactive.hpp"
 #include "planner/policy_posterior.hpp"
 #include "stages.hpp"
 

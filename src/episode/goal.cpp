@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "aif/controllers/coverage.hpp"
-#include "aif/controllers/frontier.hpp"
+#include "controllers/frontier.hpp"
 #include "stages.hpp"
 
 namespace aif::stages {

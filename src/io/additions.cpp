@@ -1,4 +1,4 @@
-#include "aif/additions.hpp"
+#include "io/additions.hpp"
 
 namespace aif {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "aif/palette.hpp"
+#include "io/palette.hpp"
 #include "aif/topdown.hpp"
 #include "io/figure_text.hpp"
 

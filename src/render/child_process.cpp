@@ -1,4 +1,4 @@
-#include "aif/render/child_process.hpp"
+#include "render/child_process.hpp"
 
 #include <fcntl.h>
 #include <sys/wait.h>

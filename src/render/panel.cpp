@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "aif/config.hpp"
-#include "aif/palette.hpp"
+#include "io/palette.hpp"
 
 namespace aif::render {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "aif/palette.hpp"
+#include "io/palette.hpp"
 #include "aif/robot_geometry.hpp"
 #include "render/gl_objects.hpp"
 #include "render/shaders.hpp"

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "aif/files.hpp"
-#include "aif/render/child_process.hpp"
+#include "render/child_process.hpp"
 
 namespace aif::render {
 

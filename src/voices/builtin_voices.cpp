@@ -1,8 +1,8 @@
 // The one list of built-in voices: a name and a factory from the Config each. Adding a voice
-// is its own file (src/voices/<name>.{hpp,cpp}), its name in include/aif/voice_names.hpp, a
+// is its own file (src/voices/<name>.{hpp,cpp}), its name in src/voices/voice_names.hpp, a
 // voices.<name> config block, and one line here; list it in planner.voices to use it
 // (docs/voices.md). tests/voice_names_test.cpp fails until all four agree.
-#include "aif/voice_names.hpp"
+#include "voices/voice_names.hpp"
 #include "aif/voice_registry.hpp"
 #include "voices/clearance.hpp"
 #include "voices/efficiency.hpp"

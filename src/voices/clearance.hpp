@@ -6,7 +6,7 @@
 
 #include "aif/config.hpp"
 #include "aif/voice.hpp"
-#include "aif/voice_names.hpp"
+#include "voices/voice_names.hpp"
 
 namespace aif {
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "aif/distance_field.hpp"
 #include "aif/observation.hpp"
 
 namespace aif {

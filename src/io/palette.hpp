@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "aif/phase.hpp"
-#include "aif/voice_names.hpp"
+#include "voices/voice_names.hpp"
 
 namespace aif::render::palette {
 
