@@ -1,6 +1,6 @@
-// The built-in voices' names come from one table (src/voices/voice_names.hpp): the registry,
-// each voice's name(), the config blocks voices.<name>, planner.voices' default and the
-// palette's colours all list exactly its voices.
+// The built-in voices' names come from one table (include/aif/builtin_voices.def, read through
+// src/voices/voice_names.hpp): the registry, each voice's name(), the config blocks
+// voices.<name>, planner.voices' default and the palette's colours all list exactly its voices.
 #include "voices/voice_names.hpp"
 
 #include <gtest/gtest.h>

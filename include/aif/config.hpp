@@ -105,6 +105,17 @@ constexpr std::optional<E> parse_choice(std::string_view word) {
   return std::nullopt;
 }
 
+// The paper's five voices in the order of the sum J (builtin_voices.def): planner.voices'
+// default.
+inline std::vector<std::string> paper_voices() {
+  std::vector<std::string> out;
+#define AIF_VOICE(Struct, name, paper) \
+  if (paper) out.emplace_back(#name);
+#include "aif/builtin_voices.def"
+#undef AIF_VOICE
+  return out;
+}
+
 // The config structs, one per AIF_SECTION of the table, each field with its default.
 #define AIF_SECTION(Struct) struct Struct {
 #define AIF_KEY(type, name, value, range, doc) type name = value;

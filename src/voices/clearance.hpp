@@ -12,7 +12,7 @@ namespace aif {
 
 class ClearanceVoice final : public ParamVoice<ClearanceVoiceConfig> {
  public:
-  explicit ClearanceVoice(const ClearanceVoiceConfig& params) : ParamVoice(voice_names::kClearance, params) {}
+  explicit ClearanceVoice(const ClearanceVoiceConfig& params) : ParamVoice(voice_names::clearance, params) {}
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 };
 

@@ -11,7 +11,7 @@ namespace aif {
 class EfficiencyVoice final : public ParamVoice<EfficiencyVoiceConfig> {
  public:
   explicit EfficiencyVoice(const EfficiencyVoiceConfig& params)
-      : ParamVoice(voice_names::kEfficiency, params) {}
+      : ParamVoice(voice_names::efficiency, params) {}
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 };
 

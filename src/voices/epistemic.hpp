@@ -17,7 +17,7 @@ namespace aif {
 
 class EpistemicVoice final : public ParamVoice<EpistemicVoiceConfig> {
  public:
-  explicit EpistemicVoice(const EpistemicVoiceConfig& params) : ParamVoice(voice_names::kEpistemic, params) {}
+  explicit EpistemicVoice(const EpistemicVoiceConfig& params) : ParamVoice(voice_names::epistemic, params) {}
   void prepare(const PlanningContext& context) override;
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 

@@ -25,7 +25,7 @@ class GoalVoice final : public ParamVoice<GoalVoiceConfig> {
   static constexpr double kUnreachedPenalty = 5.0;  // (m)
 
   GoalVoice(const GoalVoiceConfig& params, int lookahead = 4)
-      : ParamVoice(voice_names::kGoal, params), lookahead_(lookahead) {}
+      : ParamVoice(voice_names::goal, params), lookahead_(lookahead) {}
   void prepare(const PlanningContext& context) override;
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 

@@ -10,7 +10,7 @@ namespace aif {
 
 class MemoryVoice final : public ParamVoice<MemoryVoiceConfig> {
  public:
-  explicit MemoryVoice(const MemoryVoiceConfig& params) : ParamVoice(voice_names::kMemory, params) {}
+  explicit MemoryVoice(const MemoryVoiceConfig& params) : ParamVoice(voice_names::memory, params) {}
   double score(const Rollout& rollout, const PlanningContext& context) const override;
 };
 

@@ -18,7 +18,7 @@ class SafetyVoice final : public ParamVoice<SafetyVoiceConfig> {
  public:
   // `unsafe_above`: commitment.unsafe_safety, the largest raw score that is still safe.
   SafetyVoice(const SafetyVoiceConfig& params, double unsafe_above)
-      : ParamVoice(voice_names::kSafety, params), unsafe_above_(unsafe_above) {}
+      : ParamVoice(voice_names::safety, params), unsafe_above_(unsafe_above) {}
   void prepare(const PlanningContext& context) override;
   double score(const Rollout& rollout, const PlanningContext& context) const override;
   // Written as "not safe" so that a NaN score counts as unsafe too.

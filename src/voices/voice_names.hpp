@@ -1,7 +1,6 @@
-// The built-in voices' names, the table every list of voices follows: the registry
-// (src/voices/builtin_voices.cpp), each voice's name() and the palette's colours read them from
-// here; the config table (config.def: the blocks voices.<name>, planner.voices' default) spells
-// them as its keys, and tests/voice_names_test.cpp checks that it lists exactly these.
+// The built-in voices' names, made from their one table (include/aif/builtin_voices.def): the
+// registry (src/voices/builtin_voices.cpp) and each voice's name() read voice_names::<name>, the
+// palette kPaper; the config's blocks voices.<name> come from the same table.
 #pragma once
 
 #include <array>
@@ -9,18 +8,28 @@
 
 namespace aif::voice_names {
 
-inline constexpr char kGoal[] = "goal";              // sec 9.1
-inline constexpr char kSafety[] = "safety";          // sec 9.2
-inline constexpr char kEpistemic[] = "epistemic";    // sec 9.3
-inline constexpr char kEfficiency[] = "efficiency";  // sec 9.4
-inline constexpr char kMemory[] = "memory";          // sec 9.5
-inline constexpr char kClearance[] = "clearance";    // an example, ours
+// voice_names::goal == "goal", and so on for every line of the table.
+#define AIF_VOICE(Struct, name, paper) inline constexpr char name[] = #name;
+#include "aif/builtin_voices.def"
+#undef AIF_VOICE
+
+// Every built-in voice, in the table's order (the registry's).
+#define AIF_VOICE(Struct, name, paper) std::string_view(#name),
+inline constexpr std::array kBuiltin{
+#include "aif/builtin_voices.def"
+};
+#undef AIF_VOICE
 
 // The paper's five, in the order of planner.voices' default (the order of the sum J).
-inline constexpr std::array<std::string_view, 5> kPaper{kGoal, kSafety, kEpistemic, kEfficiency, kMemory};
-// Every built-in voice, in the registry's order: the paper's five, then the examples that are
-// off by default.
-inline constexpr std::array<std::string_view, 6> kBuiltin{kGoal,       kSafety, kEpistemic,
-                                                          kEfficiency, kMemory, kClearance};
+#define AIF_PAPER_VOICE_true(name) std::string_view(#name),
+#define AIF_PAPER_VOICE_false(name)
+#define AIF_VOICE(Struct, name, paper) AIF_PAPER_VOICE_##paper(name)
+inline constexpr std::array kPaper{
+#include "aif/builtin_voices.def"
+};
+#undef AIF_VOICE
+#undef AIF_PAPER_VOICE_true
+#undef AIF_PAPER_VOICE_false
+static_assert(kPaper.size() == 5, "the paper has five voices (sec 9)");
 
 }  // namespace aif::voice_names
