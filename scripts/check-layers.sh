@@ -13,6 +13,7 @@
 # The io layer's public headers are listed here (the others in include/aif/ are the core's, and
 # include/aif/eval/, include/aif/render/ are their layers'). Run by ctest (Layers.IncludeRules).
 set -euo pipefail
+shopt -s nullglob  # a pattern that matches nothing (no .inl today) adds no word
 cd "$(dirname "$0")/.."
 io_headers='version|temp_paths|nearest_name|config_io|scene_io|outputs|run_log|topdown|files|recorded_episode|presets|random_scene|suite'
 status=0

@@ -12,6 +12,7 @@
 #include "aif/belief.hpp"
 #include "aif/error.hpp"
 #include "aif/observation.hpp"
+#include "agent/grid_traversal.hpp"
 
 namespace aif {
 namespace {

@@ -10,6 +10,7 @@
 #include "routines/motion_helpers.hpp"
 #include "aif/routines/post_pickup.hpp"
 #include "aif/routines/progress_monitor.hpp"
+#include "world/robot_geometry.hpp"
 
 namespace aif {
 namespace {

@@ -15,6 +15,7 @@
 #include "world/object_containment.hpp"
 #include "box_room.hpp"
 #include "world/static_queries.hpp"
+#include "world/robot_geometry.hpp"
 
 namespace aif {
 namespace {

@@ -40,16 +40,8 @@ struct GridGeometry {
   bool operator==(const GridGeometry&) const = default;
 };
 
-// Visits, in order, every cell the segment (x0,y0)->(x1,y1) passes through, both ends
-// included, after clipping the segment to the grid. `visit(index)` is called once per cell.
-// Exact: no sampling, so no cell is skipped and none is counted twice.
-template <typename Visit>
-[[gnu::always_inline]] inline void traverse_segment(const GridGeometry& g, double x0, double y0,
-                                                    double x1, double y1, Visit&& visit);
-
 // Mean of `map` over the (2w+1)^2 window around cell (i, j), counting in-grid cells only.
 double window_mean(const std::vector<double>& map, const GridGeometry& g, int i, int j, int w);
 
 }  // namespace aif
 
-#include "aif/grid_traversal.inl"

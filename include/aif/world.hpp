@@ -16,10 +16,11 @@
 
 #include "aif/config.hpp"
 #include "aif/math.hpp"
-#include "aif/robot_geometry.hpp"
 #include "aif/scene.hpp"
 
 namespace aif {
+
+struct ArmGeometry;  // world/robot_geometry.hpp: only referred to here
 
 struct RayFan;  // observation.hpp
 

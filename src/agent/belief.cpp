@@ -12,6 +12,7 @@
 #endif
 
 #include "aif/error.hpp"
+#include "agent/grid_traversal.hpp"
 
 namespace aif {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "io/palette.hpp"
-#include "aif/robot_geometry.hpp"
+#include "world/robot_geometry.hpp"
 #include "render/gl_objects.hpp"
 #include "render/shaders.hpp"
 

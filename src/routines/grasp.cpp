@@ -5,6 +5,7 @@
 
 #include "aif/observation.hpp"
 #include "routines/motion_helpers.hpp"
+#include "world/robot_geometry.hpp"
 
 namespace aif {
 

@@ -15,6 +15,7 @@
 #include "world/flat_bullet_rays.hpp"
 #include "world/object_containment.hpp"
 #include "world/static_queries.hpp"
+#include "world/robot_geometry.hpp"
 
 namespace aif {
 

@@ -12,9 +12,10 @@
 #include "aif/config.hpp"
 #include "aif/math.hpp"
 #include "aif/plant.hpp"
-#include "aif/robot_geometry.hpp"
 
 namespace aif {
+
+struct ArmGeometry;  // world/robot_geometry.hpp: only referred to here
 
 enum class GraspStage { kIdle, kReach, kClose, kRetract };
 

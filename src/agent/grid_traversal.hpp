@@ -1,5 +1,11 @@
+// Visits, in order, every cell the segment (x0,y0)->(x1,y1) passes through, both ends
+// included, after clipping the segment to the grid. `visit(index)` is called once per cell.
+// Exact: no sampling, so no cell is skipped and none is counted twice. The scan's inner loop
+// (belief.cpp), inlined there: the belief's callers see only integrate_scan.
 // Amanatides & Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing" (1987), in 2-D.
 #pragma once
+
+#include "aif/grid.hpp"
 
 #include <algorithm>
 #include <limits>
