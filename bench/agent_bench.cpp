@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "aif/belief.hpp"
-#include "aif/distance_field.hpp"
+#include "agent/distance_field.hpp"
 #include "aif/episode.hpp"
 #include "aif/planner.hpp"
 #include "aif/presets.hpp"

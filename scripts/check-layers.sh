@@ -33,7 +33,7 @@ for f in src/world/*.cpp src/world/*.hpp; do
   [ "$f" = src/world/random_scene.cpp ] || core_dirs+=("$f")
 done
 core_headers=()
-for f in include/aif/*.hpp include/aif/*.inl include/aif/controllers/*.hpp include/aif/routines/*.hpp; do
+for f in include/aif/*.hpp include/aif/*.def; do
   base=$(basename "$f"); base=${base%.*}
   [[ "$base" =~ ^(${io_headers})$ ]] || core_headers+=("$f")
 done

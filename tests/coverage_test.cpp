@@ -1,7 +1,7 @@
 // The coverage baseline of the object search (controllers/coverage.hpp): the boustrophedon
 // waypoints on a small extent, the sweep's advance past reached, unreachable and timed-out
 // waypoints, and one episode.
-#include "aif/controllers/coverage.hpp"
+#include "controllers/coverage.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The navigator's distance field (include/aif/distance_field.hpp): against a brute-force
+// The navigator's distance field (src/agent/distance_field.hpp): against a brute-force
 // Bellman-Ford reference of the same metric on random maps (exact equality), the optimistic
 // cost of unknown cells by hand, and the incremental repair against a full recomputation after
 // random map edits (exact equality), and the lazy search's answers against a complete search's
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "aif/belief.hpp"
-#include "aif/distance_field.hpp"
+#include "agent/distance_field.hpp"
 #include "aif/rng.hpp"
 
 namespace aif {

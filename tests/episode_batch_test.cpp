@@ -14,6 +14,7 @@
 #include "aif/error.hpp"
 #include "aif/outputs.hpp"
 #include "aif/rng.hpp"
+#include "episode/episode_state.hpp"
 
 namespace aif {
 namespace {

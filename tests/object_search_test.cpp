@@ -13,6 +13,7 @@
 #include "aif/episode.hpp"
 #include "aif/object_belief.hpp"
 #include "aif/presets.hpp"
+#include "episode/episode_state.hpp"
 
 namespace aif {
 namespace {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "aif/belief.hpp"
-#include "aif/commitment.hpp"
+#include "planner/commitment.hpp"
 #include "aif/planner.hpp"
 #include "planner_fixture.hpp"
 

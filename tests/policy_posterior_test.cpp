@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "aif/commitment.hpp"
+#include "planner/commitment.hpp"
 #include "aif/rng.hpp"
 #include "planner/policy_posterior.hpp"
 

@@ -14,6 +14,7 @@
 #include "aif/episode.hpp"
 #include "aif/error.hpp"
 #include "aif/scene.hpp"
+#include "episode/episode_state.hpp"
 
 namespace aif {
 namespace {

@@ -18,6 +18,7 @@
 #include "aif/render/panel.hpp"
 #include "aif/render/playback.hpp"
 #include "aif/render/renderer.hpp"
+#include "episode/episode_state.hpp"
 
 namespace {
 

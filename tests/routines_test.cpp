@@ -4,12 +4,12 @@
 
 #include "evaluation_with.hpp"
 
-#include "aif/commitment.hpp"
-#include "aif/routines/escape.hpp"
-#include "aif/routines/grasp.hpp"
+#include "planner/commitment.hpp"
+#include "routines/escape.hpp"
+#include "routines/grasp.hpp"
 #include "routines/motion_helpers.hpp"
-#include "aif/routines/post_pickup.hpp"
-#include "aif/routines/progress_monitor.hpp"
+#include "routines/post_pickup.hpp"
+#include "routines/progress_monitor.hpp"
 #include "world/robot_geometry.hpp"
 
 namespace aif {

@@ -24,6 +24,7 @@
 #include "aif/object_belief.hpp"
 #include "io/palette.hpp"
 #include "io/figure_text.hpp"
+#include "episode/episode_state.hpp"
 
 namespace {
 

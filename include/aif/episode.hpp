@@ -1,14 +1,19 @@
 // One collect-and-return episode: the only place that knows the whole order of the loop of
 // sec 14. A step is a short sequence of named stages (src/episode/stages.hpp), each in its own
-// file, over the episode's constant setup and its mutable state (episode_state.hpp).
+// file, over the episode's constant setup (episode_setup.hpp) and its mutable state (the
+// library's own, src/episode/episode_state.hpp, read through the accessors below).
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "aif/config.hpp"
-#include "aif/episode_state.hpp"
+#include "aif/belief.hpp"
+#include "aif/episode_setup.hpp"
+#include "aif/object_belief.hpp"
+#include "aif/plant.hpp"
 #include "aif/episode_summary.hpp"
 #include "aif/planner.hpp"
 #include "aif/scene.hpp"
@@ -17,9 +22,19 @@
 
 namespace aif {
 
+struct EpisodeState;  // src/episode/episode_state.hpp
+struct GraspRoutine;
+struct EscapeRoutine;
+struct PostPickupRoutine;
+struct CommitmentState;
+struct StepProfile;
+
 class Episode {
  public:
   Episode(const Config& config, const Scene& scene, uint64_t seed);
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
 
   // Sec 7.2: seed states x canonical actions, short rollouts checked against the Bullet world,
   // each observed transition used to adapt the model. The robot ends where it started.
@@ -53,40 +68,42 @@ class Episode {
   void set_observer(bool on) { observer_ = on; }
   bool observer() const { return observer_; }
 
-  bool done() const { return state_.task.done; }
+  bool done() const;
   // Adds the wall-clock time of each part of every later step to `profile` (nullptr: stop).
   // It must outlive the steps it times. Timing never changes what the episode does.
-  void set_profile(StepProfile* profile) {
-    state_.profile = profile;
-    planner_.set_profile(profile);
-  }
-  bool success() const { return state_.summary.success; }
+  void set_profile(StepProfile* profile);
+  bool success() const;
   EpisodeSummary summary() const;  // with the final model and map scores filled in
 
   const EpisodeSetup& setup() const { return setup_; }
-  const EpisodeState& state() const { return state_; }
+  // The changing half, for the library's own code (its type is in src/episode/).
+  const EpisodeState& state() const { return *state_; }
   const Config& config() const { return setup_.config; }
   const Scene& scene() const { return setup_.scene; }
-  const PlanarState& plant_state() const { return state_.plant; }
-  const Belief& belief() const { return state_.belief; }
-  const Observation& observation() const { return state_.observation; }
+  uint64_t seed() const { return setup_.seed; }
+  const PlanarState& plant_state() const;
+  const Belief& belief() const;
+  const Observation& observation() const;
   const std::vector<double>& ray_angles() const { return setup_.ray_fan.angles; }
   const RayFan& ray_fan() const { return setup_.ray_fan; }
-  const MotionParams& model() const { return state_.model; }
+  const MotionParams& model() const;
   Planner& planner() { return planner_; }
   const Planner& planner() const { return planner_; }
   const World& world() const { return world_; }
-  const GraspRoutine& grasp() const { return state_.grasp; }
-  const EscapeRoutine& escape() const { return state_.escape; }
-  const CommitmentState& commitment() const { return state_.commitment; }
-  const PostPickupRoutine& post_pickup() const { return state_.post_pickup; }
+  const GraspRoutine& grasp() const;
+  const EscapeRoutine& escape() const;
+  const CommitmentState& commitment() const;
+  const PostPickupRoutine& post_pickup() const;
   // The true plant now (config.plant.params until a faults.plant_change).
-  const MotionParams& plant_params() const { return state_.plant_params; }
-  std::string reason() const { return state_.summary.reason(); }
-  bool has_object() const { return state_.task.has_object; }
+  const MotionParams& plant_params() const;
+  // The object search's belief over the object's place (task.object_known false), else null.
+  const ObjectBelief* object_belief() const;
+  bool calibrated() const;  // calibrate() has run
+  std::string reason() const;
+  bool has_object() const;
   Vec2 home() const { return setup_.start.home; }
   Vec2 goal() const;
-  int steps_taken() const { return state_.task.step; }
+  int steps_taken() const;
 
  private:
   // What decides this step when no routine acts: an outside controller's command.
@@ -101,7 +118,7 @@ class Episode {
   EpisodeSetup setup_;  // constant once built
   World world_;         // the Bullet world (changes with the state)
   Planner planner_;     // primitives, voices and their scores (a workspace of the decide stage)
-  EpisodeState state_;
+  std::unique_ptr<EpisodeState> state_;
   StepRecord record_;
   bool observer_ = false;
 };

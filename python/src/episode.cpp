@@ -93,7 +93,7 @@ void refuse_late_calibration(const Episode& e) {
                              std::to_string(e.steps_taken()) +
                              " steps; calibrate before the first step (as aif run does)");
   }
-  if (e.state().summary.calibrated)
+  if (e.calibrated())
     throw std::runtime_error("aif.Episode.calibrate: the episode is calibrated already");
 }
 
@@ -295,16 +295,16 @@ writing nothing, for an episode made with neither log=True nor log_candidates=Tr
       .def_property_readonly("logodds", [](py::object self) { return grid_view(self, &Belief::logodds); },
                              "(ny, nx) view: L(i,j) at [j, i].")
       .def_property_readonly("object_belief", [](py::object self) -> py::object {
-        const std::optional<ObjectSearch>& search = ep(self).state().search;
-        if (!search) return py::none();
-        const ObjectBelief& b = search->belief;
+        const ObjectBelief* belief = ep(self).object_belief();
+        if (!belief) return py::none();
+        const ObjectBelief& b = *belief;
         return readonly_matrix(b.probability.data(), static_cast<size_t>(b.grid.ny),
                                static_cast<size_t>(b.grid.nx), self);
       }, "(ny, nx) view with task.object_known false: P(the object lies in cell (i, j)) at [j, i], "
          "summing to 1 (docs/object-search.md); None when the object's place is given.")
       .def_property_readonly("object_entropy", [](py::object self) {
-        const std::optional<ObjectSearch>& search = reading(self, "Episode.object_entropy").episode().state().search;
-        return search ? search->belief.entropy_bits : 0.0;
+        const ObjectBelief* belief = reading(self, "Episode.object_entropy").episode().object_belief();
+        return belief ? belief->entropy_bits : 0.0;
       }, "Entropy (bits) of object_belief now; 0 when the object's place is given.")
       .def_property_readonly("rays", [](py::object self) {
         const Observation& o = ep(self).observation();
@@ -331,8 +331,8 @@ writing nothing, for an episode made with neither log=True nor log_candidates=Tr
             if (what == "uncertainty") return reinterpret_cast<uintptr_t>(b.uncertainty.data());
             if (what == "visits") return reinterpret_cast<uintptr_t>(b.visits.data());
             if (what == "logodds") return reinterpret_cast<uintptr_t>(b.logodds.data());
-            if (what == "object_belief" && e.state().search)
-              return reinterpret_cast<uintptr_t>(e.state().search->belief.probability.data());
+            if (what == "object_belief" && e.object_belief())
+              return reinterpret_cast<uintptr_t>(e.object_belief()->probability.data());
             if (what == "rays") return reinterpret_cast<uintptr_t>(e.observation().ranges.data());
             if (what == "plant_state") return reinterpret_cast<uintptr_t>(&e.plant_state());
             if (what == "model") return reinterpret_cast<uintptr_t>(&e.model());

@@ -142,7 +142,7 @@ class RendererHandle {
   py::array render() {
     const Episode& e = source(episode_, "Renderer.render");
     // The slot started its next episode (its seed is another: next_episode_seed).
-    if (slot_ >= 0 && (e.setup().seed != seed_ || e.steps_taken() < last_frame_step_)) {
+    if (slot_ >= 0 && (e.seed() != seed_ || e.steps_taken() < last_frame_step_)) {
       const Current current(*gl_);
       attach(episode_, e);
     }
@@ -198,7 +198,7 @@ class RendererHandle {
     renderer_.reset();
     renderer_ = std::make_unique<render::Renderer>(e.config(), e.scene());
     episode_ = std::move(episode);
-    seed_ = e.setup().seed;
+    seed_ = e.seed();
     history_.reset(e);
     camera_ = std::make_unique<render::CameraRig>(e.scene().width, e.scene().height);
     camera_->mode = camera_mode_;

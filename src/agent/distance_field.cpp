@@ -1,4 +1,4 @@
-#include "aif/distance_field.hpp"
+#include "agent/distance_field.hpp"
 
 #include <algorithm>
 #include <cmath>

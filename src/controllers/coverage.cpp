@@ -1,4 +1,4 @@
-#include "aif/controllers/coverage.hpp"
+#include "controllers/coverage.hpp"
 
 #include <cmath>
 

@@ -108,15 +108,37 @@ Episode::Episode(const Config& config, const Scene& scene, uint64_t seed)
     : setup_(make_setup(config, scene, seed)),
       world_(setup_.scene, setup_.config, setup_.start.object),
       planner_(setup_.config, make_primitives(setup_.config.primitives)),
-      state_(make_state(setup_)) {
-  world_.set_robot(state_.plant.pose(), state_.grasp.arm_extension, state_.grasp.finger_gap);
+      state_(std::make_unique<EpisodeState>(make_state(setup_))) {
+  world_.set_robot(state_->plant.pose(), state_->grasp.arm_extension, state_->grasp.finger_gap);
 }
 
-Vec2 Episode::goal() const { return stages::current_goal(setup_, state_, world_); }
+Episode::~Episode() = default;
+
+Vec2 Episode::goal() const { return stages::current_goal(setup_, *state_, world_); }
+bool Episode::done() const { return state_->task.done; }
+void Episode::set_profile(StepProfile* profile) {
+  state_->profile = profile;
+  planner_.set_profile(profile);
+}
+bool Episode::success() const { return state_->summary.success; }
+const PlanarState& Episode::plant_state() const { return state_->plant; }
+const Belief& Episode::belief() const { return state_->belief; }
+const Observation& Episode::observation() const { return state_->observation; }
+const MotionParams& Episode::model() const { return state_->model; }
+const GraspRoutine& Episode::grasp() const { return state_->grasp; }
+const EscapeRoutine& Episode::escape() const { return state_->escape; }
+const CommitmentState& Episode::commitment() const { return state_->commitment; }
+const PostPickupRoutine& Episode::post_pickup() const { return state_->post_pickup; }
+const MotionParams& Episode::plant_params() const { return state_->plant_params; }
+const ObjectBelief* Episode::object_belief() const { return state_->search ? &state_->search->belief : nullptr; }
+bool Episode::calibrated() const { return state_->summary.calibrated; }
+std::string Episode::reason() const { return state_->summary.reason(); }
+bool Episode::has_object() const { return state_->task.has_object; }
+int Episode::steps_taken() const { return state_->task.step; }
 
 void Episode::calibrate() {
-  if (state_.summary.calibrated || state_.task.step > 0) return;
-  stages::calibrate(setup_, state_, world_, planner_.primitives());
+  if (state_->summary.calibrated || state_->task.step > 0) return;
+  stages::calibrate(setup_, *state_, world_, planner_.primitives());
 }
 
 void Episode::run() {
@@ -158,11 +180,11 @@ const StepRecord& Episode::advance(const External* external, bool routines) {
 }
 
 void Episode::end_with_error(const std::string& message) {
-  state_.task.done = true;
-  state_.summary.success = false;
-  state_.summary.end = EndReason::kError;
+  state_->task.done = true;
+  state_->summary.success = false;
+  state_->summary.end = EndReason::kError;
   // One line, as every other reason (a Python message may carry a traceback after it).
-  state_.summary.error = message.substr(0, message.find('\n'));
+  state_->summary.error = message.substr(0, message.find('\n'));
 }
 
 namespace {
@@ -211,7 +233,7 @@ void fill_record(StepRecord& r, int step, const Config& cfg, const EpisodeState&
 const StepRecord& Episode::advance_once(const External* external, bool routines) {
   using namespace stages;
   const EpisodeSetup& m = setup_;
-  EpisodeState& s = state_;
+  EpisodeState& s = *state_;
   const Config& cfg = m.config;
   const int step = s.task.step;  // this step's row
   // Without an outside choice the routines always act; with one, as the caller says.
@@ -252,19 +274,19 @@ const StepRecord& Episode::advance_once(const External* external, bool routines)
 }
 
 EpisodeSummary Episode::summary() const {
-  EpisodeSummary s = state_.summary;
-  s.steps = state_.task.step;
-  s.sim_time_s = state_.task.step * setup_.config.world.dt;
-  s.model_final = state_.model;
-  s.map = score_map(state_.belief, setup_.true_map);
-  s.final_position = {state_.plant.x, state_.plant.y};
-  s.ended_with_object = state_.task.has_object;
-  s.closest_to_object_m = s.pickup_step >= 0 ? 0.0 : state_.trace.closest_to_object_m;
-  s.recent = stages::recent_motion(state_.trace, state_);
+  EpisodeSummary s = state_->summary;
+  s.steps = state_->task.step;
+  s.sim_time_s = state_->task.step * setup_.config.world.dt;
+  s.model_final = state_->model;
+  s.map = score_map(state_->belief, setup_.true_map);
+  s.final_position = {state_->plant.x, state_->plant.y};
+  s.ended_with_object = state_->task.has_object;
+  s.closest_to_object_m = s.pickup_step >= 0 ? 0.0 : state_->trace.closest_to_object_m;
+  s.recent = stages::recent_motion(state_->trace, *state_);
   // The last row's entropy, unless the stride sampled it already.
-  if (state_.search && s.steps > 0 && (s.steps - 1) % kObjectEntropyEvery != 0)
-    s.object_entropy.push_back(state_.search->belief.entropy_bits);
-  if (state_.task.done) s.failure = stages::classify_failure(s, setup_.config);
+  if (state_->search && s.steps > 0 && (s.steps - 1) % kObjectEntropyEvery != 0)
+    s.object_entropy.push_back(state_->search->belief.entropy_bits);
+  if (state_->task.done) s.failure = stages::classify_failure(s, setup_.config);
   return s;
 }
 

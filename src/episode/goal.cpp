@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "aif/controllers/coverage.hpp"
+#include "controllers/coverage.hpp"
 #include "controllers/frontier.hpp"
 #include "stages.hpp"
 

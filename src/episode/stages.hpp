@@ -24,7 +24,7 @@
 
 #include <string_view>
 
-#include "aif/episode_state.hpp"
+#include "episode/episode_state.hpp"
 #include "aif/phase.hpp"
 #include "aif/planner.hpp"
 #include "aif/world.hpp"

@@ -12,6 +12,7 @@
 #include "io/topdown_labels.hpp"
 #include "io/topdown_legend.hpp"
 #include "io/topdown_markers.hpp"
+#include "episode/episode_state.hpp"
 
 namespace aif {
 

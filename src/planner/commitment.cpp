@@ -1,4 +1,4 @@
-#include "aif/commitment.hpp"
+#include "planner/commitment.hpp"
 
 namespace aif {
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "routines/grasp.hpp"
+
 namespace aif::render {
 
 BodyState capture_bodies(const Episode& e) {

@@ -13,6 +13,7 @@
 
 #include "aif/config.hpp"
 #include "io/palette.hpp"
+#include "episode/episode_state.hpp"
 
 namespace aif::render {
 

@@ -9,6 +9,7 @@
 #include "world/robot_geometry.hpp"
 #include "render/gl_objects.hpp"
 #include "render/shaders.hpp"
+#include "episode/episode_state.hpp"
 
 namespace aif::render {
 

@@ -1,4 +1,4 @@
-#include "aif/routines/escape.hpp"
+#include "routines/escape.hpp"
 
 namespace aif {
 

@@ -1,4 +1,4 @@
-#include "aif/routines/grasp.hpp"
+#include "routines/grasp.hpp"
 
 #include <algorithm>
 #include <cmath>

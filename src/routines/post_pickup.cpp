@@ -1,4 +1,4 @@
-#include "aif/routines/post_pickup.hpp"
+#include "routines/post_pickup.hpp"
 
 #include <algorithm>
 #include <cmath>

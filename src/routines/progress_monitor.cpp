@@ -1,4 +1,4 @@
-#include "aif/routines/progress_monitor.hpp"
+#include "routines/progress_monitor.hpp"
 
 #include <algorithm>
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "aif/distance_field.hpp"
+#include "agent/distance_field.hpp"
 #include "aif/observation.hpp"
 
 namespace aif {

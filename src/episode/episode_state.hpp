@@ -4,8 +4,10 @@
 //   EpisodeState  everything the step changes: plant, belief, learned model, the routines and
 //                 the commitment, the task (sec 13), the counters of the summary, the random
 //                 streams.
-// The stages of the step (src/episode/stages.hpp) take (const EpisodeSetup&, EpisodeState&) and
-// the Bullet world, so what each may change shows in its signature.
+// EpisodeSetup is public (include/aif/episode_setup.hpp); EpisodeState is the library's own:
+// Episode holds it behind a pointer and the front ends read it through Episode's accessors.
+// The stages of the step (src/episode/stages.hpp) take (const EpisodeSetup&, EpisodeState&)
+// and the Bullet world, so what each may change shows in its signature.
 #pragma once
 
 #include <cstdint>
@@ -13,41 +15,26 @@
 #include <vector>
 
 #include "aif/belief.hpp"
-#include "aif/commitment.hpp"
 #include "aif/config.hpp"
-#include "aif/controllers/coverage.hpp"
-#include "aif/distance_field.hpp"
+#include "aif/episode_setup.hpp"
 #include "aif/episode_summary.hpp"
 #include "aif/object_belief.hpp"
 #include "aif/object_detection.hpp"
 #include "aif/observation.hpp"
 #include "aif/plant.hpp"
 #include "aif/rng.hpp"
-#include "aif/routines/escape.hpp"
-#include "aif/routines/grasp.hpp"
-#include "aif/routines/post_pickup.hpp"
-#include "aif/routines/progress_monitor.hpp"
 #include "aif/scene.hpp"
 #include "aif/step_profile.hpp"
 
+#include "agent/distance_field.hpp"
+#include "controllers/coverage.hpp"
+#include "planner/commitment.hpp"
+#include "routines/escape.hpp"
+#include "routines/grasp.hpp"
+#include "routines/post_pickup.hpp"
+#include "routines/progress_monitor.hpp"
+
 namespace aif {
-
-// Home and object positions for a seed: the scene's nominal ones jittered by +/- task.jitter,
-// redrawn (deterministically) while they would not be valid; and a uniform start heading.
-struct EpisodeStart {
-  Vec2 home, object;
-  double heading = 0.0;
-};
-EpisodeStart draw_episode_start(const Config& config, const Scene& scene, uint64_t seed);
-
-struct EpisodeSetup {
-  Config config;
-  Scene scene;
-  uint64_t seed = 0;
-  EpisodeStart start;               // drawn once from the seed; the world is built around it
-  RayFan ray_fan;                   // sec 5
-  std::vector<uint8_t> true_map;    // true occupancy on the belief's grid (map scores)
-};
 
 // The task of sec 13 and the loop's own bookkeeping.
 struct TaskState {
