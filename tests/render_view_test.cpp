@@ -1,6 +1,6 @@
 // `aif view` in a real GLFW window under Xvfb (xvfb-run): --screenshot exits 0 and writes a
 // non-blank PNG of the requested size; --drive takes its primitives from synthetic key events
-// and writes the session as a run folder that `aif fit` replays. Skips, saying why, when
+// and writes the run as a run folder that `aif fit` replays. Skips, saying why, when
 // xvfb-run (or, for the keys, xdotool) is missing or no X server can start here.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -77,7 +77,7 @@ TEST(RenderView, DriveTakesItsStepsFromTheKeysUnderXvfb) {
   const fs::path dir = fs::temp_directory_path() / ("aif_drive_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const fs::path out = dir / "session", log = dir / "log";
+  const fs::path out = dir / "drive", log = dir / "log";
   const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(AIF_SOURCE_DIR) +
                           "/tests/drive_keys.sh " + std::string(AIF_CLI_PATH) + " " + out.string() + " >" +
                           log.string() + " 2>&1";
@@ -98,7 +98,7 @@ TEST(RenderView, DriveTakesItsStepsFromTheKeysUnderXvfb) {
   // The panel's q came from a precision the choices never used: argmin stays the selection.
   const std::string config = slurp(out / "config.yaml");
   EXPECT_NE(config.find("selection: argmin"), std::string::npos);
-  // aif fit replays the session: every step a decision, each the primitive pressed.
+  // aif fit replays the run: every step a decision, each the primitive pressed.
   const fs::path fit = dir / "fit";
   const std::string fit_cmd = std::string(AIF_CLI_PATH) + " fit --quiet --out " + fit.string() + " " + out.string() +
                               " >" + log.string() + " 2>&1";

@@ -7,7 +7,7 @@
 // episode waits for a key, steps once when one is pressed and again at the control rate while
 // it is held; the routines still take over when they trigger. The planner observes every
 // choice, and the panel shows its q for the step just taken beside the choice made. The
-// session is written as a run folder (--out) when the episode ends or the window closes, for
+// run is written as a run folder (--out) when the episode ends or the window closes, for
 // `aif fit` to replay.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -185,7 +185,7 @@ void on_glfw_error(int code, const char* what) {
   last_glfw_error() = "GLFW " + std::to_string(code) + ": " + (what ? what : "?");
 }
 
-// --drive: the key grid and the session's state, at the top left of the 3D view.
+// --drive: the key grid and the drive's state, at the top left of the 3D view.
 void draw_drive_help(const Episode& e, const std::string& out, bool written) {
   ImGui::SetNextWindowPos(ImVec2(8, 8));
   ImGui::SetNextWindowBgAlpha(0.6f);
@@ -284,7 +284,7 @@ int view(const ViewOptions& o) {
     render::Renderer renderer(config, scene);
     render::Playback play(config, scene, o.common.seed, render::PlaybackOptions{o.drive, o.drive});
     bool written = false;
-    const auto write_session = [&] {
+    const auto write_drive = [&] {
       if (written) return;
       written = true;
       play.write(o.out);
@@ -343,7 +343,7 @@ int view(const ViewOptions& o) {
           play.step_primitive(next);
           in.last_step = now;
         }
-        if (play.episode().done()) write_session();
+        if (play.episode().done()) write_drive();
       } else if (shot) {
         if (frame > 0) play.step();
       } else if (c.step_once) {
@@ -414,7 +414,7 @@ int view(const ViewOptions& o) {
       }
       glfwSwapBuffers(window);
     }
-    if (o.drive) write_session();
+    if (o.drive) write_drive();
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -445,8 +445,8 @@ Action register_view(CLI::App& app) {
   cmd->add_flag("--no-calibrate", o->no_calibrate, "skip the calibration phase (sec 7.2)");
   cmd->add_flag("--drive", o->drive,
                 "drive it yourself: keys Q W E / A S D / Z X C (and the arrows) choose each step's primitive; "
-                "the panel shows the planner's q; the session is written to --out for aif fit");
-  cmd->add_option("--out", o->out, "run folder of a --drive session")->capture_default_str();
+                "the panel shows the planner's q; the run is written to --out for aif fit");
+  cmd->add_option("--out", o->out, "run folder of a --drive run")->capture_default_str();
   return [o] { return view(*o); };
 }
 

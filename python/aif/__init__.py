@@ -60,7 +60,7 @@ try:
 except ImportError as _error:
     raise ImportError(_load_failure(_error)) from None
 
-# pybind11 imports NumPy only at the first array it makes: check now, not mid-session.
+# pybind11 imports NumPy only at the first array it makes: check now, not mid-run.
 try:
     import numpy as _numpy  # noqa: F401
 except ImportError as _error:

@@ -1,7 +1,7 @@
 // One episode as the front ends play it: the Episode (calibrated like `aif run`), its History,
 // and the moving bodies before and after the last step, so a frame can be drawn at any
 // fraction of the way between two control steps. Driven by hand (`aif view --drive`), it keeps
-// the step log and writes the session as a run folder.
+// the step log and writes the run as a run folder.
 #pragma once
 
 #include <cstdint>
