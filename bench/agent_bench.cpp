@@ -11,6 +11,7 @@
 #include "aif/episode.hpp"
 #include "aif/planner.hpp"
 #include "aif/presets.hpp"
+#include "planner/policy_posterior.hpp"
 
 namespace aif {
 namespace {
@@ -130,6 +131,50 @@ void BM_Planner(benchmark::State& state) {
   evaluate_repeatedly(state, r, PlanningContext{r.midway, r.observation, r.goal});
 }
 BENCHMARK(BM_Planner);
+
+// What softmax selection adds to a planned step: the posterior q over the nine candidates (with
+// planner.precision set the planner forms it in evaluate) and the draw from it, against the same
+// evaluation by argmin (Arg 0). Compare the difference with BM_EpisodeStep's time per step.
+void BM_PlannerSelection(benchmark::State& state) {
+  const Recording& r = recording();
+  Config config = r.config;
+  const bool softmax = state.range(0) == 1;
+  if (softmax) {
+    config.planner.selection = Selection::kSoftmax;
+    config.planner.precision = 3.0;
+  }
+  Planner planner(config, make_primitives(config.primitives));
+  const PlanningContext ctx{r.midway, r.observation, r.goal};
+  double u = 0.0;
+  for (auto _ : state) {
+    const Evaluation& e = planner.evaluate(ctx, config.model.initial);
+    int chosen = e.best;
+    if (softmax) {
+      u = u + 0.6180339887498949 < 1.0 ? u + 0.6180339887498949 : u - 0.3819660112501051;
+      chosen = sample_policy(e.q, u);
+    }
+    benchmark::DoNotOptimize(chosen);
+  }
+  state.SetLabel(softmax ? "softmax" : "argmin");
+}
+BENCHMARK(BM_PlannerSelection)->Arg(0)->Arg(1);
+
+// The posterior and the draw alone, on the nine totals of a real planning step: all that
+// softmax selection adds to a step (BM_PlannerSelection's difference, without its noise).
+void BM_PolicyPosterior(benchmark::State& state) {
+  const Recording& r = recording();
+  Planner planner(r.config, make_primitives(r.config.primitives));
+  const std::vector<double> total = planner.evaluate(PlanningContext{r.midway, r.observation, r.goal},
+                                                     r.config.model.initial).total;
+  std::vector<double> log_q, q;
+  double u = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(policy_posterior(total, 3.0, log_q, q));
+    u = u + 0.6180339887498949 < 1.0 ? u + 0.6180339887498949 : u - 0.3819660112501051;
+    benchmark::DoNotOptimize(sample_policy(q, u));
+  }
+}
+BENCHMARK(BM_PolicyPosterior);
 
 // The navigator's planner (the goal voice asks the field about every rollout) over a settled
 // field: the questions and the voices, no search.
