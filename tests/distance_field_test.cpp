@@ -14,11 +14,12 @@
 #include "aif/belief.hpp"
 #include "agent/distance_field.hpp"
 #include "aif/rng.hpp"
+#include "infinity.hpp"
 
 namespace aif {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using aif::testing::kInf;
 
 void set_class(Belief& b, int k, CellClass c) {
   const auto i = static_cast<size_t>(k);

@@ -13,12 +13,13 @@
 #include "planner/commitment.hpp"
 #include "aif/planner.hpp"
 #include "planner_fixture.hpp"
+#include "infinity.hpp"
 
 namespace aif {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using aif::testing::kInf;
 
 // Scores each candidate with the value the test set for its primitive index. A `vetoing` one
 // also vetoes a score that is not below 10 (a NaN too), as the safety voice does above its

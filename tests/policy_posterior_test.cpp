@@ -11,11 +11,12 @@
 #include "planner/commitment.hpp"
 #include "aif/rng.hpp"
 #include "planner/policy_posterior.hpp"
+#include "infinity.hpp"
 
 namespace aif {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using aif::testing::kInf;
 
 TEST(PolicyPosterior, TwoCandidatesOneJouleApart) {
   // J = (1, 2), beta = 1: S = 1 + e^-1 = 1.3678794411714423; q = (1/S, e^-1/S);
