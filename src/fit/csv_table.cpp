@@ -52,6 +52,11 @@ long long CsvTable::integer(size_t row, size_t col) const {
   return x;
 }
 
+bool present(const std::filesystem::path& file) {
+  std::error_code ec;
+  return std::filesystem::exists(file, ec);
+}
+
 CsvTable read_csv_table(const std::filesystem::path& file) {
   CsvTable csv;
   csv.path = file.string();

@@ -1,6 +1,7 @@
 // The CSV files aif writes (steps.csv, candidates.csv), read back for a fit: a header, then
 // rows of as many fields, every line ending in a newline. A missing last newline or a short
-// row means the file was cut off, and is refused with its line.
+// row means the file was cut off, and is refused with its line. And whether a folder holds a
+// file at all.
 #pragma once
 
 #include <filesystem>
@@ -27,5 +28,8 @@ struct CsvTable {
 
 // InputError "<file>: empty file", "... truncated ...", or a row's line.
 CsvTable read_csv_table(const std::filesystem::path& file);
+
+// Whether a run or eval folder holds `file` (false, not an error, where it cannot be looked at).
+bool present(const std::filesystem::path& file);
 
 }  // namespace aif::fit

@@ -22,11 +22,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool present(const fs::path& p) {
-  std::error_code ec;
-  return fs::exists(p, ec);
-}
-
 Decisions run_folder_decisions(const fs::path& dir, const std::vector<std::string>& voices, int episode) {
   const fs::path cand = dir / "candidates.csv", steps_path = dir / "steps.csv";
   if (!present(cand))

@@ -20,11 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool present(const fs::path& p) {
-  std::error_code ec;
-  return fs::exists(p, ec);
-}
-
 // What summary.json says of how the episode began and how it went.
 struct LoggedRun {
   uint64_t seed = 0;
