@@ -20,8 +20,8 @@
 #include "aif/recorded_episode.hpp"
 #include "fit/replay.hpp"
 
-#include "aif/fit/conditional_logit.hpp"
-#include "aif/fit/intervals.hpp"
+#include "fit/conditional_logit.hpp"
+#include "fit/intervals.hpp"
 #include "aif/fit/voice_fit.hpp"
 
 namespace aif::fit {

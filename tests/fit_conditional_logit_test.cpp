@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "aif/fit/conditional_logit.hpp"
+#include "fit/conditional_logit.hpp"
 #include "fit/cholesky.hpp"
 #include "fit/simplex.hpp"
 

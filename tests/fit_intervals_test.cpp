@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "aif/fit/intervals.hpp"
+#include "fit/intervals.hpp"
 
 namespace aif::fit {
 namespace {

@@ -1,4 +1,4 @@
-#include "aif/fit/conditional_logit.hpp"
+#include "fit/conditional_logit.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "aif/fit/conditional_logit.hpp"
+#include "fit/conditional_logit.hpp"
 #include "aif/fit/separation.hpp"
 
 namespace aif::fit {

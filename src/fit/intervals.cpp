@@ -1,4 +1,4 @@
-#include "aif/fit/intervals.hpp"
+#include "fit/intervals.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,8 +5,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "aif/fit/conditional_logit.hpp"
 #include "fit/cholesky.hpp"
+#include "fit/conditional_logit.hpp"
+#include "fit/intervals.hpp"
 
 namespace aif::fit {
 

@@ -9,10 +9,27 @@
 
 #include "aif/fit/cross_validation.hpp"
 #include "aif/fit/decisions.hpp"
-#include "aif/fit/intervals.hpp"
 #include "aif/fit/separation.hpp"
 
 namespace aif::fit {
+
+// The 95% points: Wald's interval is the estimate +- kZ95 se; the profile interval holds the
+// values whose deviance is at most kChiSquare95 (chi-square, 1 degree of freedom).
+inline constexpr double kZ95 = 1.959963984540054;
+inline constexpr double kChiSquare95 = 3.841458820694124;
+
+struct ProfilePoint {
+  double value = 0.0;
+  double deviance = 0.0;  // 2 (l_max - profile l)
+};
+
+struct ProfileInterval {
+  double lower = 0.0, upper = 0.0;
+  bool lower_bounded = true, upper_bounded = true;  // false: the deviance never reaches 3.84
+  // Every point evaluated (the search's, and 1 and 3 se each side of the estimate), by value.
+  std::vector<ProfilePoint> curve;
+};
+
 
 struct FitOptions {
   std::string reference = "goal";      // the voice whose weight is fixed (the first voice if absent)

@@ -17,12 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "aif/fit/conditional_logit.hpp"
+#include "aif/fit/voice_fit.hpp"
+#include "fit/conditional_logit.hpp"
 
 namespace aif::fit {
-
-inline constexpr double kZ95 = 1.959963984540054;
-inline constexpr double kChiSquare95 = 3.841458820694124;
 
 struct Reference {
   size_t voice = 0;     // r, an index into the decisions' voices
@@ -43,18 +41,6 @@ std::vector<double> coordinates_near(const std::vector<double>& b, size_t p, con
 // Delta-method standard error from the information matrix (K x K) at b; NaN when singular.
 double standard_error(const std::vector<double>& b, const std::vector<double>& information, size_t p,
                       const Reference& ref);
-
-struct ProfilePoint {
-  double value = 0.0;
-  double deviance = 0.0;  // 2 (l_max - profile l)
-};
-
-struct ProfileInterval {
-  double lower = 0.0, upper = 0.0;
-  bool lower_bounded = true, upper_bounded = true;  // false: the deviance never reaches 3.84
-  // Every point evaluated (the search's, and 1 and 3 se each side of the estimate), by value.
-  std::vector<ProfilePoint> curve;
-};
 
 // The profile-likelihood interval of parameter p around the maximum `best` (b and l there),
 // searched from `se` (the Wald standard error, its first guess of the half-width).
