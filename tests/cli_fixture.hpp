@@ -45,6 +45,12 @@ std::string error_of(F f) {
 }
 
 // The names of the entries of `dir`, sorted.
+// Replaces `p` with `text`, bytes as they are (a test's hand-made or doctored file).
+inline void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+}
+
 inline std::vector<std::string> file_names(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());

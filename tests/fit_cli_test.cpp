@@ -18,10 +18,6 @@ class FitCli : public CliFixture {
     EXPECT_EQ(r.status, 0) << r.err;
     return out;
   }
-  void write(const fs::path& p, const std::string& text) {
-    std::ofstream f(p, std::ios::binary);
-    f << text;
-  }
   // The command fails as bad input, naming `what`, and writes no --out folder.
   void refused(const std::string& args, const std::string& what) {
     const fs::path out = dir_ / "refused";
@@ -109,11 +105,11 @@ TEST_F(FitCli, BadInputIsRefused) {
   std::string nan = csv;
   const size_t field = nan.find(',', nan.find(',', nan.find(',', nan.find(',', nan.find(',', second_line) + 1) + 1) + 1) + 1);
   nan.replace(field + 1, nan.find(',', field + 1) - field - 1, "nan");
-  write(bad / "candidates.csv", nan);
+  write_text(bad / "candidates.csv", nan);
   refused(bad.string(), "not a finite number");
-  write(bad / "candidates.csv", csv.substr(0, csv.size() - 7));
+  write_text(bad / "candidates.csv", csv.substr(0, csv.size() - 7));
   refused(bad.string(), "truncated");
-  write(bad / "candidates.csv", csv.substr(0, second_line));
+  write_text(bad / "candidates.csv", csv.substr(0, second_line));
   refused(bad.string(), "no decisions to fit");
 }
 
@@ -141,7 +137,7 @@ TEST_F(FitCli, ARunWithoutCandidatesIsReplayed) {
   for (int line = 0; line < 41; ++line) at = steps.find('\n', at) + 1;  // the row of step 40
   const size_t x = steps.find(',', steps.find(',', steps.find(',', at) + 1) + 1) + 1;
   steps.insert(x, "1");  // x of 1.23 becomes 11.23
-  write(plain / "steps.csv", steps);
+  write_text(plain / "steps.csv", steps);
   refused(plain.string(), "the replay diverges at step 40");
 }
 

@@ -21,18 +21,8 @@ namespace aif::fit {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-}
+using aif::testing::slurp;
+using aif::testing::write_text;
 
 // A controller of its own through the primitives: a fixed, varied sequence of names.
 std::string scripted_primitive(int step, const std::vector<Primitive>& primitives) {
@@ -125,7 +115,7 @@ TEST_F(FitReplay, ALogTheReplayDoesNotReproduceIsRefusedAtItsStep) {
   std::vector<LiveChoice> live;
   int routine_steps = 0;
   const fs::path run = scripted_run("run", 60, &live, &routine_steps);
-  const std::string steps = read_text(run / "steps.csv");
+  const std::string steps = slurp(run / "steps.csv");
   // Row of step 30: its x moved by 2e-9 m, more than the replay allows.
   size_t at = 0;
   for (int line = 0; line < 31; ++line) at = steps.find('\n', at) + 1;
@@ -152,7 +142,7 @@ TEST_F(FitReplay, ALogTheReplayDoesNotReproduceIsRefusedAtItsStep) {
   EXPECT_EQ(replay_run_folder(run, config_, voices_, 0).decisions.size(), live.size());
   // Another seed is another run: the start differs.
   write_text(run / "steps.csv", steps);
-  std::string summary = read_text(run / "summary.json");
+  std::string summary = slurp(run / "summary.json");
   const size_t seed = summary.find("\"seed\": 7");
   ASSERT_NE(seed, std::string::npos);
   summary.replace(seed, 9, "\"seed\": 8");

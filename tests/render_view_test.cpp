@@ -14,16 +14,32 @@
 #include <vector>
 
 #include "aif/render/image_io.hpp"
+#include "cli_fixture.hpp"
+#include "fit/csv_table.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+using aif::testing::slurp;
+
+// `command` run by xvfb-run in a server of its own, its output in `log`. `no_server`: Xvfb
+// itself could not start here (the test then skips).
+struct XvfbRun {
+  int status = -1;
+  std::string output;
+  bool no_server = false;
+};
+
+XvfbRun under_xvfb(const std::string& command, const fs::path& log) {
+  const std::string cmd =
+      "timeout 120 xvfb-run -a -s '-screen 0 1024x768x24' " + command + " >" + log.string() + " 2>&1";
+  const int raw = std::system(cmd.c_str());
+  XvfbRun r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.output = slurp(log);
+  r.no_server = r.status != 0 && r.output.find("Xvfb failed to start") != std::string::npos;
+  return r;
 }
 
 TEST(RenderView, ScreenshotUnderXvfb) {
@@ -31,16 +47,12 @@ TEST(RenderView, ScreenshotUnderXvfb) {
   const fs::path dir = fs::temp_directory_path() / ("aif_view_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path shot = dir / "shot.png", log = dir / "log";
-  const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(AIF_CLI_PATH) +
-                          " view --seed 4 --frames 20 --width 800 --height 450 --screenshot " +
-                          shot.string() + " >" + log.string() + " 2>&1";
-  const int raw = std::system(cmd.c_str());
-  const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  const std::string out = slurp(log);
-  if (status != 0 && out.find("Xvfb failed to start") != std::string::npos)
-    GTEST_SKIP() << "no X server could start here: " << out;
-  ASSERT_EQ(status, 0) << out;
-  ASSERT_TRUE(fs::exists(shot)) << out;
+  const XvfbRun run = under_xvfb(std::string(AIF_CLI_PATH) + " view --seed 4 --frames 20 --width 800 --height 450 " +
+                                     "--screenshot " + shot.string(),
+                                 log);
+  if (run.no_server) GTEST_SKIP() << "no X server could start here: " << run.output;
+  ASSERT_EQ(run.status, 0) << run.output;
+  ASSERT_TRUE(fs::exists(shot)) << run.output;
   const aif::render::Image img = aif::render::read_png(shot.string());
   EXPECT_EQ(img.width, 800);
   EXPECT_EQ(img.height, 450);
@@ -51,26 +63,6 @@ TEST(RenderView, ScreenshotUnderXvfb) {
   fs::remove_all(dir);
 }
 
-std::vector<std::string> column(const std::string& csv, const std::string& name) {
-  std::istringstream lines(csv);
-  std::string line;
-  std::getline(lines, line);
-  size_t index = 0;
-  {
-    std::istringstream head(line);
-    std::string field;
-    while (std::getline(head, field, ',') && field != name) ++index;
-  }
-  std::vector<std::string> out;
-  while (std::getline(lines, line)) {
-    std::istringstream row(line);
-    std::string field;
-    for (size_t k = 0; k <= index; ++k) std::getline(row, field, ',');
-    out.push_back(field);
-  }
-  return out;
-}
-
 TEST(RenderView, DriveTakesItsStepsFromTheKeysUnderXvfb) {
   if (::access("/usr/bin/xvfb-run", X_OK) != 0) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb)";
   if (::access("/usr/bin/xdotool", X_OK) != 0) GTEST_SKIP() << "xdotool not installed (Debian xdotool)";
@@ -78,18 +70,17 @@ TEST(RenderView, DriveTakesItsStepsFromTheKeysUnderXvfb) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path out = dir / "drive", log = dir / "log";
-  const std::string cmd = "timeout 120 xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(AIF_SOURCE_DIR) +
-                          "/tests/drive_keys.sh " + std::string(AIF_CLI_PATH) + " " + out.string() + " >" +
-                          log.string() + " 2>&1";
-  const int raw = std::system(cmd.c_str());
-  const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  const std::string text = slurp(log);
-  if (status != 0 && text.find("Xvfb failed to start") != std::string::npos)
-    GTEST_SKIP() << "no X server could start here: " << text;
-  ASSERT_EQ(status, 0) << text;
+  const XvfbRun run = under_xvfb(std::string(AIF_SOURCE_DIR) + "/tests/drive_keys.sh " + std::string(AIF_CLI_PATH) +
+                                     " " + out.string(),
+                                 log);
+  if (run.no_server) GTEST_SKIP() << "no X server could start here: " << run.output;
+  const std::string& text = run.output;
+  ASSERT_EQ(run.status, 0) << text;
   EXPECT_NE(text.find("wrote " + out.string()), std::string::npos) << text;
   // One step per press, in order; then the held key's steps, at least a few.
-  const std::vector<std::string> policy = column(slurp(out / "steps.csv"), "policy");
+  const aif::fit::CsvTable steps = aif::fit::read_csv_table(out / "steps.csv");
+  std::vector<std::string> policy;
+  for (const auto& row : steps.rows) policy.push_back(row[steps.column("policy")]);
   const std::vector<std::string> pressed{"forward", "forward", "forward", "gentle_left", "gentle_left",
                                          "gentle_right", "reverse"};
   ASSERT_GE(policy.size(), pressed.size() + 3) << text;

@@ -12,7 +12,6 @@
 #include "aif/config.hpp"
 #include "aif/belief.hpp"
 #include "aif/episode_setup.hpp"
-#include "aif/object_belief.hpp"
 #include "aif/plant.hpp"
 #include "aif/episode_summary.hpp"
 #include "aif/planner.hpp"
@@ -23,6 +22,7 @@
 namespace aif {
 
 struct EpisodeState;  // src/episode/episode_state.hpp
+struct ObjectBelief;
 struct GraspRoutine;
 struct EscapeRoutine;
 struct PostPickupRoutine;

@@ -15,6 +15,7 @@
 #include "aif/config_io.hpp"
 #include "aif/episode.hpp"
 #include "aif/error.hpp"
+#include "aif/object_belief.hpp"
 #include "aif/outputs.hpp"
 #include "aif/recorded_episode.hpp"
 #include "aif/scene_io.hpp"

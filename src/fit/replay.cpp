@@ -1,7 +1,7 @@
 #include "fit/replay.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <unordered_set>
 
 #include <nlohmann/json.hpp>
@@ -45,12 +45,6 @@ LoggedRun logged_run(const fs::path& file) {
     throw InputError(file.string() + ": not an aif run's summary.json (seed, calibration, steps, path_length_m)");
   }
   return run;
-}
-
-std::string number_text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
 }
 
 }  // namespace
@@ -101,13 +95,13 @@ FolderDecisions replay_run_folder(const fs::path& dir, const Config& config, con
     const double dx = r.state.x - steps.number(row, c_x), dy = r.state.y - steps.number(row, c_y);
     const double dtheta = std::remainder(r.state.theta - steps.number(row, c_theta), 2.0 * kPi);
     if (std::hypot(dx, dy) > kReplayTolerance || std::abs(dtheta) > kReplayTolerance)
-      throw diverges("the pose is (" + number_text(r.state.x) + ", " + number_text(r.state.y) + ", " +
-                     number_text(r.state.theta) + "), the log's (" + steps.rows[row][c_x] + ", " + steps.rows[row][c_y] +
+      throw diverges("the pose is (" + format_double(r.state.x) + ", " + format_double(r.state.y) + ", " +
+                     format_double(r.state.theta) + "), the log's (" + steps.rows[row][c_x] + ", " + steps.rows[row][c_y] +
                      ", " + steps.rows[row][c_theta] + ")");
     if (routine != r.routine || (routine && r.policy != policy))
       throw diverges("the log's policy is " + policy + ", the replay's " + r.policy);
     if (std::abs(r.command.v - logged.v) > kReplayTolerance || std::abs(r.command.omega - logged.omega) > kReplayTolerance)
-      throw diverges("the command is (" + number_text(r.command.v) + ", " + number_text(r.command.omega) +
+      throw diverges("the command is (" + format_double(r.command.v) + ", " + format_double(r.command.omega) +
                      "), the log's (" + steps.rows[row][c_v] + ", " + steps.rows[row][c_w] + ")");
     ++out.steps;
     if (out.controller.empty() && !routine)  // who chose: the planner (it logs a commitment) or another
@@ -119,7 +113,7 @@ FolderDecisions replay_run_folder(const fs::path& dir, const Config& config, con
   const double path = episode.summary().path_length_m;
   if (std::abs(path - run.path_length_m) > kReplayTolerance * std::max(1.0, static_cast<double>(run.steps)))
     throw InputError((dir / "summary.json").string() + ": the replay diverges after the last step: path length " +
-                     number_text(path) + " m, summary.json says " + number_text(run.path_length_m) + " m");
+                     format_double(path) + " m, summary.json says " + format_double(run.path_length_m) + " m");
   return out;
 }
 
